@@ -1,0 +1,103 @@
+cmake_minimum_required(VERSION 3.16)
+project(fedem_terramechanics CXX)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp roslib std_msgs std_srvs geometry_msgs sensor_msgs diagnostic_msgs rosgraph_msgs tf2_ros
+  message_generation)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(OpenMP REQUIRED)
+find_library(URDFDOM_MODEL_LIB urdfdom_model REQUIRED)
+find_library(CONSOLE_BRIDGE_LIB console_bridge REQUIRED)
+
+add_message_files(FILES WheelCommand.msg WheelState.msg)
+add_service_files(FILES SaveState.srv)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES fedem_core fedem_io fedem_ros
+  CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs sensor_msgs)
+
+# ---- physics core: Eigen and the standard library only (test/check_core_no_ros.sh enforces it) ----
+add_library(fedem_core
+  src/core/error.cc
+  src/core/material.cc
+  src/core/triangle_mesh.cc
+  src/core/mesh_surface.cc
+  src/core/wheel.cc
+  src/core/rigid_terrain.cc
+  src/core/scene_config.cc
+  src/core/terrain_factory.cc
+  src/core/wheel_simulation.cc
+  src/core/state_file.cc)
+target_include_directories(fedem_core PUBLIC include)
+target_link_libraries(fedem_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+
+# ---- loaders: URDF (urdfdom), STL, YAML -> core structs ----
+add_library(fedem_io
+  src/io/yaml_reader.cc
+  src/io/scene_yaml.cc
+  src/io/stl_reader.cc
+  src/io/urdf_wheel.cc)
+target_include_directories(fedem_io PUBLIC include)
+target_link_libraries(fedem_io PUBLIC fedem_core yaml-cpp ${URDFDOM_MODEL_LIB} ${CONSOLE_BRIDGE_LIB})
+
+# ---- ROS layer: the node, message conversions ----
+add_library(fedem_ros
+  src/ros/conversions.cc
+  src/ros/xmlrpc_yaml.cc
+  src/ros/sim_node.cc)
+target_include_directories(fedem_ros PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(fedem_ros PUBLIC fedem_io ${catkin_LIBRARIES})
+add_dependencies(fedem_ros ${PROJECT_NAME}_generate_messages_cpp)
+
+add_executable(sim_node src/nodes/sim_node_main.cc)
+target_link_libraries(sim_node fedem_ros)
+
+install(TARGETS fedem_core fedem_io fedem_ros sim_node
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch config urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+catkin_install_python(PROGRAMS scripts/slip_sweep_controller.py scripts/summarize_bag.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# ---- tests ----
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_core
+    test/core/test_hertz_mindlin.cc
+    test/core/test_mesh_contact.cc
+    test/core/test_wheel_simulation.cc
+    test/core/test_state_file.cc)
+  target_link_libraries(test_core fedem_core gtest_main)
+
+  catkin_add_gtest(test_io
+    test/io/test_scene_yaml.cc
+    test/io/test_urdf_wheel.cc
+    test/io/test_stl.cc
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(test_io PRIVATE FEDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(test_io fedem_io gtest_main)
+
+  catkin_add_gtest(test_conversions test/ros/test_conversions.cc)
+  target_link_libraries(test_conversions fedem_ros gtest_main)
+
+  add_test(NAME core_has_no_ros_headers
+    COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_core_no_ros.sh ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}
+            $<TARGET_FILE:fedem_core>)
+
+  find_package(rostest REQUIRED)
+  add_rostest(test/ros/hard_terrain.test DEPENDENCIES sim_node)
+  add_rostest(test/ros/lock_step.test DEPENDENCIES sim_node)
+  add_rostest(test/ros/bad_input.test DEPENDENCIES sim_node)
+  add_rostest(test/ros/record_bag.test DEPENDENCIES sim_node)
+endif()

@@ -1,0 +1,57 @@
+// Error types and the validation report shared by every layer.
+#pragma once
+
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace fedem_terramechanics {
+namespace core {
+
+/// Any error raised by the library. Never an abort: callers decide what to do.
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Bad configuration or input file; the message lists every problem found, one per line.
+class ConfigError : public Error {
+ public:
+  explicit ConfigError(const std::vector<std::string>& problems);
+  const std::vector<std::string>& problems() const { return problems_; }
+
+ private:
+  std::vector<std::string> problems_;
+};
+
+/// The run diverged or left its domain; the simulation keeps its last good state.
+class SimulationError : public Error {
+ public:
+  using Error::Error;
+};
+
+/// Collects validation problems so that all of them are reported at once.
+class ValidationReport {
+ public:
+  /// Records "path = value not in range" when `ok` is false.
+  template <typename T>
+  void require(bool ok, const std::string& path, const T& value, const std::string& range) {
+    if (ok) return;
+    std::ostringstream s;
+    s.precision(10);
+    s << path << " = " << value << " not in " << range;
+    problems_.push_back(s.str());
+  }
+  void add(const std::string& problem) { problems_.push_back(problem); }
+  bool ok() const { return problems_.empty(); }
+  const std::vector<std::string>& problems() const { return problems_; }
+  /// Throws ConfigError listing every problem, if any were recorded.
+  void throwIfAny() const;
+
+ private:
+  std::vector<std::string> problems_;
+};
+
+}  // namespace core
+}  // namespace fedem_terramechanics

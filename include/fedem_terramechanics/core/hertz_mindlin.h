@@ -1,0 +1,123 @@
+// Hertz normal + Mindlin tangential contact with viscous damping and Coulomb friction.
+//
+// The one contact law of the package, used for sphere-sphere and sphere-surface contacts alike
+// (a finite-element surface is a sphere of infinite radius: R* = R_sphere, m* = m_sphere).
+// Equations (physics.md section 1, the LIGGGHTS / Chrono DEM-Engine form):
+//   S_n = 2 E* sqrt(R* d),  S_t = 8 G* sqrt(R* d),  k_n = (4/3) E* sqrt(R* d)
+//   F_n = max(0, k_n d - gamma_n v_n)                     [N], v_n > 0 when separating
+//   xi_t += v_t dt (kept in the contact plane), F_t = -S_t xi_t - gamma_t v_t,
+//   |F_t| <= mu F_n, xi_t shrunk to match when sliding.
+// Restitution: gamma_n = f sqrt(S_n m*), the LIGGGHTS / Chrono form, whose damping factor
+// f = -2 sqrt(5/6) beta(e) gives exactly e only if the normal force may pull at the end of a
+// contact. Here it never pulls (cohesionless sand), which alone would raise e (0.1 -> 0.25): so f is
+// found at set-up, by bisection on the dimensionless impact, as the factor that returns the requested
+// e with the clamp in place. Hertz with this dashpot has a speed-independent e, so one factor serves
+// every impact of the material pair (test_hertz_mindlin checks e over a range).
+// Sign convention: n is the unit normal from body i to body j, v_rel = v_j - v_i at the contact
+// point, and the returned force acts on j (i receives its negative).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "fedem_terramechanics/core/contact_params.h"
+#include "fedem_terramechanics/core/material.h"
+
+namespace fedem_terramechanics {
+namespace core {
+
+/// Per material-pair constants of the law, computed once at set-up.
+struct ContactLaw {
+  double e_star_pa = 0.0;  ///< E* [Pa]
+  double g_star_pa = 0.0;  ///< G* [Pa]
+  double friction = 0.0;   ///< mu [-]
+  double rolling_friction = 0.0;
+  DampingModel damping_model = DampingModel::kRestitution;
+  double damping_factor = 0.0;     ///< -2 sqrt(5/6) beta, for kRestitution [-]
+  double normal_rate_per_s = 0.0;  ///< c_n for kMassProportionalRate
+  double tangential_rate_per_s = 0.0;
+
+  static ContactLaw make(const Material& a, const Material& b, const ContactPairParams& params);
+};
+
+/// beta = ln e / sqrt(ln^2 e + pi^2) (negative; 0 for e = 1).
+inline double restitutionBeta(double restitution) {
+  const double l = std::log(restitution);
+  return l / std::sqrt(l * l + M_PI * M_PI);
+}
+
+/// Damping factor f (gamma_n = f sqrt(S_n m*)) for which a clamped Hertz impact rebounds with e.
+double restitutionDampingFactor(double restitution);
+/// Coefficient of restitution of a clamped Hertz impact with damping factor f (the inverse).
+double clampedHertzRestitution(double damping_factor);
+
+/// Result of one evaluation: the force on j and the normal force magnitude.
+struct ContactForce {
+  Eigen::Vector3d force_on_j = Eigen::Vector3d::Zero();  ///< [N]
+  double normal_force_n = 0.0;                           ///< |F_n| [N]
+  bool sliding = false;
+};
+
+/// Evaluates the law for one contact.
+/// @param overlap_m      d > 0 [m]
+/// @param normal         unit normal from i to j
+/// @param v_rel          v_j - v_i at the contact point [m/s]
+/// @param shear_m        tangential spring xi_t [m], per-contact history, updated in place
+/// @param dt_s           time step [s]
+inline ContactForce evaluateHertzMindlin(const ContactLaw& law, double r_eff_m, double m_eff_kg, double overlap_m,
+                                         const Eigen::Vector3d& normal, const Eigen::Vector3d& v_rel,
+                                         Eigen::Vector3d& shear_m, double dt_s) {
+  ContactForce out;
+  const double sqrt_rd = std::sqrt(r_eff_m * overlap_m);
+  const double s_n = 2.0 * law.e_star_pa * sqrt_rd;
+  const double s_t = 8.0 * law.g_star_pa * sqrt_rd;
+  const double k_n = (4.0 / 3.0) * law.e_star_pa * sqrt_rd;
+  double gamma_n, gamma_t;
+  if (law.damping_model == DampingModel::kRestitution) {
+    gamma_n = law.damping_factor * std::sqrt(s_n * m_eff_kg);
+    gamma_t = law.damping_factor * std::sqrt(s_t * m_eff_kg);
+  } else {
+    gamma_n = law.normal_rate_per_s * m_eff_kg;
+    gamma_t = law.tangential_rate_per_s * m_eff_kg;
+  }
+  const double v_n = v_rel.dot(normal);
+  double f_n = k_n * overlap_m - gamma_n * v_n;
+  if (f_n < 0.0) f_n = 0.0;
+  out.normal_force_n = f_n;
+
+  // Keep the spring in the current contact plane, preserving its length (the contact rotated).
+  const double old_len2 = shear_m.squaredNorm();
+  if (old_len2 > 0.0) {
+    shear_m -= shear_m.dot(normal) * normal;
+    const double new_len2 = shear_m.squaredNorm();
+    if (new_len2 > 0.0) shear_m *= std::sqrt(old_len2 / new_len2);
+  }
+  const Eigen::Vector3d v_t = v_rel - v_n * normal;
+  shear_m += v_t * dt_s;
+  Eigen::Vector3d f_t = -s_t * shear_m - gamma_t * v_t;
+  const double f_t_len = f_t.norm();
+  const double f_max = law.friction * f_n;
+  if (f_t_len > f_max) {
+    out.sliding = true;
+    if (f_t_len > 0.0) {
+      f_t *= f_max / f_t_len;
+    }
+    // The spring holds exactly what friction allows (its damping part excluded).
+    shear_m = (s_t > 0.0) ? Eigen::Vector3d(-(f_t + gamma_t * v_t) / s_t) : Eigen::Vector3d::Zero();
+  }
+  out.force_on_j = f_n * normal + f_t;
+  return out;
+}
+
+/// Constant directional torque rolling resistance: M_r = -mu_r R* F_n w_rel/|w_rel| on i,
+/// w_rel = w_i - w_j [rad/s]. Returns the torque on i [N m] (j receives its negative).
+inline Eigen::Vector3d rollingResistanceTorque(double mu_r, double r_eff_m, double normal_force_n,
+                                               const Eigen::Vector3d& omega_rel) {
+  const double w = omega_rel.norm();
+  if (mu_r <= 0.0 || w < 1e-12) return Eigen::Vector3d::Zero();
+  return (-mu_r * r_eff_m * normal_force_n / w) * omega_rel;
+}
+
+}  // namespace core
+}  // namespace fedem_terramechanics

@@ -1,0 +1,69 @@
+// A finite-element surface moving as a rigid body, with its own triangle grid for contact queries.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "fedem_terramechanics/core/closest_point.h"
+#include "fedem_terramechanics/core/triangle_mesh.h"
+
+namespace fedem_terramechanics {
+namespace core {
+
+/// One contact between a sphere and a surface.
+struct SurfaceHit {
+  Eigen::Vector3d point;   ///< closest point on the surface, world [m]
+  Eigen::Vector3d normal;  ///< unit normal from the surface towards the sphere centre
+  double overlap_m = 0.0;  ///< sphere radius minus distance to the surface [m]
+  int triangle = -1;
+  TriangleRegion region = TriangleRegion::kFace;
+};
+
+class MeshSurface {
+ public:
+  /// @param mesh      triangles in the surface's body frame
+  /// @param material  index into the scene's material table
+  MeshSurface(std::string name, TriangleMesh mesh, int material);
+
+  const std::string& name() const { return name_; }
+  int material() const { return material_; }
+  const TriangleMesh& mesh() const { return mesh_; }
+
+  /// Rigid-body motion of the surface (world pose of its body frame and the frame origin's velocities).
+  void setMotion(const Eigen::Isometry3d& pose, const Eigen::Vector3d& linear_velocity,
+                 const Eigen::Vector3d& angular_velocity);
+  const Eigen::Isometry3d& pose() const { return pose_; }
+  /// Velocity of the surface material point at world position p [m/s].
+  Eigen::Vector3d velocityAt(const Eigen::Vector3d& p) const {
+    return linear_velocity_ + angular_velocity_.cross(p - pose_.translation());
+  }
+
+  /// Appends the contacts of the sphere (centre, radius) in world coordinates. A sphere touching a
+  /// shared edge or vertex, or an edge lying in the plane of a face it already touches, counts once.
+  void findContacts(const Eigen::Vector3d& centre, double radius, std::vector<SurfaceHit>& out) const;
+
+  /// World-frame axis-aligned bounds of the surface.
+  void worldBounds(Eigen::Vector3d& lo, Eigen::Vector3d& hi) const;
+
+ private:
+  void buildGrid();
+
+  std::string name_;
+  TriangleMesh mesh_;
+  int material_;
+  Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d linear_velocity_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d angular_velocity_ = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> face_normals_;  // body frame
+  // Dense grid over the body-frame bounds; cell c holds the triangles whose bounds overlap it.
+  Eigen::Vector3d grid_lo_;
+  double cell_m_ = 1.0;
+  int nx_ = 1, ny_ = 1, nz_ = 1;
+  std::vector<int> cell_start_;
+  std::vector<int> cell_items_;
+};
+
+}  // namespace core
+}  // namespace fedem_terramechanics

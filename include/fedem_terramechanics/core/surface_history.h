@@ -1,0 +1,49 @@
+// Tangential-spring history of sphere-surface contacts. Keyed by the sphere and matched by contact
+// point, not by triangle, so a contact sliding from one triangle onto the next keeps its spring.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace fedem_terramechanics {
+namespace core {
+
+struct SurfaceContactState {
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< last contact point, world [m]
+  Eigen::Vector3d shear_m = Eigen::Vector3d::Zero();
+  int surface = -1;
+};
+
+class SurfaceHistory {
+ public:
+  void resize(std::size_t owners) { previous_.assign(owners, {}); }
+  std::size_t size() const { return previous_.size(); }
+  void clear() {
+    for (auto& v : previous_) v.clear();
+  }
+  /// Spring of the previous contact of `owner` with `surface` nearest to `point` (within `match_m`),
+  /// or zero for a new contact.
+  Eigen::Vector3d recall(std::size_t owner, int surface, const Eigen::Vector3d& point, double match_m) const {
+    double best = match_m * match_m;
+    Eigen::Vector3d shear = Eigen::Vector3d::Zero();
+    for (const auto& c : previous_[owner]) {
+      if (c.surface != surface) continue;
+      const double d2 = (c.point - point).squaredNorm();
+      if (d2 < best) {
+        best = d2;
+        shear = c.shear_m;
+      }
+    }
+    return shear;
+  }
+  /// Replaces the contacts of `owner` by those of this step (contacts not listed have opened).
+  void store(std::size_t owner, std::vector<SurfaceContactState>& current) { previous_[owner].swap(current); }
+  const std::vector<SurfaceContactState>& contacts(std::size_t owner) const { return previous_[owner]; }
+  std::vector<SurfaceContactState>& mutableContacts(std::size_t owner) { return previous_[owner]; }
+
+ private:
+  std::vector<std::vector<SurfaceContactState>> previous_;
+};
+
+}  // namespace core
+}  // namespace fedem_terramechanics

@@ -1,0 +1,56 @@
+// The terrain interface: every model (rigid, Wong-Reece, DEM) answers the same questions.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fedem_terramechanics {
+namespace core {
+
+/// Motion of the wheel frame (see wheel.h), world coordinates.
+struct WheelKinematics {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d linear_velocity = Eigen::Vector3d::Zero();   ///< of the wheel centre [m/s]
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  ///< [rad/s]
+};
+
+/// What the terrain does to the wheel over one step, world frame.
+struct TerrainForces {
+  Eigen::Vector3d force_n = Eigen::Vector3d::Zero();     ///< total force on the wheel [N]
+  Eigen::Vector3d torque_nm = Eigen::Vector3d::Zero();   ///< about the wheel centre [N m]
+  double gross_traction_n = 0.0;  ///< G = sum of positive contact F_x [N]
+  double resistance_n = 0.0;      ///< R = sum of negative contact F_x [N] (<= 0)
+  int contacts = 0;
+  double max_overlap_fraction = 0.0;  ///< largest overlap / radius among the wheel's contacts [-]
+};
+
+/// One point of the terrain's visual cloud (a particle, or a vertex of a surface).
+struct TerrainPoint {
+  Eigen::Vector3f position_m;
+  float radius_m;
+  Eigen::Vector3f velocity_m_s;
+};
+
+class Terrain {
+ public:
+  virtual ~Terrain() = default;
+  virtual std::string modelName() const = 0;
+  /// Forces on the wheel at its current kinematics; advances the terrain's own state by dt.
+  virtual TerrainForces step(const WheelKinematics& wheel, double dt_s) = 0;
+  /// Height of the undisturbed surface at (x, y) [m]: the sinkage datum. NaN where there is no terrain.
+  virtual double surfaceHeight(double x_m, double y_m) const = 0;
+  /// Largest stable time step for this terrain under the given vertical load [s].
+  virtual double stableTimeStep(double vertical_load_n, double vertical_mass_kg) const = 0;
+  /// Kinetic energy of the terrain's own bodies [J] (0 for rigid models).
+  virtual double kineticEnergy() const { return 0.0; }
+  /// Appends the points that show the terrain (particles, or surface vertices for rigid models).
+  virtual void samplePoints(std::vector<TerrainPoint>& out) const = 0;
+  /// Forgets contact history and returns to the initial state.
+  virtual void reset() = 0;
+};
+
+}  // namespace core
+}  // namespace fedem_terramechanics

@@ -1,0 +1,22 @@
+// YAML -> core::SceneConfig. Absent keys keep the struct defaults; unknown keys are errors; every
+// problem is reported at once in one core::ConfigError.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+#include "fedem_terramechanics/core/scene_config.h"
+
+namespace fedem_terramechanics {
+namespace io {
+
+/// Reads and validates a scene from a YAML map; `source` names it in messages (a file, "~" ...).
+core::SceneConfig sceneFromYaml(const YAML::Node& root, const std::string& source);
+/// Reads and validates a scene file; an unreadable or unparsable file is a ConfigError naming it.
+core::SceneConfig loadSceneFile(const std::string& path);
+/// The scene written back as YAML (every key, for records and for the defaults test).
+YAML::Node sceneToYaml(const core::SceneConfig& scene);
+
+}  // namespace io
+}  // namespace fedem_terramechanics

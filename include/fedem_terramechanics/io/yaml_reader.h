@@ -1,0 +1,58 @@
+// Reads one YAML map into plain struct fields, recording every problem with its full key path,
+// and rejecting keys that no field claims.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <functional>
+#include <set>
+#include <string>
+
+#include "fedem_terramechanics/core/error.h"
+
+namespace fedem_terramechanics {
+namespace io {
+
+class YamlMap {
+ public:
+  /// `node` may be null (absent section: every field keeps its default).
+  YamlMap(const YAML::Node& node, std::string path, core::ValidationReport& report);
+  /// Reports the keys that no get()/child() asked for.
+  ~YamlMap();
+  YamlMap(const YamlMap&) = delete;
+  YamlMap& operator=(const YamlMap&) = delete;
+
+  void get(const char* key, double& value);
+  void get(const char* key, int& value);
+  void get(const char* key, bool& value);
+  void get(const char* key, std::string& value);
+  /// A string key turned into an enum by `parse`, which throws core::Error on an unknown name.
+  template <typename E>
+  void getEnum(const char* key, E& value, E (*parse)(const std::string&)) {
+    std::string name;
+    if (!getScalar(key, "a name", [&](const YAML::Node& n) { name = n.as<std::string>(); })) return;
+    try {
+      value = parse(name);
+    } catch (const core::Error& e) {
+      report_.add(keyPath(key) + ": " + e.what());
+    }
+  }
+  /// The sub-map at `key` (absent: an empty map).
+  YAML::Node childNode(const char* key);
+  std::string keyPath(const char* key) const { return path_.empty() ? key : path_ + "." + key; }
+  core::ValidationReport& report() { return report_; }
+
+ private:
+  bool getScalar(const char* key, const char* expected, const std::function<void(const YAML::Node&)>& read);
+
+  YAML::Node node_;
+  std::string path_;
+  core::ValidationReport& report_;
+  std::set<std::string> used_;
+};
+
+/// Where a node came from, for messages: " (line N)" or "".
+std::string yamlWhere(const YAML::Node& node);
+
+}  // namespace io
+}  // namespace fedem_terramechanics

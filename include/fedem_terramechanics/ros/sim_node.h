@@ -1,0 +1,70 @@
+// The simulator node: a thin adapter. init -> load and validate -> build the core -> loop.
+//
+// Parameters: robot_description (searched upwards), the scene under ~ (node, rig, terrain, wheel,
+// integrator, guards: see config/hard_terrain.yaml; unknown keys are errors).
+// Subscribes: cmd_angular_velocity, cmd_linear_velocity (std_msgs/Float64), cmd (WheelCommand).
+// Publishes: /clock, wheel_state, wheel_wrench, sinkage, terrain_cloud, joint_states, tf, /diagnostics.
+// Services: reset, pause, unpause (std_srvs/Empty), save_state (SaveState).
+#pragma once
+
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <ros/ros.h>
+#include <std_msgs/Float64.h>
+#include <std_srvs/Empty.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include <memory>
+#include <string>
+
+#include "fedem_terramechanics/SaveState.h"
+#include "fedem_terramechanics/WheelCommand.h"
+#include "fedem_terramechanics/core/wheel_simulation.h"
+#include "fedem_terramechanics/io/urdf_wheel.h"
+
+namespace fedem_terramechanics {
+
+class SimNode {
+ public:
+  /// Loads and validates everything; throws core::Error (the caller exits non-zero with its message).
+  SimNode(ros::NodeHandle nh, ros::NodeHandle pnh);
+  /// Runs until shutdown or node.end_time_s; returns the process exit code.
+  int run();
+
+ private:
+  void onAngular(const std_msgs::Float64::ConstPtr& msg);
+  void onLinear(const std_msgs::Float64::ConstPtr& msg);
+  void onCommand(const fedem_terramechanics::WheelCommand::ConstPtr& msg);
+  bool applyCommand(const core::RigCommand& c, const char* source);
+  bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
+  bool onPause(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
+  bool onUnpause(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
+  bool onSaveState(SaveState::Request& req, SaveState::Response& res);
+
+  void advance(double until_s, bool publish);
+  void publishState();
+  void publishCloud();
+  void publishDiagnostics(bool force);
+  void publishClock();
+  std::string fingerprint() const;
+
+  ros::NodeHandle nh_, pnh_;
+  io::UrdfWheel urdf_;
+  std::unique_ptr<core::WheelSimulation> sim_;
+  core::RigCommand command_;
+  bool paused_ = false;
+  int pending_periods_ = 0;  // lock-step
+  std::string error_;        // set when the run diverged
+  long rejected_commands_ = 0;
+  double next_publish_s_ = 0.0, next_cloud_s_ = 0.0;
+  ros::WallTime last_diag_wall_;
+  std::int64_t last_diag_step_ = 0;
+  double last_diag_sim_s_ = 0.0;
+  double steps_per_second_ = 0.0, real_time_factor_ = 0.0;
+
+  ros::Publisher clock_pub_, state_pub_, wrench_pub_, sinkage_pub_, cloud_pub_, joint_pub_, diag_pub_;
+  ros::Subscriber ang_sub_, lin_sub_, cmd_sub_;
+  ros::ServiceServer reset_srv_, pause_srv_, unpause_srv_, save_srv_;
+  tf2_ros::TransformBroadcaster tf_;
+};
+
+}  // namespace fedem_terramechanics

@@ -1,0 +1,35 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>fedem_terramechanics</name>
+  <version>0.1.0</version>
+  <description>
+    Coupled finite-element / discrete-element (FE-DEM) simulation of a rigid wheel driving through a
+    bin of sand, as a ROS 1 node that is the simulation clock: it loads the wheel from URDF, takes
+    commanded wheel angular and carriage linear velocity, and publishes the terrain wrench, sinkage
+    and particle cloud.
+  </description>
+  <maintainer email="dev@fedem-terramechanics.invalid">fedem_terramechanics developers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <build_depend>message_generation</build_depend>
+  <build_depend>eigen</build_depend>
+  <build_depend>yaml-cpp</build_depend>
+  <depend>roscpp</depend>
+  <depend>roslib</depend>
+  <depend>std_msgs</depend>
+  <depend>std_srvs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>diagnostic_msgs</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>tf2_ros</depend>
+  <depend>urdf</depend>
+  <exec_depend>message_runtime</exec_depend>
+  <exec_depend>rosbag</exec_depend>
+  <exec_depend>rospy</exec_depend>
+
+  <test_depend>rostest</test_depend>
+  <test_depend>gtest</test_depend>
+</package>

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Installs the missing Debian packages (scripts/apt-packages.txt), configures and builds the package
+# into _build/ (Release, warnings on; incremental on re-runs) and sets up the ROS environment.
+# Source it: `source scripts/setup.sh`. scripts/test.sh and scripts/run_demo.sh do.
+set -eo pipefail
+FEDEM_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+FEDEM_BUILD=$FEDEM_ROOT/_build
+# A python3 from pyenv/conda ahead of /usr/bin breaks catkin: Debian's comes first.
+export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
+
+missing=()
+while read -r pkg; do
+  [[ -z $pkg || $pkg == \#* ]] && continue
+  dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
+done < "$FEDEM_ROOT/scripts/apt-packages.txt"
+if ((${#missing[@]})); then
+  echo "setup: installing ${#missing[@]} missing packages: ${missing[*]}"
+  if [[ $(id -u) != 0 ]]; then echo "setup: run as root to install them" >&2; exit 1; fi
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" > "$FEDEM_ROOT/.apt-install.log" 2>&1 ||
+    { tail -30 "$FEDEM_ROOT/.apt-install.log"; exit 1; }
+fi
+
+if [[ ! -f $FEDEM_BUILD/CMakeCache.txt ]]; then
+  cmake -S "$FEDEM_ROOT" -B "$FEDEM_BUILD" -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 \
+    -DCATKIN_ENABLE_TESTING=ON > "$FEDEM_BUILD.configure.log" 2>&1 || { cat "$FEDEM_BUILD.configure.log"; exit 1; }
+fi
+cmake --build "$FEDEM_BUILD" -j"$(nproc)" --target all tests -- --no-print-directory 2>&1 |
+  grep -vE '^\[ *[0-9]+%\] (Built target|Generating|Building|Linking)|^-- |^Scanning' || true
+test "${PIPESTATUS[0]}" = 0 || { echo "setup: build failed" >&2; exit 1; }
+
+set +u
+# shellcheck disable=SC1091
+source "$FEDEM_BUILD/devel/setup.bash"
+export ROS_IP=127.0.0.1
+export ROS_HOME=$FEDEM_BUILD/ros_home
+mkdir -p "$ROS_HOME"

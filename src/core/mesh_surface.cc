@@ -1,0 +1,171 @@
+#include "fedem_terramechanics/core/mesh_surface.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "fedem_terramechanics/core/error.h"
+
+namespace fedem_terramechanics {
+namespace core {
+
+MeshSurface::MeshSurface(std::string name, TriangleMesh mesh, int material)
+    : name_(std::move(name)), mesh_(std::move(mesh)), material_(material) {
+  mesh_.validate(name_);
+  face_normals_.reserve(mesh_.size());
+  for (const auto& t : mesh_.triangles) {
+    const auto& a = mesh_.vertices[t[0]];
+    face_normals_.push_back((mesh_.vertices[t[1]] - a).cross(mesh_.vertices[t[2]] - a).normalized());
+  }
+  buildGrid();
+}
+
+void MeshSurface::buildGrid() {
+  const Eigen::Vector3d lo = mesh_.boundsMin(), hi = mesh_.boundsMax();
+  // Cell edge: the mean triangle extent, but no more than ~64^3 cells over the bounds.
+  double mean_extent = 0.0;
+  for (const auto& t : mesh_.triangles) {
+    Eigen::Vector3d tlo = mesh_.vertices[t[0]], thi = tlo;
+    for (int k = 1; k < 3; ++k) {
+      tlo = tlo.cwiseMin(mesh_.vertices[t[k]]);
+      thi = thi.cwiseMax(mesh_.vertices[t[k]]);
+    }
+    mean_extent += (thi - tlo).maxCoeff();
+  }
+  mean_extent /= double(mesh_.size());
+  const double span = (hi - lo).maxCoeff();
+  cell_m_ = std::max({mean_extent, span / 64.0, 1e-6});
+  grid_lo_ = lo - Eigen::Vector3d::Constant(1e-9);
+  nx_ = std::max(1, int(std::ceil((hi.x() - grid_lo_.x()) / cell_m_)) + 1);
+  ny_ = std::max(1, int(std::ceil((hi.y() - grid_lo_.y()) / cell_m_)) + 1);
+  nz_ = std::max(1, int(std::ceil((hi.z() - grid_lo_.z()) / cell_m_)) + 1);
+  auto cellRange = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, Eigen::Array3i& c0, Eigen::Array3i& c1) {
+    for (int k = 0; k < 3; ++k) {
+      const int n = k == 0 ? nx_ : (k == 1 ? ny_ : nz_);
+      c0[k] = std::clamp(int(std::floor((a[k] - grid_lo_[k]) / cell_m_)), 0, n - 1);
+      c1[k] = std::clamp(int(std::floor((b[k] - grid_lo_[k]) / cell_m_)), 0, n - 1);
+    }
+  };
+  std::vector<int> count(std::size_t(nx_) * ny_ * nz_ + 1, 0);
+  for (int pass = 0; pass < 2; ++pass) {
+    if (pass == 1) {
+      cell_start_.assign(count.size(), 0);
+      for (std::size_t c = 1; c < count.size(); ++c) cell_start_[c] = cell_start_[c - 1] + count[c - 1];
+      cell_items_.assign(cell_start_.back(), -1);
+      std::fill(count.begin(), count.end(), 0);
+    }
+    for (int t = 0; t < int(mesh_.size()); ++t) {
+      const auto& tri = mesh_.triangles[t];
+      Eigen::Vector3d tlo = mesh_.vertices[tri[0]], thi = tlo;
+      for (int k = 1; k < 3; ++k) {
+        tlo = tlo.cwiseMin(mesh_.vertices[tri[k]]);
+        thi = thi.cwiseMax(mesh_.vertices[tri[k]]);
+      }
+      Eigen::Array3i c0, c1;
+      cellRange(tlo, thi, c0, c1);
+      for (int z = c0[2]; z <= c1[2]; ++z)
+        for (int y = c0[1]; y <= c1[1]; ++y)
+          for (int x = c0[0]; x <= c1[0]; ++x) {
+            const std::size_t c = (std::size_t(z) * ny_ + y) * nx_ + x;
+            if (pass == 1) cell_items_[cell_start_[c] + count[c]] = t;
+            ++count[c];
+          }
+    }
+  }
+}
+
+void MeshSurface::setMotion(const Eigen::Isometry3d& pose, const Eigen::Vector3d& v, const Eigen::Vector3d& w) {
+  pose_ = pose;
+  linear_velocity_ = v;
+  angular_velocity_ = w;
+}
+
+void MeshSurface::worldBounds(Eigen::Vector3d& lo, Eigen::Vector3d& hi) const {
+  lo = Eigen::Vector3d::Constant(INFINITY);
+  hi = -lo;
+  for (const auto& v : mesh_.vertices) {
+    const Eigen::Vector3d p = pose_ * v;
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+}
+
+void MeshSurface::findContacts(const Eigen::Vector3d& centre_world, double radius,
+                               std::vector<SurfaceHit>& out) const {
+  const Eigen::Vector3d c = pose_.inverse() * centre_world;  // body frame
+  int lo[3], hi[3];
+  const int n[3] = {nx_, ny_, nz_};
+  for (int k = 0; k < 3; ++k) {
+    lo[k] = int(std::floor((c[k] - radius - grid_lo_[k]) / cell_m_));
+    hi[k] = int(std::floor((c[k] + radius - grid_lo_[k]) / cell_m_));
+    if (hi[k] < 0 || lo[k] >= n[k]) return;
+    lo[k] = std::max(lo[k], 0);
+    hi[k] = std::min(hi[k], n[k] - 1);
+  }
+  // Candidate triangles, each once.
+  thread_local std::vector<int> candidates;
+  candidates.clear();
+  for (int z = lo[2]; z <= hi[2]; ++z)
+    for (int y = lo[1]; y <= hi[1]; ++y)
+      for (int x = lo[0]; x <= hi[0]; ++x) {
+        const std::size_t cell = (std::size_t(z) * ny_ + y) * nx_ + x;
+        for (int i = cell_start_[cell]; i < cell_start_[cell + 1]; ++i) candidates.push_back(cell_items_[i]);
+      }
+  if (candidates.empty()) return;
+  std::sort(candidates.begin(), candidates.end());
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+
+  thread_local std::vector<SurfaceHit> hits;
+  hits.clear();
+  const double r2 = radius * radius;
+  for (int t : candidates) {
+    const auto& tri = mesh_.triangles[t];
+    const ClosestPoint cp =
+        closestPointOnTriangle(c, mesh_.vertices[tri[0]], mesh_.vertices[tri[1]], mesh_.vertices[tri[2]]);
+    const Eigen::Vector3d d = c - cp.point;
+    const double dist2 = d.squaredNorm();
+    if (dist2 >= r2) continue;
+    const double dist = std::sqrt(dist2);
+    SurfaceHit h;
+    h.point = cp.point;
+    // A sphere centre exactly on the surface takes the face normal.
+    h.normal = dist > 1e-12 * radius ? Eigen::Vector3d(d / dist) : face_normals_[t];
+    h.overlap_m = radius - dist;
+    h.triangle = t;
+    h.region = cp.region;
+    hits.push_back(h);
+  }
+  // A hit is "planar" when the sphere centre lies straight above it along its triangle's normal (every
+  // face hit, and an edge or vertex hit whose centre is exactly over that edge or vertex): its plane
+  // then holds the sphere's closest approach to the whole flat neighbourhood. Planar and deeper hits
+  // go first; a hit is dropped when it coincides with a kept one (a shared edge or vertex, or the
+  // same point reported by both triangles of an edge) or lies in the plane of a kept planar hit (the
+  // boundary of that flat region seen from a neighbour). Genuine corners (floor and wall) keep both.
+  auto planar = [&](const SurfaceHit& h) {
+    return h.region == TriangleRegion::kFace || h.normal.dot(face_normals_[h.triangle]) > 1.0 - 1e-12;
+  };
+  std::stable_sort(hits.begin(), hits.end(), [&](const SurfaceHit& a, const SurfaceHit& b) {
+    const bool pa = planar(a), pb = planar(b);
+    if (pa != pb) return pa;
+    return a.overlap_m > b.overlap_m;
+  });
+  const double tol = 1e-9 + 1e-7 * radius;
+  thread_local std::vector<SurfaceHit> kept;  // body frame
+  kept.clear();
+  for (const auto& h : hits) {
+    bool keep = true;
+    for (std::size_t k = 0; k < kept.size() && keep; ++k) {
+      const SurfaceHit& a = kept[k];
+      if ((a.point - h.point).norm() < tol) keep = false;
+      if (planar(a) && std::abs(face_normals_[a.triangle].dot(h.point - a.point)) < tol) keep = false;
+    }
+    if (!keep) continue;
+    kept.push_back(h);
+    SurfaceHit w = h;
+    w.point = pose_ * h.point;
+    w.normal = pose_.linear() * h.normal;
+    out.push_back(w);
+  }
+}
+
+}  // namespace core
+}  // namespace fedem_terramechanics

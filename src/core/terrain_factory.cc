@@ -1,0 +1,39 @@
+#include "fedem_terramechanics/core/terrain_factory.h"
+
+#include "fedem_terramechanics/core/rigid_terrain.h"
+
+namespace fedem_terramechanics {
+namespace core {
+
+namespace {
+using Maker = std::unique_ptr<Terrain> (*)(const SceneConfig&, const WheelGeometry&, double);
+
+std::unique_ptr<Terrain> makeRigid(const SceneConfig& s, const WheelGeometry& w, double m) {
+  return std::make_unique<RigidTerrain>(s.terrain.rigid, w, s.wheel, m);
+}
+
+struct Entry {
+  const char* name;
+  Maker make;
+};
+// The one registration table of terrain models.
+const Entry kTerrains[] = {{"rigid", &makeRigid}};
+}  // namespace
+
+std::vector<std::string> terrainModelNames() {
+  std::vector<std::string> names;
+  for (const auto& e : kTerrains) names.push_back(e.name);
+  return names;
+}
+
+std::unique_ptr<Terrain> makeTerrain(const SceneConfig& scene, const WheelGeometry& wheel, double vertical_mass_kg) {
+  std::string names;
+  for (const auto& e : kTerrains) {
+    if (scene.terrain.model == e.name) return e.make(scene, wheel, vertical_mass_kg);
+    names += (names.empty() ? "" : ", ") + std::string(e.name);
+  }
+  throw Error("terrain.model = '" + scene.terrain.model + "' is not a terrain model (valid: " + names + ")");
+}
+
+}  // namespace core
+}  // namespace fedem_terramechanics

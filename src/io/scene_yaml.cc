@@ -1,0 +1,178 @@
+#include "fedem_terramechanics/io/scene_yaml.h"
+
+#include <fstream>
+#include <memory>
+
+#include "fedem_terramechanics/io/yaml_reader.h"
+
+namespace fedem_terramechanics {
+namespace io {
+namespace {
+using namespace core;
+
+// The scene's schema, written once and used both to read and to write.
+template <class V>
+void visitMaterial(V& v, Material& m) {
+  v.field("youngs_modulus_pa", m.youngs_modulus_pa);
+  v.field("poisson_ratio", m.poisson_ratio);
+  v.field("density_kg_m3", m.density_kg_m3);
+}
+
+template <class V>
+void visitContact(V& v, ContactPairParams& c) {
+  v.field("friction", c.friction);
+  v.field("rolling_friction", c.rolling_friction);
+  v.enumField("damping_model", c.damping_model, &dampingModelFromName, &dampingModelName);
+  v.field("restitution", c.restitution);
+  v.field("normal_damping_rate_per_s", c.normal_damping_rate_per_s);
+  v.field("tangential_damping_rate_per_s", c.tangential_damping_rate_per_s);
+}
+
+template <class V>
+void visitScene(V& v, SceneConfig& s) {
+  v.section("node", [&](V& n) {
+    n.field("wheel_link", s.node.wheel_link);
+    n.field("wheel_joint", s.node.wheel_joint);
+    n.field("publish_rate_hz", s.node.publish_rate_hz);
+    n.field("cloud_rate_hz", s.node.cloud_rate_hz);
+    n.field("cloud_stride", s.node.cloud_stride);
+    n.field("diagnostics_rate_hz", s.node.diagnostics_rate_hz);
+    n.field("real_time_factor_cap", s.node.real_time_factor_cap);
+    n.field("lock_step", s.node.lock_step);
+    n.field("control_period_s", s.node.control_period_s);
+    n.field("max_angular_velocity_rad_s", s.node.max_angular_velocity_rad_s);
+    n.field("max_linear_velocity_m_s", s.node.max_linear_velocity_m_s);
+    n.field("end_time_s", s.node.end_time_s);
+    n.field("state_file", s.node.state_file);
+    n.field("exit_on_divergence", s.node.exit_on_divergence);
+  });
+  v.section("rig", [&](V& r) {
+    r.enumField("mode", s.rig.mode, &rigModeFromName, &rigModeName);
+    r.field("vertical_load_n", s.rig.vertical_load_n);
+    r.field("vertical_mass_kg", s.rig.vertical_mass_kg);
+    r.field("carriage_mass_kg", s.rig.carriage_mass_kg);
+    r.field("towing_load_n", s.rig.towing_load_n);
+    r.field("initial_x_m", s.rig.initial_x_m);
+    r.field("initial_clearance_m", s.rig.initial_clearance_m);
+    r.field("approach_speed_m_s", s.rig.approach_speed_m_s);
+    r.field("load_ramp_time_s", s.rig.load_ramp_time_s);
+    r.field("settle_time_s", s.rig.settle_time_s);
+    r.field("settle_damping_rate_per_s", s.rig.settle_damping_rate_per_s);
+  });
+  v.section("terrain", [&](V& t) {
+    t.field("model", s.terrain.model);
+    t.section("rigid", [&](V& g) {
+      g.field("x_start_m", s.terrain.rigid.x_start_m);
+      g.field("length_m", s.terrain.rigid.length_m);
+      g.field("width_m", s.terrain.rigid.width_m);
+      g.field("surface_z_m", s.terrain.rigid.surface_z_m);
+      g.field("cells_x", s.terrain.rigid.cells_x);
+      g.field("cells_y", s.terrain.rigid.cells_y);
+      g.section("material", [&](V& m) { visitMaterial(m, s.terrain.rigid.material); });
+    });
+  });
+  v.section("wheel", [&](V& w) {
+    w.section("material", [&](V& m) { visitMaterial(m, s.wheel.material); });
+    w.field("contact_slices", s.wheel.contact_slices);
+    w.field("mesh_probe_radius_m", s.wheel.mesh_probe_radius_m);
+    w.section("terrain_contact", [&](V& c) { visitContact(c, s.wheel.terrain_contact); });
+  });
+  v.section("integrator", [&](V& i) {
+    i.field("time_step_s", s.integrator.time_step_s);
+    i.field("max_step_fraction", s.integrator.max_step_fraction);
+    i.field("allow_unstable_time_step", s.integrator.allow_unstable_time_step);
+  });
+  v.section("guards", [&](V& g) {
+    g.field("max_speed_m_s", s.guards.max_speed_m_s);
+    g.field("max_overlap_fraction", s.guards.max_overlap_fraction);
+  });
+}
+
+class Reader {
+ public:
+  Reader(const YAML::Node& node, const std::string& path, ValidationReport& r)
+      : map_(std::make_unique<YamlMap>(node, path, r)), path_(path), report_(r) {}
+  template <typename T>
+  void field(const char* key, T& value) {
+    map_->get(key, value);
+  }
+  template <typename E>
+  void enumField(const char* key, E& value, E (*parse)(const std::string&), const char* (*)(E)) {
+    map_->getEnum(key, value, parse);
+  }
+  template <typename F>
+  void section(const char* key, F&& f) {
+    Reader child(map_->childNode(key), map_->keyPath(key), report_);
+    f(child);
+  }
+
+ private:
+  std::unique_ptr<YamlMap> map_;
+  std::string path_;
+  ValidationReport& report_;
+};
+
+class Writer {
+ public:
+  explicit Writer(YAML::Node node) : node_(node) {}
+  template <typename T>
+  void field(const char* key, T& value) {
+    node_[key] = value;
+  }
+  template <typename E>
+  void enumField(const char* key, E& value, E (*)(const std::string&), const char* (*name)(E)) {
+    node_[key] = std::string(name(value));
+  }
+  template <typename F>
+  void section(const char* key, F&& f) {
+    Writer child(node_[key]);
+    f(child);
+  }
+
+ private:
+  YAML::Node node_;
+};
+
+}  // namespace
+
+SceneConfig sceneFromYaml(const YAML::Node& root, const std::string& source) {
+  SceneConfig scene;
+  ValidationReport report;
+  {
+    Reader reader(root, "", report);
+    visitScene(reader, scene);
+  }  // unknown keys are reported when the readers close
+  // Range checks run too (on the defaults where a value could not be read): one report for all.
+  std::vector<std::string> problems;
+  for (const auto& s : report.problems()) problems.push_back(source + ": " + s);
+  try {
+    scene.validate();
+  } catch (const ConfigError& e) {
+    for (const auto& s : e.problems()) problems.push_back(source + ": " + s);
+  }
+  if (!problems.empty()) throw ConfigError(problems);
+  return scene;
+}
+
+SceneConfig loadSceneFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError({"cannot open scene file '" + path + "'"});
+  YAML::Node root;
+  try {
+    root = YAML::Load(in);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError({path + ": not valid YAML: " + e.what()});
+  }
+  return sceneFromYaml(root, path);
+}
+
+YAML::Node sceneToYaml(const SceneConfig& scene) {
+  SceneConfig copy = scene;
+  YAML::Node root;
+  Writer w(root);
+  visitScene(w, copy);
+  return root;
+}
+
+}  // namespace io
+}  // namespace fedem_terramechanics

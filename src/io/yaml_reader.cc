@@ -1,0 +1,80 @@
+#include "fedem_terramechanics/io/yaml_reader.h"
+
+#include <cmath>
+#include <limits>
+
+namespace fedem_terramechanics {
+namespace io {
+
+std::string yamlWhere(const YAML::Node& node) {
+  const YAML::Mark m = node.Mark();
+  if (m.line < 0) return "";
+  return " (line " + std::to_string(m.line + 1) + ")";
+}
+
+YamlMap::YamlMap(const YAML::Node& node, std::string path, core::ValidationReport& report)
+    : node_(node), path_(std::move(path)), report_(report) {
+  if (node_ && !node_.IsNull() && !node_.IsMap()) {
+    report_.add((path_.empty() ? std::string("the document") : path_) + " must be a map of keys" + yamlWhere(node_));
+    node_ = YAML::Node();
+  }
+}
+
+YamlMap::~YamlMap() {
+  if (!node_ || !node_.IsMap()) return;
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    if (!used_.count(key)) report_.add(keyPath(key.c_str()) + " is not a known parameter" + yamlWhere(kv.first));
+  }
+}
+
+bool YamlMap::getScalar(const char* key, const char* expected, const std::function<void(const YAML::Node&)>& read) {
+  used_.insert(key);
+  if (!node_ || !node_.IsMap()) return false;
+  const YAML::Node n = node_[key];
+  if (!n) return false;
+  if (!n.IsScalar()) {
+    report_.add(keyPath(key) + ": expected " + expected + yamlWhere(n));
+    return false;
+  }
+  try {
+    read(n);
+    return true;
+  } catch (const YAML::Exception&) {
+    report_.add(keyPath(key) + " = '" + n.Scalar() + "': expected " + expected + yamlWhere(n));
+    return false;
+  }
+}
+
+void YamlMap::get(const char* key, double& value) {
+  getScalar(key, "a number", [&](const YAML::Node& n) {
+    const std::string s = n.Scalar();
+    // yaml-cpp reads ".nan"/".inf"; rosparam hands over "nan" too: keep them so validation names them.
+    if (s == "nan" || s == "NaN") {
+      value = std::numeric_limits<double>::quiet_NaN();
+      return;
+    }
+    value = n.as<double>();
+  });
+}
+
+void YamlMap::get(const char* key, int& value) {
+  getScalar(key, "an integer", [&](const YAML::Node& n) { value = n.as<int>(); });
+}
+
+void YamlMap::get(const char* key, bool& value) {
+  getScalar(key, "true or false", [&](const YAML::Node& n) { value = n.as<bool>(); });
+}
+
+void YamlMap::get(const char* key, std::string& value) {
+  getScalar(key, "a string", [&](const YAML::Node& n) { value = n.as<std::string>(); });
+}
+
+YAML::Node YamlMap::childNode(const char* key) {
+  used_.insert(key);
+  if (!node_ || !node_.IsMap()) return YAML::Node();
+  return node_[key];
+}
+
+}  // namespace io
+}  // namespace fedem_terramechanics

@@ -1,0 +1,16 @@
+// fedem_terramechanics simulator node. Exit codes: 0 done, 1 bad input, 2 the run diverged.
+#include <ros/ros.h>
+
+#include "fedem_terramechanics/core/error.h"
+#include "fedem_terramechanics/ros/sim_node.h"
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "fedem_sim");
+  try {
+    fedem_terramechanics::SimNode node(ros::NodeHandle(), ros::NodeHandle("~"));
+    return node.run();
+  } catch (const fedem_terramechanics::core::Error& e) {
+    ROS_FATAL("fedem_sim: %s", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,325 @@
+#include "fedem_terramechanics/ros/sim_node.h"
+
+#include <geometry_msgs/TransformStamped.h>
+#include <geometry_msgs/WrenchStamped.h>
+#include <ros/package.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/JointState.h>
+#include <sensor_msgs/PointCloud2.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <sstream>
+
+#include "fedem_terramechanics/WheelState.h"
+#include "fedem_terramechanics/core/state_file.h"
+#include "fedem_terramechanics/io/scene_yaml.h"
+#include "fedem_terramechanics/ros/conversions.h"
+#include "fedem_terramechanics/ros/xmlrpc_yaml.h"
+
+namespace fedem_terramechanics {
+namespace {
+
+core::SceneConfig loadScene(ros::NodeHandle& pnh) {
+  XmlRpc::XmlRpcValue params;
+  YAML::Node root(YAML::NodeType::Map);
+  if (pnh.getParam(pnh.getNamespace(), params)) root = ros_conv::toYaml(params);
+  return io::sceneFromYaml(root, "parameters " + pnh.getNamespace());
+}
+
+std::string loadRobotDescription(ros::NodeHandle& pnh) {
+  std::string key, xml;
+  if (!pnh.searchParam("robot_description", key) || !pnh.getParam(key, xml))
+    throw core::Error("no robot_description parameter: load the wheel URDF (see launch/sand_bin.launch)");
+  return xml;
+}
+
+}  // namespace
+
+SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
+  const core::SceneConfig scene = loadScene(pnh_);
+  io::UrdfWheelOptions opt;
+  opt.wheel_link = scene.node.wheel_link;
+  opt.wheel_joint = scene.node.wheel_joint;
+  urdf_ = io::wheelFromUrdf(loadRobotDescription(pnh_), opt,
+                            [](const std::string& pkg) { return ros::package::getPath(pkg); });
+  sim_ = std::make_unique<core::WheelSimulation>(scene, urdf_.geometry);
+  ROS_INFO("fedem_sim: wheel '%s' r = %.4f m, b = %.4f m, %s; terrain '%s'; dt = %g s (stable limit %g s)",
+           urdf_.geometry.link_name.c_str(), urdf_.geometry.radius_m, urdf_.geometry.width_m,
+           urdf_.geometry.from_mesh ? "mesh" : "cylinder", sim_->terrain().modelName().c_str(), sim_->timeStep(),
+           sim_->stableTimeStep());
+
+  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  state_pub_ = nh_.advertise<fedem_terramechanics::WheelState>("wheel_state", 100);
+  wrench_pub_ = nh_.advertise<geometry_msgs::WrenchStamped>("wheel_wrench", 100);
+  sinkage_pub_ = nh_.advertise<std_msgs::Float64>("sinkage", 100);
+  cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("terrain_cloud", 2);
+  joint_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 100);
+  diag_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
+  ang_sub_ = nh_.subscribe("cmd_angular_velocity", 10, &SimNode::onAngular, this);
+  lin_sub_ = nh_.subscribe("cmd_linear_velocity", 10, &SimNode::onLinear, this);
+  cmd_sub_ = nh_.subscribe("cmd", 100, &SimNode::onCommand, this);
+  reset_srv_ = pnh_.advertiseService("reset", &SimNode::onReset, this);
+  pause_srv_ = pnh_.advertiseService("pause", &SimNode::onPause, this);
+  unpause_srv_ = pnh_.advertiseService("unpause", &SimNode::onUnpause, this);
+  save_srv_ = pnh_.advertiseService("save_state", &SimNode::onSaveState, this);
+}
+
+std::string SimNode::fingerprint() const {
+  YAML::Emitter e;
+  e << io::sceneToYaml(sim_->scene());
+  std::ostringstream s;
+  s.precision(17);
+  s << e.c_str() << "\nwheel " << urdf_.geometry.radius_m << " " << urdf_.geometry.width_m << " "
+    << urdf_.geometry.mass_kg << " " << urdf_.geometry.mesh.size();
+  return s.str();
+}
+
+bool SimNode::applyCommand(const core::RigCommand& c, const char* source) {
+  try {
+    sim_->setCommand(c);
+    command_ = c;
+    return true;
+  } catch (const core::Error& e) {
+    ++rejected_commands_;
+    ROS_WARN_THROTTLE(1.0, "fedem_sim: rejected %s: %s; holding the last good command (w = %g rad/s, v = %g m/s)",
+                      source, e.what(), command_.angular_velocity_rad_s, command_.linear_velocity_m_s);
+    return false;
+  }
+}
+
+void SimNode::onAngular(const std_msgs::Float64::ConstPtr& msg) {
+  core::RigCommand c = command_;
+  c.angular_velocity_rad_s = msg->data;
+  applyCommand(c, "cmd_angular_velocity");
+}
+
+void SimNode::onLinear(const std_msgs::Float64::ConstPtr& msg) {
+  core::RigCommand c = command_;
+  c.linear_velocity_m_s = msg->data;
+  applyCommand(c, "cmd_linear_velocity");
+}
+
+void SimNode::onCommand(const fedem_terramechanics::WheelCommand::ConstPtr& msg) {
+  applyCommand(ros_conv::fromCommandMsg(*msg), "cmd");
+  // In lock-step every command, accepted or not, advances one period: the controller is never stalled.
+  if (sim_->scene().node.lock_step) ++pending_periods_;
+}
+
+bool SimNode::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+  sim_->reset();
+  command_ = core::RigCommand{};
+  error_.clear();
+  next_publish_s_ = next_cloud_s_ = 0.0;
+  pending_periods_ = 0;
+  ROS_INFO("fedem_sim: reset");
+  return true;
+}
+
+bool SimNode::onPause(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+  paused_ = true;
+  return true;
+}
+
+bool SimNode::onUnpause(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+  paused_ = false;
+  return true;
+}
+
+bool SimNode::onSaveState(SaveState::Request& req, SaveState::Response& res) {
+  const std::string path = req.path.empty() ? sim_->scene().node.state_file : req.path;
+  try {
+    core::saveSimulationState(path, *sim_, fingerprint());
+    res.success = true;
+    res.message = "saved t = " + std::to_string(sim_->state().time_s) + " s to " + path;
+  } catch (const core::Error& e) {
+    res.success = false;
+    res.message = e.what();
+  }
+  return true;
+}
+
+void SimNode::publishClock() {
+  rosgraph_msgs::Clock c;
+  c.clock = ros_conv::toRosTime(sim_->state().time_s);
+  clock_pub_.publish(c);
+}
+
+void SimNode::publishState() {
+  const core::WheelReport& r = sim_->report();
+  const ros::Time stamp = ros_conv::toRosTime(r.time_s);
+  const std::string& link = urdf_.geometry.link_name;
+  state_pub_.publish(ros_conv::toWheelStateMsg(r, sim_->terrain().modelName(), sim_->state().step, "world"));
+  // Wheel link orientation in the world: the joint origin turned by the joint angle about its axis.
+  const double joint_angle = urdf_.geometry.joint_axis_sign * sim_->state().spin_angle_rad;
+  const Eigen::Quaterniond joint_rot(urdf_.joint_origin.linear());
+  const Eigen::Quaterniond link_rot = joint_rot * Eigen::Quaterniond(Eigen::AngleAxisd(joint_angle, urdf_.joint_axis));
+  wrench_pub_.publish(ros_conv::toWrenchMsg(r, link_rot.toRotationMatrix(), link));
+  std_msgs::Float64 sink;
+  sink.data = r.sinkage_m;
+  sinkage_pub_.publish(sink);
+
+  sensor_msgs::JointState js;
+  js.header.stamp = stamp;
+  js.name.push_back(urdf_.joint_name);
+  js.position.push_back(joint_angle);
+  js.velocity.push_back(urdf_.geometry.joint_axis_sign * r.omega_rad_s);
+  js.effort.push_back(urdf_.geometry.joint_axis_sign * r.driving_torque_nm);
+  joint_pub_.publish(js);
+
+  // world -> carriage (the wheel centre's track, minus the joint offset), carriage -> wheel.
+  geometry_msgs::TransformStamped carriage, wheel;
+  carriage.header.stamp = wheel.header.stamp = stamp;
+  carriage.header.frame_id = "world";
+  carriage.child_frame_id = urdf_.parent_link;
+  const Eigen::Vector3d base = r.position_m - urdf_.joint_origin.translation();
+  carriage.transform.translation.x = base.x();
+  carriage.transform.translation.y = base.y();
+  carriage.transform.translation.z = base.z();
+  carriage.transform.rotation.w = 1.0;
+  wheel.header.frame_id = urdf_.parent_link;
+  wheel.child_frame_id = link;
+  wheel.transform.translation.x = urdf_.joint_origin.translation().x();
+  wheel.transform.translation.y = urdf_.joint_origin.translation().y();
+  wheel.transform.translation.z = urdf_.joint_origin.translation().z();
+  wheel.transform.rotation.w = link_rot.w();
+  wheel.transform.rotation.x = link_rot.x();
+  wheel.transform.rotation.y = link_rot.y();
+  wheel.transform.rotation.z = link_rot.z();
+  tf_.sendTransform(std::vector<geometry_msgs::TransformStamped>{carriage, wheel});
+}
+
+void SimNode::publishCloud() {
+  if (cloud_pub_.getNumSubscribers() == 0) return;
+  std::vector<core::TerrainPoint> points;
+  sim_->terrain().samplePoints(points);
+  const int stride = sim_->scene().node.cloud_stride;
+  const Eigen::Vector3f lo = Eigen::Vector3f::Constant(-INFINITY), hi = Eigen::Vector3f::Constant(INFINITY);
+  sensor_msgs::PointCloud2 cloud = ros_conv::toPointCloud(points, "world", stride, lo, hi);
+  cloud.header.stamp = ros_conv::toRosTime(sim_->state().time_s);
+  cloud_pub_.publish(cloud);
+}
+
+void SimNode::publishDiagnostics(bool force) {
+  const ros::WallTime now = ros::WallTime::now();
+  const double wall = (now - last_diag_wall_).toSec();
+  if (!force && wall < 1.0 / sim_->scene().node.diagnostics_rate_hz) return;
+  if (wall > 0.0) {
+    steps_per_second_ = double(sim_->state().step - last_diag_step_) / wall;
+    real_time_factor_ = (sim_->state().time_s - last_diag_sim_s_) / wall;
+  }
+  last_diag_wall_ = now;
+  last_diag_step_ = sim_->state().step;
+  last_diag_sim_s_ = sim_->state().time_s;
+
+  diagnostic_msgs::DiagnosticArray arr;
+  arr.header.stamp = ros_conv::toRosTime(sim_->state().time_s);
+  diagnostic_msgs::DiagnosticStatus st;
+  st.name = "fedem_sim: simulation";
+  st.hardware_id = sim_->terrain().modelName();
+  if (!error_.empty()) {
+    st.level = diagnostic_msgs::DiagnosticStatus::ERROR;
+    st.message = "diverged: " + error_;
+  } else if (rejected_commands_ > 0) {
+    st.level = diagnostic_msgs::DiagnosticStatus::WARN;
+    st.message = std::to_string(rejected_commands_) + " commands rejected";
+  } else {
+    st.level = diagnostic_msgs::DiagnosticStatus::OK;
+    st.message = paused_ ? "paused" : core::rigPhaseName(sim_->state().phase);
+  }
+  auto kv = [&](const std::string& k, const std::string& v) {
+    diagnostic_msgs::KeyValue p;
+    p.key = k;
+    p.value = v;
+    st.values.push_back(p);
+  };
+  kv("sim_time_s", std::to_string(sim_->state().time_s));
+  kv("steps_per_second", std::to_string(steps_per_second_));
+  kv("real_time_factor", std::to_string(real_time_factor_));
+  kv("kinetic_energy_j", std::to_string(sim_->kineticEnergy()));
+  kv("phase", core::rigPhaseName(sim_->state().phase));
+  kv("rejected_commands", std::to_string(rejected_commands_));
+  arr.status.push_back(st);
+  diag_pub_.publish(arr);
+}
+
+void SimNode::advance(double until_s, bool publish) {
+  const core::NodeConfig& cfg = sim_->scene().node;
+  const double dt = sim_->timeStep();
+  while (sim_->state().time_s + 0.5 * dt < until_s && error_.empty()) {
+    try {
+      sim_->step();
+    } catch (const core::SimulationError& e) {
+      error_ = e.what();
+      ROS_ERROR("fedem_sim: run stopped, %s; the last good state (t = %.6f s) is kept", e.what(),
+                sim_->state().time_s);
+      return;
+    }
+    if (publish && sim_->state().time_s + 0.5 * dt >= next_publish_s_) {
+      publishClock();
+      publishState();
+      next_publish_s_ += 1.0 / cfg.publish_rate_hz;
+    }
+    if (sim_->state().time_s + 0.5 * dt >= next_cloud_s_) {
+      publishCloud();
+      next_cloud_s_ += 1.0 / cfg.cloud_rate_hz;
+    }
+  }
+}
+
+int SimNode::run() {
+  const core::NodeConfig& cfg = sim_->scene().node;
+  last_diag_wall_ = ros::WallTime::now();
+  publishClock();
+  publishState();
+  next_publish_s_ = 1.0 / cfg.publish_rate_hz;
+  const ros::WallTime wall_start = ros::WallTime::now();
+  const double sim_start = sim_->state().time_s;
+  // Chunk of simulated time advanced between callback checks in free-running mode.
+  const double chunk = std::max(sim_->timeStep(), 1.0 / cfg.publish_rate_hz);
+  while (ros::ok()) {
+    ros::spinOnce();
+    publishDiagnostics(false);
+    if (!error_.empty()) {
+      if (cfg.exit_on_divergence) {
+        try {
+          core::saveSimulationState(cfg.state_file, *sim_, fingerprint());
+          ROS_ERROR("fedem_sim: last good state saved to %s", cfg.state_file.c_str());
+        } catch (const core::Error& e) {
+          ROS_ERROR("fedem_sim: could not save the last good state: %s", e.what());
+        }
+        publishDiagnostics(true);
+        return 2;
+      }
+      ros::WallDuration(0.01).sleep();
+      continue;
+    }
+    if (cfg.end_time_s > 0.0 && sim_->state().time_s + 0.5 * sim_->timeStep() >= cfg.end_time_s) {
+      ROS_INFO("fedem_sim: reached end_time_s = %g s after %ld steps", cfg.end_time_s, (long)sim_->state().step);
+      publishDiagnostics(true);
+      return 0;
+    }
+    if (paused_ || (cfg.lock_step && pending_periods_ == 0)) {
+      ros::WallDuration(0.0005).sleep();
+      continue;
+    }
+    if (cfg.lock_step) {
+      --pending_periods_;
+      // Period boundaries on an integer grid, so that rounding does not drift.
+      const double k = std::round(sim_->state().time_s / cfg.control_period_s) + 1.0;
+      advance(k * cfg.control_period_s, false);
+      publishClock();
+      publishState();
+      continue;
+    }
+    advance(sim_->state().time_s + chunk, true);
+    if (cfg.real_time_factor_cap > 0.0) {
+      const double wall_target = (sim_->state().time_s - sim_start) / cfg.real_time_factor_cap;
+      const double ahead = wall_target - (ros::WallTime::now() - wall_start).toSec();
+      if (ahead > 0.0) ros::WallDuration(ahead).sleep();
+    }
+  }
+  return error_.empty() ? 0 : 2;
+}
+
+}  // namespace fedem_terramechanics

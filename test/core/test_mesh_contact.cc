@@ -1,0 +1,110 @@
+// Sphere-triangle contact: face, edge and vertex regions; no double counting; mesh = plane.
+#include <gtest/gtest.h>
+
+#include "fedem_terramechanics/core/closest_point.h"
+#include "fedem_terramechanics/core/error.h"
+#include "fedem_terramechanics/core/mesh_surface.h"
+
+using namespace fedem_terramechanics::core;
+
+namespace {
+double totalOverlapZ(const MeshSurface& s, const Eigen::Vector3d& c, double r, int* count = nullptr) {
+  std::vector<SurfaceHit> hits;
+  s.findContacts(c, r, hits);
+  if (count) *count = int(hits.size());
+  double sum = 0;
+  for (const auto& h : hits) sum += h.overlap_m * h.normal.z();
+  return sum;
+}
+}  // namespace
+
+TEST(ClosestPoint, Regions) {
+  const Eigen::Vector3d a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
+  EXPECT_EQ(closestPointOnTriangle({0.2, 0.2, 1}, a, b, c).region, TriangleRegion::kFace);
+  EXPECT_EQ(closestPointOnTriangle({0.5, -1, 0}, a, b, c).region, TriangleRegion::kEdgeAB);
+  EXPECT_EQ(closestPointOnTriangle({1, 1, 0}, a, b, c).region, TriangleRegion::kEdgeBC);
+  EXPECT_EQ(closestPointOnTriangle({-1, 0.5, 0}, a, b, c).region, TriangleRegion::kEdgeCA);
+  EXPECT_EQ(closestPointOnTriangle({-1, -1, 0}, a, b, c).region, TriangleRegion::kVertexA);
+  EXPECT_EQ(closestPointOnTriangle({2, -0.1, 0}, a, b, c).region, TriangleRegion::kVertexB);
+  EXPECT_EQ(closestPointOnTriangle({-0.1, 2, 0}, a, b, c).region, TriangleRegion::kVertexC);
+  EXPECT_TRUE(closestPointOnTriangle({0.2, 0.2, 1}, a, b, c).point.isApprox(Eigen::Vector3d(0.2, 0.2, 0)));
+}
+
+// One big triangle, a finely tessellated plane and the analytic plane z = 0 give one contact of the
+// same overlap wherever the sphere touches: on a face, on an edge shared by two triangles, on a vertex
+// shared by six.
+TEST(MeshSurface, TessellatedPlaneCountsEachContactOnce) {
+  const MeshSurface big("big", makeRectangleMesh(-10, 10, -10, 10, 0.0, 1, 1), 0);
+  const MeshSurface fine("fine", makeRectangleMesh(-1, 1, -1, 1, 0.0, 20, 20), 0);
+  const double r = 0.007, z = 0.0065;  // overlap 0.5 mm
+  const Eigen::Vector3d where[] = {{0.023, 0.047, z},  // face
+                                   {0.05, 0.033, z},   // on an edge x = const
+                                   {0.05, 0.05, z},    // on a vertex
+                                   {0.025, 0.025, z},  // on a diagonal edge
+                                   {0.051, 0.049, z}}; // near a vertex, within r of many triangles
+  for (const auto& c : where) {
+    int n_big = 0, n_fine = 0;
+    const double o_big = totalOverlapZ(big, c, r, &n_big);
+    const double o_fine = totalOverlapZ(fine, c, r, &n_fine);
+    EXPECT_EQ(n_big, 1) << c.transpose();
+    EXPECT_EQ(n_fine, 1) << c.transpose();
+    EXPECT_NEAR(o_big, r - z, 1e-12);
+    EXPECT_NEAR(o_fine, r - z, 1e-12) << c.transpose();
+  }
+}
+
+TEST(MeshSurface, ConvexEdgeGivesOneContact) {
+  // A ridge: two faces meeting at x = 0 along y, sloping down on both sides.
+  TriangleMesh m;
+  m.vertices = {{-1, -1, -1}, {0, -1, 0}, {0, 1, 0}, {-1, 1, -1}, {1, -1, -1}, {1, 1, -1}};
+  m.triangles = {{0, 1, 2}, {0, 2, 3}, {1, 4, 5}, {1, 5, 2}};
+  const MeshSurface ridge("ridge", m, 0);
+  std::vector<SurfaceHit> hits;
+  ridge.findContacts({0.0, 0.2, 0.009}, 0.01, hits);
+  ASSERT_EQ(hits.size(), 1u);
+  EXPECT_NEAR(hits[0].overlap_m, 0.001, 1e-12);
+  EXPECT_TRUE(hits[0].normal.isApprox(Eigen::Vector3d::UnitZ()));
+}
+
+TEST(MeshSurface, ConcaveCornerGivesOneContactPerWall) {
+  const MeshSurface box("box", makeOpenBoxMesh({0, 0, 0}, {1, 1, 1}, 4), 0);
+  std::vector<SurfaceHit> hits;
+  box.findContacts({0.009, 0.5, 0.009}, 0.01, hits);  // touches the floor and the x = 0 wall
+  ASSERT_EQ(hits.size(), 2u);
+  double fx = 0, fz = 0;
+  for (const auto& h : hits) {
+    fx += h.overlap_m * h.normal.x();
+    fz += h.overlap_m * h.normal.z();
+  }
+  EXPECT_NEAR(fx, 0.001, 1e-12);
+  EXPECT_NEAR(fz, 0.001, 1e-12);
+}
+
+TEST(MeshSurface, MovingSurfaceReportsWorldContactsAndVelocity) {
+  MeshSurface s("plate", makeRectangleMesh(-1, 1, -1, 1, 0.0, 2, 2), 0);
+  const Eigen::Isometry3d pose(Eigen::Translation3d(0, 0, 0.5) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+  s.setMotion(pose, Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 0, 2));
+  std::vector<SurfaceHit> hits;
+  s.findContacts({0.1, 0.1, 0.495}, 0.01, hits);  // the flipped plate faces down
+  ASSERT_EQ(hits.size(), 1u);
+  EXPECT_NEAR(hits[0].point.z(), 0.5, 1e-12);
+  EXPECT_TRUE(hits[0].normal.isApprox(-Eigen::Vector3d::UnitZ()));
+  EXPECT_TRUE(s.velocityAt({0.1, 0.0, 0.5}).isApprox(Eigen::Vector3d(1, 0.2, 0)));
+}
+
+TEST(TriangleMesh, CylinderIsClosedAndOutwardFacing) {
+  const TriangleMesh m = makeCylinderMesh(0.16, 0.15, 48, 3);
+  m.validate("cylinder");
+  double volume = 0;  // divergence theorem: positive when normals face out
+  for (const auto& t : m.triangles)
+    volume += m.vertices[t[0]].dot(m.vertices[t[1]].cross(m.vertices[t[2]])) / 6.0;
+  const double polygon_area = 0.5 * 48 * 0.16 * 0.16 * std::sin(2 * M_PI / 48);
+  EXPECT_NEAR(volume, polygon_area * 0.15, 1e-12);
+}
+
+TEST(TriangleMesh, DegenerateTriangleIsRefused) {
+  TriangleMesh m;
+  m.vertices = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+  m.triangles = {{0, 1, 2}};
+  EXPECT_THROW(m.validate("flat"), Error);
+}

@@ -1,0 +1,93 @@
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <dirent.h>
+
+#include "fedem_terramechanics/io/scene_yaml.h"
+
+using namespace fedem_terramechanics;
+
+namespace {
+const std::string kSrc = FEDEM_SOURCE_DIR;
+std::string dump(const YAML::Node& n) {
+  YAML::Emitter e;
+  e << n;
+  return e.c_str();
+}
+}  // namespace
+
+TEST(SceneYaml, ShippedDefaultEqualsTheStructDefaults) {
+  const core::SceneConfig loaded = io::loadSceneFile(kSrc + "/config/hard_terrain.yaml");
+  EXPECT_EQ(dump(io::sceneToYaml(loaded)), dump(io::sceneToYaml(core::SceneConfig{})));
+}
+
+TEST(SceneYaml, EveryShippedConfigLoads) {
+  DIR* d = opendir((kSrc + "/config").c_str());
+  ASSERT_NE(d, nullptr);
+  int n = 0;
+  while (dirent* e = readdir(d)) {
+    const std::string name = e->d_name;
+    if (name.size() > 5 && name.substr(name.size() - 5) == ".yaml") {
+      EXPECT_NO_THROW(io::loadSceneFile(kSrc + "/config/" + name)) << name;
+      ++n;
+    }
+  }
+  closedir(d);
+  EXPECT_GE(n, 1);
+}
+
+TEST(SceneYaml, AllProblemsAreReportedAtOnceWithPathValueAndRange) {
+  try {
+    io::loadSceneFile(kSrc + "/test/fixtures/config/scene_invalid.yaml");
+    FAIL() << "accepted an invalid scene";
+  } catch (const core::ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("integrator.time_stepp_s is not a known parameter (line 8)"), std::string::npos) << m;
+    EXPECT_NE(m.find("rig.mode: unknown rig mode 'sideways' (valid: slip, free)"), std::string::npos) << m;
+    EXPECT_NE(m.find("rig.vertical_load_n = -5 not in (0, 1e7]"), std::string::npos) << m;
+    EXPECT_NE(m.find("wheel.material.poisson_ratio = 0.7 not in [0, 0.5)"), std::string::npos) << m;
+    EXPECT_EQ(e.problems().size(), 4u) << m;
+  }
+  YAML::Node n = YAML::Load("rig: {vertical_load_n: -5.0}\nwheel: {material: {poisson_ratio: 0.7}}");
+  try {
+    io::sceneFromYaml(n, "inline");
+    FAIL();
+  } catch (const core::ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("inline: rig.vertical_load_n = -5 not in (0, 1e7]"), std::string::npos) << m;
+    EXPECT_NE(m.find("inline: wheel.material.poisson_ratio = 0.7 not in [0, 0.5)"), std::string::npos) << m;
+    EXPECT_EQ(e.problems().size(), 2u);
+  }
+}
+
+TEST(SceneYaml, WrongTypesAndNaNAreNamed) {
+  try {
+    io::sceneFromYaml(YAML::Load("rig: {vertical_load_n: heavy}\nintegrator: {time_step_s: .nan}\nnode: 3"), "t");
+    FAIL();
+  } catch (const core::ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("rig.vertical_load_n = 'heavy': expected a number"), std::string::npos) << m;
+    EXPECT_NE(m.find("node must be a map of keys"), std::string::npos) << m;
+  }
+  try {
+    io::sceneFromYaml(YAML::Load("integrator: {time_step_s: .nan}"), "t");
+    FAIL();
+  } catch (const core::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("integrator.time_step_s = nan not in (0, 1]"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(SceneYaml, MissingOrUnparsableFileIsNamed) {
+  EXPECT_THROW(io::loadSceneFile("/no/such/scene.yaml"), core::ConfigError);
+  const std::string bad = ::testing::TempDir() + "bad.yaml";
+  FILE* f = fopen(bad.c_str(), "w");
+  fputs("rig: {vertical_load_n: [1, 2\n", f);
+  fclose(f);
+  try {
+    io::loadSceneFile(bad);
+    FAIL();
+  } catch (const core::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("not valid YAML"), std::string::npos);
+  }
+}

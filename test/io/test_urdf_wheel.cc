@@ -1,0 +1,103 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "fedem_terramechanics/core/error.h"
+#include "fedem_terramechanics/io/stl_reader.h"
+#include "fedem_terramechanics/io/urdf_wheel.h"
+
+using namespace fedem_terramechanics;
+
+namespace {
+const std::string kSrc = FEDEM_SOURCE_DIR;
+std::string read(const std::string& rel) {
+  std::ifstream in(kSrc + "/" + rel);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+io::PackageResolver resolver() {
+  return [](const std::string& pkg) { return pkg == "fedem_terramechanics" ? kSrc : std::string(); };
+}
+std::string errorOf(const std::string& fixture, const io::UrdfWheelOptions& opt = {}) {
+  try {
+    io::wheelFromUrdf(read("test/fixtures/urdf/" + fixture), opt, resolver());
+  } catch (const core::Error& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(UrdfWheel, Minimal) {
+  const io::UrdfWheel w = io::wheelFromUrdf(read("test/fixtures/urdf/wheel_minimal.urdf"), {}, resolver());
+  EXPECT_DOUBLE_EQ(w.geometry.radius_m, 0.1);
+  EXPECT_DOUBLE_EQ(w.geometry.width_m, 0.05);
+  EXPECT_DOUBLE_EQ(w.geometry.mass_kg, 2.0);
+  EXPECT_DOUBLE_EQ(w.geometry.inertia_diagonal_kg_m2.y(), 0.02);
+  EXPECT_FALSE(w.geometry.from_mesh);
+  EXPECT_EQ(w.geometry.joint_axis_sign, 1.0);
+  EXPECT_EQ(w.parent_link, "base");
+}
+
+TEST(UrdfWheel, Full) {
+  io::UrdfWheelOptions opt;
+  opt.wheel_link = "drive_wheel";
+  opt.wheel_joint = "drive_joint";
+  const io::UrdfWheel w = io::wheelFromUrdf(read("test/fixtures/urdf/wheel_full.urdf"), opt, resolver());
+  EXPECT_DOUBLE_EQ(w.geometry.radius_m, 0.2);
+  EXPECT_DOUBLE_EQ(w.geometry.width_m, 0.1);
+  EXPECT_DOUBLE_EQ(w.geometry.mass_kg, 12.5);
+  EXPECT_NEAR(w.geometry.inertia_diagonal_kg_m2.y(), 0.2, 1e-12);  // izz of the rotated inertial frame
+  EXPECT_EQ(w.geometry.joint_axis_sign, -1.0);
+  EXPECT_EQ(w.parent_link, "carriage");
+  EXPECT_TRUE(w.joint_origin.translation().isApprox(Eigen::Vector3d(0.1, 0, -0.3)));
+}
+
+TEST(UrdfWheel, ShippedRigLoads) {
+  const io::UrdfWheel w = io::wheelFromUrdf(read("urdf/single_wheel_rig.urdf"), {}, resolver());
+  EXPECT_DOUBLE_EQ(w.geometry.radius_m, 0.16);
+  EXPECT_DOUBLE_EQ(w.geometry.width_m, 0.15);
+  EXPECT_NEAR(w.geometry.inertia_diagonal_kg_m2.y(), 0.128, 1e-12);
+}
+
+TEST(UrdfWheel, EveryInvalidFixtureNamesLinkAndProblem) {
+  EXPECT_NE(errorOf("wheel_invalid_malformed.urdf").find("malformed URDF"), std::string::npos);
+  EXPECT_NE(errorOf("wheel_invalid_no_link.urdf").find("link 'wheel': no such link"), std::string::npos);
+  EXPECT_NE(errorOf("wheel_invalid_no_link.urdf").find("tyre"), std::string::npos);  // lists what there is
+  EXPECT_NE(errorOf("wheel_invalid_fixed_joint.urdf").find("must be continuous or revolute"), std::string::npos);
+  EXPECT_NE(errorOf("wheel_invalid_zero_radius.urdf").find("link 'wheel': collision cylinder needs a positive"),
+            std::string::npos);
+  EXPECT_NE(errorOf("wheel_invalid_missing_mesh.urdf").find("collision mesh cannot be read"), std::string::npos);
+  EXPECT_NE(errorOf("wheel_invalid_missing_mesh.urdf").find("no_such_wheel.stl"), std::string::npos);
+  EXPECT_NE(errorOf("wheel_invalid_no_inertial.urdf").find("no <inertial>"), std::string::npos);
+  EXPECT_NE(errorOf("wheel_invalid_axis.urdf").find("axle along y"), std::string::npos);
+  EXPECT_NE(errorOf("wheel_invalid_box.urdf").find("cylinder or a mesh"), std::string::npos);
+  io::UrdfWheelOptions opt;
+  opt.wheel_joint = "no_joint";
+  EXPECT_NE(errorOf("wheel_minimal.urdf", opt).find("no joint named 'no_joint'"), std::string::npos);
+}
+
+TEST(UrdfWheel, MeshWheelWithScaleAndFileUri) {
+  const std::string stl = ::testing::TempDir() + "wheel_mm.stl";
+  io::writeBinaryStl(core::makeCylinderMesh(160.0, 150.0, 64, 2), stl);  // millimetres
+  std::string xml = read("test/fixtures/urdf/wheel_minimal.urdf");
+  const std::string cyl = "<geometry><cylinder radius=\"0.1\" length=\"0.05\"/></geometry>";
+  const auto at = xml.find(cyl);
+  ASSERT_NE(at, std::string::npos);
+  xml.replace(at, cyl.size(), "<geometry><mesh filename=\"file://" + stl + "\" scale=\"0.001 0.001 0.001\"/></geometry>");
+  // The fixture's collision origin turns z into y; the STL's axle is already y, so drop the rotation.
+  xml.replace(xml.find("<origin rpy=\"1.5707963267948966 0 0\"/>\n      <geometry><mesh"), 38, "");
+  const io::UrdfWheel w = io::wheelFromUrdf(xml, {}, resolver());
+  EXPECT_TRUE(w.geometry.from_mesh);
+  EXPECT_NEAR(w.geometry.radius_m, 0.16, 1e-6);
+  EXPECT_NEAR(w.geometry.width_m, 0.15, 1e-6);
+  EXPECT_EQ(w.geometry.mesh.size(), 64u * 2 * 2 + 2 * 64);
+}
+
+TEST(UrdfWheel, PackageUriNeedsAKnownPackage) {
+  EXPECT_EQ(io::resolveMeshPath("package://fedem_terramechanics/urdf/x.stl", resolver()), kSrc + "/urdf/x.stl");
+  EXPECT_THROW(io::resolveMeshPath("package://unknown_pkg/x.stl", resolver()), core::Error);
+  EXPECT_THROW(io::resolveMeshPath("http://example/x.stl", resolver()), core::Error);
+}

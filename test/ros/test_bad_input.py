@@ -1,0 +1,95 @@
+#!/usr/bin/env python3
+"""Bad input makes the node exit non-zero with a message naming what and where; a diverging run
+exits 2 and saves its last good state."""
+import os
+import subprocess
+import sys
+import unittest
+
+import rospkg
+import rospy
+import rostest
+import yaml
+
+PKG = rospkg.RosPack().get_path("fedem_terramechanics")
+BUILD_NODE = None
+
+
+def node_binary():
+    for root, _, files in os.walk(PKG):
+        if "sim_node" in files and "devel" in root:
+            return os.path.join(root, "sim_node")
+    raise AssertionError("sim_node not found under " + PKG)
+
+
+def read(rel):
+    with open(os.path.join(PKG, rel)) as f:
+        return f.read()
+
+
+class BadInput(unittest.TestCase):
+    count = 0
+
+    def run_node(self, urdf=None, params=None, timeout=60):
+        BadInput.count += 1
+        name = "bad_%d" % BadInput.count
+        if urdf is not None:
+            rospy.set_param("/%s/robot_description" % name, urdf)
+        scene = yaml.safe_load(read("config/hard_terrain.yaml"))
+        for path, value in (params or {}).items():
+            d = scene
+            keys = path.split("/")
+            for k in keys[:-1]:
+                d = d.setdefault(k, {})
+            d[keys[-1]] = value
+        rospy.set_param("/%s/%s" % (name, name), scene)  # the node's private namespace is /name/name
+        env = dict(os.environ, ROS_NAMESPACE="/" + name)
+        p = subprocess.run([node_binary(), "__name:=" + name], env=env, capture_output=True, text=True,
+                           timeout=timeout)
+        return p.returncode, p.stdout + p.stderr
+
+    def test_bad_urdf_names_link_and_problem(self):
+        code, out = self.run_node(read("test/fixtures/urdf/wheel_invalid_fixed_joint.urdf"))
+        self.assertEqual(code, 1, out)
+        self.assertIn("URDF wheel link 'wheel'", out)
+        self.assertIn("must be continuous or revolute", out)
+        code, out = self.run_node(read("test/fixtures/urdf/wheel_invalid_malformed.urdf"))
+        self.assertEqual(code, 1, out)
+        self.assertIn("malformed URDF", out)
+
+    def test_missing_robot_description(self):
+        code, out = self.run_node(None)
+        self.assertEqual(code, 1, out)
+        self.assertIn("no robot_description", out)
+
+    def test_bad_config_lists_every_problem(self):
+        code, out = self.run_node(read("urdf/single_wheel_rig.urdf"),
+                                  {"rig/vertical_load_n": -5.0, "integrator/time_stepp_s": 1e-4,
+                                   "terrain/model": "quicksand"})
+        self.assertEqual(code, 1, out)
+        self.assertIn("rig.vertical_load_n = -5 not in (0, 1e7]", out)
+        self.assertIn("integrator.time_stepp_s is not a known parameter", out)
+        self.assertIn("terrain.model = 'quicksand' is not a terrain model (valid: rigid)", out)
+
+    def test_unstable_time_step_is_refused(self):
+        code, out = self.run_node(read("urdf/single_wheel_rig.urdf"), {"integrator/time_step_s": 0.05})
+        self.assertEqual(code, 1, out)
+        self.assertIn("exceeds the stability limit", out)
+        self.assertIn("largest allowed step", out)
+
+    def test_divergence_exits_2_and_saves_the_last_good_state(self):
+        state = os.path.join(os.environ.get("ROS_HOME", "/tmp"), "diverged_state.bin")
+        if os.path.exists(state):
+            os.remove(state)
+        code, out = self.run_node(read("urdf/single_wheel_rig.urdf"),
+                                  {"rig/vertical_load_n": 2.0e6, "integrator/time_step_s": 1.0e-5,
+                                   "integrator/allow_unstable_time_step": True, "node/state_file": state})
+        self.assertEqual(code, 2, out)
+        self.assertIn("run stopped", out)
+        self.assertIn("guards.max_overlap_fraction", out)
+        self.assertTrue(os.path.exists(state), out)
+
+
+if __name__ == "__main__":
+    rospy.init_node("test_bad_input")
+    rostest.rosrun("fedem_terramechanics", "bad_input", BadInput)
