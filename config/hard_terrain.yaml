@@ -32,10 +32,10 @@ terrain:
   model: rigid
   rigid:
     x_start_m: -0.5
-    length_m: 3.0
+    length_m: 6.0
     width_m: 0.48
     surface_z_m: 0.0
-    cells_x: 60
+    cells_x: 120
     cells_y: 4
     material: {youngs_modulus_pa: 7.5e10, poisson_ratio: 0.3, density_kg_m3: 2400.0}
 wheel:

@@ -11,10 +11,10 @@ namespace core {
 void Material::validate(const std::string& path, ValidationReport& r) const {
   r.require(std::isfinite(youngs_modulus_pa) && youngs_modulus_pa > 0.0 && youngs_modulus_pa <= 1e13,
             path + ".youngs_modulus_pa", youngs_modulus_pa, "(0, 1e13]");
-  r.require(std::isfinite(poisson_ratio) && poisson_ratio >= 0.0 && poisson_ratio < 0.5, path + ".poisson_ratio",
-            poisson_ratio, "[0, 0.5)");
-  r.require(std::isfinite(density_kg_m3) && density_kg_m3 > 0.0 && density_kg_m3 <= 1e5, path + ".density_kg_m3",
-            density_kg_m3, "(0, 1e5]");
+  r.require(std::isfinite(poisson_ratio) && poisson_ratio >= 0.0 && poisson_ratio < 0.5,
+            path + ".poisson_ratio", poisson_ratio, "[0, 0.5)");
+  r.require(std::isfinite(density_kg_m3) && density_kg_m3 > 0.0 && density_kg_m3 <= 1e5,
+            path + ".density_kg_m3", density_kg_m3, "(0, 1e5]");
 }
 
 double effectiveYoungsModulus(const Material& a, const Material& b) {
@@ -38,7 +38,8 @@ const char* dampingModelName(DampingModel model) {
 }
 
 void ContactPairParams::validate(const std::string& path, ValidationReport& r) const {
-  r.require(std::isfinite(friction) && friction >= 0.0 && friction <= 10.0, path + ".friction", friction, "[0, 10]");
+  r.require(std::isfinite(friction) && friction >= 0.0 && friction <= 10.0, path + ".friction", friction,
+            "[0, 10]");
   r.require(std::isfinite(rolling_friction) && rolling_friction >= 0.0 && rolling_friction <= 1.0,
             path + ".rolling_friction", rolling_friction, "[0, 1]");
   if (damping_model == DampingModel::kRestitution) {
@@ -58,7 +59,9 @@ double clampedHertzRestitution(double f) {
   // Dimensionless impact: x'' = -(x^1.5 + c x^0.25 x'), force clamped at >= 0, x(0) = 0, x'(0) = 1,
   // with c = f sqrt(3/2) (S_n = 2 E* sqrt(R d) against k_n = (4/3) E* sqrt(R d)).
   const double c = f * std::sqrt(1.5), dt = 2e-4;
-  auto acc = [c](double x, double v) { return x <= 0.0 ? 0.0 : -std::max(0.0, std::pow(x, 1.5) + c * std::pow(x, 0.25) * v); };
+  auto acc = [c](double x, double v) {
+    return x <= 0.0 ? 0.0 : -std::max(0.0, std::pow(x, 1.5) + c * std::pow(x, 0.25) * v);
+  };
   double x = 0.0, v = 1.0, a = 0.0;
   for (int i = 0; i < 1000000; ++i) {
     v += 0.5 * dt * a;

@@ -38,7 +38,8 @@ void MeshSurface::buildGrid() {
   nx_ = std::max(1, int(std::ceil((hi.x() - grid_lo_.x()) / cell_m_)) + 1);
   ny_ = std::max(1, int(std::ceil((hi.y() - grid_lo_.y()) / cell_m_)) + 1);
   nz_ = std::max(1, int(std::ceil((hi.z() - grid_lo_.z()) / cell_m_)) + 1);
-  auto cellRange = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, Eigen::Array3i& c0, Eigen::Array3i& c1) {
+  auto cellRange = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, Eigen::Array3i& c0,
+                       Eigen::Array3i& c1) {
     for (int k = 0; k < 3; ++k) {
       const int n = k == 0 ? nx_ : (k == 1 ? ny_ : nz_);
       c0[k] = std::clamp(int(std::floor((a[k] - grid_lo_[k]) / cell_m_)), 0, n - 1);
@@ -73,7 +74,8 @@ void MeshSurface::buildGrid() {
   }
 }
 
-void MeshSurface::setMotion(const Eigen::Isometry3d& pose, const Eigen::Vector3d& v, const Eigen::Vector3d& w) {
+void MeshSurface::setMotion(const Eigen::Isometry3d& pose, const Eigen::Vector3d& v,
+                            const Eigen::Vector3d& w) {
   pose_ = pose;
   linear_velocity_ = v;
   angular_velocity_ = w;

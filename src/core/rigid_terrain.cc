@@ -6,8 +6,8 @@
 namespace fedem_terramechanics {
 namespace core {
 
-RigidTerrain::RigidTerrain(const RigidTerrainConfig& c, const WheelGeometry& wheel, const WheelContactConfig& contact,
-                           double probe_mass_kg)
+RigidTerrain::RigidTerrain(const RigidTerrainConfig& c, const WheelGeometry& wheel,
+                           const WheelContactConfig& contact, double probe_mass_kg)
     : config_(c),
       surface_("hard_terrain",
                makeRectangleMesh(c.x_start_m, c.x_start_m + c.length_m, -0.5 * c.width_m, 0.5 * c.width_m,
@@ -27,7 +27,8 @@ void RigidTerrain::samplePoints(std::vector<TerrainPoint>& out) const {
 }
 
 double RigidTerrain::surfaceHeight(double x, double y) const {
-  if (x < config_.x_start_m || x > config_.x_start_m + config_.length_m || std::abs(y) > 0.5 * config_.width_m)
+  if (x < config_.x_start_m || x > config_.x_start_m + config_.length_m ||
+      std::abs(y) > 0.5 * config_.width_m)
     return std::numeric_limits<double>::quiet_NaN();
   return config_.surface_z_m;
 }

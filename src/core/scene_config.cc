@@ -44,8 +44,10 @@ void SceneConfig::validate() const {
             "[0, 1e6] (0 = vertical mass)");
   r.require(in(rig.towing_load_n, -1e7, 1e7), "rig.towing_load_n", rig.towing_load_n, "[-1e7, 1e7]");
   r.require(in(rig.initial_x_m, -1e4, 1e4), "rig.initial_x_m", rig.initial_x_m, "[-1e4, 1e4]");
-  r.require(in(rig.initial_clearance_m, 0.0, 1.0), "rig.initial_clearance_m", rig.initial_clearance_m, "[0, 1]");
-  r.require(positive(rig.approach_speed_m_s, 10.0), "rig.approach_speed_m_s", rig.approach_speed_m_s, "(0, 10]");
+  r.require(in(rig.initial_clearance_m, 0.0, 1.0), "rig.initial_clearance_m", rig.initial_clearance_m,
+            "[0, 1]");
+  r.require(positive(rig.approach_speed_m_s, 10.0), "rig.approach_speed_m_s", rig.approach_speed_m_s,
+            "(0, 10]");
   r.require(in(rig.load_ramp_time_s, 0.0, 1e3), "rig.load_ramp_time_s", rig.load_ramp_time_s, "[0, 1e3]");
   r.require(in(rig.settle_time_s, 0.0, 1e3), "rig.settle_time_s", rig.settle_time_s, "[0, 1e3]");
   r.require(in(rig.settle_damping_rate_per_s, 0.0, 1e5), "rig.settle_damping_rate_per_s",
@@ -74,7 +76,8 @@ void SceneConfig::validate() const {
             "(0, 10]");
   wheel.terrain_contact.validate("wheel.terrain_contact", r);
 
-  r.require(positive(integrator.time_step_s, 1.0), "integrator.time_step_s", integrator.time_step_s, "(0, 1]");
+  r.require(positive(integrator.time_step_s, 1.0), "integrator.time_step_s", integrator.time_step_s,
+            "(0, 1]");
   r.require(positive(integrator.max_step_fraction, 100.0), "integrator.max_step_fraction",
             integrator.max_step_fraction, "(0, 100]");
   r.require(positive(guards.max_speed_m_s, 1e6), "guards.max_speed_m_s", guards.max_speed_m_s, "(0, 1e6]");

@@ -24,7 +24,8 @@ std::uint64_t fnv1a(const std::vector<char>& b) {
 }  // namespace
 
 void ByteReader::raw(void* p, std::size_t n) {
-  if (pos_ + n > bytes_.size()) throw Error(what_ + ": truncated (needs " + std::to_string(pos_ + n) + " bytes)");
+  if (pos_ + n > bytes_.size())
+    throw Error(what_ + ": truncated (needs " + std::to_string(pos_ + n) + " bytes)");
   std::memcpy(p, bytes_.data() + pos_, n);
   pos_ += n;
 }
@@ -87,15 +88,16 @@ std::vector<char> readStateFile(const std::string& path) {
   ss << in.rdbuf();
   const std::string data = ss.str();
   if (data.size() < kHeader) throw Error("state file '" + path + "' is truncated (no complete header)");
-  if (std::memcmp(data.data(), kMagic, 8) != 0) throw Error("'" + path + "' is not a fedem state file (bad magic)");
+  if (std::memcmp(data.data(), kMagic, 8) != 0)
+    throw Error("'" + path + "' is not a fedem state file (bad magic)");
   std::uint32_t version;
   std::uint64_t size, sum;
   std::memcpy(&version, data.data() + 8, 4);
   std::memcpy(&size, data.data() + 12, 8);
   std::memcpy(&sum, data.data() + 20, 8);
   if (version != kStateFormatVersion)
-    throw Error("state file '" + path + "' has format version " + std::to_string(version) + ", this build reads " +
-                std::to_string(kStateFormatVersion));
+    throw Error("state file '" + path + "' has format version " + std::to_string(version) +
+                ", this build reads " + std::to_string(kStateFormatVersion));
   if (data.size() - kHeader != size)
     throw Error("state file '" + path + "' is truncated or padded: header says " + std::to_string(size) +
                 " payload bytes, file has " + std::to_string(data.size() - kHeader));
@@ -104,14 +106,15 @@ std::vector<char> readStateFile(const std::string& path) {
   return payload;
 }
 
-void saveSimulationState(const std::string& path, const WheelSimulation& sim, const std::string& fingerprint) {
+void saveSimulationState(const std::string& path, const WheelSimulation& sim,
+                         const std::string& fingerprint) {
   const RigState& s = sim.state();
   ByteWriter w;
   w.str("rig");
   w.str(fingerprint);
   w.i64(s.step);
-  for (double v : {s.time_s, s.x_m, s.z_m, s.vx_m_s, s.vz_m_s, s.spin_angle_rad, s.omega_rad_s, s.phase_start_s,
-                   s.command.angular_velocity_rad_s, s.command.linear_velocity_m_s})
+  for (double v : {s.time_s, s.x_m, s.z_m, s.vx_m_s, s.vz_m_s, s.spin_angle_rad, s.omega_rad_s,
+                   s.phase_start_s, s.command.angular_velocity_rad_s, s.command.linear_velocity_m_s})
     w.f64(v);
   w.u64(static_cast<std::uint64_t>(s.phase));
   writeStateFile(path, w.bytes());
@@ -122,12 +125,19 @@ void loadSimulationState(const std::string& path, WheelSimulation& sim, const st
   ByteReader r(payload, "state file '" + path + "'");
   if (r.str() != "rig") throw Error("state file '" + path + "' does not hold a rig state");
   if (r.str() != fingerprint)
-    throw Error("state file '" + path + "' was made with another scene (its parameters differ from this one's)");
+    throw Error("state file '" + path +
+                "' was made with another scene (its parameters differ from this one's)");
   RigState s;
   s.step = r.i64();
-  double* fields[] = {&s.time_s,        &s.x_m,           &s.z_m,
-                      &s.vx_m_s,        &s.vz_m_s,        &s.spin_angle_rad,
-                      &s.omega_rad_s,   &s.phase_start_s, &s.command.angular_velocity_rad_s,
+  double* fields[] = {&s.time_s,
+                      &s.x_m,
+                      &s.z_m,
+                      &s.vx_m_s,
+                      &s.vz_m_s,
+                      &s.spin_angle_rad,
+                      &s.omega_rad_s,
+                      &s.phase_start_s,
+                      &s.command.angular_velocity_rad_s,
                       &s.command.linear_velocity_m_s};
   for (double* f : fields) *f = r.f64();
   const std::uint64_t phase = r.u64();

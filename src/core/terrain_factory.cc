@@ -26,7 +26,8 @@ std::vector<std::string> terrainModelNames() {
   return names;
 }
 
-std::unique_ptr<Terrain> makeTerrain(const SceneConfig& scene, const WheelGeometry& wheel, double vertical_mass_kg) {
+std::unique_ptr<Terrain> makeTerrain(const SceneConfig& scene, const WheelGeometry& wheel,
+                                     double vertical_mass_kg) {
   std::string names;
   for (const auto& e : kTerrains) {
     if (scene.terrain.model == e.name) return e.make(scene, wheel, vertical_mass_kg);

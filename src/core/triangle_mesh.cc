@@ -9,8 +9,8 @@ namespace core {
 namespace {
 
 // Grid of nu x nv quads from `origin` along u and v (the full edges); the normal is u x v.
-void addQuadGrid(TriangleMesh& m, const Eigen::Vector3d& origin, const Eigen::Vector3d& u, const Eigen::Vector3d& v,
-                 int nu, int nv) {
+void addQuadGrid(TriangleMesh& m, const Eigen::Vector3d& origin, const Eigen::Vector3d& u,
+                 const Eigen::Vector3d& v, int nu, int nv) {
   const int base = static_cast<int>(m.vertices.size());
   for (int j = 0; j <= nv; ++j)
     for (int i = 0; i <= nu; ++i) m.vertices.push_back(origin + u * (double(i) / nu) + v * (double(j) / nv));
@@ -95,11 +95,11 @@ TriangleMesh makeOpenBoxMesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& h
   if (!(d.array() > 0.0).all() || n < 1) throw Error("makeOpenBoxMesh: need hi > lo and cells_per_edge >= 1");
   const Eigen::Vector3d ex(d.x(), 0, 0), ey(0, d.y(), 0), ez(0, 0, d.z());
   TriangleMesh m;
-  addQuadGrid(m, lo, ex, ey, n, n);                                         // floor, +z
-  addQuadGrid(m, lo, ey, ez, n, n);                                         // x = lo, +x
-  addQuadGrid(m, {hi.x(), lo.y(), lo.z()}, ez, ey, n, n);                   // x = hi, -x
-  addQuadGrid(m, lo, ez, ex, n, n);                                         // y = lo, +y
-  addQuadGrid(m, {lo.x(), hi.y(), lo.z()}, ex, ez, n, n);                   // y = hi, -y
+  addQuadGrid(m, lo, ex, ey, n, n);                        // floor, +z
+  addQuadGrid(m, lo, ey, ez, n, n);                        // x = lo, +x
+  addQuadGrid(m, {hi.x(), lo.y(), lo.z()}, ez, ey, n, n);  // x = hi, -x
+  addQuadGrid(m, lo, ez, ex, n, n);                        // y = lo, +y
+  addQuadGrid(m, {lo.x(), hi.y(), lo.z()}, ex, ez, n, n);  // y = hi, -y
   return m;
 }
 

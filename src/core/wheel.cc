@@ -10,7 +10,8 @@ namespace core {
 void WheelGeometry::validate() const {
   auto positive = [&](double v, const char* what) {
     if (!std::isfinite(v) || v <= 0.0)
-      throw Error("wheel link '" + link_name + "': " + what + " = " + std::to_string(v) + " must be positive");
+      throw Error("wheel link '" + link_name + "': " + what + " = " + std::to_string(v) +
+                  " must be positive");
   };
   positive(radius_m, "radius");
   positive(width_m, "width");
@@ -19,7 +20,8 @@ void WheelGeometry::validate() const {
   mesh.validate("wheel link '" + link_name + "' mesh");
 }
 
-std::vector<ContactProbe> makeWheelProbes(const WheelGeometry& wheel, int slices, double mesh_probe_radius_m) {
+std::vector<ContactProbe> makeWheelProbes(const WheelGeometry& wheel, int slices,
+                                          double mesh_probe_radius_m) {
   std::vector<ContactProbe> probes;
   if (!wheel.from_mesh) {
     const int n = std::max(1, slices);

@@ -25,11 +25,12 @@ const char* rigPhaseName(RigPhase phase) {
   return "?";
 }
 
-WheelSimulation::WheelSimulation(const SceneConfig& scene, const WheelGeometry& wheel) : scene_(scene), wheel_(wheel) {
+WheelSimulation::WheelSimulation(const SceneConfig& scene, const WheelGeometry& wheel)
+    : scene_(scene), wheel_(wheel) {
   scene_.validate();
   wheel_.validate();
-  vertical_mass_kg_ = scene_.rig.vertical_mass_kg > 0.0 ? scene_.rig.vertical_mass_kg
-                                                        : scene_.rig.vertical_load_n / kGravity;
+  vertical_mass_kg_ =
+      scene_.rig.vertical_mass_kg > 0.0 ? scene_.rig.vertical_mass_kg : scene_.rig.vertical_load_n / kGravity;
   carriage_mass_kg_ = scene_.rig.carriage_mass_kg > 0.0 ? scene_.rig.carriage_mass_kg : vertical_mass_kg_;
   terrain_ = makeTerrain(scene_, wheel_, vertical_mass_kg_);
   stable_dt_ = terrain_->stableTimeStep(scene_.rig.vertical_load_n, vertical_mass_kg_) *
@@ -38,8 +39,8 @@ WheelSimulation::WheelSimulation(const SceneConfig& scene, const WheelGeometry& 
   if (dt > stable_dt_ && !scene_.integrator.allow_unstable_time_step) {
     std::ostringstream s;
     s << "integrator.time_step_s = " << dt << " exceeds the stability limit of the '" << terrain_->modelName()
-      << "' terrain: largest allowed step " << stable_dt_ << " s (integrator.max_step_fraction = "
-      << scene_.integrator.max_step_fraction
+      << "' terrain: largest allowed step " << stable_dt_
+      << " s (integrator.max_step_fraction = " << scene_.integrator.max_step_fraction
       << "); set integrator.allow_unstable_time_step: true to run past it anyway";
     throw ConfigError({s.str()});
   }
@@ -71,7 +72,8 @@ void WheelSimulation::setCommand(const RigCommand& c) {
       << scene_.node.max_angular_velocity_rad_s << ", " << scene_.node.max_angular_velocity_rad_s << "]";
     throw Error(s.str());
   }
-  if (!std::isfinite(c.linear_velocity_m_s) || std::abs(c.linear_velocity_m_s) > scene_.node.max_linear_velocity_m_s) {
+  if (!std::isfinite(c.linear_velocity_m_s) ||
+      std::abs(c.linear_velocity_m_s) > scene_.node.max_linear_velocity_m_s) {
     std::ostringstream s;
     s << "linear velocity command " << c.linear_velocity_m_s << " m/s not in [-"
       << scene_.node.max_linear_velocity_m_s << ", " << scene_.node.max_linear_velocity_m_s << "]";
@@ -81,7 +83,8 @@ void WheelSimulation::setCommand(const RigCommand& c) {
 }
 
 void WheelSimulation::setState(const RigState& s) {
-  const double v[] = {s.time_s, s.x_m, s.z_m, s.vx_m_s, s.vz_m_s, s.spin_angle_rad, s.omega_rad_s, s.phase_start_s};
+  const double v[] = {s.time_s,         s.x_m,         s.z_m,          s.vx_m_s, s.vz_m_s,
+                      s.spin_angle_rad, s.omega_rad_s, s.phase_start_s};
   for (double x : v)
     if (!std::isfinite(x)) throw Error("rig state has a non-finite value");
   state_ = s;
@@ -89,7 +92,8 @@ void WheelSimulation::setState(const RigState& s) {
 
 WheelKinematics WheelSimulation::kinematicsOf(const RigState& s) const {
   WheelKinematics k;
-  k.pose = Eigen::Translation3d(s.x_m, 0.0, s.z_m) * Eigen::AngleAxisd(s.spin_angle_rad, Eigen::Vector3d::UnitY());
+  k.pose =
+      Eigen::Translation3d(s.x_m, 0.0, s.z_m) * Eigen::AngleAxisd(s.spin_angle_rad, Eigen::Vector3d::UnitY());
   k.linear_velocity = Eigen::Vector3d(s.vx_m_s, 0.0, s.vz_m_s);
   k.angular_velocity = Eigen::Vector3d(0.0, s.omega_rad_s, 0.0);
   return k;
@@ -152,18 +156,19 @@ void WheelSimulation::advanceTo(double time_s) {
 void WheelSimulation::check(const RigState& n, const TerrainForces& f) const {
   std::ostringstream s;
   s << "at t = " << state_.time_s << " s (step " << state_.step << "): ";
-  const double values[] = {n.x_m, n.z_m, n.vx_m_s, n.vz_m_s, f.force_n.x(), f.force_n.y(), f.force_n.z(),
-                           f.torque_nm.x(), f.torque_nm.y(), f.torque_nm.z()};
+  const double values[] = {n.x_m,         n.z_m,         n.vx_m_s,        n.vz_m_s,        f.force_n.x(),
+                           f.force_n.y(), f.force_n.z(), f.torque_nm.x(), f.torque_nm.y(), f.torque_nm.z()};
   for (double v : values)
-    if (!std::isfinite(v)) throw SimulationError(s.str() + "non-finite wheel state or terrain force (diverged)");
+    if (!std::isfinite(v))
+      throw SimulationError(s.str() + "non-finite wheel state or terrain force (diverged)");
   const double speed = std::hypot(n.vx_m_s, n.vz_m_s);
   if (speed > scene_.guards.max_speed_m_s) {
     s << "wheel speed " << speed << " m/s exceeds guards.max_speed_m_s = " << scene_.guards.max_speed_m_s;
     throw SimulationError(s.str());
   }
   if (f.max_overlap_fraction > scene_.guards.max_overlap_fraction) {
-    s << "contact overlap " << f.max_overlap_fraction << " of the radius exceeds guards.max_overlap_fraction = "
-      << scene_.guards.max_overlap_fraction;
+    s << "contact overlap " << f.max_overlap_fraction
+      << " of the radius exceeds guards.max_overlap_fraction = " << scene_.guards.max_overlap_fraction;
     throw SimulationError(s.str());
   }
   if (!std::isfinite(terrain_->surfaceHeight(n.x_m, 0.0))) {

@@ -49,7 +49,8 @@ core::TriangleMesh readBinary(const std::string& path, const std::string& data) 
       float xyz[3];
       std::memcpy(xyz, f + 12 + 12 * k, 12);
       const Eigen::Vector3d v(xyz[0], xyz[1], xyz[2]);
-      if (!v.allFinite()) throw core::Error("STL file '" + path + "': facet " + std::to_string(t) + " is not finite");
+      if (!v.allFinite())
+        throw core::Error("STL file '" + path + "': facet " + std::to_string(t) + " is not finite");
       tri[k] = merge.add(v);
     }
     if (tri[0] != tri[1] && tri[1] != tri[2] && tri[0] != tri[2]) m.triangles.push_back(tri);
@@ -75,7 +76,8 @@ core::TriangleMesh readAscii(const std::string& path, const std::string& data) {
       if (k < 3) tri[k] = merge.add({x, y, z});
       ++k;
     } else if (word == "endfacet") {
-      if (k != 3) throw core::Error("STL file '" + path + "': a facet has " + std::to_string(k) + " vertices, not 3");
+      if (k != 3)
+        throw core::Error("STL file '" + path + "': a facet has " + std::to_string(k) + " vertices, not 3");
       if (tri[0] != tri[1] && tri[1] != tri[2] && tri[0] != tri[2]) m.triangles.push_back(tri);
       k = 0;
     }

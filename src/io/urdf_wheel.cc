@@ -1,11 +1,11 @@
 #include "fedem_terramechanics/io/urdf_wheel.h"
 
 #include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <sstream>
-#include <urdf_parser/urdf_parser.h>
 
 #include "fedem_terramechanics/core/error.h"
 #include "fedem_terramechanics/io/stl_reader.h"
@@ -28,7 +28,9 @@ class CaptureOutput : public console_bridge::OutputHandler {
   std::string text_;
 };
 
-Eigen::Quaterniond toEigen(const urdf::Rotation& r) { return Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized(); }
+Eigen::Quaterniond toEigen(const urdf::Rotation& r) {
+  return Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized();
+}
 Eigen::Vector3d toEigen(const urdf::Vector3& v) { return Eigen::Vector3d(v.x, v.y, v.z); }
 
 [[noreturn]] void fail(const std::string& link, const std::string& what) {
@@ -54,8 +56,7 @@ std::string resolveMeshPath(const std::string& uri, const PackageResolver& resol
   return uri;
 }
 
-UrdfWheel wheelFromUrdf(const std::string& xml, const UrdfWheelOptions& opt,
-                                  const PackageResolver& resolve) {
+UrdfWheel wheelFromUrdf(const std::string& xml, const UrdfWheelOptions& opt, const PackageResolver& resolve) {
   const std::string& ln = opt.wheel_link;
   urdf::ModelInterfaceSharedPtr model;
   {
@@ -102,7 +103,8 @@ UrdfWheel wheelFromUrdf(const std::string& xml, const UrdfWheelOptions& opt,
   inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
   const Eigen::Matrix3d r_in = (joint_rot * toEigen(in.origin.rotation)).toRotationMatrix();
   w.inertia_diagonal_kg_m2 = (r_in * inertia * r_in.transpose()).diagonal();
-  if (!(w.inertia_diagonal_kg_m2.array() > 0.0).all()) fail(ln, "<inertial> ixx, iyy and izz must be positive");
+  if (!(w.inertia_diagonal_kg_m2.array() > 0.0).all())
+    fail(ln, "<inertial> ixx, iyy and izz must be positive");
 
   urdf::CollisionSharedPtr col = link->collision;
   if (!col && !link->collision_array.empty()) col = link->collision_array.front();
@@ -112,12 +114,14 @@ UrdfWheel wheelFromUrdf(const std::string& xml, const UrdfWheelOptions& opt,
 
   if (col->geometry->type == urdf::Geometry::CYLINDER) {
     const auto& cyl = static_cast<const urdf::Cylinder&>(*col->geometry);
-    if (!(cyl.radius > 0.0) || !(cyl.length > 0.0) || !std::isfinite(cyl.radius) || !std::isfinite(cyl.length))
+    if (!(cyl.radius > 0.0) || !(cyl.length > 0.0) || !std::isfinite(cyl.radius) ||
+        !std::isfinite(cyl.length))
       fail(ln, "collision cylinder needs a positive radius and length");
     const Eigen::Vector3d cyl_axis = col_rot * Eigen::Vector3d::UnitZ();
     if (std::abs(std::abs(cyl_axis.y()) - 1.0) > 1e-6)
       fail(ln, "collision cylinder axis is not the joint axis (rotate the cylinder so its z is the axle)");
-    if (std::hypot(col_pos.x(), col_pos.z()) > 1e-9) fail(ln, "collision cylinder is not centred on the axle");
+    if (std::hypot(col_pos.x(), col_pos.z()) > 1e-9)
+      fail(ln, "collision cylinder is not centred on the axle");
     w.radius_m = cyl.radius;
     w.width_m = cyl.length;
     w.mesh = core::makeCylinderMesh(cyl.radius, cyl.length, opt.cylinder_segments_around,
@@ -154,7 +158,8 @@ UrdfWheel wheelFromUrdf(const std::string& xml, const UrdfWheelOptions& opt,
   out.geometry = w;
   out.parent_link = joint->parent_link_name;
   out.joint_name = joint->name;
-  out.joint_origin = Eigen::Translation3d(toEigen(joint->parent_to_joint_origin_transform.position)) * joint_rot;
+  out.joint_origin =
+      Eigen::Translation3d(toEigen(joint->parent_to_joint_origin_transform.position)) * joint_rot;
   out.joint_axis = axis_link.normalized();
   return out;
 }

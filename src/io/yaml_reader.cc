@@ -15,7 +15,8 @@ std::string yamlWhere(const YAML::Node& node) {
 YamlMap::YamlMap(const YAML::Node& node, std::string path, core::ValidationReport& report)
     : node_(node), path_(std::move(path)), report_(report) {
   if (node_ && !node_.IsNull() && !node_.IsMap()) {
-    report_.add((path_.empty() ? std::string("the document") : path_) + " must be a map of keys" + yamlWhere(node_));
+    report_.add((path_.empty() ? std::string("the document") : path_) + " must be a map of keys" +
+                yamlWhere(node_));
     node_ = YAML::Node();
   }
 }
@@ -24,11 +25,13 @@ YamlMap::~YamlMap() {
   if (!node_ || !node_.IsMap()) return;
   for (const auto& kv : node_) {
     const std::string key = kv.first.as<std::string>();
-    if (!used_.count(key)) report_.add(keyPath(key.c_str()) + " is not a known parameter" + yamlWhere(kv.first));
+    if (!used_.count(key))
+      report_.add(keyPath(key.c_str()) + " is not a known parameter" + yamlWhere(kv.first));
   }
 }
 
-bool YamlMap::getScalar(const char* key, const char* expected, const std::function<void(const YAML::Node&)>& read) {
+bool YamlMap::getScalar(const char* key, const char* expected,
+                        const std::function<void(const YAML::Node&)>& read) {
   used_.insert(key);
   if (!node_ || !node_.IsMap()) return false;
   const YAML::Node n = node_[key];

@@ -84,15 +84,17 @@ core::RigCommand fromCommandMsg(const fedem_terramechanics::WheelCommand& m) {
   return c;
 }
 
-sensor_msgs::PointCloud2 toPointCloud(const std::vector<core::TerrainPoint>& points, const std::string& frame_id,
-                                      int stride, const Eigen::Vector3f& lo, const Eigen::Vector3f& hi) {
+sensor_msgs::PointCloud2 toPointCloud(const std::vector<core::TerrainPoint>& points,
+                                      const std::string& frame_id, int stride, const Eigen::Vector3f& lo,
+                                      const Eigen::Vector3f& hi) {
   sensor_msgs::PointCloud2 cloud;
   cloud.header.frame_id = frame_id;
   sensor_msgs::PointCloud2Modifier mod(cloud);
-  mod.setPointCloud2Fields(7, "x", 1, sensor_msgs::PointField::FLOAT32, "y", 1, sensor_msgs::PointField::FLOAT32, "z",
-                           1, sensor_msgs::PointField::FLOAT32, "radius", 1, sensor_msgs::PointField::FLOAT32, "vx", 1,
-                           sensor_msgs::PointField::FLOAT32, "vy", 1, sensor_msgs::PointField::FLOAT32, "vz", 1,
-                           sensor_msgs::PointField::FLOAT32);
+  mod.setPointCloud2Fields(7, "x", 1, sensor_msgs::PointField::FLOAT32, "y", 1,
+                           sensor_msgs::PointField::FLOAT32, "z", 1, sensor_msgs::PointField::FLOAT32,
+                           "radius", 1, sensor_msgs::PointField::FLOAT32, "vx", 1,
+                           sensor_msgs::PointField::FLOAT32, "vy", 1, sensor_msgs::PointField::FLOAT32, "vz",
+                           1, sensor_msgs::PointField::FLOAT32);
   const std::size_t step = static_cast<std::size_t>(std::max(1, stride));
   std::vector<const core::TerrainPoint*> kept;
   for (std::size_t i = 0; i < points.size(); i += step) {

@@ -46,8 +46,8 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   sim_ = std::make_unique<core::WheelSimulation>(scene, urdf_.geometry);
   ROS_INFO("fedem_sim: wheel '%s' r = %.4f m, b = %.4f m, %s; terrain '%s'; dt = %g s (stable limit %g s)",
            urdf_.geometry.link_name.c_str(), urdf_.geometry.radius_m, urdf_.geometry.width_m,
-           urdf_.geometry.from_mesh ? "mesh" : "cylinder", sim_->terrain().modelName().c_str(), sim_->timeStep(),
-           sim_->stableTimeStep());
+           urdf_.geometry.from_mesh ? "mesh" : "cylinder", sim_->terrain().modelName().c_str(),
+           sim_->timeStep(), sim_->stableTimeStep());
 
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   state_pub_ = nh_.advertise<fedem_terramechanics::WheelState>("wheel_state", 100);
@@ -82,7 +82,8 @@ bool SimNode::applyCommand(const core::RigCommand& c, const char* source) {
     return true;
   } catch (const core::Error& e) {
     ++rejected_commands_;
-    ROS_WARN_THROTTLE(1.0, "fedem_sim: rejected %s: %s; holding the last good command (w = %g rad/s, v = %g m/s)",
+    ROS_WARN_THROTTLE(1.0,
+                      "fedem_sim: rejected %s: %s; holding the last good command (w = %g rad/s, v = %g m/s)",
                       source, e.what(), command_.angular_velocity_rad_s, command_.linear_velocity_m_s);
     return false;
   }
@@ -153,7 +154,8 @@ void SimNode::publishState() {
   // Wheel link orientation in the world: the joint origin turned by the joint angle about its axis.
   const double joint_angle = urdf_.geometry.joint_axis_sign * sim_->state().spin_angle_rad;
   const Eigen::Quaterniond joint_rot(urdf_.joint_origin.linear());
-  const Eigen::Quaterniond link_rot = joint_rot * Eigen::Quaterniond(Eigen::AngleAxisd(joint_angle, urdf_.joint_axis));
+  const Eigen::Quaterniond link_rot =
+      joint_rot * Eigen::Quaterniond(Eigen::AngleAxisd(joint_angle, urdf_.joint_axis));
   wrench_pub_.publish(ros_conv::toWrenchMsg(r, link_rot.toRotationMatrix(), link));
   std_msgs::Float64 sink;
   sink.data = r.sinkage_m;
@@ -295,7 +297,8 @@ int SimNode::run() {
       continue;
     }
     if (cfg.end_time_s > 0.0 && sim_->state().time_s + 0.5 * sim_->timeStep() >= cfg.end_time_s) {
-      ROS_INFO("fedem_sim: reached end_time_s = %g s after %ld steps", cfg.end_time_s, (long)sim_->state().step);
+      ROS_INFO("fedem_sim: reached end_time_s = %g s after %ld steps", cfg.end_time_s,
+               (long)sim_->state().step);
       publishDiagnostics(true);
       return 0;
     }

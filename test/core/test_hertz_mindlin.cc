@@ -80,8 +80,8 @@ TEST(HertzMindlin, ElasticForceIsTheHertzLaw) {
   const ContactLaw law = ContactLaw::make(sand(), sand(), p);
   Eigen::Vector3d shear = Eigen::Vector3d::Zero();
   const double r_eff = 0.003, d = 1e-5;
-  const ContactForce f = evaluateHertzMindlin(law, r_eff, 1e-3, d, Eigen::Vector3d::UnitZ(), Eigen::Vector3d::Zero(),
-                                              shear, 1e-6);
+  const ContactForce f = evaluateHertzMindlin(law, r_eff, 1e-3, d, Eigen::Vector3d::UnitZ(),
+                                              Eigen::Vector3d::Zero(), shear, 1e-6);
   EXPECT_DOUBLE_EQ(f.normal_force_n, 4.0 / 3.0 * law.e_star_pa * std::sqrt(r_eff) * std::pow(d, 1.5));
   EXPECT_DOUBLE_EQ(f.force_on_j.z(), f.normal_force_n);
 }
@@ -111,7 +111,8 @@ TEST(HertzMindlin, StickingSpringIsMindlinStiffness) {
   const double r_eff = 0.003, d = 1e-5, dt = 1e-6;
   ContactForce f;
   for (int i = 0; i < 10; ++i)
-    f = evaluateHertzMindlin(law, r_eff, 1e-3, d, Eigen::Vector3d::UnitZ(), Eigen::Vector3d(1e-3, 0, 0), shear, dt);
+    f = evaluateHertzMindlin(law, r_eff, 1e-3, d, Eigen::Vector3d::UnitZ(), Eigen::Vector3d(1e-3, 0, 0),
+                             shear, dt);
   const double s_t = 8.0 * law.g_star_pa * std::sqrt(r_eff * d);
   EXPECT_FALSE(f.sliding);
   EXPECT_NEAR(f.force_on_j.x(), -s_t * 10 * 1e-3 * dt, 1e-12);
@@ -135,9 +136,10 @@ TEST(HertzMindlin, RateDampingIsMassProportional) {
   const ContactLaw law = ContactLaw::make(sand(), sand(), p);
   Eigen::Vector3d shear = Eigen::Vector3d::Zero();
   const double m = 0.01, v = -0.2, d = 1e-5, r = 0.003;
-  const ContactForce f = evaluateHertzMindlin(law, r, m, d, Eigen::Vector3d::UnitZ(), Eigen::Vector3d(0, 0, v),
-                                              shear, 1e-6);
-  EXPECT_NEAR(f.normal_force_n, 4.0 / 3.0 * law.e_star_pa * std::sqrt(r) * std::pow(d, 1.5) - 40.0 * m * v, 1e-9);
+  const ContactForce f =
+      evaluateHertzMindlin(law, r, m, d, Eigen::Vector3d::UnitZ(), Eigen::Vector3d(0, 0, v), shear, 1e-6);
+  EXPECT_NEAR(f.normal_force_n, 4.0 / 3.0 * law.e_star_pa * std::sqrt(r) * std::pow(d, 1.5) - 40.0 * m * v,
+              1e-9);
 }
 
 TEST(HertzMindlin, NormalForceNeverPulls) {

@@ -36,12 +36,12 @@ TEST(ClosestPoint, Regions) {
 TEST(MeshSurface, TessellatedPlaneCountsEachContactOnce) {
   const MeshSurface big("big", makeRectangleMesh(-10, 10, -10, 10, 0.0, 1, 1), 0);
   const MeshSurface fine("fine", makeRectangleMesh(-1, 1, -1, 1, 0.0, 20, 20), 0);
-  const double r = 0.007, z = 0.0065;  // overlap 0.5 mm
-  const Eigen::Vector3d where[] = {{0.023, 0.047, z},  // face
-                                   {0.05, 0.033, z},   // on an edge x = const
-                                   {0.05, 0.05, z},    // on a vertex
-                                   {0.025, 0.025, z},  // on a diagonal edge
-                                   {0.051, 0.049, z}}; // near a vertex, within r of many triangles
+  const double r = 0.007, z = 0.0065;                   // overlap 0.5 mm
+  const Eigen::Vector3d where[] = {{0.023, 0.047, z},   // face
+                                   {0.05, 0.033, z},    // on an edge x = const
+                                   {0.05, 0.05, z},     // on a vertex
+                                   {0.025, 0.025, z},   // on a diagonal edge
+                                   {0.051, 0.049, z}};  // near a vertex, within r of many triangles
   for (const auto& c : where) {
     int n_big = 0, n_fine = 0;
     const double o_big = totalOverlapZ(big, c, r, &n_big);
@@ -82,7 +82,8 @@ TEST(MeshSurface, ConcaveCornerGivesOneContactPerWall) {
 
 TEST(MeshSurface, MovingSurfaceReportsWorldContactsAndVelocity) {
   MeshSurface s("plate", makeRectangleMesh(-1, 1, -1, 1, 0.0, 2, 2), 0);
-  const Eigen::Isometry3d pose(Eigen::Translation3d(0, 0, 0.5) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+  const Eigen::Isometry3d pose(Eigen::Translation3d(0, 0, 0.5) *
+                               Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
   s.setMotion(pose, Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 0, 2));
   std::vector<SurfaceHit> hits;
   s.findContacts({0.1, 0.1, 0.495}, 0.01, hits);  // the flipped plate faces down

@@ -34,8 +34,8 @@ double meanOver(WheelSimulation& sim, double duration, double WheelReport::*fiel
 }  // namespace
 
 TEST(WheelMetrics, SlipConventions) {
-  EXPECT_DOUBLE_EQ(slipRatio(0.16, 5.0, 0.8 * 0.16 * 5.0), 0.2);   // driven: 1 - v / (r w)
-  EXPECT_DOUBLE_EQ(slipRatio(0.16, 5.0, 0.0), 1.0);                // spinning in place
+  EXPECT_DOUBLE_EQ(slipRatio(0.16, 5.0, 0.8 * 0.16 * 5.0), 0.2);          // driven: 1 - v / (r w)
+  EXPECT_DOUBLE_EQ(slipRatio(0.16, 5.0, 0.0), 1.0);                       // spinning in place
   EXPECT_NEAR(slipRatio(0.16, 5.0, 1.0), 0.16 * 5.0 / 1.0 - 1.0, 1e-15);  // braking: r w / v - 1
   EXPECT_DOUBLE_EQ(slipRatio(0.16, 0.0, 0.0), 0.0);
   EXPECT_DOUBLE_EQ(linearVelocityForSlip(0.16, 5.0, 0.3), 0.7 * 0.8);
@@ -47,7 +47,7 @@ TEST(WheelSimulation, AtRestTheNormalForceEqualsTheLoad) {
   const double p = meanOver(sim, 0.2, &WheelReport::normal_force_n);
   EXPECT_NEAR(p, 1295.0, 0.01 * 1295.0);
   EXPECT_NEAR(sim.report().normal_force_n, 1295.0, 0.01 * 1295.0);  // steady, not just on average
-  EXPECT_GT(sim.report().sinkage_m, 0.0);   // the soft wheel flattens: the rim dips below the surface
+  EXPECT_GT(sim.report().sinkage_m, 0.0);  // the soft wheel flattens: the rim dips below the surface
   EXPECT_LT(sim.report().sinkage_m, 0.01);
   EXPECT_EQ(sim.report().contacts, 5);
 }

@@ -1,7 +1,6 @@
+#include <dirent.h>
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
-
-#include <dirent.h>
 
 #include "fedem_terramechanics/io/scene_yaml.h"
 
@@ -62,7 +61,8 @@ TEST(SceneYaml, AllProblemsAreReportedAtOnceWithPathValueAndRange) {
 
 TEST(SceneYaml, WrongTypesAndNaNAreNamed) {
   try {
-    io::sceneFromYaml(YAML::Load("rig: {vertical_load_n: heavy}\nintegrator: {time_step_s: .nan}\nnode: 3"), "t");
+    io::sceneFromYaml(YAML::Load("rig: {vertical_load_n: heavy}\nintegrator: {time_step_s: .nan}\nnode: 3"),
+                      "t");
     FAIL();
   } catch (const core::ConfigError& e) {
     const std::string m = e.what();

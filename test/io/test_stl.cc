@@ -19,9 +19,10 @@ TEST(Stl, BinaryRoundTripMergesVertices) {
 
 TEST(Stl, Ascii) {
   const std::string p = ::testing::TempDir() + "a.stl";
-  std::ofstream(p) << "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
-                      "endloop\nendfacet\nfacet normal 0 0 1\nouter loop\nvertex 1 0 0\nvertex 1 1 0\nvertex 0 1 0\n"
-                      "endloop\nendfacet\nendsolid t\n";
+  std::ofstream(p)
+      << "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
+         "endloop\nendfacet\nfacet normal 0 0 1\nouter loop\nvertex 1 0 0\nvertex 1 1 0\nvertex 0 1 0\n"
+         "endloop\nendfacet\nendsolid t\n";
   const core::TriangleMesh r = io::readStl(p);
   EXPECT_EQ(r.size(), 2u);
   EXPECT_EQ(r.vertices.size(), 4u);

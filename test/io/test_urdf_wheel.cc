@@ -66,10 +66,13 @@ TEST(UrdfWheel, EveryInvalidFixtureNamesLinkAndProblem) {
   EXPECT_NE(errorOf("wheel_invalid_malformed.urdf").find("malformed URDF"), std::string::npos);
   EXPECT_NE(errorOf("wheel_invalid_no_link.urdf").find("link 'wheel': no such link"), std::string::npos);
   EXPECT_NE(errorOf("wheel_invalid_no_link.urdf").find("tyre"), std::string::npos);  // lists what there is
-  EXPECT_NE(errorOf("wheel_invalid_fixed_joint.urdf").find("must be continuous or revolute"), std::string::npos);
-  EXPECT_NE(errorOf("wheel_invalid_zero_radius.urdf").find("link 'wheel': collision cylinder needs a positive"),
+  EXPECT_NE(errorOf("wheel_invalid_fixed_joint.urdf").find("must be continuous or revolute"),
             std::string::npos);
-  EXPECT_NE(errorOf("wheel_invalid_missing_mesh.urdf").find("collision mesh cannot be read"), std::string::npos);
+  EXPECT_NE(
+      errorOf("wheel_invalid_zero_radius.urdf").find("link 'wheel': collision cylinder needs a positive"),
+      std::string::npos);
+  EXPECT_NE(errorOf("wheel_invalid_missing_mesh.urdf").find("collision mesh cannot be read"),
+            std::string::npos);
   EXPECT_NE(errorOf("wheel_invalid_missing_mesh.urdf").find("no_such_wheel.stl"), std::string::npos);
   EXPECT_NE(errorOf("wheel_invalid_no_inertial.urdf").find("no <inertial>"), std::string::npos);
   EXPECT_NE(errorOf("wheel_invalid_axis.urdf").find("axle along y"), std::string::npos);
@@ -86,7 +89,8 @@ TEST(UrdfWheel, MeshWheelWithScaleAndFileUri) {
   const std::string cyl = "<geometry><cylinder radius=\"0.1\" length=\"0.05\"/></geometry>";
   const auto at = xml.find(cyl);
   ASSERT_NE(at, std::string::npos);
-  xml.replace(at, cyl.size(), "<geometry><mesh filename=\"file://" + stl + "\" scale=\"0.001 0.001 0.001\"/></geometry>");
+  xml.replace(at, cyl.size(),
+              "<geometry><mesh filename=\"file://" + stl + "\" scale=\"0.001 0.001 0.001\"/></geometry>");
   // The fixture's collision origin turns z into y; the STL's axle is already y, so drop the rotation.
   xml.replace(xml.find("<origin rpy=\"1.5707963267948966 0 0\"/>\n      <geometry><mesh"), 38, "");
   const io::UrdfWheel w = io::wheelFromUrdf(xml, {}, resolver());
@@ -97,7 +101,8 @@ TEST(UrdfWheel, MeshWheelWithScaleAndFileUri) {
 }
 
 TEST(UrdfWheel, PackageUriNeedsAKnownPackage) {
-  EXPECT_EQ(io::resolveMeshPath("package://fedem_terramechanics/urdf/x.stl", resolver()), kSrc + "/urdf/x.stl");
+  EXPECT_EQ(io::resolveMeshPath("package://fedem_terramechanics/urdf/x.stl", resolver()),
+            kSrc + "/urdf/x.stl");
   EXPECT_THROW(io::resolveMeshPath("package://unknown_pkg/x.stl", resolver()), core::Error);
   EXPECT_THROW(io::resolveMeshPath("http://example/x.stl", resolver()), core::Error);
 }

@@ -65,9 +65,10 @@ struct ContactForce {
 /// @param v_rel          v_j - v_i at the contact point [m/s]
 /// @param shear_m        tangential spring xi_t [m], per-contact history, updated in place
 /// @param dt_s           time step [s]
-inline ContactForce evaluateHertzMindlin(const ContactLaw& law, double r_eff_m, double m_eff_kg, double overlap_m,
-                                         const Eigen::Vector3d& normal, const Eigen::Vector3d& v_rel,
-                                         Eigen::Vector3d& shear_m, double dt_s) {
+inline ContactForce evaluateHertzMindlin(const ContactLaw& law, double r_eff_m, double m_eff_kg,
+                                         double overlap_m, const Eigen::Vector3d& normal,
+                                         const Eigen::Vector3d& v_rel, Eigen::Vector3d& shear_m,
+                                         double dt_s) {
   ContactForce out;
   const double sqrt_rd = std::sqrt(r_eff_m * overlap_m);
   const double s_n = 2.0 * law.e_star_pa * sqrt_rd;

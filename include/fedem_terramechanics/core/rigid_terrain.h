@@ -17,8 +17,8 @@ namespace core {
 class RigidTerrain : public Terrain {
  public:
   /// @param probe_mass_kg  effective mass m* of each probe contact (the wheel's vertical mass / probes)
-  RigidTerrain(const RigidTerrainConfig& config, const WheelGeometry& wheel, const WheelContactConfig& contact,
-               double probe_mass_kg);
+  RigidTerrain(const RigidTerrainConfig& config, const WheelGeometry& wheel,
+               const WheelContactConfig& contact, double probe_mass_kg);
 
   std::string modelName() const override { return "rigid"; }
   TerrainForces step(const WheelKinematics& wheel, double dt_s) override;

@@ -32,33 +32,33 @@ struct NodeConfig {
   double control_period_s = 0.01;            ///< lock-step period [s]
   double max_angular_velocity_rad_s = 50.0;  ///< commands beyond are rejected
   double max_linear_velocity_m_s = 5.0;
-  double end_time_s = 0.0;                   ///< 0: run until shut down; else stop (exit 0) at this sim time
+  double end_time_s = 0.0;  ///< 0: run until shut down; else stop (exit 0) at this sim time
   std::string state_file = "fedem_state.bin";  ///< where save_state (and a diverged run) writes
-  bool exit_on_divergence = true;            ///< diverged: save the last good state and exit non-zero
+  bool exit_on_divergence = true;              ///< diverged: save the last good state and exit non-zero
 };
 
 struct RigConfig {
   RigMode mode = RigMode::kSlip;
-  double vertical_load_n = 1295.0;      ///< wheel weight plus external load (the seed's 1295 N) [N]
-  double vertical_mass_kg = 0.0;        ///< mass moving vertically; 0 means load / g (dead weight) [kg]
-  double carriage_mass_kg = 0.0;        ///< mass moving horizontally in free mode; 0 means vertical mass [kg]
-  double towing_load_n = 0.0;           ///< free mode: constant force opposing travel (+x) [N]
-  double initial_x_m = 0.0;             ///< start of the wheel centre along the track [m]
-  double initial_clearance_m = 0.005;   ///< gap between rim and terrain at start [m]
-  double approach_speed_m_s = 0.05;     ///< lowering speed until first contact [m/s]
-  double load_ramp_time_s = 0.2;        ///< load rises linearly from 0 to its value over this [s]
-  double settle_time_s = 0.3;           ///< hold after the ramp before commands are applied [s]
+  double vertical_load_n = 1295.0;     ///< wheel weight plus external load (the seed's 1295 N) [N]
+  double vertical_mass_kg = 0.0;       ///< mass moving vertically; 0 means load / g (dead weight) [kg]
+  double carriage_mass_kg = 0.0;       ///< mass moving horizontally in free mode; 0 means vertical mass [kg]
+  double towing_load_n = 0.0;          ///< free mode: constant force opposing travel (+x) [N]
+  double initial_x_m = 0.0;            ///< start of the wheel centre along the track [m]
+  double initial_clearance_m = 0.005;  ///< gap between rim and terrain at start [m]
+  double approach_speed_m_s = 0.05;    ///< lowering speed until first contact [m/s]
+  double load_ramp_time_s = 0.2;       ///< load rises linearly from 0 to its value over this [s]
+  double settle_time_s = 0.3;          ///< hold after the ramp before commands are applied [s]
   double settle_damping_rate_per_s = 30.0;  ///< extra vertical damping while settling [1/s]
 };
 
 struct RigidTerrainConfig {
   double x_start_m = -0.5;  ///< hard-terrain strip extent along x [m]
-  double length_m = 3.0;
-  double width_m = 0.48;    ///< across y, centred on y = 0 [m]
+  double length_m = 6.0;
+  double width_m = 0.48;  ///< across y, centred on y = 0 [m]
   double surface_z_m = 0.0;
-  int cells_x = 60;         ///< the strip is cells_x * cells_y * 2 triangles
+  int cells_x = 120;  ///< the strip is cells_x * cells_y * 2 triangles
   int cells_y = 4;
-  Material material;        ///< seed Table 1 hard terrain: 75 GPa, 0.3, 2400
+  Material material;  ///< seed Table 1 hard terrain: 75 GPa, 0.3, 2400
 };
 
 struct TerrainConfig {
@@ -82,8 +82,8 @@ struct IntegratorConfig {
 };
 
 struct GuardConfig {
-  double max_speed_m_s = 20.0;            ///< any body faster than this stops the run [m/s]
-  double max_overlap_fraction = 0.25;     ///< contact overlap / radius beyond this stops the run [-]
+  double max_speed_m_s = 20.0;         ///< any body faster than this stops the run [m/s]
+  double max_overlap_fraction = 0.25;  ///< contact overlap / radius beyond this stops the run [-]
 };
 
 struct SceneConfig {

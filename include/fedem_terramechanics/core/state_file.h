@@ -60,7 +60,8 @@ void writeStateFile(const std::string& path, const std::vector<char>& payload);
 std::vector<char> readStateFile(const std::string& path);
 
 /// The rig part of a simulation state, with a fingerprint of the scene that made it.
-void saveSimulationState(const std::string& path, const WheelSimulation& sim, const std::string& scene_fingerprint);
+void saveSimulationState(const std::string& path, const WheelSimulation& sim,
+                         const std::string& scene_fingerprint);
 /// Restores the rig state; refuses a file made from another scene (fingerprints differ).
 void loadSimulationState(const std::string& path, WheelSimulation& sim, const std::string& scene_fingerprint);
 

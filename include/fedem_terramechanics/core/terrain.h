@@ -19,10 +19,10 @@ struct WheelKinematics {
 
 /// What the terrain does to the wheel over one step, world frame.
 struct TerrainForces {
-  Eigen::Vector3d force_n = Eigen::Vector3d::Zero();     ///< total force on the wheel [N]
-  Eigen::Vector3d torque_nm = Eigen::Vector3d::Zero();   ///< about the wheel centre [N m]
-  double gross_traction_n = 0.0;  ///< G = sum of positive contact F_x [N]
-  double resistance_n = 0.0;      ///< R = sum of negative contact F_x [N] (<= 0)
+  Eigen::Vector3d force_n = Eigen::Vector3d::Zero();    ///< total force on the wheel [N]
+  Eigen::Vector3d torque_nm = Eigen::Vector3d::Zero();  ///< about the wheel centre [N m]
+  double gross_traction_n = 0.0;                        ///< G = sum of positive contact F_x [N]
+  double resistance_n = 0.0;                            ///< R = sum of negative contact F_x [N] (<= 0)
   int contacts = 0;
   double max_overlap_fraction = 0.0;  ///< largest overlap / radius among the wheel's contacts [-]
 };

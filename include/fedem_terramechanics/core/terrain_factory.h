@@ -11,7 +11,8 @@ namespace fedem_terramechanics {
 namespace core {
 
 /// Builds scene.terrain.model; an unknown name throws Error listing the valid ones.
-std::unique_ptr<Terrain> makeTerrain(const SceneConfig& scene, const WheelGeometry& wheel, double vertical_mass_kg);
+std::unique_ptr<Terrain> makeTerrain(const SceneConfig& scene, const WheelGeometry& wheel,
+                                     double vertical_mass_kg);
 
 }  // namespace core
 }  // namespace fedem_terramechanics

@@ -11,7 +11,7 @@ namespace fedem_terramechanics {
 namespace core {
 
 struct TriangleMesh {
-  std::vector<Eigen::Vector3d> vertices;     ///< [m], in the mesh's own frame
+  std::vector<Eigen::Vector3d> vertices;      ///< [m], in the mesh's own frame
   std::vector<std::array<int, 3>> triangles;  ///< vertex indices, counter-clockwise seen from outside
 
   std::size_t size() const { return triangles.size(); }

@@ -44,16 +44,16 @@ struct WheelReport {
   RigPhase phase = RigPhase::kLowering;
   double slip = 0.0;
   double omega_rad_s = 0.0, v_m_s = 0.0;
-  double drawbar_pull_n = 0.0;      ///< N = G - |R| [N]
-  double gross_traction_n = 0.0;    ///< G [N]
-  double resistance_n = 0.0;        ///< R (<= 0) [N]
-  double normal_force_n = 0.0;      ///< P = sum F_z [N]
-  double driving_torque_nm = 0.0;   ///< torque the motor applies about +y = -(terrain torque about +y) [N m]
-  double sinkage_m = 0.0;           ///< surface height under the centre - lowest rim point [m]
+  double drawbar_pull_n = 0.0;     ///< N = G - |R| [N]
+  double gross_traction_n = 0.0;   ///< G [N]
+  double resistance_n = 0.0;       ///< R (<= 0) [N]
+  double normal_force_n = 0.0;     ///< P = sum F_z [N]
+  double driving_torque_nm = 0.0;  ///< torque the motor applies about +y = -(terrain torque about +y) [N m]
+  double sinkage_m = 0.0;          ///< surface height under the centre - lowest rim point [m]
   int contacts = 0;
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d force_n = Eigen::Vector3d::Zero();   ///< terrain force on the wheel, world [N]
-  Eigen::Vector3d torque_nm = Eigen::Vector3d::Zero(); ///< terrain torque about the centre, world [N m]
+  Eigen::Vector3d force_n = Eigen::Vector3d::Zero();    ///< terrain force on the wheel, world [N]
+  Eigen::Vector3d torque_nm = Eigen::Vector3d::Zero();  ///< terrain torque about the centre, world [N m]
 };
 
 class WheelSimulation {

@@ -24,7 +24,7 @@ struct UrdfWheelOptions {
 /// The wheel and where it hangs: what the node needs for tf and JointState.
 struct UrdfWheel {
   core::WheelGeometry geometry;
-  std::string parent_link;       ///< the carriage link the wheel joint hangs from
+  std::string parent_link;  ///< the carriage link the wheel joint hangs from
   std::string joint_name;
   Eigen::Isometry3d joint_origin = Eigen::Isometry3d::Identity();  ///< wheel link in the parent at angle 0
   Eigen::Vector3d joint_axis = Eigen::Vector3d::UnitY();           ///< in the wheel link frame, unit
@@ -35,7 +35,7 @@ struct UrdfWheel {
 /// the wheel link, no collision geometry, a geometry without size, an unreadable mesh, a missing or
 /// non-positive <inertial>, a cylinder axis that is not the joint axis.
 UrdfWheel wheelFromUrdf(const std::string& urdf_xml, const UrdfWheelOptions& options,
-                                  const PackageResolver& resolve_package = nullptr);
+                        const PackageResolver& resolve_package = nullptr);
 
 /// Resolves package://, file:// and plain paths to a file path; throws core::Error when it cannot.
 std::string resolveMeshPath(const std::string& uri, const PackageResolver& resolve_package);
