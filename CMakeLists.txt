@@ -37,7 +37,10 @@ add_library(fedem_core
   src/core/scene_config.cc
   src/core/terrain_factory.cc
   src/core/wheel_simulation.cc
-  src/core/state_file.cc)
+  src/core/state_file.cc
+  src/core/particles.cc
+  src/core/neighbor_list.cc
+  src/core/dem_system.cc)
 target_include_directories(fedem_core PUBLIC include)
 target_link_libraries(fedem_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 
@@ -77,7 +80,8 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_hertz_mindlin.cc
     test/core/test_mesh_contact.cc
     test/core/test_wheel_simulation.cc
-    test/core/test_state_file.cc)
+    test/core/test_state_file.cc
+    test/core/test_dem.cc)
   target_link_libraries(test_core fedem_core gtest_main)
 
   catkin_add_gtest(test_io

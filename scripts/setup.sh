@@ -21,13 +21,19 @@ if ((${#missing[@]})); then
     { tail -30 "$FEDEM_ROOT/.apt-install.log"; exit 1; }
 fi
 
-if [[ ! -f $FEDEM_BUILD/CMakeCache.txt ]]; then
+# catkin caches the configure-time environment for ctest (catkin_generated/setup_cached.sh): the
+# devel space's Python path must be in it, or rostests cannot import this package's messages.
+export PYTHONPATH=$FEDEM_BUILD/devel/lib/python3/dist-packages${PYTHONPATH:+:$PYTHONPATH}
+if [[ ! -f $FEDEM_BUILD/CMakeCache.txt ]] || ! grep -q "devel/lib/python3/dist-packages" \
+    "$FEDEM_BUILD/catkin_generated/setup_cached.sh" 2>/dev/null; then
   cmake -S "$FEDEM_ROOT" -B "$FEDEM_BUILD" -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 \
     -DCATKIN_ENABLE_TESTING=ON > "$FEDEM_BUILD.configure.log" 2>&1 || { cat "$FEDEM_BUILD.configure.log"; exit 1; }
 fi
-cmake --build "$FEDEM_BUILD" -j"$(nproc)" --target all tests -- --no-print-directory 2>&1 |
-  grep -vE '^\[ *[0-9]+%\] (Built target|Generating|Building|Linking)|^-- |^Scanning' || true
-test "${PIPESTATUS[0]}" = 0 || { echo "setup: build failed" >&2; exit 1; }
+build_status=0
+cmake --build "$FEDEM_BUILD" -j"$(nproc)" --target all tests -- --no-print-directory > "$FEDEM_BUILD.build.log" 2>&1 ||
+  build_status=$?
+grep -vE '^\[ *[0-9]+%\] (Built target|Generating|Building|Linking)|^-- |^Scanning|^Consolidate' "$FEDEM_BUILD.build.log" || true
+[[ $build_status == 0 ]] || { echo "setup: build failed (see $FEDEM_BUILD.build.log)" >&2; exit 1; }
 
 set +u
 # shellcheck disable=SC1091

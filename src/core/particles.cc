@@ -1,0 +1,29 @@
+#include "fedem_terramechanics/core/particles.h"
+
+#include <cmath>
+
+namespace fedem_terramechanics {
+namespace core {
+
+void Particles::add(const Eigen::Vector3d& p, double r, double density) {
+  const double m = density * 4.0 / 3.0 * M_PI * r * r * r;
+  id.push_back(static_cast<std::uint32_t>(position.size()));
+  position.push_back(p);
+  velocity.push_back(Eigen::Vector3d::Zero());
+  angular_velocity.push_back(Eigen::Vector3d::Zero());
+  force.push_back(Eigen::Vector3d::Zero());
+  torque.push_back(Eigen::Vector3d::Zero());
+  radius.push_back(r);
+  mass.push_back(m);
+  inertia.push_back(0.4 * m * r * r);
+}
+
+double Particles::kineticEnergy() const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < size(); ++i)
+    e += 0.5 * mass[i] * velocity[i].squaredNorm() + 0.5 * inertia[i] * angular_velocity[i].squaredNorm();
+  return e;
+}
+
+}  // namespace core
+}  // namespace fedem_terramechanics
