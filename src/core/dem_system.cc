@@ -1,14 +1,61 @@
 #include "fedem_terramechanics/core/dem_system.h"
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <tuple>
 
 namespace fedem_terramechanics {
 namespace core {
+namespace {
+
+double seconds(std::chrono::steady_clock::time_point a) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+}
+
+// What one x-slab of particles did to the surfaces (summed in slab order: deterministic).
+struct SurfaceTally {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
+  double gross = 0.0, resistance = 0.0, power = 0.0;
+  int contacts = 0;
+};
+
+}  // namespace
+
+void DemConfig::validate(const std::string& path, ValidationReport& r) const {
+  particle_material.validate(path + ".particle_material", r);
+  particle_contact.validate(path + ".particle_contact", r);
+  r.require(gravity_m_s2.allFinite() && gravity_m_s2.norm() < 1e3, path + ".gravity_m_s2",
+            gravity_m_s2.norm(), "|g| < 1e3");
+  r.require(std::isfinite(time_step_s) && time_step_s > 0.0 && time_step_s < 1.0, path + ".time_step_s",
+            time_step_s, "(0, 1)");
+  r.require(std::isfinite(skin_m) && skin_m > 0.0 && skin_m < 1.0, path + ".skin_m", skin_m, "(0, 1)");
+  r.require(domain_lo.allFinite() && domain_hi.allFinite() && (domain_hi.array() > domain_lo.array()).all(),
+            path + ".domain", "lo/hi", "hi > lo, finite");
+  r.require(rayleigh_fraction > 0.0 && rayleigh_fraction <= 10.0, path + ".rayleigh_fraction",
+            rayleigh_fraction, "(0, 10]");
+  r.require(steps_per_collision >= 1 && steps_per_collision <= 10000, path + ".steps_per_collision",
+            steps_per_collision, "[1, 10000]");
+  r.require(impact_speed_m_s > 0.0 && impact_speed_m_s < 1e4, path + ".impact_speed_m_s", impact_speed_m_s,
+            "(0, 1e4)");
+  r.require(guards.max_speed_m_s > 0.0, path + ".guards.max_speed_m_s", guards.max_speed_m_s, "(0, inf)");
+  r.require(guards.max_overlap_fraction > 0.0 && guards.max_overlap_fraction <= 1.0,
+            path + ".guards.max_overlap_fraction", guards.max_overlap_fraction, "(0, 1]");
+  r.require(guards.max_energy_gain_fraction > 0.0, path + ".guards.max_energy_gain_fraction",
+            guards.max_energy_gain_fraction, "(0, inf)");
+  r.require(guards.checkpoint_interval_steps >= 1, path + ".guards.checkpoint_interval_steps",
+            guards.checkpoint_interval_steps, "[1, inf)");
+}
 
 DemSystem::DemSystem(const DemConfig& c)
     : config_(c),
-      particle_law_(ContactLaw::make(c.particle_material, c.particle_material, c.particle_contact)),
-      neighbors_(c.skin_m) {}
+      particle_law_(ContactLaw::make(c.particle_material, c.particle_material, c.particle_contact)) {
+  ValidationReport r;
+  c.validate("dem", r);
+  r.throwIfAny();
+  state_.neighbors = NeighborList(c.skin_m);
+}
 
 int DemSystem::addSurface(std::shared_ptr<MeshSurface> s, const Material& m, const ContactPairParams& c,
                           const Eigen::Vector3d& ref) {
@@ -20,122 +67,350 @@ int DemSystem::addSurface(std::shared_ptr<MeshSurface> s, const Material& m, con
   return int(surfaces_.size()) - 1;
 }
 
-void DemSystem::rebuildNeighbors() {
-  // Keep the springs of pairs that stay in the list (particles are not reordered: index = identity).
-  const NeighborList old = neighbors_;
-  const std::vector<Eigen::Vector3d> old_shear = pair_shear_;
-  neighbors_.build(particles_);
-  pair_shear_.assign(neighbors_.pairCount(), Eigen::Vector3d::Zero());
-  if (old_shear.empty()) return;
-  for (std::size_t i = 0; i < particles_.size(); ++i) {
-    int ko = old.begin(i);
-    const int ko_end = old.begin(i + 1);
-    for (int k = neighbors_.begin(i); k < neighbors_.begin(i + 1); ++k) {
-      const int j = neighbors_.neighbor(k);
-      while (ko < ko_end && old.neighbor(ko) < j) ++ko;  // both lists are sorted by j
-      if (ko < ko_end && old.neighbor(ko) == j) pair_shear_[k] = old_shear[ko];
+DemTimeScales DemSystem::timeScales() const {
+  DemTimeScales t;
+  const Particles& p = state_.particles;
+  if (p.size() == 0) return t;
+  const double r = *std::min_element(p.radius.begin(), p.radius.end());
+  const Material& m = config_.particle_material;
+  t.rayleigh_s =
+      M_PI * r * std::sqrt(m.density_kg_m3 / m.shearModulus()) / (0.1631 * m.poisson_ratio + 0.8766);
+  const double mass = m.density_kg_m3 * 4.0 / 3.0 * M_PI * r * r * r;
+  const double m_eff = 0.5 * mass, r_eff = 0.5 * r, e_star = particle_law_.e_star_pa;
+  t.hertz_s = 2.87 * std::pow(m_eff * m_eff / (r_eff * e_star * e_star * config_.impact_speed_m_s), 0.2);
+  t.max_time_step_s =
+      std::min(config_.rayleigh_fraction * t.rayleigh_s, t.hertz_s / config_.steps_per_collision);
+  return t;
+}
+
+void DemSystem::prepare() {
+  const Particles& p = state_.particles;
+  ValidationReport r;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!(p.radius[i] > 0.0) || !std::isfinite(p.radius[i])) {
+      r.add("particle " + std::to_string(p.id[i]) + ": radius " + std::to_string(p.radius[i]) +
+            " is not positive");
+    } else if (!p.position[i].allFinite() || !p.velocity[i].allFinite() ||
+               !p.angular_velocity[i].allFinite()) {
+      r.add("particle " + std::to_string(p.id[i]) + ": non-finite position or velocity");
+    } else if ((p.position[i].array() < config_.domain_lo.array()).any() ||
+               (p.position[i].array() > config_.domain_hi.array()).any()) {
+      std::ostringstream s;
+      s << "particle " << p.id[i] << " at (" << p.position[i].transpose() << ") is outside the domain";
+      r.add(s.str());
     }
+    if (r.problems().size() > 20) break;
   }
+  r.throwIfAny();
+  const DemTimeScales t = timeScales();
+  if (config_.time_step_s > t.max_time_step_s && !config_.allow_unstable_time_step) {
+    std::ostringstream s;
+    s << "dem time step " << config_.time_step_s << " s exceeds the stability limit: Rayleigh time "
+      << t.rayleigh_s << " s (x " << config_.rayleigh_fraction << "), Hertz collision time " << t.hertz_s
+      << " s at " << config_.impact_speed_m_s << " m/s (/ " << config_.steps_per_collision
+      << " steps); largest allowed step " << t.max_time_step_s
+      << " s. A softer modulus or a smaller step is the cure; allow_unstable_time_step "
+      << "overrides the check";
+    throw ConfigError({s.str()});
+  }
+  if (state_.surface_history.size() != p.size()) state_.surface_history.resize(p.size());
+  if (state_.step == 0 && state_.energy_in_j == 0.0) state_.energy_in_j = p.kineticEnergy();
+  prepared_ = true;
+  forces_valid_ = false;
+  checkpoint_ = state_;
+}
+
+void DemSystem::setState(DemState s) {
+  state_ = std::move(s);
+  prepared_ = false;
+  forces_valid_ = false;
+}
+
+void DemSystem::rebuildNeighbors() {
+  DemState& s = state_;
+  Particles& p = s.particles;
+  const std::size_t n = p.size();
+  // Springs of the old list, keyed by particle identity (stable under re-sorting).
+  std::vector<std::tuple<std::uint32_t, std::uint32_t, Eigen::Vector3d>> springs;
+  if (!s.pair_shear.empty()) {
+    for (std::size_t i = 0; i < n; ++i)
+      for (int k = s.neighbors.begin(i); k < s.neighbors.begin(i + 1); ++k)
+        if (s.pair_shear[k].squaredNorm() > 0.0)
+          springs.emplace_back(p.id[i], p.id[s.neighbors.neighbor(k)], s.pair_shear[k]);
+  }
+  // Re-sort in cell order, then build the new list on the sorted particles, on a grid over the
+  // particles' bounds (within the domain: a stray particle must not blow the grid up).
+  Eigen::Vector3d lo = config_.domain_hi, hi = config_.domain_lo;
+  for (const auto& x : p.position) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  lo = lo.cwiseMax(config_.domain_lo);
+  hi = hi.cwiseMin(config_.domain_hi).cwiseMax(lo);
+  const std::vector<int> order = s.neighbors.cellOrder(p, lo, hi);
+  p.permute(order);
+  s.surface_history.permute(order);
+  s.neighbors.build(p, lo, hi);
+  s.pair_shear.assign(s.neighbors.pairCount(), Eigen::Vector3d::Zero());
+  if (springs.empty()) return;
+  std::uint32_t max_id = 0;
+  for (auto id : p.id) max_id = std::max(max_id, id);
+  std::vector<int> index_of(std::size_t(max_id) + 1, -1);
+  for (std::size_t i = 0; i < n; ++i) index_of[p.id[i]] = int(i);
+  // The spring is that of j relative to i: it changes sign when the pair's order flips.
+  std::vector<std::tuple<int, int, Eigen::Vector3d>> keyed;
+  keyed.reserve(springs.size());
+  for (auto& [a, b, shear] : springs) {
+    const int ia = index_of[a], ib = index_of[b];
+    if (ia < ib)
+      keyed.emplace_back(ia, ib, shear);
+    else
+      keyed.emplace_back(ib, ia, -shear);
+  }
+  std::sort(keyed.begin(), keyed.end(), [](const auto& x, const auto& y) {
+    return std::tie(std::get<0>(x), std::get<1>(x)) < std::tie(std::get<0>(y), std::get<1>(y));
+  });
+  std::size_t q = 0;
+  for (std::size_t i = 0; i < n && q < keyed.size(); ++i)
+    for (int k = s.neighbors.begin(i); k < s.neighbors.begin(i + 1) && q < keyed.size(); ++k) {
+      const int j = s.neighbors.neighbor(k);
+      while (q < keyed.size() && std::tie(std::get<0>(keyed[q]), std::get<1>(keyed[q])) < std::tie(i, j)) ++q;
+      if (q < keyed.size() && std::get<0>(keyed[q]) == int(i) && std::get<1>(keyed[q]) == j)
+        s.pair_shear[k] = std::get<2>(keyed[q]);
+    }
 }
 
 void DemSystem::computeForces() {
-  Particles& p = particles_;
+  DemState& st = state_;
+  Particles& p = st.particles;
   const std::size_t n = p.size();
-  if (surface_history_.size() != n) surface_history_.resize(n);
-  if (neighbors_.needsRebuild(p)) rebuildNeighbors();
+  auto t0 = std::chrono::steady_clock::now();
+  if (st.neighbors.needsRebuild(p)) rebuildNeighbors();
+  timings_.neighbor_s += seconds(t0);
+  t0 = std::chrono::steady_clock::now();
+  const double dt = config_.time_step_s;
+  const Eigen::Vector3d g = config_.gravity_m_s2;
+#pragma omp parallel for schedule(static) if (n > 4096)
   for (std::size_t i = 0; i < n; ++i) {
-    p.force[i] = p.mass[i] * config_.gravity_m_s2;
+    p.force[i] = p.mass[i] * g;
     p.torque[i].setZero();
   }
-  const double dt = config_.time_step_s;
-  pair_contacts_ = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int k = neighbors_.begin(i); k < neighbors_.begin(i + 1); ++k) {
-      const int j = neighbors_.neighbor(k);
-      const Eigen::Vector3d d = p.position[j] - p.position[i];
-      const double dist2 = d.squaredNorm(), reach = p.radius[i] + p.radius[j];
-      if (dist2 >= reach * reach) {
-        pair_shear_[k].setZero();  // the contact opened
-        continue;
-      }
-      const double dist = std::sqrt(dist2);
-      const Eigen::Vector3d nrm = d / dist;
-      const double overlap = reach - dist;
-      const Eigen::Vector3d ri = (p.radius[i] - 0.5 * overlap) * nrm,
-                            rj = -(p.radius[j] - 0.5 * overlap) * nrm;
-      const Eigen::Vector3d v_rel = (p.velocity[j] + p.angular_velocity[j].cross(rj)) -
-                                    (p.velocity[i] + p.angular_velocity[i].cross(ri));
-      const double r_eff = p.radius[i] * p.radius[j] / reach;
-      const double m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
-      const ContactForce f =
-          evaluateHertzMindlin(particle_law_, r_eff, m_eff, overlap, nrm, v_rel, pair_shear_[k], dt);
-      p.force[j] += f.force_on_j;
-      p.force[i] -= f.force_on_j;
-      p.torque[j] += rj.cross(f.force_on_j);
-      p.torque[i] -= ri.cross(f.force_on_j);
-      const Eigen::Vector3d mr =
-          rollingResistanceTorque(particle_law_.rolling_friction, r_eff, f.normal_force_n,
-                                  p.angular_velocity[i] - p.angular_velocity[j]);
-      p.torque[i] += mr;
-      p.torque[j] -= mr;
-      ++pair_contacts_;
-    }
-  }
-  for (auto& s : surfaces_) {
-    s.force_n.setZero();
-    s.torque_nm.setZero();
-    s.gross_traction_n = s.resistance_n = 0.0;
-    s.contacts = 0;
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    current_.clear();
-    for (int si = 0; si < int(surfaces_.size()); ++si) {
-      DemSurface& s = surfaces_[si];
-      hits_.clear();
-      s.surface->findContacts(p.position[i], p.radius[i], hits_);
-      for (const auto& h : hits_) {
-        // Surface = body i (a sphere of infinite radius), particle = body j.
-        const Eigen::Vector3d rj = h.point - p.position[i];
-        const Eigen::Vector3d v_rel =
-            p.velocity[i] + p.angular_velocity[i].cross(rj) - s.surface->velocityAt(h.point);
-        Eigen::Vector3d shear = surface_history_.recall(i, si, h.point, 0.5 * p.radius[i]);
-        const ContactForce f =
-            evaluateHertzMindlin(s.law, p.radius[i], p.mass[i], h.overlap_m, h.normal, v_rel, shear, dt);
-        current_.push_back({h.point, shear, si});
-        p.force[i] += f.force_on_j;
-        p.torque[i] += rj.cross(f.force_on_j);
-        const Eigen::Vector3d mr = rollingResistanceTorque(s.law.rolling_friction, p.radius[i],
-                                                           f.normal_force_n, -p.angular_velocity[i]);
-        p.torque[i] -= mr;
-        s.force_n -= f.force_on_j;
-        s.torque_nm -= (h.point - s.reference_point).cross(f.force_on_j);
-        if (-f.force_on_j.x() > 0.0)
-          s.gross_traction_n -= f.force_on_j.x();
-        else
-          s.resistance_n -= f.force_on_j.x();
-        ++s.contacts;
+  const NeighborList& nl = st.neighbors;
+  const int slabs = nl.slabCount();
+  int contacts = 0;
+  double max_overlap = 0.0, elastic = 0.0;
+  // The first evaluation after prepare() counts the elastic energy stored in initial overlaps: it
+  // is energy put into the system, like the initial motion.
+  const bool measure_elastic = state_.step == 0 && !forces_valid_;
+  const ContactLaw& law = particle_law_;
+  for (int parity = 0; parity < 2; ++parity) {
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : contacts, elastic) reduction(max : max_overlap) if (n > 4096)
+    for (int s = parity; s < slabs; s += 2) {
+      for (int i = nl.slabBegin(s); i < nl.slabBegin(s + 1); ++i) {
+        for (int k = nl.begin(i); k < nl.begin(i + 1); ++k) {
+          const int j = nl.neighbor(k);
+          const Eigen::Vector3d d = p.position[j] - p.position[i];
+          const double dist2 = d.squaredNorm(), reach = p.radius[i] + p.radius[j];
+          if (dist2 >= reach * reach) {
+            st.pair_shear[k].setZero();  // the contact opened
+            continue;
+          }
+          const double dist = std::sqrt(dist2);
+          const Eigen::Vector3d nrm = d / dist;
+          const double overlap = reach - dist;
+          const Eigen::Vector3d ri = (p.radius[i] - 0.5 * overlap) * nrm,
+                                rj = -(p.radius[j] - 0.5 * overlap) * nrm;
+          const Eigen::Vector3d v_rel = (p.velocity[j] + p.angular_velocity[j].cross(rj)) -
+                                        (p.velocity[i] + p.angular_velocity[i].cross(ri));
+          const double r_eff = p.radius[i] * p.radius[j] / reach;
+          const double m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+          const ContactForce f =
+              evaluateHertzMindlin(law, r_eff, m_eff, overlap, nrm, v_rel, st.pair_shear[k], dt);
+          p.force[j] += f.force_on_j;
+          p.force[i] -= f.force_on_j;
+          p.torque[j] += rj.cross(f.force_on_j);
+          p.torque[i] -= ri.cross(f.force_on_j);
+          if (law.rolling_friction > 0.0) {
+            const Eigen::Vector3d mr = rollingResistanceTorque(law.rolling_friction, r_eff, f.normal_force_n,
+                                                               p.angular_velocity[i] - p.angular_velocity[j]);
+            p.torque[i] += mr;
+            p.torque[j] -= mr;
+          }
+          ++contacts;
+          max_overlap = std::max(max_overlap, overlap / std::min(p.radius[i], p.radius[j]));
+          if (measure_elastic)
+            elastic += 8.0 / 15.0 * law.e_star_pa * std::sqrt(r_eff) * std::pow(overlap, 2.5);
+        }
       }
     }
-    surface_history_.store(i, current_);
   }
+  timings_.pair_s += seconds(t0);
+  t0 = std::chrono::steady_clock::now();
+  // Surfaces: each particle only writes itself; the surfaces' sums are kept per slab, added in order.
+  const int n_surf = int(surfaces_.size());
+  std::vector<SurfaceTally> tally(std::size_t(std::max(slabs, 1)) * std::max(n_surf, 1));
+  if (n_surf > 0) {
+#pragma omp parallel for schedule(dynamic, 1) reduction(max : max_overlap) reduction(+ : elastic) if (n > 4096)
+    for (int s = 0; s < slabs; ++s) {
+      std::vector<SurfaceHit> hits;
+      std::vector<SurfaceContactState> current;
+      for (int i = nl.slabBegin(s); i < nl.slabBegin(s + 1); ++i) {
+        current.clear();
+        for (int si = 0; si < n_surf; ++si) {
+          const DemSurface& surf = surfaces_[si];
+          hits.clear();
+          surf.surface->findContacts(p.position[i], p.radius[i], hits);
+          for (const auto& h : hits) {
+            // Surface = body i of the law (a sphere of infinite radius), particle = body j.
+            const Eigen::Vector3d rj = h.point - p.position[i];
+            const Eigen::Vector3d v_surf = surf.surface->velocityAt(h.point);
+            const Eigen::Vector3d v_rel = p.velocity[i] + p.angular_velocity[i].cross(rj) - v_surf;
+            Eigen::Vector3d shear = st.surface_history.recall(i, si, h.point, 0.5 * p.radius[i]);
+            const ContactForce f = evaluateHertzMindlin(surf.law, p.radius[i], p.mass[i], h.overlap_m,
+                                                        h.normal, v_rel, shear, dt);
+            current.push_back({h.point, shear, si});
+            p.force[i] += f.force_on_j;
+            p.torque[i] += rj.cross(f.force_on_j);
+            if (surf.law.rolling_friction > 0.0)
+              p.torque[i] += rollingResistanceTorque(surf.law.rolling_friction, p.radius[i], f.normal_force_n,
+                                                     p.angular_velocity[i]);
+            SurfaceTally& t = tally[std::size_t(s) * n_surf + si];
+            t.force -= f.force_on_j;
+            t.torque -= (h.point - surf.reference_point).cross(f.force_on_j);
+            if (-f.force_on_j.x() > 0.0)
+              t.gross -= f.force_on_j.x();
+            else
+              t.resistance -= f.force_on_j.x();
+            t.power += f.force_on_j.dot(v_surf);  // work the moving surface does on the sand
+            ++t.contacts;
+            max_overlap = std::max(max_overlap, h.overlap_m / p.radius[i]);
+            if (measure_elastic)
+              elastic +=
+                  8.0 / 15.0 * surf.law.e_star_pa * std::sqrt(p.radius[i]) * std::pow(h.overlap_m, 2.5);
+          }
+        }
+        st.surface_history.store(i, current);
+      }
+    }
+  }
+  surface_power_w_ = 0.0;
+  for (int si = 0; si < n_surf; ++si) {
+    DemSurface& d = surfaces_[si];
+    d.force_n.setZero();
+    d.torque_nm.setZero();
+    d.gross_traction_n = d.resistance_n = 0.0;
+    d.contacts = 0;
+    for (int s = 0; s < slabs; ++s) {
+      const SurfaceTally& t = tally[std::size_t(s) * n_surf + si];
+      d.force_n += t.force;
+      d.torque_nm += t.torque;
+      d.gross_traction_n += t.gross;
+      d.resistance_n += t.resistance;
+      d.contacts += t.contacts;
+      surface_power_w_ += t.power;
+    }
+  }
+  pair_contacts_ = contacts;
+  if (measure_elastic) state_.energy_in_j += elastic;
+  max_overlap_fraction_ = max_overlap;
+  timings_.surface_s += seconds(t0);
   forces_valid_ = true;
 }
 
 void DemSystem::step() {
-  Particles& p = particles_;
+  if (!prepared_) prepare();
+  Particles& p = state_.particles;
+  const std::size_t n = p.size();
   const double dt = config_.time_step_s;
   if (!forces_valid_) computeForces();
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  auto t0 = std::chrono::steady_clock::now();
+  const Eigen::Vector3d g = config_.gravity_m_s2;
+  double gravity_work = 0.0;
+  const double power_before = surface_power_w_;
+#pragma omp parallel for schedule(static) reduction(+ : gravity_work) if (n > 4096)
+  for (std::size_t i = 0; i < n; ++i) {
     p.velocity[i] += 0.5 * dt / p.mass[i] * p.force[i];
     p.angular_velocity[i] += 0.5 * dt / p.inertia[i] * p.torque[i];
-    p.position[i] += dt * p.velocity[i];
+    const Eigen::Vector3d dx = dt * p.velocity[i];
+    p.position[i] += dx;
+    gravity_work += p.mass[i] * g.dot(dx);
   }
+  timings_.integrate_s += seconds(t0);
   computeForces();
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  t0 = std::chrono::steady_clock::now();
+#pragma omp parallel for schedule(static) if (n > 4096)
+  for (std::size_t i = 0; i < n; ++i) {
     p.velocity[i] += 0.5 * dt / p.mass[i] * p.force[i];
     p.angular_velocity[i] += 0.5 * dt / p.inertia[i] * p.torque[i];
   }
-  time_s_ += dt;
+  state_.time_s += dt;
+  ++state_.step;
+  state_.energy_in_j += gravity_work + 0.5 * (power_before + surface_power_w_) * dt;
+  timings_.integrate_s += seconds(t0);
+  t0 = std::chrono::steady_clock::now();
+  checkGuards();
+  timings_.guard_s += seconds(t0);
+  if (state_.step % config_.guards.checkpoint_interval_steps == 0) checkpoint_ = state_;
+}
+
+void DemSystem::checkGuards() {
+  const Particles& p = state_.particles;
+  const DemGuardConfig& gc = config_.guards;
+  std::ostringstream s;
+  s << "DEM at t = " << state_.time_s << " s (step " << state_.step << "): ";
+  bool bad = false;
+  if (max_overlap_fraction_ > gc.max_overlap_fraction) {
+    s << "overlap " << max_overlap_fraction_
+      << " of a radius exceeds max_overlap_fraction = " << gc.max_overlap_fraction;
+    bad = true;
+  }
+  double ke = 0.0;
+  const double v2max = gc.max_speed_m_s * gc.max_speed_m_s;
+  for (std::size_t i = 0; i < p.size() && !bad; ++i) {
+    const double v2 = p.velocity[i].squaredNorm();
+    if (!std::isfinite(v2) || !p.position[i].allFinite() || !p.angular_velocity[i].allFinite()) {
+      s << "particle " << p.id[i] << " has a non-finite state (diverged)";
+      bad = true;
+    } else if (v2 > v2max) {
+      s << "particle " << p.id[i] << " moves at " << std::sqrt(v2)
+        << " m/s, above max_speed_m_s = " << gc.max_speed_m_s;
+      bad = true;
+    } else if ((p.position[i].array() < config_.domain_lo.array()).any() ||
+               (p.position[i].array() > config_.domain_hi.array()).any()) {
+      s << "particle " << p.id[i] << " left the domain at (" << p.position[i].transpose() << ")";
+      bad = true;
+    }
+    ke += 0.5 * p.mass[i] * v2 + 0.5 * p.inertia[i] * p.angular_velocity[i].squaredNorm();
+  }
+  // Kinetic energy can only come from the initial motion, gravity and moving surfaces.
+  const double budget = std::max(state_.energy_in_j, 0.0);
+  if (!bad && ke > (1.0 + gc.max_energy_gain_fraction) * budget + 1e-12) {
+    s << "kinetic energy " << ke << " J exceeds the energy put in, " << budget
+      << " J, by more than max_energy_gain_fraction = " << gc.max_energy_gain_fraction
+      << " (unstable integration: reduce the time step)";
+    bad = true;
+  }
+  if (!bad) return;
+  const double t_good = checkpoint_.time_s;
+  state_ = checkpoint_;
+  forces_valid_ = false;
+  s << "; restored the last good state at t = " << t_good << " s";
+  throw SimulationError(s.str());
+}
+
+double DemSystem::potentialEnergy() const {
+  double e = 0.0;
+  const Particles& p = state_.particles;
+  for (std::size_t i = 0; i < p.size(); ++i) e -= p.mass[i] * config_.gravity_m_s2.dot(p.position[i]);
+  return e;
+}
+
+double DemSystem::bytesPerParticle() const {
+  const std::size_t n = state_.particles.size();
+  if (n == 0) return 0.0;
+  const double b = double(Particles::bytesPerParticle()) * n + state_.neighbors.bytes() +
+                   state_.pair_shear.capacity() * sizeof(Eigen::Vector3d) + state_.surface_history.bytes();
+  return b / n;
 }
 
 }  // namespace core

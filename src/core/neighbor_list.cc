@@ -6,30 +6,61 @@
 namespace fedem_terramechanics {
 namespace core {
 
+int NeighborList::Grid::cellOf(const Eigen::Vector3d& x, Eigen::Array3i* out) const {
+  Eigen::Array3i c;
+  for (int k = 0; k < 3; ++k) {
+    const double f = (x[k] - lo[k]) / cell;
+    c[k] = !(f > 0.0) ? 0 : (f >= dims[k] - 1 ? dims[k] - 1 : int(f));  // NaN and outliers: border cells
+  }
+  if (out) *out = c;
+  return (c[0] * dims[1] + c[1]) * dims[2] + c[2];  // x slowest
+}
+
+NeighborList::Grid NeighborList::grid(const Particles& p, const Eigen::Vector3d& lo,
+                                      const Eigen::Vector3d& hi) const {
+  double r_max = 0.0;
+  for (double r : p.radius) r_max = std::max(r_max, r);
+  Grid g;
+  g.lo = lo;
+  g.cell = std::max(2.0 * r_max + skin_m_, 1e-9);
+  for (int k = 0; k < 3; ++k)
+    g.dims[k] = std::max(1, std::min(1 << 20, int(std::floor((hi[k] - lo[k]) / g.cell)) + 1));
+  return g;
+}
+
+std::vector<int> NeighborList::cellOrder(const Particles& p, const Eigen::Vector3d& lo,
+                                         const Eigen::Vector3d& hi) const {
+  const Grid g = grid(p, lo, hi);
+  std::vector<std::pair<int, int>> keyed(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) keyed[i] = {g.cellOf(p.position[i]), int(i)};
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<int> order(p.size());
+  for (std::size_t k = 0; k < p.size(); ++k) order[k] = keyed[k].second;
+  return order;
+}
+
 void NeighborList::build(const Particles& p) {
+  if (p.size() == 0) return build(p, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  Eigen::Vector3d lo = p.position[0], hi = lo;
+  for (const auto& x : p.position) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  build(p, lo, hi);
+}
+
+void NeighborList::build(const Particles& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
   const std::size_t n = p.size();
   offsets_.assign(n + 1, 0);
   neighbors_.clear();
   built_at_ = p.position;
   ++builds_;
-  if (n == 0) return;
-  double r_max = 0.0;
-  Eigen::Vector3d lo = p.position[0], hi = lo;
-  for (std::size_t i = 0; i < n; ++i) {
-    r_max = std::max(r_max, p.radius[i]);
-    lo = lo.cwiseMin(p.position[i]);
-    hi = hi.cwiseMax(p.position[i]);
-  }
-  const double cell = 2.0 * r_max + skin_m_;
-  Eigen::Array3i dims;
-  for (int k = 0; k < 3; ++k) dims[k] = std::max(1, int(std::floor((hi[k] - lo[k]) / cell)) + 1);
-  const std::size_t n_cells = std::size_t(dims[0]) * dims[1] * dims[2];
-  // Counting sort of particles into cells.
+  const Grid g = grid(p, lo, hi);
+  const std::size_t n_cells = std::size_t(g.dims[0]) * g.dims[1] * g.dims[2];
+  // Counting sort into cells (stable: within a cell, particles keep their order).
   std::vector<int> cell_of(n), start(n_cells + 1, 0), order(n);
   for (std::size_t i = 0; i < n; ++i) {
-    Eigen::Array3i c;
-    for (int k = 0; k < 3; ++k) c[k] = std::min(dims[k] - 1, int((p.position[i][k] - lo[k]) / cell));
-    cell_of[i] = (c[2] * dims[1] + c[1]) * dims[0] + c[0];
+    cell_of[i] = g.cellOf(p.position[i]);
     ++start[cell_of[i] + 1];
   }
   for (std::size_t c = 0; c < n_cells; ++c) start[c + 1] += start[c];
@@ -37,29 +68,26 @@ void NeighborList::build(const Particles& p) {
     std::vector<int> fill(start.begin(), start.end() - 1);
     for (std::size_t i = 0; i < n; ++i) order[fill[cell_of[i]]++] = int(i);
   }
+  // x-slabs: first particle index whose cell x index is >= s (meaningful when p is in cell order).
+  slab_start_.assign(g.dims[0] + 1, int(n));
+  for (int i = int(n) - 1; i >= 0; --i) slab_start_[cell_of[i] / (g.dims[1] * g.dims[2])] = i;
+  for (int s = g.dims[0] - 1; s >= 0; --s) slab_start_[s] = std::min(slab_start_[s], slab_start_[s + 1]);
+  neighbors_.reserve(n * 8);
   for (std::size_t i = 0; i < n; ++i) {
-    const int ci = cell_of[i];
-    const int cx = ci % dims[0], cy = (ci / dims[0]) % dims[1], cz = ci / (dims[0] * dims[1]);
+    Eigen::Array3i c;
+    g.cellOf(p.position[i], &c);
     const std::size_t first = neighbors_.size();
-    for (int dz = -1; dz <= 1; ++dz) {
-      const int z = cz + dz;
-      if (z < 0 || z >= dims[2]) continue;
-      for (int dy = -1; dy <= 1; ++dy) {
-        const int y = cy + dy;
-        if (y < 0 || y >= dims[1]) continue;
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int x = cx + dx;
-          if (x < 0 || x >= dims[0]) continue;
-          const int c = (z * dims[1] + y) * dims[0] + x;
-          for (int k = start[c]; k < start[c + 1]; ++k) {
+    for (int x = std::max(0, c[0] - 1); x <= std::min(g.dims[0] - 1, c[0] + 1); ++x)
+      for (int y = std::max(0, c[1] - 1); y <= std::min(g.dims[1] - 1, c[1] + 1); ++y)
+        for (int z = std::max(0, c[2] - 1); z <= std::min(g.dims[2] - 1, c[2] + 1); ++z) {
+          const int cell = (x * g.dims[1] + y) * g.dims[2] + z;
+          for (int k = start[cell]; k < start[cell + 1]; ++k) {
             const int j = order[k];
             if (j <= int(i)) continue;
             const double reach = p.radius[i] + p.radius[j] + skin_m_;
             if ((p.position[j] - p.position[i]).squaredNorm() < reach * reach) neighbors_.push_back(j);
           }
         }
-      }
-    }
     std::sort(neighbors_.begin() + first, neighbors_.end());
     offsets_[i + 1] = int(neighbors_.size());
   }
@@ -69,8 +97,13 @@ bool NeighborList::needsRebuild(const Particles& p) const {
   if (built_at_.size() != p.size()) return true;
   const double limit2 = 0.25 * skin_m_ * skin_m_;
   for (std::size_t i = 0; i < p.size(); ++i)
-    if ((p.position[i] - built_at_[i]).squaredNorm() > limit2) return true;
+    if (!((p.position[i] - built_at_[i]).squaredNorm() <= limit2)) return true;
   return false;
+}
+
+std::size_t NeighborList::bytes() const {
+  return offsets_.capacity() * sizeof(int) + neighbors_.capacity() * sizeof(int) +
+         built_at_.capacity() * sizeof(Eigen::Vector3d) + slab_start_.capacity() * sizeof(int);
 }
 
 std::vector<std::pair<int, int>> NeighborList::pairs() const {

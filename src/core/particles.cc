@@ -18,6 +18,27 @@ void Particles::add(const Eigen::Vector3d& p, double r, double density) {
   inertia.push_back(0.4 * m * r * r);
 }
 
+namespace {
+template <typename T>
+void permuteVector(std::vector<T>& v, const std::vector<int>& order) {
+  std::vector<T> out(v.size());
+  for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[order[k]];
+  v.swap(out);
+}
+}  // namespace
+
+void Particles::permute(const std::vector<int>& order) {
+  permuteVector(position, order);
+  permuteVector(velocity, order);
+  permuteVector(angular_velocity, order);
+  permuteVector(force, order);
+  permuteVector(torque, order);
+  permuteVector(radius, order);
+  permuteVector(mass, order);
+  permuteVector(inertia, order);
+  permuteVector(id, order);
+}
+
 double Particles::kineticEnergy() const {
   double e = 0.0;
   for (std::size_t i = 0; i < size(); ++i)

@@ -42,13 +42,13 @@ TEST(DemSystem, HeadOnImpactRestitutionThroughTheEngine) {
     DemConfig c;
     c.gravity_m_s2.setZero();
     c.particle_contact.restitution = e;
-    c.time_step_s = 2e-8;
+    c.time_step_s = 5e-8;
     DemSystem dem(c);
     dem.particles().add({0, 0, 0}, 0.006, 2400);
     dem.particles().add({0.0125, 0, 0}, 0.006, 2400);
     dem.particles().velocity[0] = {0.25, 0, 0};
     dem.particles().velocity[1] = {-0.25, 0, 0};
-    for (int i = 0; i < 200000; ++i) dem.step();
+    for (int i = 0; i < 80000; ++i) dem.step();
     const double rebound = dem.particles().velocity[1].x() - dem.particles().velocity[0].x();
     EXPECT_NEAR(rebound / 0.5, e, 0.01) << "e = " << e;
     EXPECT_NEAR(dem.particles().velocity[0].x() + dem.particles().velocity[1].x(), 0.0, 1e-12);  // momentum
@@ -111,7 +111,11 @@ TEST(DemSystem, ARestingBedIsCarriedByItsFloorAndWalls) {
             2400);
         weight += dem.particles().mass.back() * 9.81;
       }
-  for (int s = 0; s < 60000; ++s) dem.step();  // 1.2 s
+  try {
+    for (int s = 0; s < 60000; ++s) dem.step();  // 1.2 s
+  } catch (const std::exception& e) {
+    FAIL() << e.what();
+  }
   const DemSurface& bin = dem.surface(floor);
   EXPECT_NEAR(bin.force_n.z(), -weight, 0.005 * weight);  // the bin pushes up with the bed's weight
   EXPECT_LT(dem.particles().kineticEnergy(), 1e-6 * weight * 0.1);

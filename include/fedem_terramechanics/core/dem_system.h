@@ -1,14 +1,28 @@
 // The discrete-element system: sand spheres, their contacts with each other and with FE surfaces,
 // integrated with velocity Verlet (translation and rotation) under gravity.
 //
-// First cut of the DEM engine (issue 3): serial, particles kept in insertion order. Pair contact
-// history (the Mindlin spring) is stored beside the neighbour list and carried over when the list is
-// rebuilt; surface contact history is kept per particle and matched by contact point.
+// Contact detection (neighbor_list.h): particles are re-sorted in cell order at every neighbour-list
+// rebuild (x the slowest cell index), so memory follows space. The pair loop runs in two phases over
+// x-slabs of cells, even slabs then odd slabs: a pair (i < j) touches only slab(i) and slab(i) + 1, so
+// slabs of one parity never write the same particle. Each slab is processed in a fixed order and the
+// slab decomposition does not depend on the thread count: results are bit-identical for any number of
+// OpenMP threads.
+//
+// Contact history: the Mindlin spring of a particle pair lives beside the neighbour list and is carried
+// across rebuilds and re-sorting by particle identity; a particle's surface contacts keep theirs per
+// particle, matched by contact point.
+//
+// Stability: the time step is checked against the Rayleigh time and the Hertz collision time before the
+// first step (ConfigError with both figures unless allow_unstable_time_step). Every step is guarded
+// (non-finite values, speed, overlap, domain, kinetic energy above the energy put in); a tripped guard
+// restores the last checkpoint (taken every checkpoint_interval_steps) and throws SimulationError.
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
+#include "fedem_terramechanics/core/error.h"
 #include "fedem_terramechanics/core/hertz_mindlin.h"
 #include "fedem_terramechanics/core/mesh_surface.h"
 #include "fedem_terramechanics/core/neighbor_list.h"
@@ -18,60 +32,115 @@
 namespace fedem_terramechanics {
 namespace core {
 
+struct DemGuardConfig {
+  double max_speed_m_s = 20.0;            ///< a particle faster than this stops the run
+  double max_overlap_fraction = 0.1;      ///< overlap / smaller radius beyond this stops the run
+  double max_energy_gain_fraction = 0.1;  ///< kinetic energy above (1 + f) x energy put in stops the run
+  int checkpoint_interval_steps = 1000;   ///< the last good state is at most this many steps old
+};
+
 struct DemConfig {
   Material particle_material;          ///< the sand (seed Table 1: 75 GPa, 0.3, 2400)
   ContactPairParams particle_contact;  ///< sand-sand
   Eigen::Vector3d gravity_m_s2{0.0, 0.0, -9.81};
   double time_step_s = 1e-6;
-  double skin_m = 1e-3;  ///< neighbour-list skin [m]
+  double skin_m = 1e-3;                         ///< neighbour-list skin [m]
+  Eigen::Vector3d domain_lo{-1.0, -1.0, -1.0};  ///< particles outside stop the run [m]
+  Eigen::Vector3d domain_hi{1.0, 1.0, 1.0};
+  double rayleigh_fraction = 0.2;  ///< dt <= this x Rayleigh time
+  int steps_per_collision = 20;    ///< dt <= Hertz collision time / this
+  double impact_speed_m_s = 1.0;   ///< speed at which the Hertz collision time is evaluated
+  bool allow_unstable_time_step = false;
+  DemGuardConfig guards;
+
+  void validate(const std::string& path, ValidationReport& report) const;
 };
 
-/// A surface in the DEM and what it has received from the particles this step (world frame).
+/// Stability figures of a particle set with these materials.
+struct DemTimeScales {
+  double rayleigh_s = 0.0;       ///< t_R = pi R sqrt(rho / G) / (0.1631 nu + 0.8766), smallest radius
+  double hertz_s = 0.0;          ///< t_H = 2.87 (m*^2 / (R* E*^2 v))^(1/5), two smallest spheres
+  double max_time_step_s = 0.0;  ///< min(rayleigh_fraction t_R, t_H / steps_per_collision)
+};
+
+/// A surface in the DEM and what the particles did to it this step (world frame).
 struct DemSurface {
   std::shared_ptr<MeshSurface> surface;
   ContactLaw law;                                             ///< particle-surface law
   Eigen::Vector3d reference_point = Eigen::Vector3d::Zero();  ///< torque reference [m]
   Eigen::Vector3d force_n = Eigen::Vector3d::Zero();          ///< force of the particles on it [N]
   Eigen::Vector3d torque_nm = Eigen::Vector3d::Zero();        ///< about reference_point [N m]
-  double gross_traction_n = 0.0, resistance_n = 0.0;          ///< sums of +/- F_x of its contacts
+  double gross_traction_n = 0.0;  ///< G: sum of the positive x components of its contact forces [N]
+  double resistance_n = 0.0;      ///< R: sum of the negative ones [N]
   int contacts = 0;
+};
+
+/// Everything that evolves (a checkpoint is a copy of it).
+struct DemState {
+  Particles particles;
+  NeighborList neighbors{1e-3};
+  std::vector<Eigen::Vector3d> pair_shear;  ///< aligned with the neighbour list
+  SurfaceHistory surface_history;
+  double time_s = 0.0;
+  std::int64_t step = 0;
+  double energy_in_j = 0.0;  ///< initial kinetic energy + work of gravity and of moving surfaces
+};
+
+/// Time spent in the parts of a step [s, wall].
+struct DemTimings {
+  double neighbor_s = 0.0, pair_s = 0.0, surface_s = 0.0, integrate_s = 0.0, guard_s = 0.0;
 };
 
 class DemSystem {
  public:
   explicit DemSystem(const DemConfig& config);
 
-  Particles& particles() { return particles_; }
-  const Particles& particles() const { return particles_; }
+  Particles& particles() { return state_.particles; }
+  const Particles& particles() const { return state_.particles; }
   /// Adds a surface of `material` touching the sand with `contact`; returns its index.
   int addSurface(std::shared_ptr<MeshSurface> surface, const Material& material,
                  const ContactPairParams& contact,
                  const Eigen::Vector3d& reference_point = Eigen::Vector3d::Zero());
   DemSurface& surface(int i) { return surfaces_[i]; }
+  const DemSurface& surface(int i) const { return surfaces_[i]; }
+  int surfaceCount() const { return int(surfaces_.size()); }
 
-  /// One velocity-Verlet step.
+  DemTimeScales timeScales() const;
+  /// Checks the particles and the time step; the first step() calls it. Throws ConfigError.
+  void prepare();
+  /// One velocity-Verlet step; throws SimulationError after restoring the last checkpoint.
   void step();
-  double time() const { return time_s_; }
-  const NeighborList& neighbors() const { return neighbors_; }
-  /// Pair contacts with positive overlap after the last force evaluation.
+
+  double time() const { return state_.time_s; }
+  std::int64_t stepCount() const { return state_.step; }
+  const NeighborList& neighbors() const { return state_.neighbors; }
   int pairContacts() const { return pair_contacts_; }
+  const DemTimings& timings() const { return timings_; }
+  const DemConfig& config() const { return config_; }
+  const DemState& state() const { return state_; }
+  /// Replaces the evolving state (a restart); the next step re-validates it.
+  void setState(DemState state);
+  double potentialEnergy() const;
+  /// Bytes held per particle by the particle arrays, the neighbour list and the contact history.
+  double bytesPerParticle() const;
 
  private:
-  void computeForces();
   void rebuildNeighbors();
+  void computeForces();
+  void checkGuards();
 
   DemConfig config_;
   ContactLaw particle_law_;
-  Particles particles_;
-  NeighborList neighbors_;
-  std::vector<Eigen::Vector3d> pair_shear_;  // aligned with the neighbour list
+  DemState state_;
+  DemState checkpoint_;
   std::vector<DemSurface> surfaces_;
-  SurfaceHistory surface_history_;
-  std::vector<SurfaceHit> hits_;
-  std::vector<SurfaceContactState> current_;
-  double time_s_ = 0.0;
+  bool prepared_ = false;
   bool forces_valid_ = false;
   int pair_contacts_ = 0;
+  double max_overlap_fraction_ = 0.0;
+  double surface_power_w_ = 0.0;
+  std::vector<int> slab_start_;  // particle index range of each x-slab
+  DemTimings timings_;
 };
 
 }  // namespace core

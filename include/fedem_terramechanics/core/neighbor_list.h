@@ -1,6 +1,7 @@
 // Contact detection: a uniform cell grid (the seed's C-grid) builds a half neighbour list of every
 // pair closer than r_i + r_j + skin; the list is rebuilt only when some particle has moved more than
-// half the skin since the last build. Cost is linear in the particle count.
+// half the skin since the last build. Cells are 2 r_max + skin wide, so only the 27 surrounding cells
+// are searched: the cost is linear in the particle count.
 #pragma once
 
 #include <Eigen/Core>
@@ -17,26 +18,44 @@ class NeighborList {
  public:
   explicit NeighborList(double skin_m) : skin_m_(skin_m) {}
 
-  /// Rebuilds the list from the current positions (pairs i < j, CSR by i).
+  /// Rebuilds the list (pairs i < j, CSR by i, each row sorted) on a grid over [lo, hi]; particles
+  /// outside are counted in the border cells.
+  void build(const Particles& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
+  /// Same, on a grid over the particles' own bounds.
   void build(const Particles& p);
+  /// The permutation that puts the particles in cell order, x the slowest index: new k = old order[k].
+  std::vector<int> cellOrder(const Particles& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) const;
   /// True when some particle moved more than half the skin since the last build.
   bool needsRebuild(const Particles& p) const;
 
   std::size_t pairCount() const { return neighbors_.size(); }
-  /// Neighbours j > i of particle i: indices [begin(i), begin(i + 1)) into neighbor().
+  /// Neighbours j > i of particle i: entries [begin(i), begin(i + 1)) of neighbor().
   int begin(std::size_t i) const { return offsets_[i]; }
   int neighbor(int k) const { return neighbors_[k]; }
   double skin() const { return skin_m_; }
   int builds() const { return builds_; }
+  /// x-slabs of cells; with particles in cell order, slab s holds particles [slabBegin(s), slabBegin(s+1)).
+  int slabCount() const { return int(slab_start_.size()) - 1; }
+  int slabBegin(int s) const { return slab_start_[s]; }
+  std::size_t bytes() const;
 
   /// All pairs (i < j) in the list, sorted: for tests against brute force.
   std::vector<std::pair<int, int>> pairs() const;
 
  private:
+  struct Grid {
+    Eigen::Vector3d lo;
+    double cell;
+    Eigen::Array3i dims;
+    int cellOf(const Eigen::Vector3d& x, Eigen::Array3i* c = nullptr) const;
+  };
+  Grid grid(const Particles& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) const;
+
   double skin_m_;
   std::vector<int> offsets_;
   std::vector<int> neighbors_;
   std::vector<Eigen::Vector3d> built_at_;
+  std::vector<int> slab_start_;
   int builds_ = 0;
 };
 

@@ -23,6 +23,8 @@ struct Particles {
   /// Appends a sphere of the given radius and density at rest.
   void add(const Eigen::Vector3d& p, double radius_m, double density_kg_m3);
   double kineticEnergy() const;
+  /// Reorders every array: the particle at new index k is the one at old index order[k].
+  void permute(const std::vector<int>& order);
   /// Memory held per particle by these arrays [bytes].
   static constexpr std::size_t bytesPerParticle() {
     return 5 * sizeof(Eigen::Vector3d) + 3 * sizeof(double) + 4;

@@ -39,6 +39,17 @@ class SurfaceHistory {
   /// Replaces the contacts of `owner` by those of this step (contacts not listed have opened).
   void store(std::size_t owner, std::vector<SurfaceContactState>& current) { previous_[owner].swap(current); }
   const std::vector<SurfaceContactState>& contacts(std::size_t owner) const { return previous_[owner]; }
+  /// Follows a reordering of the owners: new owner k is old owner order[k].
+  void permute(const std::vector<int>& order) {
+    std::vector<std::vector<SurfaceContactState>> out(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) out[k].swap(previous_[order[k]]);
+    previous_.swap(out);
+  }
+  std::size_t bytes() const {
+    std::size_t b = previous_.capacity() * sizeof(previous_[0]);
+    for (const auto& v : previous_) b += v.capacity() * sizeof(SurfaceContactState);
+    return b;
+  }
   std::vector<SurfaceContactState>& mutableContacts(std::size_t owner) { return previous_[owner]; }
 
  private:
