@@ -81,7 +81,8 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_mesh_contact.cc
     test/core/test_wheel_simulation.cc
     test/core/test_state_file.cc
-    test/core/test_dem.cc)
+    test/core/test_dem.cc
+    test/core/test_dem_physics.cc)
   target_link_libraries(test_core fedem_core gtest_main)
 
   catkin_add_gtest(test_io

@@ -114,10 +114,19 @@ void DemSystem::prepare() {
     throw ConfigError({s.str()});
   }
   if (state_.surface_history.size() != p.size()) state_.surface_history.resize(p.size());
-  if (state_.step == 0 && state_.energy_in_j == 0.0) state_.energy_in_j = p.kineticEnergy();
+  if (state_.step == 0 && state_.energy_in_j == 0.0) {
+    state_.energy_in_j = p.kineticEnergy();
+    measure_elastic_ = true;
+  }
   prepared_ = true;
   forces_valid_ = false;
   checkpoint_ = state_;
+}
+
+void DemSystem::resetEnergyBudget() {
+  state_.energy_in_j = state_.particles.kineticEnergy();
+  measure_elastic_ = true;
+  forces_valid_ = false;
 }
 
 void DemSystem::setState(DemState s) {
@@ -201,7 +210,7 @@ void DemSystem::computeForces() {
   double max_overlap = 0.0, elastic = 0.0;
   // The first evaluation after prepare() counts the elastic energy stored in initial overlaps: it
   // is energy put into the system, like the initial motion.
-  const bool measure_elastic = state_.step == 0 && !forces_valid_;
+  const bool measure_elastic = measure_elastic_;
   const ContactLaw& law = particle_law_;
   for (int parity = 0; parity < 2; ++parity) {
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : contacts, elastic) reduction(max : max_overlap) if (n > 4096)
@@ -312,6 +321,7 @@ void DemSystem::computeForces() {
   }
   pair_contacts_ = contacts;
   if (measure_elastic) state_.energy_in_j += elastic;
+  measure_elastic_ = false;
   max_overlap_fraction_ = max_overlap;
   timings_.surface_s += seconds(t0);
   forces_valid_ = true;

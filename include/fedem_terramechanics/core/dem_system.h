@@ -118,6 +118,9 @@ class DemSystem {
   const DemTimings& timings() const { return timings_; }
   const DemConfig& config() const { return config_; }
   const DemState& state() const { return state_; }
+  /// Velocities were changed from outside (a kick, an imposed motion): the energy put in restarts from
+  /// the present kinetic and elastic energy, so that the energy guard does not take it for instability.
+  void resetEnergyBudget();
   /// Replaces the evolving state (a restart); the next step re-validates it.
   void setState(DemState state);
   double potentialEnergy() const;
@@ -136,6 +139,7 @@ class DemSystem {
   std::vector<DemSurface> surfaces_;
   bool prepared_ = false;
   bool forces_valid_ = false;
+  bool measure_elastic_ = true;
   int pair_contacts_ = 0;
   double max_overlap_fraction_ = 0.0;
   double surface_power_w_ = 0.0;

@@ -104,8 +104,10 @@ inline ContactForce evaluateHertzMindlin(const ContactLaw& law, double r_eff_m, 
     if (f_t_len > 0.0) {
       f_t *= f_max / f_t_len;
     }
-    // The spring holds exactly what friction allows (its damping part excluded).
-    shear_m = (s_t > 0.0) ? Eigen::Vector3d(-(f_t + gamma_t * v_t) / s_t) : Eigen::Vector3d::Zero();
+    // The spring carries the whole friction force. (Keeping the damping part out of it, as LIGGGHTS
+    // does, lets the stored spring point against the slip; when the contact then unloads, the trial
+    // force falls below mu F_n and an oblique impact loses ~14 % of its Coulomb impulse.)
+    shear_m = (s_t > 0.0) ? Eigen::Vector3d(-f_t / s_t) : Eigen::Vector3d::Zero();
   }
   out.force_on_j = f_n * normal + f_t;
   return out;
