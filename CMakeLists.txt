@@ -40,7 +40,8 @@ add_library(fedem_core
   src/core/state_file.cc
   src/core/particles.cc
   src/core/neighbor_list.cc
-  src/core/dem_system.cc)
+  src/core/dem_system.cc
+  src/core/dem_state_file.cc)
 target_include_directories(fedem_core PUBLIC include)
 target_link_libraries(fedem_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 
@@ -49,7 +50,9 @@ add_library(fedem_io
   src/io/yaml_reader.cc
   src/io/scene_yaml.cc
   src/io/stl_reader.cc
-  src/io/urdf_wheel.cc)
+  src/io/urdf_wheel.cc
+  src/io/particle_text.cc
+  src/io/vtk_writer.cc)
 target_include_directories(fedem_io PUBLIC include)
 target_link_libraries(fedem_io PUBLIC fedem_core yaml-cpp ${URDFDOM_MODEL_LIB} ${CONSOLE_BRIDGE_LIB})
 
@@ -82,13 +85,15 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_wheel_simulation.cc
     test/core/test_state_file.cc
     test/core/test_dem.cc
-    test/core/test_dem_physics.cc)
+    test/core/test_dem_physics.cc
+    test/core/test_dem_engine.cc)
   target_link_libraries(test_core fedem_core gtest_main)
 
   catkin_add_gtest(test_io
     test/io/test_scene_yaml.cc
     test/io/test_urdf_wheel.cc
     test/io/test_stl.cc
+    test/io/test_particle_io.cc
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   target_compile_definitions(test_io PRIVATE FEDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(test_io fedem_io gtest_main)

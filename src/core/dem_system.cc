@@ -119,20 +119,19 @@ void DemSystem::prepare() {
     measure_elastic_ = true;
   }
   prepared_ = true;
-  forces_valid_ = false;
   checkpoint_ = state_;
 }
 
 void DemSystem::resetEnergyBudget() {
   state_.energy_in_j = state_.particles.kineticEnergy();
-  measure_elastic_ = true;
-  forces_valid_ = false;
+  measure_elastic_ = true;  // counted at the next force evaluation
 }
 
 void DemSystem::setState(DemState s) {
   state_ = std::move(s);
+  const std::size_t n = state_.particles.size();
+  if (state_.particles.force.size() != n || state_.particles.torque.size() != n) state_.forces_valid = false;
   prepared_ = false;
-  forces_valid_ = false;
 }
 
 void DemSystem::rebuildNeighbors() {
@@ -324,7 +323,7 @@ void DemSystem::computeForces() {
   measure_elastic_ = false;
   max_overlap_fraction_ = max_overlap;
   timings_.surface_s += seconds(t0);
-  forces_valid_ = true;
+  state_.forces_valid = true;
 }
 
 void DemSystem::step() {
@@ -332,7 +331,7 @@ void DemSystem::step() {
   Particles& p = state_.particles;
   const std::size_t n = p.size();
   const double dt = config_.time_step_s;
-  if (!forces_valid_) computeForces();
+  if (!state_.forces_valid) computeForces();
   auto t0 = std::chrono::steady_clock::now();
   const Eigen::Vector3d g = config_.gravity_m_s2;
   double gravity_work = 0.0;
@@ -403,7 +402,7 @@ void DemSystem::checkGuards() {
   if (!bad) return;
   const double t_good = checkpoint_.time_s;
   state_ = checkpoint_;
-  forces_valid_ = false;
+  state_.forces_valid = false;
   s << "; restored the last good state at t = " << t_good << " s";
   throw SimulationError(s.str());
 }

@@ -84,6 +84,9 @@ struct DemState {
   double time_s = 0.0;
   std::int64_t step = 0;
   double energy_in_j = 0.0;  ///< initial kinetic energy + work of gravity and of moving surfaces
+  /// particles.force / torque hold the forces at the present positions (velocity Verlet's carried
+  /// half of the step); a restart that keeps them continues bit for bit.
+  bool forces_valid = false;
 };
 
 /// Time spent in the parts of a step [s, wall].
@@ -138,7 +141,6 @@ class DemSystem {
   DemState checkpoint_;
   std::vector<DemSurface> surfaces_;
   bool prepared_ = false;
-  bool forces_valid_ = false;
   bool measure_elastic_ = true;
   int pair_contacts_ = 0;
   double max_overlap_fraction_ = 0.0;

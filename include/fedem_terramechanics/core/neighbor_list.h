@@ -39,6 +39,19 @@ class NeighborList {
   int slabBegin(int s) const { return slab_start_[s]; }
   std::size_t bytes() const;
 
+  /// The raw arrays, for state files (a restart with them is bit-exact).
+  const std::vector<int>& offsets() const { return offsets_; }
+  const std::vector<int>& neighborArray() const { return neighbors_; }
+  const std::vector<Eigen::Vector3d>& builtAt() const { return built_at_; }
+  const std::vector<int>& slabStarts() const { return slab_start_; }
+  void restore(std::vector<int> offsets, std::vector<int> neighbors, std::vector<Eigen::Vector3d> built_at,
+               std::vector<int> slab_start) {
+    offsets_ = std::move(offsets);
+    neighbors_ = std::move(neighbors);
+    built_at_ = std::move(built_at);
+    slab_start_ = std::move(slab_start);
+  }
+
   /// All pairs (i < j) in the list, sorted: for tests against brute force.
   std::vector<std::pair<int, int>> pairs() const;
 

@@ -1,0 +1,205 @@
+// The DEM engine as a machine: thread-count independence, particle order independence, guards,
+// the time-step check and bit-exact restarts.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cstdio>
+#include <fstream>
+#include <random>
+
+#include "fedem_terramechanics/core/dem_state_file.h"
+
+using namespace fedem_terramechanics::core;
+
+namespace {
+// A loose lattice of jittered polydisperse spheres falling into an open box.
+struct Bed {
+  DemConfig config;
+  std::vector<std::pair<Eigen::Vector3d, double>> spheres;
+};
+
+Bed makeBed(int nx, int ny, int nz, unsigned seed) {
+  Bed b;
+  b.config.particle_material = Material{1e7, 0.3, 2400};
+  b.config.particle_contact.friction = 0.4;
+  b.config.particle_contact.restitution = 0.4;
+  b.config.time_step_s = 2e-5;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> r(0.005, 0.007), j(-0.0005, 0.0005);
+  for (int k = 0; k < nz; ++k)
+    for (int y = 0; y < ny; ++y)
+      for (int x = 0; x < nx; ++x)
+        b.spheres.push_back(
+            {Eigen::Vector3d(0.008 + 0.0155 * x + j(rng), 0.008 + 0.0155 * y + j(rng), 0.008 + 0.0155 * k),
+             r(rng)});
+  return b;
+}
+
+std::unique_ptr<DemSystem> build(const Bed& b, const std::vector<int>& order = {}) {
+  auto dem = std::make_unique<DemSystem>(b.config);
+  ContactPairParams wall;
+  wall.friction = 0.3;
+  double hx = 0, hy = 0;
+  for (const auto& s : b.spheres) {
+    hx = std::max(hx, s.first.x() + 0.008);
+    hy = std::max(hy, s.first.y() + 0.008);
+  }
+  dem->addSurface(std::make_shared<MeshSurface>("box", makeOpenBoxMesh({0, 0, 0}, {hx, hy, 1.0}, 4), 0),
+                  b.config.particle_material, wall);
+  for (std::size_t k = 0; k < b.spheres.size(); ++k) {
+    const auto& s = b.spheres[order.empty() ? k : order[k]];
+    dem->particles().add(s.first, s.second, 2400);
+  }
+  return dem;
+}
+
+// Final positions indexed by the sphere's place in b.spheres.
+std::vector<Eigen::Vector3d> positionsByInput(const DemSystem& dem, const std::vector<int>& order) {
+  const Particles& p = dem.particles();
+  std::vector<Eigen::Vector3d> out(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) out[order.empty() ? p.id[i] : order[p.id[i]]] = p.position[i];
+  return out;
+}
+}  // namespace
+
+TEST(DemEngine, OneAndTwoThreadsAreBitIdentical) {
+  const Bed b = makeBed(20, 16, 16, 1);  // 5120 spheres: the parallel loops are active
+  std::vector<std::vector<Eigen::Vector3d>> result;
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    auto dem = build(b);
+    for (int s = 0; s < 1000; ++s) dem->step();
+    EXPECT_GT(dem->neighbors().builds(), 1);  // re-sorting happened along the way
+    result.push_back(positionsByInput(*dem, {}));
+  }
+  omp_set_num_threads(2);
+  ASSERT_EQ(result[0].size(), result[1].size());
+  for (std::size_t i = 0; i < result[0].size(); ++i) ASSERT_EQ(result[0][i], result[1][i]) << "sphere " << i;
+}
+
+TEST(DemEngine, ReorderingTheParticlesChangesNothing) {
+  const Bed b = makeBed(8, 8, 6, 2);
+  std::vector<int> shuffled(b.spheres.size());
+  for (std::size_t i = 0; i < shuffled.size(); ++i) shuffled[i] = int(i);
+  std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937(9));
+  auto a = build(b), c = build(b, shuffled);
+  for (int s = 0; s < 3000; ++s) {
+    a->step();
+    c->step();
+  }
+  const auto pa = positionsByInput(*a, {}), pc = positionsByInput(*c, shuffled);
+  double worst = 0;
+  for (std::size_t i = 0; i < pa.size(); ++i) worst = std::max(worst, (pa[i] - pc[i]).norm());
+  EXPECT_LT(worst, 1e-9);  // the same physics; only the order of summation differs
+  EXPECT_GT(a->pairContacts(), 100);
+}
+
+TEST(DemEngine, TimeStepAboveTheStabilityLimitIsRefusedWithBothFigures) {
+  Bed b = makeBed(3, 3, 2, 3);
+  b.config.particle_material.youngs_modulus_pa = 7.5e10;  // the seed's sand with the seed's step
+  b.config.time_step_s = 1e-5;
+  auto dem = build(b);
+  const DemTimeScales t = dem->timeScales();
+  double r_min = 1;
+  for (double r : dem->particles().radius) r_min = std::min(r_min, r);
+  EXPECT_NEAR(t.rayleigh_s, M_PI * r_min * std::sqrt(2400 / (7.5e10 / 2.6)) / (0.1631 * 0.3 + 0.8766), 1e-12);
+  EXPECT_LT(t.rayleigh_s, 0.6e-5);  // physics.md: 4.9e-6 s at 5 mm; the seed's 1e-5 s is twice that
+  try {
+    dem->step();
+    FAIL() << "accepted the seed's step";
+  } catch (const ConfigError& e) {
+    const std::string m = e.what();
+    char figures[200];
+    std::snprintf(figures, sizeof figures, "Rayleigh time %g s", t.rayleigh_s);
+    EXPECT_NE(m.find(figures), std::string::npos) << m;
+    std::snprintf(figures, sizeof figures, "Hertz collision time %g s", t.hertz_s);
+    EXPECT_NE(m.find(figures), std::string::npos) << m;
+    std::snprintf(figures, sizeof figures, "largest allowed step %g s", t.max_time_step_s);
+    EXPECT_NE(m.find(figures), std::string::npos) << m;
+  }
+  b.config.allow_unstable_time_step = true;
+  EXPECT_NO_THROW(build(b)->step());
+}
+
+// The seed's own pair (75 GPa, 1e-5 s, twice the Rayleigh time) survives a gentle settling of a small
+// bed; four times the seed's step does not, and a guard stops it cleanly.
+TEST(DemEngine, AStepFarPastTheLimitBlowsUpAndAGuardStopsItCleanly) {
+  Bed b = makeBed(6, 6, 6, 4);
+  b.config.particle_material.youngs_modulus_pa = 7.5e10;
+  b.config.time_step_s = 4e-5;
+  b.config.allow_unstable_time_step = true;
+  b.config.guards.checkpoint_interval_steps = 100;
+  auto dem = build(b);
+  std::string message;
+  std::int64_t steps = 0;
+  try {
+    for (; steps < 20000; ++steps) dem->step();
+  } catch (const SimulationError& e) {
+    message = e.what();
+  }
+  ASSERT_FALSE(message.empty()) << "the unstable run never tripped a guard";
+  EXPECT_NE(message.find("restored the last good state"), std::string::npos) << message;
+  // The state is the last checkpoint: finite, and within the domain.
+  EXPECT_EQ(dem->stepCount() % 100, 0);
+  for (const auto& x : dem->particles().position) ASSERT_TRUE(x.allFinite());
+}
+
+TEST(DemEngine, SpeedDomainAndNaNGuardsTrip) {
+  for (int which = 0; which < 3; ++which) {
+    Bed b = makeBed(3, 3, 2, 5);
+    b.config.domain_lo = Eigen::Vector3d(-0.1, -0.1, -0.1);
+    b.config.domain_hi = Eigen::Vector3d(0.2, 0.2, 0.2);
+    auto dem = build(b);
+    dem->step();
+    if (which == 0) dem->particles().velocity[3] = {30, 0, 0};
+    if (which == 1) dem->particles().position[3] = {0.25, 0.0, 0.0};
+    if (which == 2) dem->particles().velocity[3] = {std::nan(""), 0, 0};
+    dem->resetEnergyBudget();
+    try {
+      dem->step();
+      ADD_FAILURE() << "guard " << which << " did not trip";
+    } catch (const SimulationError& e) {
+      const std::string m = e.what();
+      const char* expect[] = {"above max_speed_m_s", "left the domain", "non-finite"};
+      EXPECT_NE(m.find(expect[which]), std::string::npos) << m;
+    }
+    EXPECT_EQ(dem->stepCount(), 0);  // back at the checkpoint taken before the first step
+  }
+}
+
+TEST(DemEngine, RestartFromAStateFileIsBitExact) {
+  const Bed b = makeBed(6, 6, 5, 6);
+  auto a = build(b);
+  for (int s = 0; s < 1500; ++s) a->step();
+  const std::string path = ::testing::TempDir() + "dem_state.bin";
+  saveDemState(path, *a, "bed-v1");
+  auto c = build(b);
+  c->setState(loadDemState(path, "bed-v1"));
+  for (int s = 0; s < 1500; ++s) {
+    a->step();
+    c->step();
+  }
+  ASSERT_EQ(a->particles().size(), c->particles().size());
+  for (std::size_t i = 0; i < a->particles().size(); ++i) {
+    ASSERT_EQ(a->particles().position[i], c->particles().position[i]) << i;
+    ASSERT_EQ(a->particles().angular_velocity[i], c->particles().angular_velocity[i]) << i;
+  }
+  EXPECT_THROW(loadDemState(path, "bed-v2"), Error);
+  std::ifstream in(path, std::ios::binary);
+  std::string data((std::istreambuf_iterator<char>(in)), {});
+  std::ofstream(path, std::ios::binary) << data.substr(0, data.size() / 2);
+  try {
+    loadDemState(path, "bed-v1");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
+  }
+}
+
+TEST(DemEngine, MemoryPerParticleIsWellUnderAKilobyte) {
+  const Bed b = makeBed(10, 10, 10, 7);
+  auto dem = build(b);
+  for (int s = 0; s < 2000; ++s) dem->step();
+  EXPECT_GT(dem->bytesPerParticle(), 100.0);
+  EXPECT_LT(dem->bytesPerParticle(), 600.0);
+}
