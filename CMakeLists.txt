@@ -68,7 +68,10 @@ add_dependencies(fedem_ros ${PROJECT_NAME}_generate_messages_cpp)
 add_executable(sim_node src/nodes/sim_node_main.cc)
 target_link_libraries(sim_node fedem_ros)
 
-install(TARGETS fedem_core fedem_io fedem_ros sim_node
+add_executable(dem_benchmark tools/dem_benchmark.cc)
+target_link_libraries(dem_benchmark fedem_io)
+
+install(TARGETS fedem_core fedem_io fedem_ros sim_node dem_benchmark
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

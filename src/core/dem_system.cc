@@ -131,6 +131,7 @@ void DemSystem::setState(DemState s) {
   state_ = std::move(s);
   const std::size_t n = state_.particles.size();
   if (state_.particles.force.size() != n || state_.particles.torque.size() != n) state_.forces_valid = false;
+  surf_offsets_.clear();  // the surface lists follow the particle order: rebuild them
   prepared_ = false;
 }
 
@@ -188,12 +189,47 @@ void DemSystem::rebuildNeighbors() {
     }
 }
 
+void DemSystem::rebuildSurfaceLists() {
+  const Particles& p = state_.particles;
+  const std::size_t n = p.size();
+  const int n_surf = int(surfaces_.size());
+  surf_pose_.resize(n_surf);
+  for (int si = 0; si < n_surf; ++si) surf_pose_[si] = surfaces_[si].surface->pose();
+  surf_offsets_.assign(n + 1, 0);
+  surf_items_.clear();
+  std::vector<int> found;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double reach = p.radius[i] + config_.skin_m;
+    for (int si = 0; si < n_surf; ++si) {
+      const MeshSurface& m = *surfaces_[si].surface;
+      m.candidates(p.position[i], reach, found);
+      if (found.empty()) continue;
+      // Keep only triangles really within reach (the grid cells are coarse).
+      const Eigen::Vector3d c = m.pose().inverse() * p.position[i];
+      for (int t : found) {
+        const auto& tri = m.mesh().triangles[t];
+        const ClosestPoint cp = closestPointOnTriangle(c, m.mesh().vertices[tri[0]], m.mesh().vertices[tri[1]],
+                                                       m.mesh().vertices[tri[2]]);
+        if ((c - cp.point).squaredNorm() < reach * reach) surf_items_.emplace_back(si, t);
+      }
+    }
+    surf_offsets_[i + 1] = int(surf_items_.size());
+  }
+}
+
 void DemSystem::computeForces() {
   DemState& st = state_;
   Particles& p = st.particles;
   const std::size_t n = p.size();
   auto t0 = std::chrono::steady_clock::now();
-  if (st.neighbors.needsRebuild(p)) rebuildNeighbors();
+  bool rebuild_surfaces = surf_offsets_.size() != n + 1 || surf_pose_.size() != surfaces_.size();
+  if (st.neighbors.needsRebuild(p)) {
+    rebuildNeighbors();
+    rebuild_surfaces = true;
+  }
+  for (std::size_t si = 0; si < surfaces_.size() && !rebuild_surfaces; ++si)
+    rebuild_surfaces = surfaces_[si].surface->displacementSince(surf_pose_[si]) > 0.5 * config_.skin_m;
+  if (rebuild_surfaces) rebuildSurfaceLists();
   timings_.neighbor_s += seconds(t0);
   t0 = std::chrono::steady_clock::now();
   const double dt = config_.time_step_s;
@@ -262,12 +298,20 @@ void DemSystem::computeForces() {
     for (int s = 0; s < slabs; ++s) {
       std::vector<SurfaceHit> hits;
       std::vector<SurfaceContactState> current;
+      std::vector<int> tris;
       for (int i = nl.slabBegin(s); i < nl.slabBegin(s + 1); ++i) {
         current.clear();
-        for (int si = 0; si < n_surf; ++si) {
+        for (int q = surf_offsets_[i]; q < surf_offsets_[i + 1];) {
+          // The run of this particle's candidate triangles on one surface.
+          const int si = surf_items_[q].first;
+          int q_end = q;
+          while (q_end < surf_offsets_[i + 1] && surf_items_[q_end].first == si) ++q_end;
+          tris.clear();
+          for (int k = q; k < q_end; ++k) tris.push_back(surf_items_[k].second);
+          q = q_end;
           const DemSurface& surf = surfaces_[si];
           hits.clear();
-          surf.surface->findContacts(p.position[i], p.radius[i], hits);
+          surf.surface->findContactsAmong(p.position[i], p.radius[i], tris.data(), int(tris.size()), hits);
           for (const auto& h : hits) {
             // Surface = body i of the law (a sphere of infinite radius), particle = body j.
             const Eigen::Vector3d rj = h.point - p.position[i];

@@ -91,35 +91,51 @@ void MeshSurface::worldBounds(Eigen::Vector3d& lo, Eigen::Vector3d& hi) const {
   }
 }
 
-void MeshSurface::findContacts(const Eigen::Vector3d& centre_world, double radius,
-                               std::vector<SurfaceHit>& out) const {
+void MeshSurface::candidates(const Eigen::Vector3d& centre_world, double reach, std::vector<int>& out) const {
+  out.clear();
   const Eigen::Vector3d c = pose_.inverse() * centre_world;  // body frame
   int lo[3], hi[3];
   const int n[3] = {nx_, ny_, nz_};
   for (int k = 0; k < 3; ++k) {
-    lo[k] = int(std::floor((c[k] - radius - grid_lo_[k]) / cell_m_));
-    hi[k] = int(std::floor((c[k] + radius - grid_lo_[k]) / cell_m_));
+    lo[k] = int(std::floor((c[k] - reach - grid_lo_[k]) / cell_m_));
+    hi[k] = int(std::floor((c[k] + reach - grid_lo_[k]) / cell_m_));
     if (hi[k] < 0 || lo[k] >= n[k]) return;
     lo[k] = std::max(lo[k], 0);
     hi[k] = std::min(hi[k], n[k] - 1);
   }
-  // Candidate triangles, each once.
-  thread_local std::vector<int> candidates;
-  candidates.clear();
   for (int z = lo[2]; z <= hi[2]; ++z)
     for (int y = lo[1]; y <= hi[1]; ++y)
       for (int x = lo[0]; x <= hi[0]; ++x) {
         const std::size_t cell = (std::size_t(z) * ny_ + y) * nx_ + x;
-        for (int i = cell_start_[cell]; i < cell_start_[cell + 1]; ++i) candidates.push_back(cell_items_[i]);
+        for (int i = cell_start_[cell]; i < cell_start_[cell + 1]; ++i) out.push_back(cell_items_[i]);
       }
-  if (candidates.empty()) return;
-  std::sort(candidates.begin(), candidates.end());
-  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+}
 
+double MeshSurface::displacementSince(const Eigen::Isometry3d& pose) const {
+  // Every vertex v moves by |(R1 - R0) v + (t1 - t0)| <= ||R1 - R0|| |v| + |t1 - t0|.
+  double r_max = 0.0;
+  for (const auto& v : mesh_.vertices) r_max = std::max(r_max, v.norm());
+  return (pose_.linear() - pose.linear()).norm() * r_max + (pose_.translation() - pose.translation()).norm();
+}
+
+void MeshSurface::findContacts(const Eigen::Vector3d& centre_world, double radius,
+                               std::vector<SurfaceHit>& out) const {
+  thread_local std::vector<int> found;
+  candidates(centre_world, radius, found);
+  if (found.empty()) return;
+  findContactsAmong(centre_world, radius, found.data(), int(found.size()), out);
+}
+
+void MeshSurface::findContactsAmong(const Eigen::Vector3d& centre_world, double radius, const int* triangles,
+                                    int count, std::vector<SurfaceHit>& out) const {
+  const Eigen::Vector3d c = pose_.inverse() * centre_world;  // body frame
   thread_local std::vector<SurfaceHit> hits;
   hits.clear();
   const double r2 = radius * radius;
-  for (int t : candidates) {
+  for (int q = 0; q < count; ++q) {
+    const int t = triangles[q];
     const auto& tri = mesh_.triangles[t];
     const ClosestPoint cp =
         closestPointOnTriangle(c, mesh_.vertices[tri[0]], mesh_.vertices[tri[1]], mesh_.vertices[tri[2]]);

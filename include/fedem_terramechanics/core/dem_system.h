@@ -132,6 +132,7 @@ class DemSystem {
 
  private:
   void rebuildNeighbors();
+  void rebuildSurfaceLists();
   void computeForces();
   void checkGuards();
 
@@ -145,7 +146,11 @@ class DemSystem {
   int pair_contacts_ = 0;
   double max_overlap_fraction_ = 0.0;
   double surface_power_w_ = 0.0;
-  std::vector<int> slab_start_;  // particle index range of each x-slab
+  // Surface neighbour lists: for each particle, the (surface, triangle) pairs within radius + skin at
+  // the last build; rebuilt with the pair list or when a surface has moved more than half the skin.
+  std::vector<int> surf_offsets_;
+  std::vector<std::pair<int, int>> surf_items_;
+  std::vector<Eigen::Isometry3d> surf_pose_;
   DemTimings timings_;
 };
 

@@ -43,6 +43,13 @@ class MeshSurface {
   /// Appends the contacts of the sphere (centre, radius) in world coordinates. A sphere touching a
   /// shared edge or vertex, or an edge lying in the plane of a face it already touches, counts once.
   void findContacts(const Eigen::Vector3d& centre, double radius, std::vector<SurfaceHit>& out) const;
+  /// Triangles whose grid cells meet the sphere (centre, reach), each once, sorted (the broad phase).
+  void candidates(const Eigen::Vector3d& centre, double reach, std::vector<int>& out) const;
+  /// findContacts restricted to the given triangles (a neighbour list kept between rebuilds).
+  void findContactsAmong(const Eigen::Vector3d& centre, double radius, const int* triangles, int count,
+                         std::vector<SurfaceHit>& out) const;
+  /// Largest distance any point of the surface can have moved since `pose` (bound) [m].
+  double displacementSince(const Eigen::Isometry3d& pose) const;
 
   /// World-frame axis-aligned bounds of the surface.
   void worldBounds(Eigen::Vector3d& lo, Eigen::Vector3d& hi) const;

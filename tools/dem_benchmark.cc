@@ -1,0 +1,188 @@
+// DEM throughput benchmark: a settled bed under gravity in a mesh bin, stepped with the given model.
+// Reports particle-steps per second for each thread count, bytes per particle, and the share of time
+// in contact detection. Measures; asserts nothing.
+//
+//   dem_benchmark --particles N [--bed FILE.xyzr] [--write-bed FILE.xyzr] [--steps S]
+//                 [--threads 1,2] [--youngs E] [--dt DT] [--friction MU] [--restitution E]
+//                 [--liggghts-data FILE]   (also write the bed as a LIGGGHTS data file)
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "fedem_terramechanics/core/dem_system.h"
+#include "fedem_terramechanics/io/particle_text.h"
+
+using namespace fedem_terramechanics;
+
+namespace {
+struct Args {
+  int particles = 10000;
+  std::string bed, write_bed, liggghts_data;
+  int steps = 300;
+  std::vector<int> threads{1, 2};
+  double youngs = 7.5e10, dt = 9e-7, friction = 0.5, restitution = 0.5;
+};
+
+Args parse(int argc, char** argv) {
+  Args a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string k = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "dem_benchmark: %s needs a value\n", k.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (k == "--particles") a.particles = std::stoi(next());
+    else if (k == "--bed") a.bed = next();
+    else if (k == "--write-bed") a.write_bed = next();
+    else if (k == "--liggghts-data") a.liggghts_data = next();
+    else if (k == "--steps") a.steps = std::stoi(next());
+    else if (k == "--youngs") a.youngs = std::stod(next());
+    else if (k == "--dt") a.dt = std::stod(next());
+    else if (k == "--friction") a.friction = std::stod(next());
+    else if (k == "--restitution") a.restitution = std::stod(next());
+    else if (k == "--threads") {
+      a.threads.clear();
+      std::stringstream s(next());
+      std::string t;
+      while (std::getline(s, t, ',')) a.threads.push_back(std::stoi(t));
+    } else {
+      std::fprintf(stderr, "dem_benchmark: unknown option %s\n", k.c_str());
+      std::exit(2);
+    }
+  }
+  return a;
+}
+
+// Bin footprint for n spheres of 5-7 mm about 0.1 m deep, the seed's bin aspect (1500 x 480).
+void binFor(int n, double& lx, double& ly) {
+  const double per_m3 = 0.6 / (4.0 / 3.0 * M_PI * std::pow(0.006, 3));
+  const double area = n / per_m3 / 0.1;
+  ly = std::sqrt(area * 480.0 / 1500.0);
+  lx = area / ly;
+}
+
+// Loose jittered lattice, settled under gravity with a soft modulus and a large step, then radii
+// shrunk by the largest overlap so that the stiff model starts without stored energy.
+std::vector<io::SphereRecord> makeSettledBed(int n, double lx, double ly) {
+  core::DemConfig c;
+  c.particle_material = core::Material{1e7, 0.3, 2400};
+  c.particle_contact.friction = 0.5;
+  c.particle_contact.restitution = 0.3;
+  c.time_step_s = 4e-5;
+  c.domain_lo = Eigen::Vector3d(-0.1, -0.1, -0.1);
+  c.domain_hi = Eigen::Vector3d(lx + 0.1, ly + 0.1, 2.0);
+  core::DemSystem dem(c);
+  core::ContactPairParams wall;
+  wall.friction = 0.3;
+  dem.addSurface(std::make_shared<core::MeshSurface>("bin", core::makeOpenBoxMesh({0, 0, 0}, {lx, ly, 2.0}, 8), 0),
+                 c.particle_material, wall);
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> r(0.005, 0.007), j(-0.0004, 0.0004);
+  const double a = 0.0145;
+  const int nx = std::max(1, int((lx - 0.016) / a)), ny = std::max(1, int((ly - 0.016) / a));
+  for (int k = 0; dem.particles().size() < std::size_t(n); ++k)
+    for (int y = 0; y < ny && dem.particles().size() < std::size_t(n); ++y)
+      for (int x = 0; x < nx && dem.particles().size() < std::size_t(n); ++x)
+        dem.particles().add({0.008 + a * x + j(rng), 0.008 + a * y + j(rng), 0.008 + a * k}, r(rng), 2400);
+  std::fprintf(stderr, "dem_benchmark: settling %d spheres (soft model, 0.2 s) ...\n", n);
+  for (int s = 0; s < 5000; ++s) dem.step();
+  const core::Particles& p = dem.particles();
+  double max_overlap = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (int k = dem.neighbors().begin(i); k < dem.neighbors().begin(i + 1); ++k) {
+      const int jj = dem.neighbors().neighbor(k);
+      max_overlap = std::max(max_overlap, p.radius[i] + p.radius[jj] - (p.position[jj] - p.position[i]).norm());
+    }
+  std::vector<io::SphereRecord> out;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    out.push_back({p.position[i] + Eigen::Vector3d(0, 0, 0.5 * max_overlap), p.radius[i] - 0.5 * max_overlap});
+  std::fprintf(stderr, "dem_benchmark: settled; radii shrunk by %.1f um\n", 0.5e6 * max_overlap);
+  return out;
+}
+
+void writeLiggghtsData(const std::string& path, const std::vector<io::SphereRecord>& s, double lx, double ly) {
+  std::ofstream out(path);
+  out.precision(17);
+  out << "LIGGGHTS data file written by dem_benchmark\n\n" << s.size() << " atoms\n1 atom types\n\n";
+  out << "0 " << lx << " xlo xhi\n0 " << ly << " ylo yhi\n0 1.0 zlo zhi\n\nAtoms\n\n";
+  for (std::size_t i = 0; i < s.size(); ++i)
+    out << i + 1 << " 1 " << 2 * s[i].radius_m << " 2400 " << s[i].position_m.x() << ' ' << s[i].position_m.y() << ' '
+        << s[i].position_m.z() << '\n';
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Args a = parse(argc, argv);
+  std::vector<io::SphereRecord> bed;
+  double lx, ly;
+  if (!a.bed.empty()) {
+    try {
+      bed = io::readParticleText(a.bed);
+    } catch (const core::Error& e) {
+      std::fprintf(stderr, "dem_benchmark: %s\n", e.what());
+      return 1;
+    }
+    lx = ly = 0;
+    for (const auto& s : bed) {
+      lx = std::max(lx, s.position_m.x() + s.radius_m);
+      ly = std::max(ly, s.position_m.y() + s.radius_m);
+    }
+  } else {
+    binFor(a.particles, lx, ly);
+    bed = makeSettledBed(a.particles, lx, ly);
+  }
+  if (!a.write_bed.empty()) io::writeParticleText(a.write_bed, bed);
+  if (!a.liggghts_data.empty()) writeLiggghtsData(a.liggghts_data, bed, lx, ly);
+
+  std::printf("bed: %zu spheres, bin %.3f x %.3f m; model: Hertz-Mindlin, E = %g Pa, nu = 0.3, mu = %g, e = %g, "
+              "dt = %g s, %d steps\n",
+              bed.size(), lx, ly, a.youngs, a.friction, a.restitution, a.dt, a.steps);
+  std::printf("%8s %8s %16s %12s %14s %12s %10s\n", "threads", "spheres", "particle-steps/s", "ns/p-step",
+              "contact det. %", "contacts/p", "bytes/p");
+  for (int t : a.threads) {
+    omp_set_num_threads(t);
+    core::DemConfig c;
+    c.particle_material = core::Material{a.youngs, 0.3, 2400};
+    c.particle_contact.friction = a.friction;
+    c.particle_contact.restitution = a.restitution;
+    c.time_step_s = a.dt;
+    c.domain_lo = Eigen::Vector3d(-0.1, -0.1, -0.1);
+    c.domain_hi = Eigen::Vector3d(lx + 0.1, ly + 0.1, 2.0);
+    core::DemSystem dem(c);
+    core::ContactPairParams wall;
+    wall.friction = 0.3;
+    wall.restitution = a.restitution;
+    dem.addSurface(std::make_shared<core::MeshSurface>("bin", core::makeOpenBoxMesh({0, 0, 0}, {lx, ly, 2.0}, 8), 0),
+                   c.particle_material, wall);
+    for (const auto& s : bed) dem.particles().add(s.position_m, s.radius_m, 2400);
+    try {
+      for (int s = 0; s < 20; ++s) dem.step();  // warm-up: first list, first contacts
+      const core::DemTimings t0 = dem.timings();
+      const auto start = std::chrono::steady_clock::now();
+      for (int s = 0; s < a.steps; ++s) dem.step();
+      const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const core::DemTimings t1 = dem.timings();
+      const double total = (t1.neighbor_s + t1.pair_s + t1.surface_s + t1.integrate_s + t1.guard_s) -
+                           (t0.neighbor_s + t0.pair_s + t0.surface_s + t0.integrate_s + t0.guard_s);
+      const double detect = t1.neighbor_s - t0.neighbor_s;
+      const double ps = double(bed.size()) * a.steps / wall_s;
+      std::printf("%8d %8zu %16.3e %12.1f %14.1f %12.2f %10.0f\n", t, bed.size(), ps, 1e9 / ps,
+                  100.0 * detect / total, 2.0 * dem.pairContacts() / double(bed.size()), dem.bytesPerParticle());
+    } catch (const core::Error& e) {
+      std::fprintf(stderr, "dem_benchmark: %s\n", e.what());
+      return 1;
+    }
+  }
+  return 0;
+}
