@@ -28,7 +28,7 @@ struct Args {
   std::string bed, write_bed, liggghts_data;
   int steps = 300;
   std::vector<int> threads{1, 2};
-  double youngs = 7.5e10, dt = 9e-7, friction = 0.5, restitution = 0.5;
+  double youngs = 1e8, dt = 1.5e-5, friction = 0.5, restitution = 0.5;
 };
 
 Args parse(int argc, char** argv) {
@@ -72,14 +72,14 @@ void binFor(int n, double& lx, double& ly) {
   lx = area / ly;
 }
 
-// Loose jittered lattice, settled under gravity with a soft modulus and a large step, then radii
-// shrunk by the largest overlap so that the stiff model starts without stored energy.
-std::vector<io::SphereRecord> makeSettledBed(int n, double lx, double ly) {
+// Loose jittered lattice settled under gravity for 0.3 s with the benchmark's own model, so that the
+// measured bed is at rest for that model (its contacts carry the weight).
+std::vector<io::SphereRecord> makeSettledBed(int n, double lx, double ly, const Args& a) {
   core::DemConfig c;
-  c.particle_material = core::Material{1e7, 0.3, 2400};
-  c.particle_contact.friction = 0.5;
-  c.particle_contact.restitution = 0.3;
-  c.time_step_s = 4e-5;
+  c.particle_material = core::Material{a.youngs, 0.3, 2400};
+  c.particle_contact.friction = a.friction;
+  c.particle_contact.restitution = a.restitution;
+  c.time_step_s = a.dt;
   c.domain_lo = Eigen::Vector3d(-0.1, -0.1, -0.1);
   c.domain_hi = Eigen::Vector3d(lx + 0.1, ly + 0.1, 2.0);
   core::DemSystem dem(c);
@@ -89,25 +89,22 @@ std::vector<io::SphereRecord> makeSettledBed(int n, double lx, double ly) {
                  c.particle_material, wall);
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> r(0.005, 0.007), j(-0.0004, 0.0004);
-  const double a = 0.0145;
-  const int nx = std::max(1, int((lx - 0.016) / a)), ny = std::max(1, int((ly - 0.016) / a));
+  const double pitch = 0.0145;
+  const int nx = std::max(1, int((lx - 0.016) / pitch)), ny = std::max(1, int((ly - 0.016) / pitch));
   for (int k = 0; dem.particles().size() < std::size_t(n); ++k)
     for (int y = 0; y < ny && dem.particles().size() < std::size_t(n); ++y)
       for (int x = 0; x < nx && dem.particles().size() < std::size_t(n); ++x)
-        dem.particles().add({0.008 + a * x + j(rng), 0.008 + a * y + j(rng), 0.008 + a * k}, r(rng), 2400);
-  std::fprintf(stderr, "dem_benchmark: settling %d spheres (soft model, 0.2 s) ...\n", n);
-  for (int s = 0; s < 5000; ++s) dem.step();
+        dem.particles().add({0.008 + pitch * x + j(rng), 0.008 + pitch * y + j(rng), 0.008 + pitch * k}, r(rng), 2400);
+  const int steps = int(std::ceil(0.3 / a.dt));
+  std::fprintf(stderr, "dem_benchmark: settling %d spheres for 0.3 s (%d steps) ...\n", n, steps);
+  for (int s = 0; s < steps; ++s) {
+    dem.step();
+    if ((s + 1) % (steps / 10) == 0)
+      std::fprintf(stderr, "  %3d %%  kinetic energy %.3g J\n", 100 * (s + 1) / steps, dem.particles().kineticEnergy());
+  }
   const core::Particles& p = dem.particles();
-  double max_overlap = 0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    for (int k = dem.neighbors().begin(i); k < dem.neighbors().begin(i + 1); ++k) {
-      const int jj = dem.neighbors().neighbor(k);
-      max_overlap = std::max(max_overlap, p.radius[i] + p.radius[jj] - (p.position[jj] - p.position[i]).norm());
-    }
   std::vector<io::SphereRecord> out;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    out.push_back({p.position[i] + Eigen::Vector3d(0, 0, 0.5 * max_overlap), p.radius[i] - 0.5 * max_overlap});
-  std::fprintf(stderr, "dem_benchmark: settled; radii shrunk by %.1f um\n", 0.5e6 * max_overlap);
+  for (std::size_t i = 0; i < p.size(); ++i) out.push_back({p.position[i], p.radius[i]});
   return out;
 }
 
@@ -122,8 +119,18 @@ void writeLiggghtsData(const std::string& path, const std::vector<io::SphereReco
 }
 }  // namespace
 
+int run(const Args& a);
+
 int main(int argc, char** argv) {
-  const Args a = parse(argc, argv);
+  try {
+    return run(parse(argc, argv));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dem_benchmark: %s\n", e.what());
+    return 1;
+  }
+}
+
+int run(const Args& a) {
   std::vector<io::SphereRecord> bed;
   double lx, ly;
   if (!a.bed.empty()) {
@@ -140,7 +147,7 @@ int main(int argc, char** argv) {
     }
   } else {
     binFor(a.particles, lx, ly);
-    bed = makeSettledBed(a.particles, lx, ly);
+    bed = makeSettledBed(a.particles, lx, ly, a);
   }
   if (!a.write_bed.empty()) io::writeParticleText(a.write_bed, bed);
   if (!a.liggghts_data.empty()) writeLiggghtsData(a.liggghts_data, bed, lx, ly);

@@ -58,7 +58,7 @@ void ContactPairParams::validate(const std::string& path, ValidationReport& r) c
 double clampedHertzRestitution(double f) {
   // Dimensionless impact: x'' = -(x^1.5 + c x^0.25 x'), force clamped at >= 0, x(0) = 0, x'(0) = 1,
   // with c = f sqrt(3/2) (S_n = 2 E* sqrt(R d) against k_n = (4/3) E* sqrt(R d)).
-  const double c = f * std::sqrt(1.5), dt = 2e-4;
+  const double c = f * std::sqrt(1.5), dt = 1e-3;
   auto acc = [c](double x, double v) {
     return x <= 0.0 ? 0.0 : -std::max(0.0, std::pow(x, 1.5) + c * std::pow(x, 0.25) * v);
   };
@@ -78,7 +78,7 @@ double restitutionDampingFactor(double e) {
   // e falls monotonically with f; start from the unclamped LIGGGHTS value and bracket.
   double lo = 0.0, hi = std::max(1e-3, -2.0 * std::sqrt(5.0 / 6.0) * restitutionBeta(e));
   while (clampedHertzRestitution(hi) > e && hi < 1e3) hi *= 2.0;
-  for (int i = 0; i < 60; ++i) {
+  for (int i = 0; i < 40; ++i) {
     const double mid = 0.5 * (lo + hi);
     (clampedHertzRestitution(mid) > e ? lo : hi) = mid;
   }
@@ -93,6 +93,7 @@ ContactLaw ContactLaw::make(const Material& a, const Material& b, const ContactP
   law.rolling_friction = p.rolling_friction;
   law.damping_model = p.damping_model;
   law.damping_factor = restitutionDampingFactor(p.restitution);
+  law.tangential_damping_ratio = std::sqrt(4.0 * law.g_star_pa / law.e_star_pa);
   law.normal_rate_per_s = p.normal_damping_rate_per_s;
   law.tangential_rate_per_s = p.tangential_damping_rate_per_s;
   return law;

@@ -34,7 +34,8 @@ struct ContactLaw {
   double friction = 0.0;   ///< mu [-]
   double rolling_friction = 0.0;
   DampingModel damping_model = DampingModel::kRestitution;
-  double damping_factor = 0.0;     ///< -2 sqrt(5/6) beta, for kRestitution [-]
+  double damping_factor = 0.0;     ///< f in gamma_n = f sqrt(S_n m*), for kRestitution [-]
+  double tangential_damping_ratio = 0.0;  ///< gamma_t / gamma_n = sqrt(S_t / S_n) = sqrt(4 G* / E*)
   double normal_rate_per_s = 0.0;  ///< c_n for kMassProportionalRate
   double tangential_rate_per_s = 0.0;
 
@@ -65,7 +66,7 @@ struct ContactForce {
 /// @param v_rel          v_j - v_i at the contact point [m/s]
 /// @param shear_m        tangential spring xi_t [m], per-contact history, updated in place
 /// @param dt_s           time step [s]
-inline ContactForce evaluateHertzMindlin(const ContactLaw& law, double r_eff_m, double m_eff_kg,
+__attribute__((always_inline)) inline ContactForce evaluateHertzMindlin(const ContactLaw& law, double r_eff_m, double m_eff_kg,
                                          double overlap_m, const Eigen::Vector3d& normal,
                                          const Eigen::Vector3d& v_rel, Eigen::Vector3d& shear_m,
                                          double dt_s) {
@@ -77,7 +78,7 @@ inline ContactForce evaluateHertzMindlin(const ContactLaw& law, double r_eff_m, 
   double gamma_n, gamma_t;
   if (law.damping_model == DampingModel::kRestitution) {
     gamma_n = law.damping_factor * std::sqrt(s_n * m_eff_kg);
-    gamma_t = law.damping_factor * std::sqrt(s_t * m_eff_kg);
+    gamma_t = law.tangential_damping_ratio * gamma_n;
   } else {
     gamma_n = law.normal_rate_per_s * m_eff_kg;
     gamma_t = law.tangential_rate_per_s * m_eff_kg;
