@@ -52,7 +52,8 @@ add_library(fedem_io
   src/io/stl_reader.cc
   src/io/urdf_wheel.cc
   src/io/particle_text.cc
-  src/io/vtk_writer.cc)
+  src/io/vtk_writer.cc
+  src/io/vtk_series.cc)
 target_include_directories(fedem_io PUBLIC include)
 target_link_libraries(fedem_io PUBLIC fedem_core yaml-cpp ${URDFDOM_MODEL_LIB} ${CONSOLE_BRIDGE_LIB})
 

@@ -8,9 +8,14 @@ FEDEM_BUILD=$FEDEM_ROOT/_build
 # A python3 from pyenv/conda ahead of /usr/bin breaks catkin: Debian's comes first.
 export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
 
+# Installs the packages of scripts/apt-packages.txt that are missing: the main section, or with
+# FEDEM_APT_SECTION=benchmark the benchmark-only section after its marker line.
 missing=()
+section=main
 while read -r pkg; do
+  [[ $pkg == "# --- benchmark only"* ]] && section=benchmark
   [[ -z $pkg || $pkg == \#* ]] && continue
+  [[ $section == "${FEDEM_APT_SECTION:-main}" ]] || continue
   dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
 done < "$FEDEM_ROOT/scripts/apt-packages.txt"
 if ((${#missing[@]})); then

@@ -42,15 +42,24 @@ Args parse(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (k == "--particles") a.particles = std::stoi(next());
-    else if (k == "--bed") a.bed = next();
-    else if (k == "--write-bed") a.write_bed = next();
-    else if (k == "--liggghts-data") a.liggghts_data = next();
-    else if (k == "--steps") a.steps = std::stoi(next());
-    else if (k == "--youngs") a.youngs = std::stod(next());
-    else if (k == "--dt") a.dt = std::stod(next());
-    else if (k == "--friction") a.friction = std::stod(next());
-    else if (k == "--restitution") a.restitution = std::stod(next());
+    if (k == "--particles")
+      a.particles = std::stoi(next());
+    else if (k == "--bed")
+      a.bed = next();
+    else if (k == "--write-bed")
+      a.write_bed = next();
+    else if (k == "--liggghts-data")
+      a.liggghts_data = next();
+    else if (k == "--steps")
+      a.steps = std::stoi(next());
+    else if (k == "--youngs")
+      a.youngs = std::stod(next());
+    else if (k == "--dt")
+      a.dt = std::stod(next());
+    else if (k == "--friction")
+      a.friction = std::stod(next());
+    else if (k == "--restitution")
+      a.restitution = std::stod(next());
     else if (k == "--threads") {
       a.threads.clear();
       std::stringstream s(next());
@@ -85,8 +94,9 @@ std::vector<io::SphereRecord> makeSettledBed(int n, double lx, double ly, const 
   core::DemSystem dem(c);
   core::ContactPairParams wall;
   wall.friction = 0.3;
-  dem.addSurface(std::make_shared<core::MeshSurface>("bin", core::makeOpenBoxMesh({0, 0, 0}, {lx, ly, 2.0}, 8), 0),
-                 c.particle_material, wall);
+  dem.addSurface(
+      std::make_shared<core::MeshSurface>("bin", core::makeOpenBoxMesh({0, 0, 0}, {lx, ly, 2.0}, 8), 0),
+      c.particle_material, wall);
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> r(0.005, 0.007), j(-0.0004, 0.0004);
   const double pitch = 0.0145;
@@ -94,13 +104,15 @@ std::vector<io::SphereRecord> makeSettledBed(int n, double lx, double ly, const 
   for (int k = 0; dem.particles().size() < std::size_t(n); ++k)
     for (int y = 0; y < ny && dem.particles().size() < std::size_t(n); ++y)
       for (int x = 0; x < nx && dem.particles().size() < std::size_t(n); ++x)
-        dem.particles().add({0.008 + pitch * x + j(rng), 0.008 + pitch * y + j(rng), 0.008 + pitch * k}, r(rng), 2400);
+        dem.particles().add({0.008 + pitch * x + j(rng), 0.008 + pitch * y + j(rng), 0.008 + pitch * k},
+                            r(rng), 2400);
   const int steps = int(std::ceil(0.3 / a.dt));
   std::fprintf(stderr, "dem_benchmark: settling %d spheres for 0.3 s (%d steps) ...\n", n, steps);
   for (int s = 0; s < steps; ++s) {
     dem.step();
     if ((s + 1) % (steps / 10) == 0)
-      std::fprintf(stderr, "  %3d %%  kinetic energy %.3g J\n", 100 * (s + 1) / steps, dem.particles().kineticEnergy());
+      std::fprintf(stderr, "  %3d %%  kinetic energy %.3g J\n", 100 * (s + 1) / steps,
+                   dem.particles().kineticEnergy());
   }
   const core::Particles& p = dem.particles();
   std::vector<io::SphereRecord> out;
@@ -108,14 +120,15 @@ std::vector<io::SphereRecord> makeSettledBed(int n, double lx, double ly, const 
   return out;
 }
 
-void writeLiggghtsData(const std::string& path, const std::vector<io::SphereRecord>& s, double lx, double ly) {
+void writeLiggghtsData(const std::string& path, const std::vector<io::SphereRecord>& s, double lx,
+                       double ly) {
   std::ofstream out(path);
   out.precision(17);
   out << "LIGGGHTS data file written by dem_benchmark\n\n" << s.size() << " atoms\n1 atom types\n\n";
   out << "0 " << lx << " xlo xhi\n0 " << ly << " ylo yhi\n0 1.0 zlo zhi\n\nAtoms\n\n";
   for (std::size_t i = 0; i < s.size(); ++i)
-    out << i + 1 << " 1 " << 2 * s[i].radius_m << " 2400 " << s[i].position_m.x() << ' ' << s[i].position_m.y() << ' '
-        << s[i].position_m.z() << '\n';
+    out << i + 1 << " 1 " << 2 * s[i].radius_m << " 2400 " << s[i].position_m.x() << ' '
+        << s[i].position_m.y() << ' ' << s[i].position_m.z() << '\n';
 }
 }  // namespace
 
@@ -152,9 +165,10 @@ int run(const Args& a) {
   if (!a.write_bed.empty()) io::writeParticleText(a.write_bed, bed);
   if (!a.liggghts_data.empty()) writeLiggghtsData(a.liggghts_data, bed, lx, ly);
 
-  std::printf("bed: %zu spheres, bin %.3f x %.3f m; model: Hertz-Mindlin, E = %g Pa, nu = 0.3, mu = %g, e = %g, "
-              "dt = %g s, %d steps\n",
-              bed.size(), lx, ly, a.youngs, a.friction, a.restitution, a.dt, a.steps);
+  std::printf(
+      "bed: %zu spheres, bin %.3f x %.3f m; model: Hertz-Mindlin, E = %g Pa, nu = 0.3, mu = %g, e = %g, "
+      "dt = %g s, %d steps\n",
+      bed.size(), lx, ly, a.youngs, a.friction, a.restitution, a.dt, a.steps);
   std::printf("%8s %8s %16s %12s %14s %12s %10s\n", "threads", "spheres", "particle-steps/s", "ns/p-step",
               "contact det. %", "contacts/p", "bytes/p");
   for (int t : a.threads) {
@@ -170,8 +184,9 @@ int run(const Args& a) {
     core::ContactPairParams wall;
     wall.friction = 0.3;
     wall.restitution = a.restitution;
-    dem.addSurface(std::make_shared<core::MeshSurface>("bin", core::makeOpenBoxMesh({0, 0, 0}, {lx, ly, 2.0}, 8), 0),
-                   c.particle_material, wall);
+    dem.addSurface(
+        std::make_shared<core::MeshSurface>("bin", core::makeOpenBoxMesh({0, 0, 0}, {lx, ly, 2.0}, 8), 0),
+        c.particle_material, wall);
     for (const auto& s : bed) dem.particles().add(s.position_m, s.radius_m, 2400);
     try {
       for (int s = 0; s < 20; ++s) dem.step();  // warm-up: first list, first contacts
@@ -185,7 +200,8 @@ int run(const Args& a) {
       const double detect = t1.neighbor_s - t0.neighbor_s;
       const double ps = double(bed.size()) * a.steps / wall_s;
       std::printf("%8d %8zu %16.3e %12.1f %14.1f %12.2f %10.0f\n", t, bed.size(), ps, 1e9 / ps,
-                  100.0 * detect / total, 2.0 * dem.pairContacts() / double(bed.size()), dem.bytesPerParticle());
+                  100.0 * detect / total, 2.0 * dem.pairContacts() / double(bed.size()),
+                  dem.bytesPerParticle());
     } catch (const core::Error& e) {
       std::fprintf(stderr, "dem_benchmark: %s\n", e.what());
       return 1;

@@ -208,8 +208,8 @@ void DemSystem::rebuildSurfaceLists() {
       const Eigen::Vector3d c = m.pose().inverse() * p.position[i];
       for (int t : found) {
         const auto& tri = m.mesh().triangles[t];
-        const ClosestPoint cp = closestPointOnTriangle(c, m.mesh().vertices[tri[0]], m.mesh().vertices[tri[1]],
-                                                       m.mesh().vertices[tri[2]]);
+        const ClosestPoint cp = closestPointOnTriangle(c, m.mesh().vertices[tri[0]],
+                                                       m.mesh().vertices[tri[1]], m.mesh().vertices[tri[2]]);
         if ((c - cp.point).squaredNorm() < reach * reach) surf_items_.emplace_back(si, t);
       }
     }

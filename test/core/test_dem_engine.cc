@@ -144,8 +144,8 @@ TEST(DemEngine, AStepFarPastTheLimitBlowsUpAndAGuardStopsItCleanly) {
   for (const auto& x : dem->particles().position) ASSERT_TRUE(x.allFinite());
 }
 
-TEST(DemEngine, SpeedDomainAndNaNGuardsTrip) {
-  for (int which = 0; which < 3; ++which) {
+TEST(DemEngine, SpeedDomainNaNAndEnergyGuardsTrip) {
+  for (int which = 0; which < 4; ++which) {
     Bed b = makeBed(3, 3, 2, 5);
     b.config.domain_lo = Eigen::Vector3d(-0.1, -0.1, -0.1);
     b.config.domain_hi = Eigen::Vector3d(0.2, 0.2, 0.2);
@@ -154,13 +154,18 @@ TEST(DemEngine, SpeedDomainAndNaNGuardsTrip) {
     if (which == 0) dem->particles().velocity[3] = {30, 0, 0};
     if (which == 1) dem->particles().position[3] = {0.25, 0.0, 0.0};
     if (which == 2) dem->particles().velocity[3] = {std::nan(""), 0, 0};
-    dem->resetEnergyBudget();
+    if (which == 3) {
+      dem->particles().velocity[3] = {0, 0, 3.0};  // energy from nowhere: no budget reset
+    } else {
+      dem->resetEnergyBudget();
+    }
     try {
       dem->step();
       ADD_FAILURE() << "guard " << which << " did not trip";
     } catch (const SimulationError& e) {
       const std::string m = e.what();
-      const char* expect[] = {"above max_speed_m_s", "left the domain", "non-finite"};
+      const char* expect[] = {"above max_speed_m_s", "left the domain", "non-finite",
+                              "exceeds the energy put in"};
       EXPECT_NE(m.find(expect[which]), std::string::npos) << m;
     }
     EXPECT_EQ(dem->stepCount(), 0);  // back at the checkpoint taken before the first step

@@ -54,3 +54,29 @@ TEST(Vtk, WritesParticlesAndSurfaces) {
   std::string t2((std::istreambuf_iterator<char>(in2)), {});
   EXPECT_NE(t2.find("POLYGONS 8 32"), std::string::npos);
 }
+
+#include <sys/stat.h>
+
+#include "fedem_terramechanics/io/vtk_series.h"
+
+TEST(Vtk, SeriesWritesAtTheChosenInterval) {
+  core::DemConfig c;
+  c.particle_material = core::Material{1e8, 0.3, 2400};
+  c.time_step_s = 1e-5;
+  core::DemSystem dem(c);
+  dem.particles().add({0, 0, 0.1}, 0.005, 2400);
+  dem.addSurface(
+      std::make_shared<core::MeshSurface>("floor", core::makeRectangleMesh(-1, 1, -1, 1, 0, 1, 1), 0),
+      c.particle_material, core::ContactPairParams{});
+  const std::string dir = ::testing::TempDir() + "vtk_series";
+  io::VtkSeries series(dir, 10);
+  for (int s = 0; s < 35; ++s) {
+    dem.step();
+    series.maybeWrite(dem);
+  }
+  EXPECT_EQ(series.frames(), 3);  // steps 10, 20, 30
+  struct stat st;
+  EXPECT_EQ(stat((dir + "/particles_000002.vtk").c_str(), &st), 0);
+  EXPECT_EQ(stat((dir + "/surface0_000002.vtk").c_str(), &st), 0);
+  EXPECT_EQ(stat((dir + "/series.pvd").c_str(), &st), 0);
+}

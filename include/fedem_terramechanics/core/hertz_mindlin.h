@@ -34,9 +34,9 @@ struct ContactLaw {
   double friction = 0.0;   ///< mu [-]
   double rolling_friction = 0.0;
   DampingModel damping_model = DampingModel::kRestitution;
-  double damping_factor = 0.0;     ///< f in gamma_n = f sqrt(S_n m*), for kRestitution [-]
+  double damping_factor = 0.0;            ///< f in gamma_n = f sqrt(S_n m*), for kRestitution [-]
   double tangential_damping_ratio = 0.0;  ///< gamma_t / gamma_n = sqrt(S_t / S_n) = sqrt(4 G* / E*)
-  double normal_rate_per_s = 0.0;  ///< c_n for kMassProportionalRate
+  double normal_rate_per_s = 0.0;         ///< c_n for kMassProportionalRate
   double tangential_rate_per_s = 0.0;
 
   static ContactLaw make(const Material& a, const Material& b, const ContactPairParams& params);
@@ -66,10 +66,9 @@ struct ContactForce {
 /// @param v_rel          v_j - v_i at the contact point [m/s]
 /// @param shear_m        tangential spring xi_t [m], per-contact history, updated in place
 /// @param dt_s           time step [s]
-__attribute__((always_inline)) inline ContactForce evaluateHertzMindlin(const ContactLaw& law, double r_eff_m, double m_eff_kg,
-                                         double overlap_m, const Eigen::Vector3d& normal,
-                                         const Eigen::Vector3d& v_rel, Eigen::Vector3d& shear_m,
-                                         double dt_s) {
+__attribute__((always_inline)) inline ContactForce evaluateHertzMindlin(
+    const ContactLaw& law, double r_eff_m, double m_eff_kg, double overlap_m, const Eigen::Vector3d& normal,
+    const Eigen::Vector3d& v_rel, Eigen::Vector3d& shear_m, double dt_s) {
   ContactForce out;
   const double sqrt_rd = std::sqrt(r_eff_m * overlap_m);
   const double s_n = 2.0 * law.e_star_pa * sqrt_rd;

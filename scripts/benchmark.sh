@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# DEM throughput benchmark, ours beside LIGGGHTS 3.8 (Debian's liggghts) on the same settled beds,
+# contact model (Hertz with tangential history, E, nu, e, mu), time step and thread/process count.
+# Usage: scripts/benchmark.sh [N ...]   (default: 10000 93024 spheres). Beds are made once and cached
+# in _out/bench_bed_N.xyzr (settling the 93k bed takes a few minutes). Measures; asserts nothing.
+set -eo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
+FEDEM_APT_SECTION=benchmark source "$(dirname "${BASH_SOURCE[0]}")/setup.sh" > /dev/null
+OUT=$FEDEM_ROOT/_out
+mkdir -p "$OUT"
+BENCH=$FEDEM_BUILD/devel/lib/fedem_terramechanics/dem_benchmark
+STEPS=${STEPS:-500}
+sizes=("$@")
+((${#sizes[@]})) || sizes=(10000 93024)
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(free -g | awk '/Mem/{print $2}') GB"
+for n in "${sizes[@]}"; do
+  bed=$OUT/bench_bed_$n.xyzr data=$OUT/bench_bed_$n.data
+  if [[ ! -f $bed || ! -f $data ]]; then
+    "$BENCH" --particles "$n" --steps 1 --threads 2 --write-bed "$bed" --liggghts-data "$data" > /dev/null
+  fi
+  echo
+  echo "== fedem_terramechanics, $n spheres =="
+  "$BENCH" --bed "$bed" --steps "$STEPS" --threads 1,2
+  lx=$(awk '/xlo xhi/{print $2}' "$data") ly=$(awk '/ylo yhi/{print $2}' "$data")
+  echo "== LIGGGHTS 3.8, same bed (walls as primitive planes) =="
+  printf '%8s %8s %16s %12s\n' procs spheres particle-steps/s ns/p-step
+  for np in 1 2; do
+    log=$OUT/liggghts_${n}_np$np.log
+    (cd "$OUT" && mpirun --allow-run-as-root -np $np liggghts -in "$FEDEM_ROOT/tools/liggghts_bench.in" \
+      -var bed "$data" -var lx "$lx" -var ly "$ly" -var steps "$STEPS" -log "$log" -screen none > /dev/null 2>&1) || true
+    loop=$(grep -h "Loop time of .* for $STEPS steps" "$log" 2>/dev/null | awk '{print $4}')
+    if [[ -z $loop ]]; then echo "  LIGGGHTS run failed (np = $np), see $log"; continue; fi
+    awk -v t="$loop" -v n="$n" -v s="$STEPS" -v np="$np" 'BEGIN{ps=n*s/t; printf "%8d %8d %16.3e %12.1f\n", np, n, ps, 1e9/ps}'
+  done
+done
