@@ -217,13 +217,17 @@ void DemSystem::rebuildSurfaceLists() {
   }
 }
 
-void DemSystem::computeForces() {
+void DemSystem::computeForces(bool initialised, double max_disp2) {
   DemState& st = state_;
   Particles& p = st.particles;
   const std::size_t n = p.size();
   auto t0 = std::chrono::steady_clock::now();
   bool rebuild_surfaces = surf_offsets_.size() != n + 1 || surf_pose_.size() != surfaces_.size();
-  if (st.neighbors.needsRebuild(p)) {
+  const double half_skin = 0.5 * config_.skin_m;
+  const bool rebuild = max_disp2 < 0.0
+                           ? st.neighbors.needsRebuild(p)
+                           : (!(max_disp2 <= half_skin * half_skin) || st.neighbors.builtAt().size() != n);
+  if (rebuild) {
     rebuildNeighbors();
     rebuild_surfaces = true;
   }
@@ -233,11 +237,13 @@ void DemSystem::computeForces() {
   timings_.neighbor_s += seconds(t0);
   t0 = std::chrono::steady_clock::now();
   const double dt = config_.time_step_s;
-  const Eigen::Vector3d g = config_.gravity_m_s2;
+  if (!initialised) {
+    const Eigen::Vector3d g = config_.gravity_m_s2;
 #pragma omp parallel for schedule(static) if (n > 4096)
-  for (std::size_t i = 0; i < n; ++i) {
-    p.force[i] = p.mass[i] * g;
-    p.torque[i].setZero();
+    for (std::size_t i = 0; i < n; ++i) {
+      p.force[i] = p.mass[i] * g;
+      p.torque[i].setZero();
+    }
   }
   const NeighborList& nl = st.neighbors;
   const int slabs = nl.slabCount();
@@ -341,7 +347,7 @@ void DemSystem::computeForces() {
                   8.0 / 15.0 * surf.law.e_star_pa * std::sqrt(p.radius[i]) * std::pow(h.overlap_m, 2.5);
           }
         }
-        st.surface_history.store(i, current);
+        if (!current.empty() || !st.surface_history.contacts(i).empty()) st.surface_history.store(i, current);
       }
     }
   }
@@ -375,33 +381,55 @@ void DemSystem::step() {
   Particles& p = state_.particles;
   const std::size_t n = p.size();
   const double dt = config_.time_step_s;
-  if (!state_.forces_valid) computeForces();
+  if (!state_.forces_valid) computeForces(false, -1.0);
   auto t0 = std::chrono::steady_clock::now();
   const Eigen::Vector3d g = config_.gravity_m_s2;
-  double gravity_work = 0.0;
+  double gravity_work = 0.0, max_disp2 = 0.0;
   const double power_before = surface_power_w_;
-#pragma omp parallel for schedule(static) reduction(+ : gravity_work) if (n > 4096)
+  const std::vector<Eigen::Vector3d>& built_at = state_.neighbors.builtAt();
+  const bool track = built_at.size() == n;
+  // First half kick and drift, fused with the displacement check of the neighbour list and the
+  // gravity that starts the next force sum.
+#pragma omp parallel for schedule(static) reduction(+ : gravity_work) reduction(max : max_disp2) if (n > 4096)
   for (std::size_t i = 0; i < n; ++i) {
     p.velocity[i] += 0.5 * dt / p.mass[i] * p.force[i];
     p.angular_velocity[i] += 0.5 * dt / p.inertia[i] * p.torque[i];
     const Eigen::Vector3d dx = dt * p.velocity[i];
     p.position[i] += dx;
     gravity_work += p.mass[i] * g.dot(dx);
+    if (track) {
+      const double d2 = (p.position[i] - built_at[i]).squaredNorm();
+      max_disp2 = std::max(max_disp2, std::isfinite(d2) ? d2 : INFINITY);
+    }
+    p.force[i] = p.mass[i] * g;
+    p.torque[i].setZero();
   }
   timings_.integrate_s += seconds(t0);
-  computeForces();
+  computeForces(true, track ? max_disp2 : INFINITY);
   t0 = std::chrono::steady_clock::now();
-#pragma omp parallel for schedule(static) if (n > 4096)
+  // Second half kick, fused with the scan the guards need.
+  double ke = 0.0, v2max = 0.0;
+  int bad = 0;
+  const Eigen::Array3d lo = config_.domain_lo.array(), hi = config_.domain_hi.array();
+#pragma omp parallel for schedule(static) reduction(+ : ke, bad) reduction(max : v2max) if (n > 4096)
   for (std::size_t i = 0; i < n; ++i) {
     p.velocity[i] += 0.5 * dt / p.mass[i] * p.force[i];
     p.angular_velocity[i] += 0.5 * dt / p.inertia[i] * p.torque[i];
+    const double v2 = p.velocity[i].squaredNorm(), w2 = p.angular_velocity[i].squaredNorm();
+    ke += 0.5 * p.mass[i] * v2 + 0.5 * p.inertia[i] * w2;
+    v2max = std::max(v2max, std::isfinite(v2) ? v2 : INFINITY);
+    const Eigen::Array3d x = p.position[i].array();
+    if (!std::isfinite(v2 + w2) || !(x >= lo).all() || !(x <= hi).all()) ++bad;
   }
   state_.time_s += dt;
   ++state_.step;
   state_.energy_in_j += gravity_work + 0.5 * (power_before + surface_power_w_) * dt;
   timings_.integrate_s += seconds(t0);
   t0 = std::chrono::steady_clock::now();
-  checkGuards();
+  const double v_max = config_.guards.max_speed_m_s;
+  if (bad > 0 || v2max > v_max * v_max || max_overlap_fraction_ > config_.guards.max_overlap_fraction ||
+      ke > (1.0 + config_.guards.max_energy_gain_fraction) * std::max(state_.energy_in_j, 0.0) + 1e-12)
+    checkGuards();  // finds the culprit, restores the checkpoint and throws
   timings_.guard_s += seconds(t0);
   if (state_.step % config_.guards.checkpoint_interval_steps == 0) checkpoint_ = state_;
 }

@@ -133,7 +133,9 @@ class DemSystem {
  private:
   void rebuildNeighbors();
   void rebuildSurfaceLists();
-  void computeForces();
+  /// Forces at the present positions. `initialised`: force and torque already hold gravity and zero;
+  /// `max_disp2`: the largest squared displacement since the list was built (< 0: compute it here).
+  void computeForces(bool initialised, double max_disp2);
   void checkGuards();
 
   DemConfig config_;
