@@ -41,7 +41,8 @@ add_library(fedem_core
   src/core/particles.cc
   src/core/neighbor_list.cc
   src/core/dem_system.cc
-  src/core/dem_state_file.cc)
+  src/core/dem_state_file.cc
+  src/core/bed_generation.cc)
 target_include_directories(fedem_core PUBLIC include)
 target_link_libraries(fedem_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 
@@ -90,7 +91,8 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_state_file.cc
     test/core/test_dem.cc
     test/core/test_dem_physics.cc
-    test/core/test_dem_engine.cc)
+    test/core/test_dem_engine.cc
+    test/core/test_bed_generation.cc)
   target_link_libraries(test_core fedem_core gtest_main)
 
   catkin_add_gtest(test_io
