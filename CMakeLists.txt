@@ -72,8 +72,10 @@ target_link_libraries(sim_node fedem_ros)
 
 add_executable(dem_benchmark tools/dem_benchmark.cc)
 target_link_libraries(dem_benchmark fedem_io)
+add_executable(bed_study tools/bed_study.cc)
+target_link_libraries(bed_study fedem_core)
 
-install(TARGETS fedem_core fedem_io fedem_ros sim_node dem_benchmark
+install(TARGETS fedem_core fedem_io fedem_ros sim_node dem_benchmark bed_study
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

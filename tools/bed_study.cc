@@ -1,0 +1,120 @@
+// The seed's Fig. 6: time to generate a given number of spheres with Han, Feng & Owen's method and
+// with the hierarchical method, in the seed's 2000 x 640 x 380 mm box and its 1500 x 480 x 280 mm bin,
+// plus pouring the same count under gravity with the DEM engine. Writes a CSV; measures only.
+//
+//   bed_study [--out FILE.csv] [--counts 2000,5000,...] [--pour-max N] [--seed S]
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "fedem_terramechanics/core/bed_generation.h"
+#include "fedem_terramechanics/core/dem_system.h"
+
+using namespace fedem_terramechanics::core;
+
+namespace {
+struct Row {
+  std::string method, box;
+  int target;
+  std::size_t count;
+  double seconds, fraction, height;
+  long queries;
+};
+
+// Pour: random loose placement, then the DEM settles it under gravity (E = 1e8 Pa, mu = 0.5, e = 0.3)
+// until the kinetic energy is below 1e-4 of the potential energy released, or 1.5 s.
+Row pour(const BedGenerationConfig& c, const std::string& box) {
+  const auto start = std::chrono::steady_clock::now();
+  GeneratedBed loose = generateRandomBed(c);
+  DemConfig d;
+  d.particle_material = Material{1e8, 0.3, 2400};
+  d.particle_contact.friction = 0.5;
+  d.particle_contact.restitution = 0.3;
+  d.time_step_s = 1.5e-5;
+  d.domain_lo = c.box_lo - Eigen::Vector3d::Constant(0.05);
+  d.domain_hi = c.box_hi + Eigen::Vector3d::Constant(0.05);
+  DemSystem dem(d);
+  ContactPairParams wall;
+  wall.friction = 0.3;
+  wall.restitution = 0.3;
+  dem.addSurface(std::make_shared<MeshSurface>("bin", makeOpenBoxMesh(c.box_lo, c.box_hi, 8), 0),
+                 d.particle_material, wall);
+  for (const auto& s : loose.spheres) dem.particles().add(s.position_m, s.radius_m, 2400);
+  const double pe0 = dem.potentialEnergy();
+  for (int s = 0; s < int(1.5 / d.time_step_s); ++s) {
+    dem.step();
+    if (s > 2000 && s % 200 == 0 && dem.particles().kineticEnergy() < 1e-4 * (pe0 - dem.potentialEnergy()))
+      break;
+  }
+  std::vector<Sphere> settled;
+  for (std::size_t i = 0; i < dem.particles().size(); ++i)
+    settled.push_back({dem.particles().position[i], dem.particles().radius[i]});
+  Row r{"dem_pour", box, c.target_count, settled.size(), 0, 0, 0, 0};
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  double top = c.box_lo.z();
+  for (const auto& s : settled) top = std::max(top, s.position_m.z() + s.radius_m);
+  r.height = top - c.box_lo.z() - 2 * c.radius_max_m;
+  r.fraction = slabPackingFraction(settled, c.box_lo, c.box_hi, c.box_lo.z(), c.box_lo.z() + r.height);
+  return r;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string out = "bed_study.csv";
+  std::vector<int> counts{2000, 5000, 10000, 17000, 30000, 50000};
+  int pour_max = 17000;
+  unsigned seed = 1;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string k = argv[i], v = argv[i + 1];
+    if (k == "--out") {
+      out = v;
+    } else if (k == "--counts") {
+      counts.clear();
+      std::stringstream s(v);
+      std::string t;
+      while (std::getline(s, t, ',')) counts.push_back(std::stoi(t));
+    } else if (k == "--pour-max") {
+      pour_max = std::stoi(v);
+    } else if (k == "--seed") {
+      seed = unsigned(std::stoul(v));
+    } else {
+      std::fprintf(stderr, "bed_study: unknown option %s\n", k.c_str());
+      return 2;
+    }
+  }
+  std::vector<Row> rows;
+  auto run = [&](const char* box, const Eigen::Vector3d& hi, int n) {
+    BedGenerationConfig c;
+    c.box_hi = hi;
+    c.target_count = n;
+    c.seed = seed;
+    for (auto* gen : {&generateHanFengOwenBed, &generateHierarchicalBed}) {
+      const GeneratedBed b = gen(c);
+      rows.push_back({b.method, box, n, b.spheres.size(), b.seconds, b.packing_fraction, b.bed_height_m,
+                      b.neighbour_queries});
+      const Row& r = rows.back();
+      std::printf("%-14s %-16s %7d %7zu %9.2f s  phi %.3f  height %.3f m  queries %ld\n", r.method.c_str(),
+                  box, n, r.count, r.seconds, r.fraction, r.height, r.queries);
+      std::fflush(stdout);
+    }
+    if (n <= pour_max) {
+      rows.push_back(pour(c, box));
+      const Row& r = rows.back();
+      std::printf("%-14s %-16s %7d %7zu %9.2f s  phi %.3f  height %.3f m\n", r.method.c_str(), box, n,
+                  r.count, r.seconds, r.fraction, r.height);
+      std::fflush(stdout);
+    }
+  };
+  for (int n : counts) run("2000x640x380mm", Eigen::Vector3d(2.0, 0.64, 0.38), n);
+  run("1500x480x280mm", Eigen::Vector3d(1.5, 0.48, 0.28), 93024);
+  std::ofstream f(out);
+  f << "method,box,target,count,seconds,packing_fraction,bed_height_m,neighbour_queries\n";
+  for (const auto& r : rows)
+    f << r.method << ',' << r.box << ',' << r.target << ',' << r.count << ',' << r.seconds << ','
+      << r.fraction << ',' << r.height << ',' << r.queries << '\n';
+  std::printf("wrote %s\n", out.c_str());
+  return 0;
+}
