@@ -42,7 +42,9 @@ add_library(fedem_core
   src/core/neighbor_list.cc
   src/core/dem_system.cc
   src/core/dem_state_file.cc
-  src/core/bed_generation.cc)
+  src/core/bed_generation.cc
+  src/core/consolidation.cc
+  src/core/bed_file.cc)
 target_include_directories(fedem_core PUBLIC include)
 target_link_libraries(fedem_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 
@@ -94,7 +96,8 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_dem.cc
     test/core/test_dem_physics.cc
     test/core/test_dem_engine.cc
-    test/core/test_bed_generation.cc)
+    test/core/test_bed_generation.cc
+    test/core/test_consolidation.cc)
   target_link_libraries(test_core fedem_core gtest_main)
 
   catkin_add_gtest(test_io
