@@ -74,10 +74,12 @@ target_link_libraries(sim_node fedem_ros)
 
 add_executable(dem_benchmark tools/dem_benchmark.cc)
 target_link_libraries(dem_benchmark fedem_io)
+add_executable(make_bed tools/make_bed.cc)
+target_link_libraries(make_bed fedem_io)
 add_executable(bed_study tools/bed_study.cc)
 target_link_libraries(bed_study fedem_core)
 
-install(TARGETS fedem_core fedem_io fedem_ros sim_node dem_benchmark bed_study
+install(TARGETS fedem_core fedem_io fedem_ros sim_node dem_benchmark bed_study make_bed
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -115,6 +117,9 @@ if(CATKIN_ENABLE_TESTING)
   add_test(NAME core_has_no_ros_headers
     COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_core_no_ros.sh ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}
             $<TARGET_FILE:fedem_core>)
+
+  add_test(NAME make_bed_end_to_end
+    COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_make_bed.sh $<TARGET_FILE:make_bed>)
 
   find_package(rostest REQUIRED)
   add_rostest(test/ros/hard_terrain.test DEPENDENCIES sim_node)
