@@ -44,7 +44,8 @@ add_library(fedem_core
   src/core/dem_state_file.cc
   src/core/bed_generation.cc
   src/core/consolidation.cc
-  src/core/bed_file.cc)
+  src/core/bed_file.cc
+  src/core/dem_terrain.cc)
 target_include_directories(fedem_core PUBLIC include)
 target_link_libraries(fedem_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 
@@ -99,7 +100,8 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_dem_physics.cc
     test/core/test_dem_engine.cc
     test/core/test_bed_generation.cc
-    test/core/test_consolidation.cc)
+    test/core/test_consolidation.cc
+    test/core/test_dem_terrain.cc)
   target_link_libraries(test_core fedem_core gtest_main)
 
   catkin_add_gtest(test_io

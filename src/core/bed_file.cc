@@ -71,30 +71,35 @@ void saveBed(const std::string& path, const DemSystem& dem, const BedDescription
 }
 
 DemState loadBed(const std::string& path, const BedDescription& expected) {
-  // Read the stored description first, to say which values differ.
+  // Read the stored description first, to say which values differ. Values the scene does not name
+  // (how the bed was generated) are the file's own record and do not have to match.
   const std::vector<char> payload = readStateFile(path);
   ByteReader r(payload, "bed file '" + path + "'");
   if (r.str() != "dem") throw Error("bed file '" + path + "' does not hold a DEM state");
-  const BedDescription stored = decode(r.str());
-  std::map<std::string, std::string> have(stored.begin(), stored.end()),
-      want(expected.begin(), expected.end());
+  const std::string stored_text = r.str();
+  const BedDescription stored = decode(stored_text);
+  std::map<std::string, std::string> have(stored.begin(), stored.end());
   std::vector<std::string> diffs;
-  for (const auto& kv : want) {
+  for (const auto& kv : expected) {
     auto it = have.find(kv.first);
     if (it == have.end())
       diffs.push_back(kv.first + ": missing in the file (scene " + kv.second + ")");
     else if (it->second != kv.second)
       diffs.push_back(kv.first + ": file " + it->second + ", scene " + kv.second);
   }
-  for (const auto& kv : have)
-    if (!want.count(kv.first))
-      diffs.push_back(kv.first + ": in the file (" + kv.second + ") but not in the scene");
   if (!diffs.empty()) {
     std::string m = "bed file '" + path + "' was made for another scene; differing values:";
     for (const auto& s : diffs) m += "\n  " + s;
     throw Error(m);
   }
-  return loadDemState(path, encode(expected));
+  return loadDemState(path, stored_text);
+}
+
+BedDescription readBedDescription(const std::string& path) {
+  const std::vector<char> payload = readStateFile(path);
+  ByteReader r(payload, "bed file '" + path + "'");
+  if (r.str() != "dem") throw Error("bed file '" + path + "' does not hold a DEM state");
+  return decode(r.str());
 }
 
 }  // namespace core

@@ -42,6 +42,8 @@ void DemConfig::validate(const std::string& path, ValidationReport& r) const {
   r.require(guards.max_speed_m_s > 0.0, path + ".guards.max_speed_m_s", guards.max_speed_m_s, "(0, inf)");
   r.require(guards.max_overlap_fraction > 0.0 && guards.max_overlap_fraction <= 1.0,
             path + ".guards.max_overlap_fraction", guards.max_overlap_fraction, "(0, 1]");
+  r.require(guards.max_surface_overlap_fraction > 0.0 && guards.max_surface_overlap_fraction <= 1.0,
+            path + ".guards.max_surface_overlap_fraction", guards.max_surface_overlap_fraction, "(0, 1]");
   r.require(guards.max_energy_gain_fraction > 0.0, path + ".guards.max_energy_gain_fraction",
             guards.max_energy_gain_fraction, "(0, inf)");
   r.require(guards.checkpoint_interval_steps >= 1, path + ".guards.checkpoint_interval_steps",
@@ -298,9 +300,10 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
   t0 = std::chrono::steady_clock::now();
   // Surfaces: each particle only writes itself; the surfaces' sums are kept per slab, added in order.
   const int n_surf = int(surfaces_.size());
+  double max_surface_overlap = 0.0;
   std::vector<SurfaceTally> tally(std::size_t(std::max(slabs, 1)) * std::max(n_surf, 1));
   if (n_surf > 0) {
-#pragma omp parallel for schedule(dynamic, 1) reduction(max : max_overlap) reduction(+ : elastic) if (n > 4096)
+#pragma omp parallel for schedule(dynamic, 1) reduction(max : max_surface_overlap) reduction(+ : elastic) if (n > 4096)
     for (int s = 0; s < slabs; ++s) {
       std::vector<SurfaceHit> hits;
       std::vector<SurfaceContactState> current;
@@ -341,7 +344,7 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
               t.resistance -= f.force_on_j.x();
             t.power += f.force_on_j.dot(v_surf);  // work the moving surface does on the sand
             ++t.contacts;
-            max_overlap = std::max(max_overlap, h.overlap_m / p.radius[i]);
+            max_surface_overlap = std::max(max_surface_overlap, h.overlap_m / p.radius[i]);
             if (measure_elastic)
               elastic +=
                   8.0 / 15.0 * surf.law.e_star_pa * std::sqrt(p.radius[i]) * std::pow(h.overlap_m, 2.5);
@@ -372,6 +375,7 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
   if (measure_elastic) state_.energy_in_j += elastic;
   measure_elastic_ = false;
   max_overlap_fraction_ = max_overlap;
+  max_surface_overlap_fraction_ = max_surface_overlap;
   timings_.surface_s += seconds(t0);
   state_.forces_valid = true;
 }
@@ -428,6 +432,7 @@ void DemSystem::step() {
   t0 = std::chrono::steady_clock::now();
   const double v_max = config_.guards.max_speed_m_s;
   if (bad > 0 || v2max > v_max * v_max || max_overlap_fraction_ > config_.guards.max_overlap_fraction ||
+      max_surface_overlap_fraction_ > config_.guards.max_surface_overlap_fraction ||
       ke > (1.0 + config_.guards.max_energy_gain_fraction) * std::max(state_.energy_in_j, 0.0) + 1e-12)
     checkGuards();  // finds the culprit, restores the checkpoint and throws
   timings_.guard_s += seconds(t0);

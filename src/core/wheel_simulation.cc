@@ -25,14 +25,32 @@ const char* rigPhaseName(RigPhase phase) {
   return "?";
 }
 
+namespace {
+double verticalMassOf(const SceneConfig& s) {
+  return s.rig.vertical_mass_kg > 0.0 ? s.rig.vertical_mass_kg : s.rig.vertical_load_n / kGravity;
+}
+}  // namespace
+
 WheelSimulation::WheelSimulation(const SceneConfig& scene, const WheelGeometry& wheel)
     : scene_(scene), wheel_(wheel) {
   scene_.validate();
   wheel_.validate();
-  vertical_mass_kg_ =
-      scene_.rig.vertical_mass_kg > 0.0 ? scene_.rig.vertical_mass_kg : scene_.rig.vertical_load_n / kGravity;
+  terrain_ = makeTerrain(scene_, wheel_, verticalMassOf(scene_));
+  init();
+}
+
+WheelSimulation::WheelSimulation(const SceneConfig& scene, const WheelGeometry& wheel,
+                                 std::unique_ptr<Terrain> terrain)
+    : scene_(scene), wheel_(wheel), terrain_(std::move(terrain)) {
+  scene_.validate();
+  wheel_.validate();
+  if (!terrain_) throw Error("WheelSimulation: no terrain");
+  init();
+}
+
+void WheelSimulation::init() {
+  vertical_mass_kg_ = verticalMassOf(scene_);
   carriage_mass_kg_ = scene_.rig.carriage_mass_kg > 0.0 ? scene_.rig.carriage_mass_kg : vertical_mass_kg_;
-  terrain_ = makeTerrain(scene_, wheel_, vertical_mass_kg_);
   stable_dt_ = terrain_->stableTimeStep(scene_.rig.vertical_load_n, vertical_mass_kg_) *
                scene_.integrator.max_step_fraction;
   const double dt = scene_.integrator.time_step_s;
@@ -59,7 +77,10 @@ void WheelSimulation::reset() {
     s << "rig.initial_x_m = " << state_.x_m << " is not over the terrain";
     throw ConfigError({s.str()});
   }
-  state_.z_m = h + wheel_.radius_m + scene_.rig.initial_clearance_m;
+  // Lowered from above the highest thing under the wheel (a grain may stand above the datum).
+  const double under = terrain_->highestPointUnder(state_.x_m, 0.0, wheel_.radius_m, 0.5 * wheel_.width_m);
+  state_.z_m =
+      std::max(h, std::isfinite(under) ? under : h) + wheel_.radius_m + scene_.rig.initial_clearance_m;
   report_ = WheelReport{};
   updateReport(TerrainForces{});
 }

@@ -23,8 +23,11 @@ BedDescription describeBed(const DemConfig& dem, const Eigen::Vector3d& box_lo, 
 std::string bedHash(const BedDescription& description);
 
 void saveBed(const std::string& path, const DemSystem& dem, const BedDescription& description);
-/// Throws Error naming every value that differs between the file and `expected` (or the file problem).
+/// Throws Error naming every value of `expected` that the file lacks or holds otherwise (or the file
+/// problem). Values only the file names (how it was generated) need not match.
 DemState loadBed(const std::string& path, const BedDescription& expected);
+/// The values a bed file was made with.
+BedDescription readBedDescription(const std::string& path);
 
 }  // namespace core
 }  // namespace fedem_terramechanics

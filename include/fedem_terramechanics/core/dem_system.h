@@ -33,8 +33,11 @@ namespace fedem_terramechanics {
 namespace core {
 
 struct DemGuardConfig {
-  double max_speed_m_s = 20.0;            ///< a particle faster than this stops the run
-  double max_overlap_fraction = 0.1;      ///< overlap / smaller radius beyond this stops the run
+  double max_speed_m_s = 20.0;        ///< a particle faster than this stops the run
+  double max_overlap_fraction = 0.1;  ///< sphere-sphere overlap / smaller radius beyond this stops the run
+  /// Sphere-surface overlap / radius beyond this stops the run: larger, because a soft surface (the
+  /// seed's 2 MPa wheel) legitimately takes a grain deep into it.
+  double max_surface_overlap_fraction = 0.5;
   double max_energy_gain_fraction = 0.1;  ///< kinetic energy above (1 + f) x energy put in stops the run
   int checkpoint_interval_steps = 1000;   ///< the last good state is at most this many steps old
 };
@@ -146,7 +149,8 @@ class DemSystem {
   bool prepared_ = false;
   bool measure_elastic_ = true;
   int pair_contacts_ = 0;
-  double max_overlap_fraction_ = 0.0;
+  double max_overlap_fraction_ = 0.0;          // sphere-sphere, last force evaluation
+  double max_surface_overlap_fraction_ = 0.0;  // sphere-surface
   double surface_power_w_ = 0.0;
   // Surface neighbour lists: for each particle, the (surface, triangle) pairs within radius + skin at
   // the last build; rebuilt with the pair list or when a surface has moved more than half the skin.

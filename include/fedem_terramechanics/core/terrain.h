@@ -42,6 +42,13 @@ class Terrain {
   virtual TerrainForces step(const WheelKinematics& wheel, double dt_s) = 0;
   /// Height of the undisturbed surface at (x, y) [m]: the sinkage datum. NaN where there is no terrain.
   virtual double surfaceHeight(double x_m, double y_m) const = 0;
+  /// Top of anything under the box [x - hx, x + hx] x [y - hy, y + hy] (where a wheel may be lowered
+  /// from without touching) [m]; the undisturbed surface by default.
+  virtual double highestPointUnder(double x_m, double y_m, double hx_m, double hy_m) const {
+    (void)hx_m;
+    (void)hy_m;
+    return surfaceHeight(x_m, y_m);
+  }
   /// Largest stable time step for this terrain under the given vertical load [s].
   virtual double stableTimeStep(double vertical_load_n, double vertical_mass_kg) const = 0;
   /// Kinetic energy of the terrain's own bodies [J] (0 for rigid models).

@@ -61,6 +61,8 @@ class WheelSimulation {
   /// Validates the scene and the wheel, checks the time step against the terrain's stability limit
   /// (ConfigError with both figures unless integrator.allow_unstable_time_step), builds the terrain.
   WheelSimulation(const SceneConfig& scene, const WheelGeometry& wheel);
+  /// Same, over a terrain built by the caller (scene.terrain.model is then only a label).
+  WheelSimulation(const SceneConfig& scene, const WheelGeometry& wheel, std::unique_ptr<Terrain> terrain);
   ~WheelSimulation();
 
   /// Advances one time step. On divergence throws SimulationError and keeps the last good state.
@@ -89,6 +91,7 @@ class WheelSimulation {
   WheelKinematics kinematics() const { return kinematicsOf(state_); }
 
  private:
+  void init();
   WheelKinematics kinematicsOf(const RigState& s) const;
   void check(const RigState& next, const TerrainForces& f) const;
   void updateReport(const TerrainForces& f);

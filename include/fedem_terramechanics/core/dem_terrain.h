@@ -1,0 +1,58 @@
+// The FE-DEM terrain: a consolidated sand bed in its soil bin (DEM spheres, the bin as a finite-element
+// surface), the hard-terrain strip (rigid surface), and the wheel as a moving finite-element surface.
+// The wheel's force is what the sand does to its mesh plus what the strip does to its probes.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "fedem_terramechanics/core/bed_file.h"
+#include "fedem_terramechanics/core/dem_system.h"
+#include "fedem_terramechanics/core/rigid_terrain.h"
+
+namespace fedem_terramechanics {
+namespace core {
+
+struct DemTerrainConfig {
+  std::string bed_file;                       ///< made by make_bed for this bin and sand
+  Eigen::Vector3d bin_lo{0.5, -0.24, -0.28};  ///< the soil bin (open top) [m]
+  Eigen::Vector3d bin_hi{2.0, 0.24, 0.0};
+  DemConfig dem;                               ///< sand material, sand-sand contact, step, guards
+  Material bin_material{7.5e10, 0.3, 2400.0};  ///< seed Table 1, soil bin
+  ContactPairParams bin_contact{0.3, 0.0, DampingModel::kMassProportionalRate, 0.5, 50.0, 45.0};
+  ContactPairParams wheel_contact{0.4, 0.0, DampingModel::kMassProportionalRate, 0.5, 40.0, 35.0};
+};
+
+class DemTerrain : public Terrain {
+ public:
+  /// Loads the bed (refused when it was made for another sand or bin). `strip` is the hard terrain.
+  DemTerrain(const DemTerrainConfig& config, const RigidTerrainConfig& strip, const WheelGeometry& wheel,
+             const WheelContactConfig& wheel_contact, double vertical_mass_kg);
+
+  std::string modelName() const override { return "dem"; }
+  TerrainForces step(const WheelKinematics& wheel, double dt_s) override;
+  /// The strip's surface over the strip; over the bin, the consolidated bed's surface (the mean of its
+  /// column tops at load, the sinkage datum); NaN elsewhere.
+  double surfaceHeight(double x_m, double y_m) const override;
+  double highestPointUnder(double x_m, double y_m, double hx_m, double hy_m) const override;
+  double stableTimeStep(double vertical_load_n, double vertical_mass_kg) const override;
+  double kineticEnergy() const override { return dem_.particles().kineticEnergy(); }
+  void samplePoints(std::vector<TerrainPoint>& out) const override;
+  void reset() override;
+
+  const DemSystem& dem() const { return dem_; }
+  double bedSurfaceHeight() const { return bed_top_m_; }
+  /// The values a bed must have been made with to be used here.
+  BedDescription expectedBed() const;
+
+ private:
+  DemTerrainConfig config_;
+  RigidTerrain strip_;
+  DemSystem dem_;
+  int wheel_surface_ = -1;
+  DemState initial_;
+  double bed_top_m_ = 0.0;
+};
+
+}  // namespace core
+}  // namespace fedem_terramechanics

@@ -1,0 +1,117 @@
+#include "fedem_terramechanics/core/dem_terrain.h"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace fedem_terramechanics {
+namespace core {
+
+DemTerrain::DemTerrain(const DemTerrainConfig& c, const RigidTerrainConfig& strip, const WheelGeometry& wheel,
+                       const WheelContactConfig& wheel_contact, double vertical_mass_kg)
+    : config_(c), strip_(strip, wheel, wheel_contact, vertical_mass_kg), dem_(c.dem) {
+  dem_.addSurface(std::make_shared<MeshSurface>("soil_bin", makeOpenBoxMesh(c.bin_lo, c.bin_hi, 8), 1),
+                  c.bin_material, c.bin_contact);
+  wheel_surface_ = dem_.addSurface(std::make_shared<MeshSurface>("wheel", wheel.mesh, 2),
+                                   wheel_contact.material, c.wheel_contact);
+  initial_ = loadBed(c.bed_file, expectedBed());
+  dem_.setState(initial_);
+  // The undisturbed surface: the mean of the column tops over bins of one diameter.
+  const Particles& p = initial_.particles;
+  if (p.size() == 0) throw ConfigError({"bed file '" + c.bed_file + "' holds no spheres"});
+  double r_max = 0.0;
+  for (double r : p.radius) r_max = std::max(r_max, r);
+  const double bin = 2.0 * r_max;
+  const int nx = std::max(1, int((c.bin_hi.x() - c.bin_lo.x()) / bin)),
+            ny = std::max(1, int((c.bin_hi.y() - c.bin_lo.y()) / bin));
+  std::vector<double> top(std::size_t(nx) * ny, -INFINITY);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const int ix = std::clamp(int((p.position[i].x() - c.bin_lo.x()) / bin), 0, nx - 1);
+    const int iy = std::clamp(int((p.position[i].y() - c.bin_lo.y()) / bin), 0, ny - 1);
+    double& t = top[std::size_t(ix) * ny + iy];
+    t = std::max(t, p.position[i].z() + p.radius[i]);
+  }
+  double sum = 0.0;
+  int n = 0;
+  for (double t : top)
+    if (std::isfinite(t)) {
+      sum += t;
+      ++n;
+    }
+  bed_top_m_ = sum / n;
+}
+
+BedDescription DemTerrain::expectedBed() const {
+  return describeBed(config_.dem, config_.bin_lo, config_.bin_hi);
+}
+
+TerrainForces DemTerrain::step(const WheelKinematics& wheel, double dt) {
+  const double dem_dt = config_.dem.time_step_s;
+  const int substeps = int(std::lround(dt / dem_dt));
+  if (substeps < 1 || std::abs(substeps * dem_dt - dt) > 1e-9 * dt) {
+    std::ostringstream s;
+    s << "the rig's step " << dt << " s is not a whole number of DEM steps of " << dem_dt << " s";
+    throw ConfigError({s.str()});
+  }
+  TerrainForces out = strip_.step(wheel, dt);
+  DemSurface& w = dem_.surface(wheel_surface_);
+  Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
+  double gross = 0.0, resistance = 0.0;
+  int contacts = 0;
+  for (int k = 0; k < substeps; ++k) {
+    // The wheel moves on during the substeps (its velocity held over the rig's step).
+    WheelKinematics kin = wheel;
+    kin.pose.pretranslate(k * dem_dt * wheel.linear_velocity);
+    w.surface->setMotion(kin.pose, wheel.linear_velocity, wheel.angular_velocity);
+    w.reference_point = kin.pose.translation();
+    dem_.step();
+    force += w.force_n;
+    torque += w.torque_nm;
+    gross += w.gross_traction_n;
+    resistance += w.resistance_n;
+    contacts = w.contacts;
+  }
+  out.force_n += force / substeps;
+  out.torque_nm += torque / substeps;
+  out.gross_traction_n += gross / substeps;
+  out.resistance_n += resistance / substeps;
+  out.contacts += contacts;
+  return out;
+}
+
+double DemTerrain::surfaceHeight(double x, double y) const {
+  if (x >= config_.bin_lo.x() && x <= config_.bin_hi.x() && y >= config_.bin_lo.y() &&
+      y <= config_.bin_hi.y())
+    return bed_top_m_;
+  return strip_.surfaceHeight(x, y);
+}
+
+double DemTerrain::highestPointUnder(double x, double y, double hx, double hy) const {
+  double top = surfaceHeight(x, y);
+  if (!std::isfinite(top)) top = -INFINITY;
+  const Particles& p = dem_.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Eigen::Vector3d& c = p.position[i];
+    if (std::abs(c.x() - x) <= hx + p.radius[i] && std::abs(c.y() - y) <= hy + p.radius[i])
+      top = std::max(top, c.z() + p.radius[i]);
+  }
+  return std::isfinite(top) ? top : surfaceHeight(x, y);
+}
+
+double DemTerrain::stableTimeStep(double load, double mass) const {
+  return std::min(strip_.stableTimeStep(load, mass), dem_.timeScales().max_time_step_s);
+}
+
+void DemTerrain::samplePoints(std::vector<TerrainPoint>& out) const {
+  const Particles& p = dem_.particles();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    out.push_back({p.position[i].cast<float>(), float(p.radius[i]), p.velocity[i].cast<float>()});
+}
+
+void DemTerrain::reset() {
+  strip_.reset();
+  dem_.setState(initial_);
+}
+
+}  // namespace core
+}  // namespace fedem_terramechanics

@@ -1,0 +1,112 @@
+// The wheel on a DEM sand bed: lowered gently, it comes to rest with the sand carrying its load.
+#include <gtest/gtest.h>
+
+#include "fedem_terramechanics/core/bed_generation.h"
+#include "fedem_terramechanics/core/consolidation.h"
+#include "fedem_terramechanics/core/dem_terrain.h"
+#include "fedem_terramechanics/core/wheel_simulation.h"
+
+using namespace fedem_terramechanics::core;
+
+namespace {
+// A small bin of frictional sand with rolling resistance, generated and consolidated once.
+struct SandBin {
+  DemTerrainConfig terrain;
+  std::string bed;
+  SandBin() {
+    terrain.bin_lo = Eigen::Vector3d(-0.15, -0.1, -0.06);
+    terrain.bin_hi = Eigen::Vector3d(0.15, 0.1, 0.0);
+    DemConfig& d = terrain.dem;
+    d.particle_material = Material{1e8, 0.3, 2400};
+    d.particle_contact.friction = 0.5;
+    d.particle_contact.rolling_friction = 0.1;
+    d.particle_contact.restitution = 0.3;
+    d.time_step_s = 1e-5;
+    d.domain_lo = terrain.bin_lo - Eigen::Vector3d::Constant(0.2);
+    d.domain_hi = terrain.bin_hi + Eigen::Vector3d::Constant(0.4);
+    BedGenerationConfig g;
+    g.box_lo = terrain.bin_lo;
+    g.box_hi = terrain.bin_hi;
+    const GeneratedBed b = generateHierarchicalBed(g);
+    DemSystem dem(d);
+    dem.addSurface(
+        std::make_shared<MeshSurface>("bin", makeOpenBoxMesh(terrain.bin_lo, terrain.bin_hi, 8), 1),
+        terrain.bin_material, terrain.bin_contact);
+    for (const auto& s : b.spheres) dem.particles().add(s.position_m, s.radius_m, 2400);
+    ConsolidationConfig cc;
+    cc.max_time_s = 0.6;
+    consolidate(dem, cc);
+    bed = ::testing::TempDir() + "dem_terrain_bed.fedembed";
+    saveBed(bed, dem,
+            describeBed(d, terrain.bin_lo, terrain.bin_hi, {{"generation.method", "hierarchical"}}));
+    terrain.bed_file = bed;
+  }
+};
+
+const SandBin& sandBin() {
+  static const SandBin bin;
+  return bin;
+}
+
+WheelGeometry wheel() {
+  WheelGeometry w;
+  w.radius_m = 0.16;
+  w.width_m = 0.15;
+  w.mass_kg = 10.0;
+  w.inertia_diagonal_kg_m2 = Eigen::Vector3d(0.083, 0.128, 0.083);
+  w.mesh = makeCylinderMesh(0.16, 0.15, 96, 4);
+  return w;
+}
+}  // namespace
+
+TEST(DemTerrain, TheWheelComesToRestWithTheSandCarryingItsLoad) {
+  const SandBin& bin = sandBin();
+  SceneConfig scene;
+  scene.terrain.model = "rigid";  // a label here: the terrain is built below
+  scene.rig.vertical_load_n = 60.0;
+  scene.rig.initial_clearance_m = 0.002;
+  scene.rig.load_ramp_time_s = 0.1;
+  scene.rig.settle_time_s = 0.15;
+  scene.integrator.time_step_s = 1e-5;
+  scene.terrain.rigid.x_start_m = -0.6;  // the hard strip lies before the bin
+  scene.terrain.rigid.length_m = 0.45;
+  const double mass = scene.rig.vertical_load_n / 9.81;
+  auto terrain = std::make_unique<DemTerrain>(bin.terrain, scene.terrain.rigid, wheel(), scene.wheel, mass);
+  const double datum = terrain->bedSurfaceHeight();
+  EXPECT_GT(datum, -0.03);
+  EXPECT_LT(datum, 0.0);
+  EXPECT_EQ(terrain->surfaceHeight(0.0, 0.0), datum);
+  EXPECT_EQ(terrain->surfaceHeight(-0.5, 0.0), 0.0);  // over the strip
+  EXPECT_TRUE(std::isnan(terrain->surfaceHeight(1.0, 0.0)));
+  WheelSimulation sim(scene, wheel(), std::move(terrain));
+  double p_max = 0;
+  while (sim.state().phase != RigPhase::kDriving) {
+    sim.step();
+    p_max = std::max(p_max, sim.report().normal_force_n);
+  }
+  double p = 0;
+  const int n = 5000;  // 0.05 s
+  for (int i = 0; i < n; ++i) {
+    sim.step();
+    p += sim.report().normal_force_n / n;
+  }
+  EXPECT_NEAR(p, 60.0, 0.1 * 60.0);
+  EXPECT_GT(sim.report().sinkage_m, 0.0);
+  EXPECT_LT(sim.report().sinkage_m, 0.03);
+  EXPECT_GT(sim.report().contacts, 10);
+  EXPECT_LT(p_max, 2.0 * 60.0);  // lowered, not dropped
+}
+
+TEST(DemTerrain, ABedMadeForAnotherSandIsRefused) {
+  SandBin bin = sandBin();
+  bin.terrain.dem.particle_contact.friction = 0.3;
+  SceneConfig scene;
+  try {
+    DemTerrain t(bin.terrain, scene.terrain.rigid, wheel(), scene.wheel, 100.0);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("sand_sand.friction: file 0.5, scene 0.29999999999999999"),
+              std::string::npos)
+        << e.what();
+  }
+}
