@@ -7,6 +7,16 @@
 namespace fedem_terramechanics {
 namespace core {
 
+void DemTerrainConfig::validate(const std::string& path, ValidationReport& r) const {
+  r.require(!bed_file.empty(), path + ".bed_file", "''", "a bed file made by make_bed");
+  r.require(bin_lo.allFinite() && bin_hi.allFinite() && (bin_hi.array() > bin_lo.array()).all(),
+            path + ".bin_hi_m", "", "above bin_lo_m on every axis");
+  dem.validate(path, r);
+  bin_material.validate(path + ".bin_material", r);
+  bin_contact.validate(path + ".bin_contact", r);
+  wheel_contact.validate(path + ".wheel_contact", r);
+}
+
 DemTerrain::DemTerrain(const DemTerrainConfig& c, const RigidTerrainConfig& strip, const WheelGeometry& wheel,
                        const WheelContactConfig& wheel_contact, double vertical_mass_kg)
     : config_(c), strip_(strip, wheel, wheel_contact, vertical_mass_kg), dem_(c.dem) {

@@ -1,5 +1,6 @@
 #include "fedem_terramechanics/core/terrain_factory.h"
 
+#include "fedem_terramechanics/core/dem_terrain.h"
 #include "fedem_terramechanics/core/rigid_terrain.h"
 
 namespace fedem_terramechanics {
@@ -12,12 +13,16 @@ std::unique_ptr<Terrain> makeRigid(const SceneConfig& s, const WheelGeometry& w,
   return std::make_unique<RigidTerrain>(s.terrain.rigid, w, s.wheel, m);
 }
 
+std::unique_ptr<Terrain> makeDem(const SceneConfig& s, const WheelGeometry& w, double m) {
+  return std::make_unique<DemTerrain>(s.terrain.dem, s.terrain.rigid, w, s.wheel, m);
+}
+
 struct Entry {
   const char* name;
   Maker make;
 };
 // The one registration table of terrain models.
-const Entry kTerrains[] = {{"rigid", &makeRigid}};
+const Entry kTerrains[] = {{"rigid", &makeRigid}, {"dem", &makeDem}};
 }  // namespace
 
 std::vector<std::string> terrainModelNames() {

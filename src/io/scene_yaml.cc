@@ -70,6 +70,34 @@ void visitScene(V& v, SceneConfig& s) {
       g.field("cells_y", s.terrain.rigid.cells_y);
       g.section("material", [&](V& m) { visitMaterial(m, s.terrain.rigid.material); });
     });
+    t.section("dem", [&](V& d) {
+      DemTerrainConfig& c = s.terrain.dem;
+      d.field("bed_file", c.bed_file);
+      d.field("bin_lo_m", c.bin_lo);
+      d.field("bin_hi_m", c.bin_hi);
+      d.section("sand", [&](V& sand) {
+        sand.section("material", [&](V& m) { visitMaterial(m, c.dem.particle_material); });
+        sand.section("contact", [&](V& k) { visitContact(k, c.dem.particle_contact); });
+      });
+      d.section("bin_material", [&](V& m) { visitMaterial(m, c.bin_material); });
+      d.section("bin_contact", [&](V& k) { visitContact(k, c.bin_contact); });
+      d.section("wheel_contact", [&](V& k) { visitContact(k, c.wheel_contact); });
+      d.field("time_step_s", c.dem.time_step_s);
+      d.field("skin_m", c.dem.skin_m);
+      d.field("domain_lo_m", c.dem.domain_lo);
+      d.field("domain_hi_m", c.dem.domain_hi);
+      d.field("rayleigh_fraction", c.dem.rayleigh_fraction);
+      d.field("steps_per_collision", c.dem.steps_per_collision);
+      d.field("impact_speed_m_s", c.dem.impact_speed_m_s);
+      d.field("allow_unstable_time_step", c.dem.allow_unstable_time_step);
+      d.section("guards", [&](V& g) {
+        g.field("max_speed_m_s", c.dem.guards.max_speed_m_s);
+        g.field("max_overlap_fraction", c.dem.guards.max_overlap_fraction);
+        g.field("max_surface_overlap_fraction", c.dem.guards.max_surface_overlap_fraction);
+        g.field("max_energy_gain_fraction", c.dem.guards.max_energy_gain_fraction);
+        g.field("checkpoint_interval_steps", c.dem.guards.checkpoint_interval_steps);
+      });
+    });
   });
   v.section("wheel", [&](V& w) {
     w.section("material", [&](V& m) { visitMaterial(m, s.wheel.material); });
@@ -118,6 +146,12 @@ class Writer {
   template <typename T>
   void field(const char* key, T& value) {
     node_[key] = value;
+  }
+  void field(const char* key, Eigen::Vector3d& value) {
+    YAML::Node seq(YAML::NodeType::Sequence);
+    for (int k = 0; k < 3; ++k) seq.push_back(value[k]);
+    seq.SetStyle(YAML::EmitterStyle::Flow);
+    node_[key] = seq;
   }
   template <typename E>
   void enumField(const char* key, E& value, E (*)(const std::string&), const char* (*name)(E)) {

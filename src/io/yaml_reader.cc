@@ -73,6 +73,22 @@ void YamlMap::get(const char* key, std::string& value) {
   getScalar(key, "a string", [&](const YAML::Node& n) { value = n.as<std::string>(); });
 }
 
+void YamlMap::get(const char* key, Eigen::Vector3d& value) {
+  used_.insert(key);
+  if (!node_ || !node_.IsMap()) return;
+  const YAML::Node n = node_[key];
+  if (!n) return;
+  if (!n.IsSequence() || n.size() != 3) {
+    report_.add(keyPath(key) + ": expected a list of three numbers" + yamlWhere(n));
+    return;
+  }
+  try {
+    for (int k = 0; k < 3; ++k) value[k] = n[k].as<double>();
+  } catch (const YAML::Exception&) {
+    report_.add(keyPath(key) + ": expected a list of three numbers" + yamlWhere(n));
+  }
+}
+
 YAML::Node YamlMap::childNode(const char* key) {
   used_.insert(key);
   if (!node_ || !node_.IsMap()) return YAML::Node();

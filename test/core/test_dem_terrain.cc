@@ -110,3 +110,37 @@ TEST(DemTerrain, ABedMadeForAnotherSandIsRefused) {
         << e.what();
   }
 }
+
+TEST(DemTerrain, TheFactoryBuildsItByNameAndItsSettingsAreValidated) {
+  const SandBin& bin = sandBin();
+  SceneConfig scene;
+  scene.terrain.model = "dem";
+  scene.terrain.dem = bin.terrain;
+  scene.integrator.time_step_s = 1e-5;
+  scene.rig.vertical_load_n = 60.0;
+  scene.terrain.rigid.x_start_m = -0.6;
+  scene.terrain.rigid.length_m = 0.45;
+  WheelSimulation sim(scene, wheel());
+  EXPECT_EQ(sim.terrain().modelName(), "dem");
+  for (int i = 0; i < 200; ++i) sim.step();
+  std::vector<TerrainPoint> cloud;
+  sim.terrain().samplePoints(cloud);
+  EXPECT_GT(cloud.size(), 500u);
+  // The DEM's own limit applies: a step above it is refused with the figures.
+  scene.integrator.time_step_s = 1e-3;
+  try {
+    WheelSimulation too_big(scene, wheel());
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("exceeds the stability limit of the 'dem' terrain"),
+              std::string::npos)
+        << e.what();
+  }
+  scene.terrain.dem.bed_file.clear();
+  try {
+    scene.validate();
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("terrain.dem.bed_file"), std::string::npos) << e.what();
+  }
+}

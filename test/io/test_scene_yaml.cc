@@ -91,3 +91,25 @@ TEST(SceneYaml, MissingOrUnparsableFileIsNamed) {
     EXPECT_NE(std::string(e.what()).find("not valid YAML"), std::string::npos);
   }
 }
+
+TEST(SceneYaml, TheSandBinSectionReadsListsAndNestedSections) {
+  const core::SceneConfig s =
+      io::sceneFromYaml(YAML::Load("terrain:\n  model: dem\n  dem:\n    bed_file: beds/small.fedembed\n"
+                                   "    bin_lo_m: [0.5, -0.24, -0.1]\n    bin_hi_m: [1.5, 0.24, 0.0]\n"
+                                   "    sand: {material: {youngs_modulus_pa: 1.0e8}, contact: {friction: "
+                                   "0.5, rolling_friction: 0.1}}\n"
+                                   "    time_step_s: 1.0e-5\n"),
+                        "t");
+  EXPECT_EQ(s.terrain.dem.bed_file, "beds/small.fedembed");
+  EXPECT_EQ(s.terrain.dem.bin_lo, Eigen::Vector3d(0.5, -0.24, -0.1));
+  EXPECT_EQ(s.terrain.dem.dem.particle_material.youngs_modulus_pa, 1e8);
+  EXPECT_EQ(s.terrain.dem.dem.particle_contact.rolling_friction, 0.1);
+  try {
+    io::sceneFromYaml(YAML::Load("terrain: {model: dem, dem: {bin_lo_m: [1, 2]}}"), "t");
+    FAIL();
+  } catch (const core::ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("terrain.dem.bin_lo_m: expected a list of three numbers"), std::string::npos) << m;
+    EXPECT_NE(m.find("terrain.dem.bed_file"), std::string::npos) << m;  // and the missing bed, at once
+  }
+}

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "fedem_terramechanics/core/contact_params.h"
+#include "fedem_terramechanics/core/dem_terrain_config.h"
 #include "fedem_terramechanics/core/error.h"
 #include "fedem_terramechanics/core/material.h"
 
@@ -63,7 +64,8 @@ struct RigidTerrainConfig {
 
 struct TerrainConfig {
   std::string model = "rigid";  ///< one of terrainModelNames()
-  RigidTerrainConfig rigid;
+  RigidTerrainConfig rigid;     ///< the hard-terrain strip (alone for "rigid", before the bin for "dem")
+  DemTerrainConfig dem;         ///< the sand bin, used by "dem"
 };
 
 struct WheelContactConfig {

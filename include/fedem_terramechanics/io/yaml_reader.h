@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Core>
 #include <functional>
 #include <set>
 #include <string>
@@ -26,6 +27,8 @@ class YamlMap {
   void get(const char* key, int& value);
   void get(const char* key, bool& value);
   void get(const char* key, std::string& value);
+  /// A sequence of three numbers, e.g. [1.5, 0.48, 0.28].
+  void get(const char* key, Eigen::Vector3d& value);
   /// A string key turned into an enum by `parse`, which throws core::Error on an unknown name.
   template <typename E>
   void getEnum(const char* key, E& value, E (*parse)(const std::string&)) {

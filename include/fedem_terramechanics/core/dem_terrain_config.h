@@ -1,0 +1,25 @@
+// Parameters of the FE-DEM terrain (the sand bin): the bed file, the bin, the sand and its contacts.
+#pragma once
+
+#include <string>
+
+#include "fedem_terramechanics/core/dem_system.h"
+
+namespace fedem_terramechanics {
+namespace core {
+
+struct DemTerrainConfig {
+  std::string bed_file;                       ///< made by make_bed for this bin and sand
+  Eigen::Vector3d bin_lo{0.5, -0.24, -0.28};  ///< the soil bin (open top) [m]
+  Eigen::Vector3d bin_hi{2.0, 0.24, 0.0};
+  DemConfig dem;                               ///< sand material, sand-sand contact, step, guards
+  Material bin_material{7.5e10, 0.3, 2400.0};  ///< seed Table 1, soil bin
+  /// Soil-bin and wheel-sand contacts, seed Table 2 (rates 50/45 and 40/35 1/s, friction 0.3 and 0.4).
+  ContactPairParams bin_contact{0.3, 0.0, DampingModel::kMassProportionalRate, 0.5, 50.0, 45.0};
+  ContactPairParams wheel_contact{0.4, 0.0, DampingModel::kMassProportionalRate, 0.5, 40.0, 35.0};
+
+  void validate(const std::string& path, ValidationReport& report) const;
+};
+
+}  // namespace core
+}  // namespace fedem_terramechanics
