@@ -16,4 +16,14 @@ set +e
 err=$("$bin" --box 0.12 0.1 0.06 --method sideways --out "$dir/x.fedembed" 2>&1); code=$?
 set -e
 [[ $code == 1 && $err == *"unknown method 'sideways'"* ]] || { echo "FAIL: bad method: $code $err"; exit 1; }
-echo "OK: make_bed generates, consolidates, caches and refuses bad input"
+# From a scene config: its terrain.dem says everything; a second run finds the bed up to date.
+cfg=$(dirname "$0")/fixtures/config/tiny_sand_bin.yaml
+"$bin" --config "$cfg" --out "$dir/tiny.fedembed" > "$dir/log1" 2>&1 || { cat "$dir/log1"; exit 1; }
+grep -q "wrote $dir/tiny.fedembed" "$dir/log1" || { echo "FAIL: no bed from the config"; cat "$dir/log1"; exit 1; }
+"$bin" --config "$cfg" --out "$dir/tiny.fedembed" > "$dir/log2" 2>&1
+grep -q "is up to date" "$dir/log2" || { echo "FAIL: bed not reused"; cat "$dir/log2"; exit 1; }
+set +e
+err=$("$bin" --config "$(dirname "$0")/../config/hard_terrain.yaml" --out "$dir/x.fedembed" 2>&1); code=$?
+set -e
+[[ $code == 1 && $err == *"a bed belongs to a 'dem' terrain"* ]] || { echo "FAIL: rigid config: $code $err"; exit 1; }
+echo "OK: make_bed generates, consolidates, caches, follows a scene config and refuses bad input"

@@ -1,5 +1,9 @@
 // Generates a sand bed and consolidates it under gravity, writing a reusable bed file.
 //
+//   make_bed --config SCENE.yaml [--out BED.fedembed] [--force] [--energy-csv F] [--vtk DIR] [--xyzr F]
+//            (the scene's terrain.dem: its bin, sand, generation and consolidation; writes its bed_file,
+//             package:// resolved through ROS_PACKAGE_PATH; an existing bed made with the same values is
+//             reused unless --force)
 //   make_bed --out BED.fedembed [--box LX LY LZ] [--method hierarchical|han_feng_owen|random]
 //            [--count N] [--seed S] [--youngs PA] [--friction MU] [--rolling-friction MU_R]
 //            [--restitution E] [--dt S] [--max-time S] [--energy-csv F] [--vtk DIR] [--xyzr F]
@@ -17,6 +21,8 @@
 #include "fedem_terramechanics/core/bed_generation.h"
 #include "fedem_terramechanics/core/consolidation.h"
 #include "fedem_terramechanics/io/particle_text.h"
+#include "fedem_terramechanics/io/scene_yaml.h"
+#include "fedem_terramechanics/io/urdf_wheel.h"
 #include "fedem_terramechanics/io/vtk_series.h"
 
 using namespace fedem_terramechanics;
@@ -29,7 +35,12 @@ int main(int argc, char** argv) {
   dem.particle_contact.restitution = 0.3;
   dem.time_step_s = 1.5e-5;
   core::ConsolidationConfig cons;
-  std::string method = "hierarchical", out, csv, vtk, xyzr, cache;
+  std::string method = "hierarchical", out, csv, vtk, xyzr, cache, config;
+  bool force = false;
+  core::Material bin_material{7.5e10, 0.3, 2400.0};
+  core::ContactPairParams bin_contact;
+  bin_contact.friction = 0.3;
+  bin_contact.restitution = 0.3;
   for (int i = 1; i < argc; ++i) {
     const std::string k = argv[i];
     auto val = [&]() -> std::string {
@@ -72,6 +83,10 @@ int main(int argc, char** argv) {
         xyzr = val();
       else if (k == "--cache")
         cache = val();
+      else if (k == "--config")
+        config = val();
+      else if (k == "--force")
+        force = true;
       else {
         std::fprintf(stderr, "make_bed: unknown option %s\n", k.c_str());
         return 1;
@@ -81,12 +96,34 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
+  if (!config.empty()) {
+    try {
+      const core::SceneConfig scene = io::loadSceneFile(config);
+      if (scene.terrain.model != "dem") {
+        std::fprintf(stderr, "make_bed: %s: terrain.model is '%s'; a bed belongs to a 'dem' terrain\n",
+                     config.c_str(), scene.terrain.model.c_str());
+        return 1;
+      }
+      const core::DemTerrainConfig& t = scene.terrain.dem;
+      gen = t.generationInBin();
+      dem = t.dem;
+      cons = t.consolidation;
+      method = t.generation_method;
+      bin_material = t.bin_material;
+      bin_contact = t.bin_contact;
+      if (out.empty()) out = io::resolveMeshPath(t.bed_file, &io::packagePathFromEnvironment);
+    } catch (const core::Error& e) {
+      std::fprintf(stderr, "make_bed: %s\n", e.what());
+      return 1;
+    }
+  } else {
+    dem.domain_lo = gen.box_lo - Eigen::Vector3d::Constant(0.05);
+    dem.domain_hi = gen.box_hi + Eigen::Vector3d::Constant(0.05);
+  }
   if (out.empty() && cache.empty()) {
-    std::fprintf(stderr, "make_bed: --out or --cache is required\n");
+    std::fprintf(stderr, "make_bed: --config, --out or --cache is required\n");
     return 1;
   }
-  dem.domain_lo = gen.box_lo - Eigen::Vector3d::Constant(0.05);
-  dem.domain_hi = gen.box_hi + Eigen::Vector3d::Constant(0.05);
   const core::BedDescription description =
       core::describeBed(dem, gen.box_lo, gen.box_hi,
                         {{"generation.method", method},
@@ -95,6 +132,19 @@ int main(int argc, char** argv) {
                          {"generation.radius_min_m", std::to_string(gen.radius_min_m)},
                          {"generation.radius_max_m", std::to_string(gen.radius_max_m)},
                          {"consolidation.max_time_s", std::to_string(cons.max_time_s)}});
+  if (!out.empty() && !force && cache.empty()) {
+    std::ifstream probe(out);
+    if (probe.good()) {
+      try {
+        if (core::readBedDescription(out) == description) {
+          std::printf("make_bed: %s is up to date (hash %s); --force makes it again\n", out.c_str(),
+                      core::bedHash(description).c_str());
+          return 0;
+        }
+      } catch (const core::Error&) {
+      }
+    }
+  }
   if (!cache.empty()) {
     mkdir(cache.c_str(), 0755);
     const std::string cached = cache + "/bed_" + core::bedHash(description) + ".fedembed";
@@ -126,12 +176,9 @@ int main(int argc, char** argv) {
     std::printf("make_bed: %s generated %zu spheres in %.2f s, packing fraction %.3f\n", method.c_str(),
                 bed.spheres.size(), bed.seconds, bed.packing_fraction);
     core::DemSystem sys(dem);
-    core::ContactPairParams wall;
-    wall.friction = 0.3;
-    wall.restitution = 0.3;
     sys.addSurface(
         std::make_shared<core::MeshSurface>("bin", core::makeOpenBoxMesh(gen.box_lo, gen.box_hi, 8), 0),
-        dem.particle_material, wall);
+        bin_material, bin_contact);
     for (const auto& s : bed.spheres)
       sys.particles().add(s.position_m, s.radius_m, dem.particle_material.density_kg_m3);
     std::unique_ptr<io::VtkSeries> series;
@@ -162,6 +209,8 @@ int main(int argc, char** argv) {
         rec.push_back({sys.particles().position[i], sys.particles().radius[i]});
       io::writeParticleText(xyzr, rec);
     }
+    for (std::size_t k = out.find('/', 1); k != std::string::npos; k = out.find('/', k + 1))
+      mkdir(out.substr(0, k).c_str(), 0755);  // the bed's folders, like mkdir -p
     core::saveBed(out, sys, description);
     std::printf("make_bed: wrote %s (hash %s)%s\n", out.c_str(), core::bedHash(description).c_str(),
                 r.steady ? "" : " - NOT steady, see above");

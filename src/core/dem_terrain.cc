@@ -1,6 +1,7 @@
 #include "fedem_terramechanics/core/dem_terrain.h"
 
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <sstream>
 
@@ -15,6 +16,11 @@ void DemTerrainConfig::validate(const std::string& path, ValidationReport& r) co
   bin_material.validate(path + ".bin_material", r);
   bin_contact.validate(path + ".bin_contact", r);
   wheel_contact.validate(path + ".wheel_contact", r);
+  r.require(generation_method == "hierarchical" || generation_method == "han_feng_owen" ||
+                generation_method == "random",
+            path + ".generation_method", generation_method, "{hierarchical, han_feng_owen, random}");
+  generationInBin().validate(path + ".generation", r);
+  consolidation.validate(path + ".consolidation", r);
 }
 
 DemTerrain::DemTerrain(const DemTerrainConfig& c, const RigidTerrainConfig& strip, const WheelGeometry& wheel,
@@ -24,6 +30,12 @@ DemTerrain::DemTerrain(const DemTerrainConfig& c, const RigidTerrainConfig& stri
                   c.bin_material, c.bin_contact);
   wheel_surface_ = dem_.addSurface(std::make_shared<MeshSurface>("wheel", wheel.mesh, 2),
                                    wheel_contact.material, c.wheel_contact);
+  {
+    std::ifstream probe(c.bed_file);
+    if (!probe)
+      throw ConfigError({"terrain.dem.bed_file = '" + c.bed_file +
+                         "' cannot be read: make the bed first (make_bed --config <this scene>)"});
+  }
   initial_ = loadBed(c.bed_file, expectedBed());
   dem_.setState(initial_);
   // The undisturbed surface: the mean of the column tops over bins of one diameter.

@@ -90,6 +90,27 @@ void visitScene(V& v, SceneConfig& s) {
       d.field("steps_per_collision", c.dem.steps_per_collision);
       d.field("impact_speed_m_s", c.dem.impact_speed_m_s);
       d.field("allow_unstable_time_step", c.dem.allow_unstable_time_step);
+      d.field("generation_method", c.generation_method);
+      d.section("generation", [&](V& g) {
+        g.field("seed", c.generation.seed);
+        g.field("radius_min_m", c.generation.radius_min_m);
+        g.field("radius_max_m", c.generation.radius_max_m);
+        g.field("target_count", c.generation.target_count);
+        g.field("compression_passes", c.generation.compression_passes);
+        g.field("max_tilt_deg", c.generation.max_tilt_deg);
+        g.field("layer_height_m", c.generation.layer_height_m);
+        g.field("loose_fraction", c.generation.loose_fraction);
+        g.field("max_failures", c.generation.max_failures);
+        g.field("rolling", c.generation.rolling);
+      });
+      d.section("consolidation", [&](V& k) {
+        k.field("max_time_s", c.consolidation.max_time_s);
+        k.field("check_interval_s", c.consolidation.check_interval_s);
+        k.field("ke_fraction", c.consolidation.ke_fraction);
+        k.field("flat_window_s", c.consolidation.flat_window_s);
+        k.field("flat_fraction", c.consolidation.flat_fraction);
+        k.field("min_time_s", c.consolidation.min_time_s);
+      });
       d.section("guards", [&](V& g) {
         g.field("max_speed_m_s", c.dem.guards.max_speed_m_s);
         g.field("max_overlap_fraction", c.dem.guards.max_overlap_fraction);

@@ -5,6 +5,8 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <sstream>
 
 #include "fedem_terramechanics/core/error.h"
@@ -54,6 +56,26 @@ std::string resolveMeshPath(const std::string& uri, const PackageResolver& resol
   if (uri.compare(0, file_prefix.size(), file_prefix) == 0) return uri.substr(file_prefix.size());
   if (uri.find("://") != std::string::npos) throw core::Error("mesh URI '" + uri + "': unsupported scheme");
   return uri;
+}
+
+std::string packagePathFromEnvironment(const std::string& package) {
+  const char* env = std::getenv("ROS_PACKAGE_PATH");
+  if (!env) return "";
+  auto isPackage = [&](const std::string& dir) {
+    std::ifstream in(dir + "/package.xml");
+    if (!in) return false;
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str().find("<name>" + package + "</name>") != std::string::npos;
+  };
+  std::stringstream paths(env);
+  std::string entry;
+  while (std::getline(paths, entry, ':')) {
+    if (entry.empty()) continue;
+    if (isPackage(entry)) return entry;
+    if (isPackage(entry + "/" + package)) return entry + "/" + package;
+  }
+  return "";
 }
 
 UrdfWheel wheelFromUrdf(const std::string& xml, const UrdfWheelOptions& opt, const PackageResolver& resolve) {

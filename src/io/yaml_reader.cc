@@ -65,6 +65,10 @@ void YamlMap::get(const char* key, int& value) {
   getScalar(key, "an integer", [&](const YAML::Node& n) { value = n.as<int>(); });
 }
 
+void YamlMap::get(const char* key, unsigned& value) {
+  getScalar(key, "a non-negative integer", [&](const YAML::Node& n) { value = n.as<unsigned>(); });
+}
+
 void YamlMap::get(const char* key, bool& value) {
   getScalar(key, "true or false", [&](const YAML::Node& n) { value = n.as<bool>(); });
 }

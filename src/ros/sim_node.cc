@@ -37,12 +37,14 @@ std::string loadRobotDescription(ros::NodeHandle& pnh) {
 }  // namespace
 
 SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
-  const core::SceneConfig scene = loadScene(pnh_);
+  core::SceneConfig scene = loadScene(pnh_);
+  const io::PackageResolver resolve = [](const std::string& pkg) { return ros::package::getPath(pkg); };
+  if (scene.terrain.model == "dem")
+    scene.terrain.dem.bed_file = io::resolveMeshPath(scene.terrain.dem.bed_file, resolve);
   io::UrdfWheelOptions opt;
   opt.wheel_link = scene.node.wheel_link;
   opt.wheel_joint = scene.node.wheel_joint;
-  urdf_ = io::wheelFromUrdf(loadRobotDescription(pnh_), opt,
-                            [](const std::string& pkg) { return ros::package::getPath(pkg); });
+  urdf_ = io::wheelFromUrdf(loadRobotDescription(pnh_), opt, resolve);
   sim_ = std::make_unique<core::WheelSimulation>(scene, urdf_.geometry);
   ROS_INFO("fedem_sim: wheel '%s' r = %.4f m, b = %.4f m, %s; terrain '%s'; dt = %g s (stable limit %g s)",
            urdf_.geometry.link_name.c_str(), urdf_.geometry.radius_m, urdf_.geometry.width_m,

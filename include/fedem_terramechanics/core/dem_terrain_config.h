@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include "fedem_terramechanics/core/bed_generation.h"
+#include "fedem_terramechanics/core/consolidation.h"
 #include "fedem_terramechanics/core/dem_system.h"
 
 namespace fedem_terramechanics {
@@ -17,7 +19,18 @@ struct DemTerrainConfig {
   /// Soil-bin and wheel-sand contacts, seed Table 2 (rates 50/45 and 40/35 1/s, friction 0.3 and 0.4).
   ContactPairParams bin_contact{0.3, 0.0, DampingModel::kMassProportionalRate, 0.5, 50.0, 45.0};
   ContactPairParams wheel_contact{0.4, 0.0, DampingModel::kMassProportionalRate, 0.5, 40.0, 35.0};
+  /// How make_bed makes the bed for this bin (the box is the bin; box_lo/box_hi are ignored).
+  std::string generation_method = "hierarchical";  ///< hierarchical | han_feng_owen | random
+  BedGenerationConfig generation;
+  ConsolidationConfig consolidation;
 
+  /// The generation settings with the box set to the bin.
+  BedGenerationConfig generationInBin() const {
+    BedGenerationConfig g = generation;
+    g.box_lo = bin_lo;
+    g.box_hi = bin_hi;
+    return g;
+  }
   void validate(const std::string& path, ValidationReport& report) const;
 };
 

@@ -39,6 +39,9 @@ UrdfWheel wheelFromUrdf(const std::string& urdf_xml, const UrdfWheelOptions& opt
 
 /// Resolves package://, file:// and plain paths to a file path; throws core::Error when it cannot.
 std::string resolveMeshPath(const std::string& uri, const PackageResolver& resolve_package);
+/// A resolver without ROS: the package directories on ROS_PACKAGE_PATH (each entry a package or a
+/// folder of packages), matched by the <name> in their package.xml.
+std::string packagePathFromEnvironment(const std::string& package);
 
 }  // namespace io
 }  // namespace fedem_terramechanics

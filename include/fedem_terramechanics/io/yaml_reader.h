@@ -25,6 +25,7 @@ class YamlMap {
 
   void get(const char* key, double& value);
   void get(const char* key, int& value);
+  void get(const char* key, unsigned& value);
   void get(const char* key, bool& value);
   void get(const char* key, std::string& value);
   /// A sequence of three numbers, e.g. [1.5, 0.48, 0.28].

@@ -1,0 +1,26 @@
+# Small default sand bin: the hard strip (x -0.6 .. 0) leading into a bin of sand 0.8 m long, 0.3 m
+# wide and 0.1 m deep (about 14,000 spheres of 5-7 mm). Make its bed once with
+#   _build/devel/lib/fedem_terramechanics/make_bed --config config/sand_bin_small.yaml
+# (minutes on 2 cores; reused afterwards). The sand is the package's stable default: E = 100 MPa
+# instead of the seed's 75 GPa (see README, "The DEM engine"); friction and rolling friction are not
+# yet calibrated to a dry-sand friction angle (issue 5).
+rig:
+  initial_x_m: -0.3
+terrain:
+  model: dem
+  rigid: {x_start_m: -0.6, length_m: 0.6, width_m: 0.3, cells_x: 12, cells_y: 2}
+  dem:
+    bed_file: package://fedem_terramechanics/_out/beds/sand_bin_small.fedembed
+    bin_lo_m: [0.0, -0.15, -0.1]
+    bin_hi_m: [0.8, 0.15, 0.0]
+    sand:
+      material: {youngs_modulus_pa: 1.0e8, poisson_ratio: 0.3, density_kg_m3: 2400.0}
+      contact: {friction: 0.5, rolling_friction: 0.1, damping_model: restitution, restitution: 0.3}
+    time_step_s: 1.0e-5
+    domain_lo_m: [-0.7, -0.3, -0.2]
+    domain_hi_m: [1.0, 0.3, 0.6]
+    generation_method: hierarchical
+    generation: {seed: 1, radius_min_m: 0.005, radius_max_m: 0.007}
+    consolidation: {max_time_s: 1.0}
+integrator:
+  time_step_s: 1.0e-5
