@@ -115,6 +115,8 @@ bool SimNode::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
   error_.clear();
   next_publish_s_ = next_cloud_s_ = 0.0;
   pending_periods_ = 0;
+  rtf_wall_start_ = ros::WallTime::now();  // the real-time cap counts from here again
+  rtf_sim_start_ = sim_->state().time_s;
   ROS_INFO("fedem_sim: reset");
   return true;
 }
@@ -277,8 +279,8 @@ int SimNode::run() {
   publishClock();
   publishState();
   next_publish_s_ = 1.0 / cfg.publish_rate_hz;
-  const ros::WallTime wall_start = ros::WallTime::now();
-  const double sim_start = sim_->state().time_s;
+  rtf_wall_start_ = ros::WallTime::now();
+  rtf_sim_start_ = sim_->state().time_s;
   // Chunk of simulated time advanced between callback checks in free-running mode.
   const double chunk = std::max(sim_->timeStep(), 1.0 / cfg.publish_rate_hz);
   while (ros::ok()) {
@@ -319,8 +321,8 @@ int SimNode::run() {
     }
     advance(sim_->state().time_s + chunk, true);
     if (cfg.real_time_factor_cap > 0.0) {
-      const double wall_target = (sim_->state().time_s - sim_start) / cfg.real_time_factor_cap;
-      const double ahead = wall_target - (ros::WallTime::now() - wall_start).toSec();
+      const double wall_target = (sim_->state().time_s - rtf_sim_start_) / cfg.real_time_factor_cap;
+      const double ahead = wall_target - (ros::WallTime::now() - rtf_wall_start_).toSec();
       if (ahead > 0.0) ros::WallDuration(ahead).sleep();
     }
   }

@@ -124,8 +124,14 @@ class HardTerrain(unittest.TestCase):
         self.assertIn("cannot write", bad.message)
         rospy.ServiceProxy("fedem_sim/unpause", Empty)()
         wait_for(lambda: self.clocks[-1] > t_paused + 0.05, 30, "time to advance after unpause")
+        with self.lock:
+            before = len(self.states)
         rospy.ServiceProxy("fedem_sim/reset", Empty)()
-        wait_for(lambda: self.latest().phase == "lowering", 30, "the lowering phase after reset")
+
+        def lowered_again():
+            with self.lock:
+                return any(m.phase == "lowering" for m in self.states[before:])
+        wait_for(lowered_again, 30, "the lowering phase after reset")
 
 
 if __name__ == "__main__":

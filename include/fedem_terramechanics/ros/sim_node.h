@@ -60,6 +60,8 @@ class SimNode {
   std::int64_t last_diag_step_ = 0;
   double last_diag_sim_s_ = 0.0;
   double steps_per_second_ = 0.0, real_time_factor_ = 0.0;
+  ros::WallTime rtf_wall_start_;  // reference of the real-time-factor cap
+  double rtf_sim_start_ = 0.0;
 
   ros::Publisher clock_pub_, state_pub_, wrench_pub_, sinkage_pub_, cloud_pub_, joint_pub_, diag_pub_;
   ros::Subscriber ang_sub_, lin_sub_, cmd_sub_;
