@@ -283,8 +283,11 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
           p.torque[j] += rj.cross(f.force_on_j);
           p.torque[i] -= ri.cross(f.force_on_j);
           if (law.rolling_friction > 0.0) {
-            const Eigen::Vector3d mr = rollingResistanceTorque(law.rolling_friction, r_eff, f.normal_force_n,
-                                                               p.angular_velocity[i] - p.angular_velocity[j]);
+            const Eigen::Vector3d w_rel = p.angular_velocity[i] - p.angular_velocity[j];
+            // The torque that stops w_rel in one step: |w_rel| / (dt (1/I_i + 1/I_j)).
+            const double stop = w_rel.norm() / (dt * (1.0 / p.inertia[i] + 1.0 / p.inertia[j]));
+            const Eigen::Vector3d mr =
+                rollingResistanceTorque(law.rolling_friction, r_eff, f.normal_force_n, w_rel, stop);
             p.torque[i] += mr;
             p.torque[j] -= mr;
           }
@@ -334,7 +337,8 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
             p.torque[i] += rj.cross(f.force_on_j);
             if (surf.law.rolling_friction > 0.0)
               p.torque[i] += rollingResistanceTorque(surf.law.rolling_friction, p.radius[i], f.normal_force_n,
-                                                     p.angular_velocity[i]);
+                                                     p.angular_velocity[i],
+                                                     p.inertia[i] * p.angular_velocity[i].norm() / dt);
             SurfaceTally& t = tally[std::size_t(s) * n_surf + si];
             t.force -= f.force_on_j;
             t.torque -= (h.point - surf.reference_point).cross(f.force_on_j);

@@ -160,3 +160,25 @@ TEST(DemPhysics, ASphereDraggedAcrossTrianglesKeepsItsSpring) {
   for (std::size_t i = 0; i < big.first.size(); ++i)
     ASSERT_NEAR(fine.first[i], big.first[i], 1e-9) << "step " << i;
 }
+
+TEST(DemPhysics, RollingResistanceDoesNotChatterAtRest) {
+  // A sphere resting on a plane with rolling friction: the torque brings its spin to rest and keeps
+  // it there instead of reversing it every step.
+  DemConfig c = softConfig();
+  DemSystem dem(c);
+  ContactPairParams wall;
+  wall.friction = 0.5;
+  wall.restitution = 0.3;
+  wall.rolling_friction = 0.1;
+  dem.addSurface(bigTriangle(), c.particle_material, wall);
+  dem.particles().add({0, 0, kR - 2e-6}, kR, kRho);
+  dem.particles().angular_velocity[0] = {0, 1e-3, 0};
+  dem.resetEnergyBudget();
+  double worst = 0;
+  for (int i = 0; i < 20000; ++i) {
+    dem.step();
+    if (i > 10000) worst = std::max(worst, dem.particles().angular_velocity[0].norm());
+  }
+  // With the constant torque alone the spin would flip by mu_r R F_n dt / I = 4e-3 rad/s every step.
+  EXPECT_LT(worst, 1e-6);
+}

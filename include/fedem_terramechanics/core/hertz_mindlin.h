@@ -115,11 +115,16 @@ __attribute__((always_inline)) inline ContactForce evaluateHertzMindlin(
 
 /// Constant directional torque rolling resistance: M_r = -mu_r R* F_n w_rel/|w_rel| on i,
 /// w_rel = w_i - w_j [rad/s]. Returns the torque on i [N m] (j receives its negative).
+/// `max_torque_nm` caps the magnitude: the DEM passes the torque that would just stop the relative
+/// spin within one step, so that near rest the torque brings w_rel to zero instead of reversing it
+/// every step (the constant torque otherwise chatters and a resting bed creeps).
 inline Eigen::Vector3d rollingResistanceTorque(double mu_r, double r_eff_m, double normal_force_n,
-                                               const Eigen::Vector3d& omega_rel) {
+                                               const Eigen::Vector3d& omega_rel,
+                                               double max_torque_nm = INFINITY) {
   const double w = omega_rel.norm();
   if (mu_r <= 0.0 || w < 1e-12) return Eigen::Vector3d::Zero();
-  return (-mu_r * r_eff_m * normal_force_n / w) * omega_rel;
+  const double m = std::min(mu_r * r_eff_m * normal_force_n, max_torque_nm);
+  return (-m / w) * omega_rel;
 }
 
 }  // namespace core
