@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <memory>
 #include <random>
 #include <sstream>
 #include <string>
@@ -81,9 +82,8 @@ void binFor(int n, double& lx, double& ly) {
   lx = area / ly;
 }
 
-// Loose jittered lattice settled under gravity for 0.3 s with the benchmark's own model, so that the
-// measured bed is at rest for that model (its contacts carry the weight).
-std::vector<io::SphereRecord> makeSettledBed(int n, double lx, double ly, const Args& a) {
+// The benchmark's model in its mesh bin (the same for settling the bed and for measuring it).
+std::unique_ptr<core::DemSystem> makeSystem(const Args& a, double lx, double ly) {
   core::DemConfig c;
   c.particle_material = core::Material{a.youngs, 0.3, 2400};
   c.particle_contact.friction = a.friction;
@@ -91,12 +91,21 @@ std::vector<io::SphereRecord> makeSettledBed(int n, double lx, double ly, const 
   c.time_step_s = a.dt;
   c.domain_lo = Eigen::Vector3d(-0.1, -0.1, -0.1);
   c.domain_hi = Eigen::Vector3d(lx + 0.1, ly + 0.1, 2.0);
-  core::DemSystem dem(c);
+  auto dem = std::make_unique<core::DemSystem>(c);
   core::ContactPairParams wall;
   wall.friction = 0.3;
-  dem.addSurface(
+  wall.restitution = a.restitution;
+  dem->addSurface(
       std::make_shared<core::MeshSurface>("bin", core::makeOpenBoxMesh({0, 0, 0}, {lx, ly, 2.0}, 8), 0),
       c.particle_material, wall);
+  return dem;
+}
+
+// Loose jittered lattice settled under gravity for 0.3 s with the benchmark's own model, so that the
+// measured bed is at rest for that model (its contacts carry the weight).
+std::vector<io::SphereRecord> makeSettledBed(int n, double lx, double ly, const Args& a) {
+  auto system = makeSystem(a, lx, ly);
+  core::DemSystem& dem = *system;
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> r(0.005, 0.007), j(-0.0004, 0.0004);
   const double pitch = 0.0145;
@@ -173,20 +182,8 @@ int run(const Args& a) {
               "contact det. %", "contacts/p", "bytes/p");
   for (int t : a.threads) {
     omp_set_num_threads(t);
-    core::DemConfig c;
-    c.particle_material = core::Material{a.youngs, 0.3, 2400};
-    c.particle_contact.friction = a.friction;
-    c.particle_contact.restitution = a.restitution;
-    c.time_step_s = a.dt;
-    c.domain_lo = Eigen::Vector3d(-0.1, -0.1, -0.1);
-    c.domain_hi = Eigen::Vector3d(lx + 0.1, ly + 0.1, 2.0);
-    core::DemSystem dem(c);
-    core::ContactPairParams wall;
-    wall.friction = 0.3;
-    wall.restitution = a.restitution;
-    dem.addSurface(
-        std::make_shared<core::MeshSurface>("bin", core::makeOpenBoxMesh({0, 0, 0}, {lx, ly, 2.0}, 8), 0),
-        c.particle_material, wall);
+    auto system = makeSystem(a, lx, ly);
+    core::DemSystem& dem = *system;
     for (const auto& s : bed) dem.particles().add(s.position_m, s.radius_m, 2400);
     try {
       for (int s = 0; s < 20; ++s) dem.step();  // warm-up: first list, first contacts

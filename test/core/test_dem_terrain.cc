@@ -5,6 +5,7 @@
 #include "fedem_terramechanics/core/consolidation.h"
 #include "fedem_terramechanics/core/dem_terrain.h"
 #include "fedem_terramechanics/core/wheel_simulation.h"
+#include "test_wheels.h"
 
 using namespace fedem_terramechanics::core;
 
@@ -48,15 +49,7 @@ const SandBin& sandBin() {
   return bin;
 }
 
-WheelGeometry wheel() {
-  WheelGeometry w;
-  w.radius_m = 0.16;
-  w.width_m = 0.15;
-  w.mass_kg = 10.0;
-  w.inertia_diagonal_kg_m2 = Eigen::Vector3d(0.083, 0.128, 0.083);
-  w.mesh = makeCylinderMesh(0.16, 0.15, 96, 4);
-  return w;
-}
+WheelGeometry wheel() { return test_support::rigWheel(); }
 }  // namespace
 
 TEST(DemTerrain, TheWheelComesToRestWithTheSandCarryingItsLoad) {

@@ -3,19 +3,12 @@
 
 #include "fedem_terramechanics/core/wheel_metrics.h"
 #include "fedem_terramechanics/core/wheel_simulation.h"
+#include "test_wheels.h"
 
 using namespace fedem_terramechanics::core;
 
 namespace {
-WheelGeometry seedWheel() {
-  WheelGeometry w;
-  w.radius_m = 0.16;
-  w.width_m = 0.15;
-  w.mass_kg = 10.0;
-  w.inertia_diagonal_kg_m2 = Eigen::Vector3d(0.083, 0.128, 0.083);
-  w.mesh = makeCylinderMesh(0.16, 0.15, 96, 4);
-  return w;
-}
+WheelGeometry seedWheel() { return test_support::rigWheel(); }
 
 void settle(WheelSimulation& sim) {
   sim.advanceTo(1.0);
