@@ -161,18 +161,7 @@ int main(int argc, char** argv) {
     if (out.empty()) out = cached;
   }
   try {
-    core::GeneratedBed bed;
-    if (method == "hierarchical")
-      bed = core::generateHierarchicalBed(gen);
-    else if (method == "han_feng_owen")
-      bed = core::generateHanFengOwenBed(gen);
-    else if (method == "random")
-      bed = core::generateRandomBed(gen);
-    else {
-      std::fprintf(stderr, "make_bed: unknown method '%s' (valid: hierarchical, han_feng_owen, random)\n",
-                   method.c_str());
-      return 1;
-    }
+    const core::GeneratedBed bed = core::generateBed(method, gen);
     std::printf("make_bed: %s generated %zu spheres in %.2f s, packing fraction %.3f\n", method.c_str(),
                 bed.spheres.size(), bed.seconds, bed.packing_fraction);
     core::DemSystem sys(dem);

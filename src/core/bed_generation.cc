@@ -499,6 +499,31 @@ GeneratedBed generateHierarchicalBed(const BedGenerationConfig& c) {
   return result.finish("hierarchical", start);
 }
 
+namespace {
+struct Method {
+  const char* name;
+  GeneratedBed (*run)(const BedGenerationConfig&);
+};
+const Method kMethods[] = {{"random", &generateRandomBed},
+                           {"han_feng_owen", &generateHanFengOwenBed},
+                           {"hierarchical", &generateHierarchicalBed}};
+}  // namespace
+
+std::vector<std::string> bedGenerationMethodNames() {
+  std::vector<std::string> names;
+  for (const auto& m : kMethods) names.push_back(m.name);
+  return names;
+}
+
+GeneratedBed generateBed(const std::string& method, const BedGenerationConfig& config) {
+  std::string names;
+  for (const auto& m : kMethods) {
+    if (method == m.name) return m.run(config);
+    names += (names.empty() ? "" : ", ") + std::string(m.name);
+  }
+  throw Error("unknown method '" + method + "' for bed generation (valid: " + names + ")");
+}
+
 double slabPackingFraction(const std::vector<Sphere>& spheres, const Eigen::Vector3d& lo,
                            const Eigen::Vector3d& hi, double z0, double z1) {
   if (!(z1 > z0)) return 0.0;

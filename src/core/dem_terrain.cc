@@ -1,5 +1,6 @@
 #include "fedem_terramechanics/core/dem_terrain.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -16,9 +17,9 @@ void DemTerrainConfig::validate(const std::string& path, ValidationReport& r) co
   bin_material.validate(path + ".bin_material", r);
   bin_contact.validate(path + ".bin_contact", r);
   wheel_contact.validate(path + ".wheel_contact", r);
-  r.require(generation_method == "hierarchical" || generation_method == "han_feng_owen" ||
-                generation_method == "random",
-            path + ".generation_method", generation_method, "{hierarchical, han_feng_owen, random}");
+  const std::vector<std::string> methods = bedGenerationMethodNames();
+  r.require(std::find(methods.begin(), methods.end(), generation_method) != methods.end(),
+            path + ".generation_method", generation_method, "{random, han_feng_owen, hierarchical}");
   generationInBin().validate(path + ".generation", r);
   consolidation.validate(path + ".consolidation", r);
 }

@@ -81,16 +81,6 @@ void MeshSurface::setMotion(const Eigen::Isometry3d& pose, const Eigen::Vector3d
   angular_velocity_ = w;
 }
 
-void MeshSurface::worldBounds(Eigen::Vector3d& lo, Eigen::Vector3d& hi) const {
-  lo = Eigen::Vector3d::Constant(INFINITY);
-  hi = -lo;
-  for (const auto& v : mesh_.vertices) {
-    const Eigen::Vector3d p = pose_ * v;
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-}
-
 void MeshSurface::candidates(const Eigen::Vector3d& centre_world, double reach, std::vector<int>& out) const {
   out.clear();
   const Eigen::Vector3d c = pose_.inverse() * centre_world;  // body frame

@@ -62,6 +62,11 @@ GeneratedBed generateRandomBed(const BedGenerationConfig& config);
 GeneratedBed generateHanFengOwenBed(const BedGenerationConfig& config);
 GeneratedBed generateHierarchicalBed(const BedGenerationConfig& config);
 
+/// The one table of generation methods chosen by name: "random", "han_feng_owen", "hierarchical".
+std::vector<std::string> bedGenerationMethodNames();
+/// Runs the named method; an unknown name throws Error listing the valid ones.
+GeneratedBed generateBed(const std::string& method, const BedGenerationConfig& config);
+
 /// Solid fraction of the spheres in the horizontal slab [z0, z1] of the box (exact cap volumes).
 double slabPackingFraction(const std::vector<Sphere>& spheres, const Eigen::Vector3d& box_lo,
                            const Eigen::Vector3d& box_hi, double z0, double z1);

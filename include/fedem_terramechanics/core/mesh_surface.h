@@ -51,9 +51,6 @@ class MeshSurface {
   /// Largest distance any point of the surface can have moved since `pose` (bound) [m].
   double displacementSince(const Eigen::Isometry3d& pose) const;
 
-  /// World-frame axis-aligned bounds of the surface.
-  void worldBounds(Eigen::Vector3d& lo, Eigen::Vector3d& hi) const;
-
  private:
   void buildGrid();
 

@@ -50,7 +50,6 @@ class SurfaceHistory {
     for (const auto& v : previous_) b += v.capacity() * sizeof(SurfaceContactState);
     return b;
   }
-  std::vector<SurfaceContactState>& mutableContacts(std::size_t owner) { return previous_[owner]; }
 
  private:
   std::vector<std::vector<SurfaceContactState>> previous_;
