@@ -45,7 +45,9 @@ add_library(fedem_core
   src/core/bed_generation.cc
   src/core/consolidation.cc
   src/core/bed_file.cc
-  src/core/dem_terrain.cc)
+  src/core/dem_terrain.cc
+  src/core/wong_reece.cc
+  src/core/wong_reece_terrain.cc)
 target_include_directories(fedem_core PUBLIC include)
 target_link_libraries(fedem_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 
@@ -86,7 +88,7 @@ install(TARGETS fedem_core fedem_io fedem_ros sim_node dem_benchmark bed_study m
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-catkin_install_python(PROGRAMS scripts/slip_sweep_controller.py scripts/summarize_bag.py
+catkin_install_python(PROGRAMS scripts/slip_sweep_controller.py scripts/pass_controller.py scripts/summarize_bag.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---- tests ----
@@ -101,7 +103,8 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_dem_engine.cc
     test/core/test_bed_generation.cc
     test/core/test_consolidation.cc
-    test/core/test_dem_terrain.cc)
+    test/core/test_dem_terrain.cc
+    test/core/test_wong_reece.cc)
   target_link_libraries(test_core fedem_core gtest_main)
 
   catkin_add_gtest(test_io
@@ -128,4 +131,13 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/lock_step.test DEPENDENCIES sim_node)
   add_rostest(test/ros/bad_input.test DEPENDENCIES sim_node)
   add_rostest(test/ros/record_bag.test DEPENDENCIES sim_node)
+  # The sand-pass rostest's bed: made (or found up to date) by make_bed when the tests are built.
+  set(PASS_BED ${CMAKE_CURRENT_BINARY_DIR}/test_beds/pass_bin.fedembed)
+  add_custom_target(test_pass_bed
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/test_beds
+    COMMAND $<TARGET_FILE:make_bed> --config ${PROJECT_SOURCE_DIR}/test/fixtures/config/pass_bin.yaml
+            --out ${PASS_BED}
+    DEPENDS make_bed VERBATIM)
+  add_dependencies(tests test_pass_bed)
+  add_rostest(test/ros/sand_pass.test ARGS bed:=${PASS_BED} DEPENDENCIES sim_node test_pass_bed)
 endif()

@@ -5,7 +5,9 @@
 # instead of the seed's 75 GPa (see README, "The DEM engine"); friction and rolling friction are not
 # yet calibrated to a dry-sand friction angle (issue 5).
 rig:
-  initial_x_m: -0.3
+  initial_x_m: -0.2
+  load_ramp_time_s: 0.15
+  settle_time_s: 0.15
 terrain:
   model: dem
   rigid: {x_start_m: -0.6, length_m: 0.6, width_m: 0.3, cells_x: 12, cells_y: 2}
@@ -16,11 +18,16 @@ terrain:
     sand:
       material: {youngs_modulus_pa: 1.0e8, poisson_ratio: 0.3, density_kg_m3: 2400.0}
       contact: {friction: 0.5, rolling_friction: 0.1, damping_model: restitution, restitution: 0.3}
-    time_step_s: 1.0e-5
+    time_step_s: 2.0e-5  # 15 % of the Rayleigh time of the smallest sphere
+    # The Hertz-time limit is taken at the fastest speed in the scene, the wheel's rim speed r w = 0.8 m/s.
+    impact_speed_m_s: 0.8
     domain_lo_m: [-0.7, -0.3, -0.2]
     domain_hi_m: [1.0, 0.3, 0.6]
     generation_method: hierarchical
     generation: {seed: 1, radius_min_m: 0.005, radius_max_m: 0.007}
     consolidation: {max_time_s: 1.0}
+    # Under the wheel's 1295 N the 100 MPa spheres overlap up to about 10 % of a radius (Hertz: 13 N on
+    # a 6 mm sphere is 4 % on average); the guard is there to catch divergence, so it stops at 20 %.
+    guards: {max_overlap_fraction: 0.2}
 integrator:
-  time_step_s: 1.0e-5
+  time_step_s: 2.0e-5

@@ -17,7 +17,7 @@ grep -E "fedem_sim: (wheel|reached|run stopped)|\[FATAL\]" "$LOG" | sed -E 's/^[
 wall=$SECONDS
 for i in $(seq 50); do [[ -f $OUT/demo.bag ]] && break; sleep 0.2; done
 [[ -f $OUT/sweep.csv ]] || { echo "run_demo: the sweep did not finish; see $LOG" >&2; exit 1; }
-echo "Slip sweep on hard terrain (means over the second half of each segment):"
+echo "Slip sweep (means over the second half of each segment):"
 python3 - "$OUT/sweep.csv" <<'PY'
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))

@@ -452,6 +452,20 @@ void DemSystem::checkGuards() {
   if (max_overlap_fraction_ > gc.max_overlap_fraction) {
     s << "overlap " << max_overlap_fraction_
       << " of a radius exceeds max_overlap_fraction = " << gc.max_overlap_fraction;
+    // Name the pair: where it happens says why (a pinch against a wall, a load the sand cannot carry).
+    const NeighborList& nl = state_.neighbors;
+    double worst = -1.0;
+    std::size_t wi = 0, wj = 0;
+    for (std::size_t i = 0; i < p.size() && nl.builtAt().size() == p.size(); ++i)
+      for (int k = nl.begin(i); k < nl.begin(i + 1); ++k) {
+        const std::size_t j = std::size_t(nl.neighbor(k));
+        const double d = p.radius[i] + p.radius[j] - (p.position[j] - p.position[i]).norm();
+        const double f = d / std::min(p.radius[i], p.radius[j]);
+        if (f > worst) worst = f, wi = i, wj = j;
+      }
+    if (worst > 0.0)
+      s << ", between spheres " << p.id[wi] << " and " << p.id[wj] << " at ("
+        << (0.5 * (p.position[wi] + p.position[wj])).transpose() << ") m";
     bad = true;
   }
   double ke = 0.0;

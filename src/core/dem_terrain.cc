@@ -24,33 +24,35 @@ void DemTerrainConfig::validate(const std::string& path, ValidationReport& r) co
   consolidation.validate(path + ".consolidation", r);
 }
 
-DemTerrain::DemTerrain(const DemTerrainConfig& c, const RigidTerrainConfig& strip, const WheelGeometry& wheel,
-                       const WheelContactConfig& wheel_contact, double vertical_mass_kg)
-    : config_(c), strip_(strip, wheel, wheel_contact, vertical_mass_kg), dem_(c.dem) {
-  dem_.addSurface(std::make_shared<MeshSurface>("soil_bin", makeOpenBoxMesh(c.bin_lo, c.bin_hi, 8), 1),
-                  c.bin_material, c.bin_contact);
-  wheel_surface_ = dem_.addSurface(std::make_shared<MeshSurface>("wheel", wheel.mesh, 2),
-                                   wheel_contact.material, c.wheel_contact);
+namespace {
+DemState loadBedFor(const DemTerrainConfig& c) {
   {
     std::ifstream probe(c.bed_file);
     if (!probe)
       throw ConfigError({"terrain.dem.bed_file = '" + c.bed_file +
                          "' cannot be read: make the bed first (make_bed --config <this scene>)"});
   }
-  initial_ = loadBed(c.bed_file, expectedBed());
-  dem_.setState(initial_);
-  // The undisturbed surface: the mean of the column tops over bins of one diameter.
-  const Particles& p = initial_.particles;
-  if (p.size() == 0) throw ConfigError({"bed file '" + c.bed_file + "' holds no spheres"});
+  DemState s = loadBed(c.bed_file, describeBed(c.dem, c.bin_lo, c.bin_hi));
+  if (s.particles.size() == 0) throw ConfigError({"bed file '" + c.bed_file + "' holds no spheres"});
+  return s;
+}
+
+RigidTerrainConfig levelled(RigidTerrainConfig strip, const DemTerrainConfig& c, double bed_top_m) {
+  if (c.level_strip_with_bed) strip.surface_z_m = bed_top_m;
+  return strip;
+}
+}  // namespace
+
+double meanColumnTop(const Particles& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
   double r_max = 0.0;
   for (double r : p.radius) r_max = std::max(r_max, r);
+  if (p.size() == 0 || !(r_max > 0.0)) return NAN;
   const double bin = 2.0 * r_max;
-  const int nx = std::max(1, int((c.bin_hi.x() - c.bin_lo.x()) / bin)),
-            ny = std::max(1, int((c.bin_hi.y() - c.bin_lo.y()) / bin));
+  const int nx = std::max(1, int((hi.x() - lo.x()) / bin)), ny = std::max(1, int((hi.y() - lo.y()) / bin));
   std::vector<double> top(std::size_t(nx) * ny, -INFINITY);
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const int ix = std::clamp(int((p.position[i].x() - c.bin_lo.x()) / bin), 0, nx - 1);
-    const int iy = std::clamp(int((p.position[i].y() - c.bin_lo.y()) / bin), 0, ny - 1);
+    const int ix = std::clamp(int((p.position[i].x() - lo.x()) / bin), 0, nx - 1);
+    const int iy = std::clamp(int((p.position[i].y() - lo.y()) / bin), 0, ny - 1);
     double& t = top[std::size_t(ix) * ny + iy];
     t = std::max(t, p.position[i].z() + p.radius[i]);
   }
@@ -61,7 +63,32 @@ DemTerrain::DemTerrain(const DemTerrainConfig& c, const RigidTerrainConfig& stri
       sum += t;
       ++n;
     }
-  bed_top_m_ = sum / n;
+  return sum / n;
+}
+
+DemTerrain::DemTerrain(const DemTerrainConfig& c, const RigidTerrainConfig& strip, const WheelGeometry& wheel,
+                       const WheelContactConfig& wheel_contact, double vertical_mass_kg)
+    : config_(c),
+      initial_(loadBedFor(c)),
+      bed_top_m_(meanColumnTop(initial_.particles, c.bin_lo, c.bin_hi)),
+      strip_(levelled(strip, c, bed_top_m_), wheel, wheel_contact, vertical_mass_kg),
+      dem_(c.dem) {
+  // Levelled: the bin's front wall (x = bin_lo, where the strip leads in) ends at the sand surface too.
+  const double front_top = c.level_strip_with_bed ? std::min(bed_top_m_, c.bin_hi.z()) : NAN;
+  dem_.addSurface(
+      std::make_shared<MeshSurface>("soil_bin", makeOpenBoxMesh(c.bin_lo, c.bin_hi, 8, front_top), 1),
+      c.bin_material, c.bin_contact);
+  // The strip is a surface of the sand too: grains the wheel throws back over the front wall land on it.
+  const RigidTerrainConfig& sc = strip_.config();
+  dem_.addSurface(std::make_shared<MeshSurface>(
+                      "hard_strip",
+                      makeRectangleMesh(sc.x_start_m, sc.x_start_m + sc.length_m, -0.5 * sc.width_m,
+                                        0.5 * sc.width_m, sc.surface_z_m, sc.cells_x, sc.cells_y),
+                      3),
+                  sc.material, c.bin_contact);
+  wheel_surface_ = dem_.addSurface(std::make_shared<MeshSurface>("wheel", wheel.mesh, 2),
+                                   wheel_contact.material, c.wheel_contact);
+  dem_.setState(initial_);
 }
 
 BedDescription DemTerrain::expectedBed() const {

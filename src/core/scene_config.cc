@@ -69,6 +69,7 @@ void SceneConfig::validate() const {
   r.require(g.cells_y >= 1 && g.cells_y <= 100000, "terrain.rigid.cells_y", g.cells_y, "[1, 100000]");
   g.material.validate("terrain.rigid.material", r);
   if (terrain.model == "dem") terrain.dem.validate("terrain.dem", r);
+  if (terrain.model == "wong_reece") terrain.wong_reece.validate("terrain.wong_reece", r);
 
   wheel.material.validate("wheel.material", r);
   r.require(wheel.contact_slices >= 1 && wheel.contact_slices <= 1000, "wheel.contact_slices",

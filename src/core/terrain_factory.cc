@@ -2,6 +2,7 @@
 
 #include "fedem_terramechanics/core/dem_terrain.h"
 #include "fedem_terramechanics/core/rigid_terrain.h"
+#include "fedem_terramechanics/core/wong_reece_terrain.h"
 
 namespace fedem_terramechanics {
 namespace core {
@@ -17,12 +18,16 @@ std::unique_ptr<Terrain> makeDem(const SceneConfig& s, const WheelGeometry& w, d
   return std::make_unique<DemTerrain>(s.terrain.dem, s.terrain.rigid, w, s.wheel, m);
 }
 
+std::unique_ptr<Terrain> makeWongReece(const SceneConfig& s, const WheelGeometry& w, double m) {
+  return std::make_unique<WongReeceTerrain>(s.terrain.wong_reece, s.terrain.rigid, w, s.wheel, m);
+}
+
 struct Entry {
   const char* name;
   Maker make;
 };
 // The one registration table of terrain models.
-const Entry kTerrains[] = {{"rigid", &makeRigid}, {"dem", &makeDem}};
+const Entry kTerrains[] = {{"rigid", &makeRigid}, {"dem", &makeDem}, {"wong_reece", &makeWongReece}};
 }  // namespace
 
 std::vector<std::string> terrainModelNames() {

@@ -90,13 +90,17 @@ TriangleMesh makeRectangleMesh(double x0, double x1, double y0, double y1, doubl
   return m;
 }
 
-TriangleMesh makeOpenBoxMesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, int n) {
+TriangleMesh makeOpenBoxMesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, int n,
+                             double front_top_z) {
   const Eigen::Vector3d d = hi - lo;
   if (!(d.array() > 0.0).all() || n < 1) throw Error("makeOpenBoxMesh: need hi > lo and cells_per_edge >= 1");
+  if (!std::isnan(front_top_z) && !(front_top_z > lo.z() && front_top_z <= hi.z()))
+    throw Error("makeOpenBoxMesh: the front wall's top must lie above the floor and not above the box");
   const Eigen::Vector3d ex(d.x(), 0, 0), ey(0, d.y(), 0), ez(0, 0, d.z());
+  const Eigen::Vector3d ez_front(0, 0, std::isnan(front_top_z) ? d.z() : front_top_z - lo.z());
   TriangleMesh m;
   addQuadGrid(m, lo, ex, ey, n, n);                        // floor, +z
-  addQuadGrid(m, lo, ey, ez, n, n);                        // x = lo, +x
+  addQuadGrid(m, lo, ey, ez_front, n, n);                  // x = lo (the front), +x
   addQuadGrid(m, {hi.x(), lo.y(), lo.z()}, ez, ey, n, n);  // x = hi, -x
   addQuadGrid(m, lo, ez, ex, n, n);                        // y = lo, +y
   addQuadGrid(m, {lo.x(), hi.y(), lo.z()}, ex, ez, n, n);  // y = hi, -y

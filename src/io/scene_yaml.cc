@@ -70,9 +70,33 @@ void visitScene(V& v, SceneConfig& s) {
       g.field("cells_y", s.terrain.rigid.cells_y);
       g.section("material", [&](V& m) { visitMaterial(m, s.terrain.rigid.material); });
     });
+    t.section("wong_reece", [&](V& w) {
+      WongReeceConfig& c = s.terrain.wong_reece;
+      w.field("soil", c.soil);
+      w.section("custom", [&](V& k) {
+        k.field("n", c.custom.n);
+        k.field("k_c", c.custom.k_c);
+        k.field("k_phi", c.custom.k_phi);
+        k.field("cohesion_pa", c.custom.cohesion_pa);
+        k.field("friction_angle_deg", c.custom.friction_angle_deg);
+        k.field("shear_modulus_m", c.custom.shear_modulus_m);
+        k.field("c1", c.custom.c1);
+        k.field("c2", c.custom.c2);
+        k.field("rear_ratio", c.custom.rear_ratio);
+      });
+      w.field("x_start_m", c.x_start_m);
+      w.field("length_m", c.length_m);
+      w.field("width_m", c.width_m);
+      w.field("surface_z_m", c.surface_z_m);
+      w.field("quadrature_points", c.quadrature_points);
+      w.field("max_sinkage_fraction", c.max_sinkage_fraction);
+      w.field("damping_ratio", c.damping_ratio);
+      w.field("rut_cell_m", c.rut_cell_m);
+    });
     t.section("dem", [&](V& d) {
       DemTerrainConfig& c = s.terrain.dem;
       d.field("bed_file", c.bed_file);
+      d.field("level_strip_with_bed", c.level_strip_with_bed);
       d.field("bin_lo_m", c.bin_lo);
       d.field("bin_hi_m", c.bin_hi);
       d.section("sand", [&](V& sand) {

@@ -69,7 +69,13 @@ TEST(DemTerrain, TheWheelComesToRestWithTheSandCarryingItsLoad) {
   EXPECT_GT(datum, -0.03);
   EXPECT_LT(datum, 0.0);
   EXPECT_EQ(terrain->surfaceHeight(0.0, 0.0), datum);
-  EXPECT_EQ(terrain->surfaceHeight(-0.5, 0.0), 0.0);  // over the strip
+  EXPECT_EQ(terrain->surfaceHeight(-0.5, 0.0), datum);  // over the strip, levelled with the sand
+  {
+    DemTerrainConfig unlevelled = bin.terrain;
+    unlevelled.level_strip_with_bed = false;
+    const DemTerrain t(unlevelled, scene.terrain.rigid, wheel(), scene.wheel, mass);
+    EXPECT_EQ(t.surfaceHeight(-0.5, 0.0), scene.terrain.rigid.surface_z_m);
+  }
   EXPECT_TRUE(std::isnan(terrain->surfaceHeight(1.0, 0.0)));
   WheelSimulation sim(scene, wheel(), std::move(terrain));
   double p_max = 0;

@@ -69,7 +69,7 @@ class BadInput(unittest.TestCase):
         self.assertEqual(code, 1, out)
         self.assertIn("rig.vertical_load_n = -5 not in (0, 1e7]", out)
         self.assertIn("integrator.time_stepp_s is not a known parameter", out)
-        self.assertIn("terrain.model = 'quicksand' is not a terrain model (valid: rigid, dem)", out)
+        self.assertIn("terrain.model = 'quicksand' is not a terrain model (valid: rigid, dem, wong_reece)", out)
 
     def test_unstable_time_step_is_refused(self):
         code, out = self.run_node(read("urdf/single_wheel_rig.urdf"), {"integrator/time_step_s": 0.05})

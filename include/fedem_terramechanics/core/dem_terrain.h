@@ -14,6 +14,10 @@
 namespace fedem_terramechanics {
 namespace core {
 
+/// The bed's undisturbed surface: the mean of its column tops over square columns one diameter wide
+/// across the bin [m] (NaN for no spheres).
+double meanColumnTop(const Particles& p, const Eigen::Vector3d& bin_lo, const Eigen::Vector3d& bin_hi);
+
 class DemTerrain : public Terrain {
  public:
   /// Loads the bed (refused when it was made for another sand or bin). `strip` is the hard terrain.
@@ -38,11 +42,11 @@ class DemTerrain : public Terrain {
 
  private:
   DemTerrainConfig config_;
-  RigidTerrain strip_;
-  DemSystem dem_;
-  int wheel_surface_ = -1;
   DemState initial_;
   double bed_top_m_ = 0.0;
+  RigidTerrain strip_;  // levelled with the bed when config_.level_strip_with_bed
+  DemSystem dem_;
+  int wheel_surface_ = -1;
 };
 
 }  // namespace core

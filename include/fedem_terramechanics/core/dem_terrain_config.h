@@ -19,6 +19,9 @@ struct DemTerrainConfig {
   /// Soil-bin and wheel-sand contacts, seed Table 2 (rates 50/45 and 40/35 1/s, friction 0.3 and 0.4).
   ContactPairParams bin_contact{0.3, 0.0, DampingModel::kMassProportionalRate, 0.5, 50.0, 45.0};
   ContactPairParams wheel_contact{0.4, 0.0, DampingModel::kMassProportionalRate, 0.5, 40.0, 35.0};
+  /// Place the hard strip's top at the consolidated bed's surface (as an experimenter levels the sand
+  /// with the track), so the wheel meets no step; false keeps terrain.rigid.surface_z_m.
+  bool level_strip_with_bed = true;
   /// How make_bed makes the bed for this bin (the box is the bin; box_lo/box_hi are ignored).
   std::string generation_method = "hierarchical";  ///< hierarchical | han_feng_owen | random
   BedGenerationConfig generation;

@@ -28,6 +28,7 @@ class RigidTerrain : public Terrain {
   void samplePoints(std::vector<TerrainPoint>& out) const override;
 
   const MeshSurface& surface() const { return surface_; }
+  const RigidTerrainConfig& config() const { return config_; }
   const std::vector<ContactProbe>& probes() const { return probes_; }
 
  private:

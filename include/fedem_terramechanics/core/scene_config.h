@@ -9,6 +9,7 @@
 #include "fedem_terramechanics/core/dem_terrain_config.h"
 #include "fedem_terramechanics/core/error.h"
 #include "fedem_terramechanics/core/material.h"
+#include "fedem_terramechanics/core/wong_reece_config.h"
 
 namespace fedem_terramechanics {
 namespace core {
@@ -66,6 +67,7 @@ struct TerrainConfig {
   std::string model = "rigid";  ///< one of terrainModelNames()
   RigidTerrainConfig rigid;     ///< the hard-terrain strip (alone for "rigid", before the bin for "dem")
   DemTerrainConfig dem;         ///< the sand bin, used by "dem"
+  WongReeceConfig wong_reece;   ///< the semi-empirical soil, used by "wong_reece"
 };
 
 struct WheelContactConfig {

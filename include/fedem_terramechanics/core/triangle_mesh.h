@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -28,7 +29,9 @@ TriangleMesh makeCylinderMesh(double radius_m, double width_m, int segments_arou
 TriangleMesh makeRectangleMesh(double x0, double x1, double y0, double y1, double z0, int nx, int ny);
 
 /// Open-topped box (floor and four walls facing inwards) spanning [lo, hi].
-TriangleMesh makeOpenBoxMesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, int cells_per_edge);
+/// `front_top_z` (when not NaN) lowers the top of the front wall (x = lo), where a track leads in.
+TriangleMesh makeOpenBoxMesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, int cells_per_edge,
+                             double front_top_z = NAN);
 
 /// Appends `other` to `mesh`.
 void appendMesh(TriangleMesh& mesh, const TriangleMesh& other);

@@ -1,0 +1,135 @@
+#!/usr/bin/env python3
+"""Controller for one pass of the seed's experiment (its Fig. 3, step 3) at one slip.
+
+Once the simulator reports the wheel driving (it has settled on the hard terrain under its load), it
+commands w = ~angular_velocity and v = (1 - ~slip) r w, so the wheel travels from the hard terrain into
+the sand. Every WheelState from then on (the node's publish rate; ~sample_period_s thins them) becomes a
+row of ~csv: time, wheel position, P, N, G, R, driving torque, sinkage, slip. A progress line is printed
+every tenth of the way. The pass ends when the wheel centre reaches ~end_x_m (exit 0), or fails when
+~max_time_s of simulated driving pass first (exit 1: the wheel is stuck). It answers every WheelState with
+a WheelCommand, so it drives a lock-step simulator one control period at a time.
+"""
+import math
+import os
+import sys
+import time
+
+import rospy
+from fedem_terramechanics.msg import WheelCommand, WheelState
+
+COLUMNS = ("time_s,x_m,z_m,phase,slip,angular_velocity_rad_s,linear_velocity_m_s,normal_force_n,"
+           "drawbar_pull_n,gross_traction_n,resistance_n,driving_torque_nm,sinkage_m,contacts")
+
+
+def wheel_radius_from_urdf():
+    import xml.etree.ElementTree as ET
+    urdf = rospy.get_param("robot_description")
+    link = rospy.get_param("fedem_sim/node/wheel_link", "wheel")
+    for l in ET.fromstring(urdf).iter("link"):
+        if l.get("name") == link:
+            cyl = l.find("collision/geometry/cylinder")
+            if cyl is not None:
+                return float(cyl.get("radius"))
+    return 0.0
+
+
+class Pass:
+    def __init__(self):
+        self.slip = float(rospy.get_param("~slip", 0.3))
+        self.w = float(rospy.get_param("~angular_velocity", 5.0))
+        self.end_x = float(rospy.get_param("~end_x_m", 0.4))
+        self.max_time = float(rospy.get_param("~max_time_s", 30.0))
+        self.period = float(rospy.get_param("~sample_period_s", 0.0))
+        self.csv = rospy.get_param("~csv", "")
+        self.radius = float(rospy.get_param("~wheel_radius", 0.0)) or wheel_radius_from_urdf()
+        problems = []
+        if not (math.isfinite(self.slip) and -1.0 < self.slip < 1.0):
+            problems.append("~slip %r is not in (-1, 1)" % self.slip)
+        if not (math.isfinite(self.w) and self.w > 0.0):
+            problems.append("~angular_velocity %r must be a positive number" % self.w)
+        if not (math.isfinite(self.max_time) and self.max_time > 0.0):
+            problems.append("~max_time_s %r must be positive" % self.max_time)
+        if not math.isfinite(self.end_x):
+            problems.append("~end_x_m %r is not a number" % self.end_x)
+        if not self.radius > 0.0:
+            problems.append("cannot find the wheel radius in robot_description; set ~wheel_radius")
+        if problems:
+            for p in problems:
+                rospy.logfatal("pass_controller: %s", p)
+            sys.exit(1)
+        self.v = (1.0 - self.slip) * self.radius * self.w
+        self.rows = []
+        self.start_t = None
+        self.start_x = None
+        self.last_sample = -math.inf
+        self.next_report = 0.1
+        self.result = None  # 0 done, 1 stuck
+        self.got_state = False
+        self.pub = rospy.Publisher("cmd", WheelCommand, queue_size=10)
+        self.sub = rospy.Subscriber("wheel_state", WheelState, self.on_state, queue_size=100)
+
+    def command(self, stamp):
+        msg = WheelCommand()
+        msg.header.stamp = stamp
+        if self.start_t is not None:
+            msg.angular_velocity, msg.linear_velocity = self.w, self.v
+        self.pub.publish(msg)
+
+    def on_state(self, st):
+        self.got_state = True
+        if self.result is not None:
+            return
+        t, x = st.header.stamp.to_sec(), st.wheel_position.x
+        if st.phase == "driving" and self.start_t is None:
+            self.start_t, self.start_x = t, x
+            rospy.loginfo("pass_controller: driving from x = %.3f m at slip %.2f (w %.2f rad/s, v %.3f m/s)",
+                          x, self.slip, self.w, self.v)
+        if self.start_t is not None:
+            if t - self.last_sample >= self.period - 1e-9:
+                self.last_sample = t
+                self.rows.append((t, x, st.wheel_position.z, st.phase, st.slip, st.angular_velocity,
+                                  st.linear_velocity, st.normal_force, st.drawbar_pull, st.gross_traction,
+                                  st.resistance, st.driving_torque, st.sinkage, st.contact_count))
+            span = self.end_x - self.start_x
+            frac = (x - self.start_x) / span if span > 0 else 1.0
+            if frac >= self.next_report:
+                print("pass s=%.2f: %3.0f %% x %.3f m  t %.2f s  P %.0f N  N %.0f N  sinkage %.1f mm" %
+                      (self.slip, 100 * min(frac, 1.0), x, t, st.normal_force, st.drawbar_pull, 1e3 * st.sinkage),
+                      flush=True)
+                self.next_report = math.floor(frac * 10 + 1e-9) / 10 + 0.1
+            if x >= self.end_x:
+                self.result = 0
+            elif t - self.start_t > self.max_time:
+                rospy.logerr("pass_controller: the wheel is stuck: x = %.3f m after %.1f s of driving (end %.3f m)",
+                             x, t - self.start_t, self.end_x)
+                self.result = 1
+        if self.result is None:
+            self.command(st.header.stamp)
+
+    def write(self):
+        if not self.csv:
+            return
+        tmp = self.csv + ".tmp"
+        with open(tmp, "w") as f:
+            f.write("# slip_cmd=%r angular_velocity_cmd=%r linear_velocity_cmd=%r wheel_radius=%r\n" %
+                    (self.slip, self.w, self.v, self.radius))
+            f.write(COLUMNS + "\n")
+            for r in self.rows:
+                f.write(",".join(str(v) for v in r) + "\n")
+        os.replace(tmp, self.csv)
+
+
+def main():
+    rospy.init_node("pass_controller")
+    run = Pass()
+    # Kick a lock-step simulator until its first state arrives; from then on every state is answered.
+    while not rospy.is_shutdown() and run.result is None:
+        if not run.got_state:
+            run.command(rospy.Time(0))
+        time.sleep(0.05)
+    run.write()
+    sys.exit(run.result if run.result is not None else 1)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,135 @@
+#!/usr/bin/env python3
+"""The seed's slip sweep on a sand-bin scene: one independent pass per slip, all from the same bed.
+
+  sand_sweep.py [--config SCENE.yaml] [--slips 0,0.1,...] [--jobs J] [--end-x X] [--out DIR] [--bags]
+
+Each pass is its own roslaunch of launch/pass.launch (its own ROS master on its own port, so passes
+run one after another or J at a time side by side; each gets cores / J OpenMP threads). Each loads
+the consolidated bed named by the scene, settles the wheel on the hard strip under its load, drives at
+w and v = (1 - s) r w into the sand until the centre reaches --end-x, and writes DIR/pass_s<slip>.csv
+(and a rosbag with --bags). Then the passes are summarised (scripts/sand_runs.py): a table here and
+DIR/sweep.csv. Exit 0 when every pass finished, 1 otherwise (naming the failed passes and their logs).
+Needs the ROS environment (scripts/setup.sh).
+"""
+import argparse
+import os
+import subprocess
+import sys
+import threading
+import time
+
+import yaml
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import sand_runs  # noqa: E402
+
+
+def bin_front(config):
+    with open(config) as f:
+        scene = yaml.safe_load(f)
+    try:
+        return float(scene["terrain"]["dem"]["bin_lo_m"][0]), scene["terrain"]["model"]
+    except (KeyError, TypeError, IndexError):
+        raise SystemExit("sand_sweep: %s has no terrain.dem.bin_lo_m (not a sand-bin scene)" % config)
+
+
+def run_pass(slip, args, port, threads, lock, results):
+    tag = "s%.2f" % slip
+    csv = os.path.join(args.out, "pass_%s.csv" % tag)
+    log = os.path.join(args.out, "pass_%s.log" % tag)
+    for stale in (csv,):
+        if os.path.exists(stale):
+            os.remove(stale)
+    cmd = ["roslaunch", "-p", str(port), "fedem_terramechanics", "pass.launch", "config:=" + args.config,
+           "slip:=%r" % slip, "end_x:=%r" % args.end_x, "max_time:=%r" % args.max_time, "csv:=" + csv,
+           "state_file:=" + os.path.join(args.out, "pass_%s_state.bin" % tag)]
+    if args.bags:
+        cmd.append("bag:=" + os.path.join(args.out, "pass_%s.bag" % tag))
+    env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % port, OMP_NUM_THREADS=str(threads))
+    start = time.time()
+    with open(log, "w") as lf:
+        proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env, text=True)
+        for line in proc.stdout:
+            lf.write(line)
+            if line.startswith("pass s=") or "[FATAL]" in line or "run stopped" in line:
+                with lock:
+                    print("  " + line.rstrip(), flush=True)
+        proc.wait()
+    wall = time.time() - start
+    ok = os.path.exists(csv) and "pass_controller-" in open(log).read() and _finished(csv, args.end_x)
+    with lock:
+        results[slip] = (ok, csv, log, wall)
+        print("  pass s=%.2f %s in %.0f s wall" % (slip, "done" if ok else "FAILED (see %s)" % log, wall),
+              flush=True)
+
+
+def _finished(csv, end_x):
+    try:
+        _, rows = sand_runs.load_pass(csv)
+    except (OSError, ValueError):
+        return False
+    return bool(rows) and rows[-1]["x_m"] >= end_x - 1e-6
+
+
+def main():
+    here = os.path.dirname(os.path.abspath(__file__))
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--config", default=os.path.join(here, "..", "config", "sand_bin_small.yaml"))
+    ap.add_argument("--slips", default="0,0.1,0.2,0.3,0.4,0.5,0.6")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--threads", type=int, default=0, help="OpenMP threads per pass (default cores / jobs)")
+    ap.add_argument("--end-x", type=float, default=0.35, help="the pass ends when the wheel centre reaches this x [m]")
+    ap.add_argument("--max-time", type=float, default=30.0, help="simulated driving time before a pass counts as stuck [s]")
+    ap.add_argument("--out", default=os.path.join(here, "..", "_out", "sand_sweep"))
+    ap.add_argument("--port", type=int, default=11411, help="first ROS master port; pass k uses port + k")
+    ap.add_argument("--bags", action="store_true", help="record a rosbag of every pass")
+    args = ap.parse_args()
+    args.config = os.path.abspath(args.config)
+    args.out = os.path.abspath(args.out)
+    try:
+        slips = [float(s) for s in args.slips.split(",") if s.strip()]
+    except ValueError:
+        raise SystemExit("sand_sweep: --slips %r is not a comma-separated list of numbers" % args.slips)
+    bad = [s for s in slips if not -1.0 < s < 1.0]
+    if bad or not slips:
+        raise SystemExit("sand_sweep: slips must lie in (-1, 1); got %r" % (bad or slips))
+    if args.jobs < 1:
+        raise SystemExit("sand_sweep: --jobs must be at least 1")
+    bin_x, model = bin_front(args.config)
+    if model != "dem":
+        raise SystemExit("sand_sweep: %s has terrain.model %r; the sweep needs the 'dem' sand bin" % (args.config, model))
+    os.makedirs(args.out, exist_ok=True)
+    threads = args.threads or max(1, (os.cpu_count() or 1) // args.jobs)
+    print("sand_sweep: %d passes (slips %s) on %s, %d at a time with %d thread(s) each, to x = %.2f m" %
+          (len(slips), ",".join("%.2f" % s for s in slips), os.path.basename(args.config), args.jobs, threads,
+           args.end_x), flush=True)
+    lock, results, pending, running = threading.Lock(), {}, list(enumerate(slips)), []
+    start = time.time()
+    while pending or running:
+        running = [t for t in running if t.is_alive()]
+        while pending and len(running) < args.jobs:
+            k, s = pending.pop(0)
+            t = threading.Thread(target=run_pass, args=(s, args, args.port + k, threads, lock, results))
+            t.start()
+            running.append(t)
+        time.sleep(0.2)
+    summaries = []
+    for s in slips:
+        ok, csv, _, _ = results[s]
+        if ok:
+            summaries.append(sand_runs.summarise(csv, bin_x))
+    if summaries:
+        sand_runs.write_summary(os.path.join(args.out, "sweep.csv"), summaries)
+        print("Slip sweep on sand (hard: the strip before the bin; sand: centre past the bin front + r):")
+        print(sand_runs.table(summaries))
+    failed = [s for s in slips if not results[s][0]]
+    print("sand_sweep: %d of %d passes done in %.0f s wall; outputs in %s" %
+          (len(slips) - len(failed), len(slips), time.time() - start, args.out))
+    if failed:
+        for s in failed:
+            print("sand_sweep: pass s=%.2f failed; log %s" % (s, results[s][2]), file=sys.stderr)
+        sys.exit(1)
+
+
+if __name__ == "__main__":
+    main()
