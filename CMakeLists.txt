@@ -81,8 +81,12 @@ add_executable(make_bed tools/make_bed.cc)
 target_link_libraries(make_bed fedem_io)
 add_executable(bed_study tools/bed_study.cc)
 target_link_libraries(bed_study fedem_core)
+add_executable(angle_of_repose tools/angle_of_repose.cc)
+target_link_libraries(angle_of_repose fedem_core)
+add_executable(wong_reece_table tools/wong_reece_table.cc)
+target_link_libraries(wong_reece_table fedem_core)
 
-install(TARGETS fedem_core fedem_io fedem_ros sim_node dem_benchmark bed_study make_bed
+install(TARGETS fedem_core fedem_io fedem_ros sim_node dem_benchmark bed_study make_bed wong_reece_table angle_of_repose
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -122,6 +126,9 @@ if(CATKIN_ENABLE_TESTING)
   add_test(NAME core_has_no_ros_headers
     COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_core_no_ros.sh ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}
             $<TARGET_FILE:fedem_core>)
+
+  add_test(NAME angle_of_repose_end_to_end
+    COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_angle_of_repose.sh $<TARGET_FILE:angle_of_repose>)
 
   add_test(NAME make_bed_end_to_end
     COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_make_bed.sh $<TARGET_FILE:make_bed>)
