@@ -2,8 +2,9 @@
 # wide and 0.1 m deep (about 14,000 spheres of 5-7 mm). Make its bed once with
 #   _build/devel/lib/fedem_terramechanics/make_bed --config config/sand_bin_small.yaml
 # (minutes on 2 cores; reused afterwards). The sand is the package's stable default: E = 100 MPa
-# instead of the seed's 75 GPa (see README, "The DEM engine"); friction and rolling friction are not
-# yet calibrated to a dry-sand friction angle (issue 5).
+# instead of the seed's 75 GPa (see README, "The DEM engine"). Friction 0.5 and rolling friction 0.1 are
+# NOT yet calibrated: their angle of repose is 15.5 deg (angle_of_repose), and the wheel sinks through
+# this sand to the floor (README, "The sand-bin experiment"). Run the passes with scripts/sand_sweep.py.
 rig:
   initial_x_m: -0.2
   load_ramp_time_s: 0.15

@@ -69,6 +69,10 @@ def main():
         s = [r["slip_cmd"] for r in rows]
         ax.errorbar(s, [r["sand_drawbar_pull_n"] for r in rows], yerr=[r["sand_drawbar_pull_n_sd"] for r in rows],
                     marker="o", capsize=3, label="sand (centre past the bin front + r)")
+        stopped = [r for r in rows if not r["complete"]]
+        if stopped:
+            ax.plot([r["slip_cmd"] for r in stopped], [r["sand_drawbar_pull_n"] for r in stopped], "rx", ms=10,
+                    label="pass stopped before its end")
         ax.plot(s, [r["hard_drawbar_pull_n"] for r in rows], marker="s", ls="--", label="hard strip (same passes)")
         ax.set_xlabel("slip [-]")
         ax.set_ylabel("drawbar pull [N]")

@@ -44,10 +44,12 @@ def split(rows, bin_x, radius, margin=0.02, settle_s=0.05):
     return hard, sand
 
 
-def summarise(path, bin_x):
+def summarise(path, bin_x, complete=True):
+    """Means and spreads of one pass; `complete` False marks a pass that stopped before its end."""
     meta, rows = load_pass(path)
     hard, sand = split(rows, bin_x, meta["wheel_radius"])
-    out = {"slip_cmd": meta["slip_cmd"], "samples_hard": len(hard), "samples_sand": len(sand)}
+    out = {"slip_cmd": meta["slip_cmd"], "complete": 1 if complete else 0, "samples_hard": len(hard),
+           "samples_sand": len(sand)}
     for name, part in (("hard", hard), ("sand", sand)):
         for key, col in (("drawbar_pull_n", "drawbar_pull_n"), ("normal_force_n", "normal_force_n"),
                          ("torque_nm", "driving_torque_nm"), ("sinkage_m", "sinkage_m"), ("slip", "slip")):
@@ -60,7 +62,7 @@ def summarise(path, bin_x):
     return out
 
 
-SUMMARY_COLUMNS = ["slip_cmd", "hard_slip", "sand_slip", "hard_drawbar_pull_n", "hard_drawbar_pull_n_sd",
+SUMMARY_COLUMNS = ["slip_cmd", "complete", "hard_slip", "sand_slip", "hard_drawbar_pull_n", "hard_drawbar_pull_n_sd",
                    "hard_normal_force_n", "sand_drawbar_pull_n", "sand_drawbar_pull_n_sd", "sand_normal_force_n",
                    "sand_normal_force_n_sd", "sand_torque_nm", "sand_sinkage_m", "sinkage_end_m",
                    "sand_distance_m", "samples_hard", "samples_sand"]
@@ -79,8 +81,9 @@ def table(summaries):
              "  -----+---------------------+-----------------------------------------------------------------"
              "------------"]
     for s in summaries:
-        lines.append("  %4.2f | %10.1f %7.1f | %10.1f %7.1f %7.1f %7.1f %13.1f %13.1f %12.1f" % (
+        lines.append("  %4.2f | %10.1f %7.1f | %10.1f %7.1f %7.1f %7.1f %13.1f %13.1f %12.1f%s" % (
             s["slip_cmd"], s["hard_drawbar_pull_n"], s["hard_normal_force_n"], s["sand_drawbar_pull_n"],
             s["sand_drawbar_pull_n_sd"], s["sand_normal_force_n"], s["sand_normal_force_n_sd"], s["sand_torque_nm"],
-            1e3 * s["sand_sinkage_m"], 1e3 * s["sinkage_end_m"]))
+            1e3 * s["sand_sinkage_m"], 1e3 * s["sinkage_end_m"],
+            "" if s["complete"] else "  STOPPED at x = %.3f m" % s["x_end_m"]))
     return "\n".join(lines)

@@ -113,11 +113,14 @@ def main():
             t.start()
             running.append(t)
         time.sleep(0.2)
+    # Every pass that left samples is summarised, a stopped one marked so (nothing it measured is lost).
     summaries = []
     for s in slips:
         ok, csv, _, _ = results[s]
-        if ok:
-            summaries.append(sand_runs.summarise(csv, bin_x))
+        try:
+            summaries.append(sand_runs.summarise(csv, bin_x, complete=ok))
+        except (OSError, ValueError):
+            continue
     if summaries:
         sand_runs.write_summary(os.path.join(args.out, "sweep.csv"), summaries)
         print("Slip sweep on sand (hard: the strip before the bin; sand: centre past the bin front + r):")
