@@ -2,9 +2,10 @@
 # wide and 0.1 m deep (about 14,000 spheres of 5-7 mm). Make its bed once with
 #   _build/devel/lib/fedem_terramechanics/make_bed --config config/sand_bin_small.yaml
 # (minutes on 2 cores; reused afterwards). The sand is the package's stable default: E = 100 MPa
-# instead of the seed's 75 GPa (see README, "The DEM engine"). Friction 0.5 and rolling friction 0.1 are
-# NOT yet calibrated: their angle of repose is 15.5 deg (angle_of_repose), and the wheel sinks through
-# this sand to the floor (README, "The sand-bin experiment"). Run the passes with scripts/sand_sweep.py.
+# instead of the seed's 75 GPa (see README, "The DEM engine"). Sand-sand friction 0.8 and rolling
+# friction 0.5 (angle of repose 30.4 deg, angle_of_repose), packed dense (consolidated first without
+# friction): the shipped sand 0.5 / 0.1 (15.5 deg, loosely packed) let the wheel sink to the floor
+# (README, "The sand-bin experiment"). The main job (scripts/run_demo.sh) runs its slip sweep.
 rig:
   initial_x_m: -0.2
   load_ramp_time_s: 0.15
@@ -18,17 +19,20 @@ terrain:
     bin_hi_m: [0.8, 0.15, 0.0]
     sand:
       material: {youngs_modulus_pa: 1.0e8, poisson_ratio: 0.3, density_kg_m3: 2400.0}
-      contact: {friction: 0.5, rolling_friction: 0.1, damping_model: restitution, restitution: 0.3}
+      contact: {friction: 0.8, rolling_friction: 0.5, damping_model: restitution, restitution: 0.3}
     time_step_s: 2.0e-5  # 15 % of the Rayleigh time of the smallest sphere
     # The Hertz-time limit is taken at the fastest speed in the scene, the wheel's rim speed r w = 0.8 m/s.
     impact_speed_m_s: 0.8
-    domain_lo_m: [-0.7, -0.3, -0.2]
-    domain_hi_m: [1.0, 0.3, 0.6]
+    domain_lo_m: [-0.8, -0.6, -0.2]
+    domain_hi_m: [1.2, 0.6, 0.6]
     generation_method: hierarchical
     generation: {seed: 1, radius_min_m: 0.005, radius_max_m: 0.007}
-    consolidation: {max_time_s: 1.0}
+    consolidation: {max_time_s: 1.0, packing_friction: 0.0}
     # Under the wheel's 1295 N the 100 MPa spheres overlap up to about 10 % of a radius (Hertz: 13 N on
     # a 6 mm sphere is 4 % on average); the guard is there to catch divergence, so it stops at 20 %.
     guards: {max_overlap_fraction: 0.2}
+    # Only the sand from 0.3 m behind to 0.5 m ahead of the wheel centre moves (README: the region
+    # doubled moves the answer by the amount stated there).
+    active_region: {enabled: true, behind_m: 0.3, ahead_m: 0.5}
 integrator:
   time_step_s: 2.0e-5

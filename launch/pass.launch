@@ -13,6 +13,10 @@
   <arg name="csv" default=""/>
   <arg name="bag" default=""/>
   <arg name="state_file" default="$(env HOME)/fedem_pass_state.bin"/>
+  <!-- region:=true moves only the sand from region_behind behind to region_ahead ahead of the wheel -->
+  <arg name="region" default="false"/>
+  <arg name="region_behind" default="0.2"/>
+  <arg name="region_ahead" default="0.3"/>
 
   <param name="/use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(arg urdf)"/>
@@ -21,6 +25,9 @@
     <rosparam command="load" file="$(arg config)"/>
     <param name="node/lock_step" value="true"/>
     <param name="node/state_file" value="$(arg state_file)"/>
+    <param if="$(arg region)" name="terrain/dem/active_region/enabled" value="true"/>
+    <param if="$(arg region)" name="terrain/dem/active_region/behind_m" value="$(arg region_behind)"/>
+    <param if="$(arg region)" name="terrain/dem/active_region/ahead_m" value="$(arg region_ahead)"/>
   </node>
 
   <node name="pass_controller" pkg="fedem_terramechanics" type="pass_controller.py" output="screen"

@@ -33,6 +33,8 @@ def main():
     args = ap.parse_args()
     passes = []
     for path in sorted(glob.glob(os.path.join(args.dir, "pass_s*.csv"))):
+        if "_region_x" in path:  # the region-doubling check's passes
+            continue
         try:
             passes.append(sand_runs.load_pass(path))
         except (OSError, ValueError) as e:

@@ -33,8 +33,9 @@ def bin_front(config):
         raise SystemExit("sand_sweep: %s has no terrain.dem.bin_lo_m (not a sand-bin scene)" % config)
 
 
-def run_pass(slip, args, port, threads, lock, results):
-    tag = "s%.2f" % slip
+def run_pass(job, args, port, threads, lock, results):
+    slip, scale = job
+    tag = "s%.2f" % slip + ("" if scale == 1 else "_region_x%g" % scale)
     csv = os.path.join(args.out, "pass_%s.csv" % tag)
     log = os.path.join(args.out, "pass_%s.log" % tag)
     for stale in (csv,):
@@ -45,6 +46,9 @@ def run_pass(slip, args, port, threads, lock, results):
            "state_file:=" + os.path.join(args.out, "pass_%s_state.bin" % tag)]
     if args.bags:
         cmd.append("bag:=" + os.path.join(args.out, "pass_%s.bag" % tag))
+    if args.region:
+        cmd += ["region:=true", "region_behind:=%r" % (scale * args.region[0]),
+                "region_ahead:=%r" % (scale * args.region[1])]
     env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % port, OMP_NUM_THREADS=str(threads))
     start = time.time()
     with open(log, "w") as lf:
@@ -58,9 +62,8 @@ def run_pass(slip, args, port, threads, lock, results):
     wall = time.time() - start
     ok = os.path.exists(csv) and "pass_controller-" in open(log).read() and _finished(csv, args.end_x)
     with lock:
-        results[slip] = (ok, csv, log, wall)
-        print("  pass s=%.2f %s in %.0f s wall" % (slip, "done" if ok else "FAILED (see %s)" % log, wall),
-              flush=True)
+        results[job] = (ok, csv, log, wall)
+        print("  pass %s %s in %.0f s wall" % (tag, "done" if ok else "FAILED (see %s)" % log, wall), flush=True)
 
 
 def _finished(csv, end_x):
@@ -83,6 +86,10 @@ def main():
     ap.add_argument("--out", default=os.path.join(here, "..", "_out", "sand_sweep"))
     ap.add_argument("--port", type=int, default=11411, help="first ROS master port; pass k uses port + k")
     ap.add_argument("--bags", action="store_true", help="record a rosbag of every pass")
+    ap.add_argument("--region", default="", help="BEHIND,AHEAD: only the sand this far behind and ahead of the "
+                    "wheel centre moves (the active-region reduction) [m]")
+    ap.add_argument("--region-check", action="store_true", help="run every slip again with the region doubled "
+                    "and report how far the answer moved")
     args = ap.parse_args()
     args.config = os.path.abspath(args.config)
     args.out = os.path.abspath(args.out)
@@ -93,6 +100,14 @@ def main():
     bad = [s for s in slips if not -1.0 < s < 1.0]
     if bad or not slips:
         raise SystemExit("sand_sweep: slips must lie in (-1, 1); got %r" % (bad or slips))
+    try:
+        args.region = [float(v) for v in args.region.split(",")] if args.region else None
+    except ValueError:
+        args.region = "bad"
+    if args.region == "bad" or (args.region and (len(args.region) != 2 or min(args.region) <= 0)):
+        raise SystemExit("sand_sweep: --region needs BEHIND,AHEAD, two positive distances in metres")
+    if args.region_check and not args.region:
+        raise SystemExit("sand_sweep: --region-check needs --region")
     if args.jobs < 1:
         raise SystemExit("sand_sweep: --jobs must be at least 1")
     bin_x, model = bin_front(args.config)
@@ -103,34 +118,52 @@ def main():
     print("sand_sweep: %d passes (slips %s) on %s, %d at a time with %d thread(s) each, to x = %.2f m" %
           (len(slips), ",".join("%.2f" % s for s in slips), os.path.basename(args.config), args.jobs, threads,
            args.end_x), flush=True)
-    lock, results, pending, running = threading.Lock(), {}, list(enumerate(slips)), []
+    jobs = [(s, 1) for s in slips] + ([(s, 2) for s in slips] if args.region_check else [])
+    lock, results, pending, running = threading.Lock(), {}, list(enumerate(jobs)), []
     start = time.time()
     while pending or running:
         running = [t for t in running if t.is_alive()]
         while pending and len(running) < args.jobs:
-            k, s = pending.pop(0)
-            t = threading.Thread(target=run_pass, args=(s, args, args.port + k, threads, lock, results))
+            k, job = pending.pop(0)
+            t = threading.Thread(target=run_pass, args=(job, args, args.port + k, threads, lock, results))
             t.start()
             running.append(t)
         time.sleep(0.2)
     # Every pass that left samples is summarised, a stopped one marked so (nothing it measured is lost).
-    summaries = []
-    for s in slips:
-        ok, csv, _, _ = results[s]
-        try:
-            summaries.append(sand_runs.summarise(csv, bin_x, complete=ok))
-        except (OSError, ValueError):
-            continue
+    def summaries_at(scale):
+        out = []
+        for s in slips:
+            ok, csv, _, _ = results[(s, scale)]
+            try:
+                out.append(sand_runs.summarise(csv, bin_x, complete=ok))
+            except (OSError, ValueError):
+                continue
+        return out
+
+    summaries = summaries_at(1)
     if summaries:
         sand_runs.write_summary(os.path.join(args.out, "sweep.csv"), summaries)
         print("Slip sweep on sand (hard: the strip before the bin; sand: centre past the bin front + r):")
         print(sand_runs.table(summaries))
-    failed = [s for s in slips if not results[s][0]]
+    if args.region_check:
+        doubled = {d["slip_cmd"]: d for d in summaries_at(2)}
+        print("Active region %g m behind, %g m ahead, against the region doubled (sand part):" % tuple(args.region))
+        print("  slip   drawbar pull N: region  doubled  change   sinkage mm: region  doubled  change")
+        for a in summaries:
+            d = doubled.get(a["slip_cmd"])
+            if d is None:
+                continue
+            dp_change = (a["sand_drawbar_pull_n"] - d["sand_drawbar_pull_n"]) / max(abs(d["sand_drawbar_pull_n"]), 1e-9)
+            z_change = (a["sand_sinkage_m"] - d["sand_sinkage_m"]) / max(abs(d["sand_sinkage_m"]), 1e-12)
+            print("  %4.2f %22.1f %8.1f %6.1f %% %19.1f %8.1f %6.1f %%" % (
+                a["slip_cmd"], a["sand_drawbar_pull_n"], d["sand_drawbar_pull_n"], 100 * dp_change,
+                1e3 * a["sand_sinkage_m"], 1e3 * d["sand_sinkage_m"], 100 * z_change))
+    failed = [j for j in jobs if not results[j][0]]
     print("sand_sweep: %d of %d passes done in %.0f s wall; outputs in %s" %
-          (len(slips) - len(failed), len(slips), time.time() - start, args.out))
+          (len(jobs) - len(failed), len(jobs), time.time() - start, args.out))
     if failed:
-        for s in failed:
-            print("sand_sweep: pass s=%.2f failed; log %s" % (s, results[s][2]), file=sys.stderr)
+        for j in failed:
+            print("sand_sweep: pass s=%.2f (region x%g) failed; log %s" % (j[0], j[1], results[j][2]), file=sys.stderr)
         sys.exit(1)
 
 

@@ -6,7 +6,8 @@
 //             reused unless --force)
 //   make_bed --out BED.fedembed [--box LX LY LZ] [--method hierarchical|han_feng_owen|random]
 //            [--count N] [--seed S] [--youngs PA] [--friction MU] [--rolling-friction MU_R]
-//            [--restitution E] [--dt S] [--max-time S] [--energy-csv F] [--vtk DIR] [--xyzr F]
+//            [--restitution E] [--dt S] [--max-time S] [--packing-friction MU] [--energy-csv F] [--vtk DIR]
+//            [--xyzr F]
 //            [--cache DIR]   (reuse DIR/bed_<hash>.fedembed when it exists; write it otherwise)
 // Prints a progress line while consolidating. Exit codes: 0 done, 1 bad input, 2 diverged.
 #include <sys/stat.h>
@@ -73,6 +74,8 @@ int main(int argc, char** argv) {
         dem.time_step_s = std::stod(val());
       else if (k == "--max-time")
         cons.max_time_s = std::stod(val());
+      else if (k == "--packing-friction")
+        cons.packing_friction = std::stod(val());
       else if (k == "--out")
         out = val();
       else if (k == "--energy-csv")
@@ -124,14 +127,15 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "make_bed: --config, --out or --cache is required\n");
     return 1;
   }
-  const core::BedDescription description =
-      core::describeBed(dem, gen.box_lo, gen.box_hi,
-                        {{"generation.method", method},
-                         {"generation.count", std::to_string(gen.target_count)},
-                         {"generation.seed", std::to_string(gen.seed)},
-                         {"generation.radius_min_m", std::to_string(gen.radius_min_m)},
-                         {"generation.radius_max_m", std::to_string(gen.radius_max_m)},
-                         {"consolidation.max_time_s", std::to_string(cons.max_time_s)}});
+  core::BedDescription extra = {{"generation.method", method},
+                                {"generation.count", std::to_string(gen.target_count)},
+                                {"generation.seed", std::to_string(gen.seed)},
+                                {"generation.radius_min_m", std::to_string(gen.radius_min_m)},
+                                {"generation.radius_max_m", std::to_string(gen.radius_max_m)},
+                                {"consolidation.max_time_s", std::to_string(cons.max_time_s)}};
+  if (cons.packing_friction >= 0.0)  // (only then, so that the beds made before it keep their hash)
+    extra.push_back({"consolidation.packing_friction", std::to_string(cons.packing_friction)});
+  const core::BedDescription description = core::describeBed(dem, gen.box_lo, gen.box_hi, extra);
   if (!out.empty() && !force && cache.empty()) {
     std::ifstream probe(out);
     if (probe.good()) {
@@ -178,12 +182,13 @@ int main(int argc, char** argv) {
     // Progress: one refreshed line on a terminal, a line per 0.05 s of simulated time otherwise.
     const bool tty = isatty(fileno(stderr));
     double next_line = 0.0;
-    const core::ConsolidationResult r = core::consolidate(sys, cons, [&](const core::EnergySample& s) {
+    auto progress = [&](const core::EnergySample& s) {
       if (!tty && s.time_s + 1e-9 < next_line) return;
       next_line = s.time_s + 0.05;
       std::fprintf(stderr, "%smake_bed: consolidating t = %.3f s  kinetic %.3e J  potential %.6e J%s",
                    tty ? "\r" : "", s.time_s, s.kinetic_j, s.potential_j, tty ? "   " : "\n");
-    });
+    };
+    const core::ConsolidationResult r = core::consolidate(sys, cons, progress);
     if (tty) std::fprintf(stderr, "\n");
     std::printf("make_bed: %s\n", r.reason.c_str());
     if (series) series->write(sys);  // frame 1: vertical displacement over the consolidation (Fig. 8)

@@ -15,6 +15,8 @@ void ConsolidationConfig::validate(const std::string& path, ValidationReport& r)
             "[check_interval_s, inf)");
   r.require(flat_fraction > 0.0 && flat_fraction < 1.0, path + ".flat_fraction", flat_fraction, "(0, 1)");
   r.require(min_time_s >= 0.0, path + ".min_time_s", min_time_s, "[0, inf)");
+  r.require(packing_friction < 0.0 || (packing_friction <= 10.0 && std::isfinite(packing_friction)),
+            path + ".packing_friction", packing_friction, "< 0 (off) or [0, 10]");
 }
 
 ConsolidationResult consolidate(DemSystem& dem, const ConsolidationConfig& c,
@@ -22,6 +24,30 @@ ConsolidationResult consolidate(DemSystem& dem, const ConsolidationConfig& c,
   ValidationReport report;
   c.validate("consolidation", report);
   report.throwIfAny();
+  if (c.packing_friction >= 0.0) {
+    // Dense packing: the spheres first slip into place with little friction, then settle with their own.
+    const ContactPairParams own = dem.config().particle_contact;
+    ContactPairParams packing = own;
+    packing.friction = c.packing_friction;
+    packing.rolling_friction = 0.0;
+    ConsolidationConfig stage = c;
+    stage.packing_friction = -1.0;
+    dem.setParticleContact(packing);
+    ConsolidationResult first = consolidate(dem, stage, progress);
+    dem.setParticleContact(own);
+    dem.resetEnergyBudget();
+    ConsolidationResult second = consolidate(dem, stage, progress);
+    const double t_first = first.time_s;
+    for (auto s : second.history) {
+      s.time_s += t_first;
+      first.history.push_back(s);
+    }
+    second.history = std::move(first.history);
+    second.reason = "packed with friction " + std::to_string(c.packing_friction) + " (" + first.reason +
+                    "), then with the sand's own: " + second.reason;
+    second.time_s += t_first;
+    return second;
+  }
   ConsolidationResult out;
   const double t0 = dem.time();
   const double pe0 = dem.potentialEnergy();

@@ -137,6 +137,38 @@ void DemSystem::setState(DemState s) {
   prepared_ = false;
 }
 
+void DemSystem::setActiveRegion(const Eigen::AlignedBox3d& box) {
+  region_on_ = !box.isEmpty();
+  region_ = box;
+}
+
+void DemSystem::clearActiveRegion() { region_on_ = false; }
+
+void DemSystem::setParticleContact(const ContactPairParams& contact) {
+  ValidationReport r;
+  contact.validate("sand_sand", r);
+  r.throwIfAny();
+  config_.particle_contact = contact;
+  particle_law_ = ContactLaw::make(config_.particle_material, config_.particle_material, contact);
+}
+
+void DemSystem::updateActive() {
+  const Particles& p = state_.particles;
+  const std::size_t n = p.size();
+  if (!region_on_) {
+    if (active_.size() != n || active_count_ != n) active_.assign(n, 1);
+    active_count_ = n;
+    return;
+  }
+  active_.resize(n);
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    active_[i] = region_.contains(p.position[i]) ? 1 : 0;
+    count += active_[i];
+  }
+  active_count_ = count;
+}
+
 void DemSystem::rebuildNeighbors() {
   DemState& s = state_;
   Particles& p = s.particles;
@@ -236,6 +268,8 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
   for (std::size_t si = 0; si < surfaces_.size() && !rebuild_surfaces; ++si)
     rebuild_surfaces = surfaces_[si].surface->displacementSince(surf_pose_[si]) > 0.5 * config_.skin_m;
   if (rebuild_surfaces) rebuildSurfaceLists();
+  updateActive();  // after a re-sort, and for positions that have just drifted
+  const std::uint8_t* act = active_.data();
   timings_.neighbor_s += seconds(t0);
   t0 = std::chrono::steady_clock::now();
   const double dt = config_.time_step_s;
@@ -261,6 +295,7 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
       for (int i = nl.slabBegin(s); i < nl.slabBegin(s + 1); ++i) {
         for (int k = nl.begin(i); k < nl.begin(i + 1); ++k) {
           const int j = nl.neighbor(k);
+          if (!(act[i] | act[j])) continue;  // both frozen: the contact (and its spring) stays as it is
           const Eigen::Vector3d d = p.position[j] - p.position[i];
           const double dist2 = d.squaredNorm(), reach = p.radius[i] + p.radius[j];
           if (dist2 >= reach * reach) {
@@ -312,6 +347,7 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
       std::vector<SurfaceContactState> current;
       std::vector<int> tris;
       for (int i = nl.slabBegin(s); i < nl.slabBegin(s + 1); ++i) {
+        if (!act[i]) continue;  // frozen: its surface contacts and their history stay as they are
         current.clear();
         for (int q = surf_offsets_[i]; q < surf_offsets_[i + 1];) {
           // The run of this particle's candidate triangles on one surface.
@@ -396,10 +432,19 @@ void DemSystem::step() {
   const double power_before = surface_power_w_;
   const std::vector<Eigen::Vector3d>& built_at = state_.neighbors.builtAt();
   const bool track = built_at.size() == n;
+  updateActive();
+  const std::uint8_t* act = active_.data();
   // First half kick and drift, fused with the displacement check of the neighbour list and the
   // gravity that starts the next force sum.
 #pragma omp parallel for schedule(static) reduction(+ : gravity_work) reduction(max : max_disp2) if (n > 4096)
   for (std::size_t i = 0; i < n; ++i) {
+    if (!act[i]) {  // frozen: held still
+      p.velocity[i].setZero();
+      p.angular_velocity[i].setZero();
+      p.force[i] = p.mass[i] * g;
+      p.torque[i].setZero();
+      continue;
+    }
     p.velocity[i] += 0.5 * dt / p.mass[i] * p.force[i];
     p.angular_velocity[i] += 0.5 * dt / p.inertia[i] * p.torque[i];
     const Eigen::Vector3d dx = dt * p.velocity[i];
@@ -419,8 +464,14 @@ void DemSystem::step() {
   double ke = 0.0, v2max = 0.0;
   int bad = 0;
   const Eigen::Array3d lo = config_.domain_lo.array(), hi = config_.domain_hi.array();
+  const std::uint8_t* act2 = active_.data();  // (recomputed by computeForces)
 #pragma omp parallel for schedule(static) reduction(+ : ke, bad) reduction(max : v2max) if (n > 4096)
   for (std::size_t i = 0; i < n; ++i) {
+    if (!act2[i]) {
+      p.velocity[i].setZero();
+      p.angular_velocity[i].setZero();
+      continue;
+    }
     p.velocity[i] += 0.5 * dt / p.mass[i] * p.force[i];
     p.angular_velocity[i] += 0.5 * dt / p.inertia[i] * p.torque[i];
     const double v2 = p.velocity[i].squaredNorm(), w2 = p.angular_velocity[i].squaredNorm();

@@ -22,6 +22,10 @@ void DemTerrainConfig::validate(const std::string& path, ValidationReport& r) co
             path + ".generation_method", generation_method, "{random, han_feng_owen, hierarchical}");
   generationInBin().validate(path + ".generation", r);
   consolidation.validate(path + ".consolidation", r);
+  r.require(active_region.behind_m >= 0.0 && std::isfinite(active_region.behind_m),
+            path + ".active_region.behind_m", active_region.behind_m, "[0, inf) m");
+  r.require(active_region.ahead_m > 0.0 && std::isfinite(active_region.ahead_m),
+            path + ".active_region.ahead_m", active_region.ahead_m, "(0, inf) m");
 }
 
 namespace {
@@ -86,6 +90,16 @@ DemTerrain::DemTerrain(const DemTerrainConfig& c, const RigidTerrainConfig& stri
                                         0.5 * sc.width_m, sc.surface_z_m, sc.cells_x, sc.cells_y),
                       3),
                   sc.material, c.bin_contact);
+  // The lab floor under the whole domain, just below the bin: grains the wheel flings out of the bin
+  // land there (as in a lab) instead of falling out of the domain and stopping the run.
+  {
+    const Eigen::Vector3d lo = c.dem.domain_lo, hi = c.dem.domain_hi;
+    const double z = c.bin_lo.z() - 0.02;
+    if (z > lo.z())
+      dem_.addSurface(std::make_shared<MeshSurface>(
+                          "lab_floor", makeRectangleMesh(lo.x(), hi.x(), lo.y(), hi.y(), z, 8, 8), 4),
+                      c.bin_material, c.bin_contact);
+  }
   wheel_surface_ = dem_.addSurface(std::make_shared<MeshSurface>("wheel", wheel.mesh, 2),
                                    wheel_contact.material, c.wheel_contact);
   dem_.setState(initial_);
@@ -114,6 +128,12 @@ TerrainForces DemTerrain::step(const WheelKinematics& wheel, double dt) {
     kin.pose.pretranslate(k * dem_dt * wheel.linear_velocity);
     w.surface->setMotion(kin.pose, wheel.linear_velocity, wheel.angular_velocity);
     w.reference_point = kin.pose.translation();
+    if (config_.active_region.enabled) {
+      const double x = w.reference_point.x();
+      dem_.setActiveRegion(
+          Eigen::AlignedBox3d(Eigen::Vector3d(x - config_.active_region.behind_m, -INFINITY, -INFINITY),
+                              Eigen::Vector3d(x + config_.active_region.ahead_m, INFINITY, INFINITY)));
+    }
     dem_.step();
     force += w.force_n;
     torque += w.torque_nm;

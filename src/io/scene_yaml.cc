@@ -97,6 +97,11 @@ void visitScene(V& v, SceneConfig& s) {
       DemTerrainConfig& c = s.terrain.dem;
       d.field("bed_file", c.bed_file);
       d.field("level_strip_with_bed", c.level_strip_with_bed);
+      d.section("active_region", [&](V& a) {
+        a.field("enabled", c.active_region.enabled);
+        a.field("behind_m", c.active_region.behind_m);
+        a.field("ahead_m", c.active_region.ahead_m);
+      });
       d.field("bin_lo_m", c.bin_lo);
       d.field("bin_hi_m", c.bin_hi);
       d.section("sand", [&](V& sand) {
@@ -134,6 +139,7 @@ void visitScene(V& v, SceneConfig& s) {
         k.field("flat_window_s", c.consolidation.flat_window_s);
         k.field("flat_fraction", c.consolidation.flat_fraction);
         k.field("min_time_s", c.consolidation.min_time_s);
+        k.field("packing_friction", c.consolidation.packing_friction);
       });
       d.section("guards", [&](V& g) {
         g.field("max_speed_m_s", c.dem.guards.max_speed_m_s);

@@ -64,6 +64,28 @@ TEST(Consolidation, StopsAtTheMaximumTimeWhenNotSteady) {
   EXPECT_NEAR(r.time_s, 0.02, 1e-9);
 }
 
+TEST(Consolidation, PackingWithoutFrictionFirstGivesADenserBedWithTheSandsOwnFrictionAfter) {
+  const SmallBin bin;
+  const GeneratedBed bed = generateHierarchicalBed(bin.gen);
+  auto phi = [&](const DemSystem& d) {
+    std::vector<Sphere> s;
+    for (std::size_t i = 0; i < d.particles().size(); ++i)
+      s.push_back({d.particles().position[i], d.particles().radius[i]});
+    return slabPackingFraction(s, bin.gen.box_lo, bin.gen.box_hi, 0.0, 0.03);
+  };
+  auto plain = bin.build(bed), packed = bin.build(bed);
+  ConsolidationConfig cc;
+  consolidate(*plain, cc);
+  cc.packing_friction = 0.0;
+  const ConsolidationResult r = consolidate(*packed, cc);
+  EXPECT_NE(r.reason.find("packed with friction 0"), std::string::npos) << r.reason;
+  EXPECT_GT(phi(*packed), phi(*plain) + 0.01) << phi(*packed) << " vs " << phi(*plain);
+  EXPECT_EQ(packed->config().particle_contact.friction, 0.5);  // the sand's own friction is back
+  double weight = 0;
+  for (double m : packed->particles().mass) weight += 9.81 * m;
+  EXPECT_NEAR(packed->surface(0).force_n.z(), -weight, 0.02 * weight);
+}
+
 TEST(BedFile, RoundTripsExactlyAndRefusesAnotherScene) {
   const SmallBin bin;
   auto dem = bin.build(generateHierarchicalBed(bin.gen));

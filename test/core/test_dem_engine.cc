@@ -208,3 +208,54 @@ TEST(DemEngine, MemoryPerParticleIsWellUnderAKilobyte) {
   EXPECT_GT(dem->bytesPerParticle(), 100.0);
   EXPECT_LT(dem->bytesPerParticle(), 600.0);
 }
+
+TEST(DemEngine, AnActiveRegionOverEverythingChangesNothing) {
+  const Bed b = makeBed(12, 8, 8, 4);
+  auto plain = build(b), region = build(b);
+  region->setActiveRegion(Eigen::AlignedBox3d(Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(1, 1, 2)));
+  for (int s = 0; s < 600; ++s) {
+    plain->step();
+    region->step();
+  }
+  EXPECT_EQ(region->activeCount(), b.spheres.size());
+  const auto a = positionsByInput(*plain, {}), c = positionsByInput(*region, {});
+  for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], c[i]) << "sphere " << i;
+}
+
+TEST(DemEngine, FrozenParticlesHoldStillAndCarryOnWhenTheRegionReachesThem) {
+  const Bed b = makeBed(12, 8, 8, 5);
+  auto dem = build(b);
+  for (int s = 0; s < 20000; ++s) dem->step();  // the spheres have landed and nearly settled
+  double v_settled = 0;
+  for (const auto& v : dem->particles().velocity) v_settled = std::max(v_settled, v.norm());
+  const double x_cut = 0.5 * (0.008 + 0.0155 * 11);
+  dem->setActiveRegion(Eigen::AlignedBox3d(Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(x_cut, 1, 2)));
+  dem->step();
+  const std::vector<Eigen::Vector3d> before = positionsByInput(*dem, {});
+  const std::size_t active = dem->activeCount();
+  EXPECT_GT(active, 0u);
+  EXPECT_LT(active, b.spheres.size());
+  for (int s = 0; s < 500; ++s) dem->step();
+  const std::vector<Eigen::Vector3d> after = positionsByInput(*dem, {});
+  const Particles& p = dem->particles();
+  int moved = 0, frozen = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const int k = p.id[i];
+    if (before[k].x() > x_cut && after[k].x() > x_cut) {  // outside all along
+      ++frozen;
+      EXPECT_EQ(after[k], before[k]) << "a frozen sphere moved";
+      EXPECT_EQ(p.velocity[i], Eigen::Vector3d::Zero());
+    } else if (after[k] != before[k]) {
+      ++moved;
+    }
+  }
+  EXPECT_GT(frozen, 100);
+  EXPECT_GT(moved, 100);
+  // The region lifted: the frozen part carries on from its kept contacts without a jolt.
+  dem->clearActiveRegion();
+  for (int s = 0; s < 500; ++s) dem->step();
+  EXPECT_EQ(dem->activeCount(), b.spheres.size());
+  double v_max = 0;
+  for (const auto& v : dem->particles().velocity) v_max = std::max(v_max, v.norm());
+  EXPECT_LT(v_max, std::max(2.0 * v_settled, 0.02)) << "settled at " << v_settled << " m/s";
+}

@@ -18,6 +18,8 @@
 // restores the last checkpoint (taken every checkpoint_interval_steps) and throws SimulationError.
 #pragma once
 
+#include <Eigen/Geometry>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -133,6 +135,19 @@ class DemSystem {
   /// Bytes held per particle by the particle arrays, the neighbour list and the contact history.
   double bytesPerParticle() const;
 
+  /// The active region (a reduction): from the next step on, particles whose centre lies outside `box`
+  /// are frozen - held still, skipped by the integrator and by the sphere-surface loop, their mutual
+  /// contacts not evaluated - while active particles still feel them as fixed neighbours. Their contact
+  /// history is kept, so a particle that re-enters the region carries on. An empty (default) box
+  /// region means every particle is active.
+  void setActiveRegion(const Eigen::AlignedBox3d& box);
+  void clearActiveRegion();
+  /// Replaces the sand-sand contact parameters from the next step on (e.g. frictionless packing, then
+  /// the sand's own friction). Throws ConfigError for invalid parameters.
+  void setParticleContact(const ContactPairParams& contact);
+  /// Active particles at the last step (all of them without a region).
+  std::size_t activeCount() const { return active_count_; }
+
  private:
   void rebuildNeighbors();
   void rebuildSurfaceLists();
@@ -158,6 +173,12 @@ class DemSystem {
   std::vector<std::pair<int, int>> surf_items_;
   std::vector<Eigen::Isometry3d> surf_pose_;
   DemTimings timings_;
+  // Active region: flags in particle order (recomputed after every re-sort), 1 = active.
+  bool region_on_ = false;
+  Eigen::AlignedBox3d region_;
+  std::vector<std::uint8_t> active_;
+  std::size_t active_count_ = 0;
+  void updateActive();
 };
 
 }  // namespace core

@@ -10,6 +10,15 @@
 namespace fedem_terramechanics {
 namespace core {
 
+/// A reduction: only the sand within [x - behind_m, x + ahead_m] of the wheel centre moves; the rest
+/// is frozen (DemSystem::setActiveRegion). Its error is measured by running the pass again with the
+/// region doubled (README, "The sand-bin experiment").
+struct ActiveRegionConfig {
+  bool enabled = false;
+  double behind_m = 0.2;  ///< [m]
+  double ahead_m = 0.3;   ///< [m]
+};
+
 struct DemTerrainConfig {
   std::string bed_file;                       ///< made by make_bed for this bin and sand
   Eigen::Vector3d bin_lo{0.5, -0.24, -0.28};  ///< the soil bin (open top) [m]
@@ -22,6 +31,7 @@ struct DemTerrainConfig {
   /// Place the hard strip's top at the consolidated bed's surface (as an experimenter levels the sand
   /// with the track), so the wheel meets no step; false keeps terrain.rigid.surface_z_m.
   bool level_strip_with_bed = true;
+  ActiveRegionConfig active_region;
   /// How make_bed makes the bed for this bin (the box is the bin; box_lo/box_hi are ignored).
   std::string generation_method = "hierarchical";  ///< hierarchical | han_feng_owen | random
   BedGenerationConfig generation;
