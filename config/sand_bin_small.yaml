@@ -28,9 +28,10 @@ terrain:
     generation_method: hierarchical
     generation: {seed: 1, radius_min_m: 0.005, radius_max_m: 0.007}
     consolidation: {max_time_s: 1.0, packing_friction: 0.0}
-    # Under the wheel's 1295 N the 100 MPa spheres overlap up to about 10 % of a radius (Hertz: 13 N on
-    # a 6 mm sphere is 4 % on average); the guard is there to catch divergence, so it stops at 20 %.
-    guards: {max_overlap_fraction: 0.2}
+    # Under the wheel's 1295 N the 100 MPa spheres overlap up to about 10 % of a radius in steady travel
+    # (Hertz: 13 N on a 6 mm sphere is 4 % on average) and up to 20-30 % in force chains when the wheel
+    # runs onto the dense bed at 0.8 m/s; the guard is there to catch divergence, so it stops at 35 %.
+    guards: {max_overlap_fraction: 0.35}
     # Only the sand from 0.3 m behind to 0.5 m ahead of the wheel centre moves (README: the region
     # doubled moves the answer by the amount stated there).
     active_region: {enabled: true, behind_m: 0.3, ahead_m: 0.5}

@@ -1,11 +1,16 @@
 # The seed's soil bin (Fig. 10): 1500 x 480 x 280 mm of sand, about 93,000 spheres of 5-7 mm, after a
 # hard-terrain strip, with the seed's Table 2 contacts (the defaults of terrain.dem). Make its bed once
+# (about 30 minutes on 2 cores; not yet made or run here):
 #   _build/devel/lib/fedem_terramechanics/make_bed --config config/seed_sand_bin.yaml
-# The sand modulus is the package's stable default (100 MPa). The seed's own pair, E = 75 GPa with
-# dt = 1e-5 s, is twice the Rayleigh time: set youngs_modulus_pa: 7.5e10 and time_step_s: 1.0e-5 and
-# the time-step check refuses it with both figures; allow_unstable_time_step: true runs it anyway.
+# then scripts/run_demo.sh config/seed_sand_bin.yaml. The sand is the small bin's calibrated one
+# (config/sand_bin_small.yaml: friction 0.8, rolling friction 0.5, packed dense) with the package's
+# stable modulus (100 MPa). The seed's own pair, E = 75 GPa with dt = 1e-5 s, is twice the Rayleigh
+# time: set youngs_modulus_pa: 7.5e10 and the time-step check refuses it with both figures;
+# allow_unstable_time_step: true runs it anyway.
 rig:
-  initial_x_m: -0.4
+  initial_x_m: -0.3
+  load_ramp_time_s: 0.15
+  settle_time_s: 0.15
 terrain:
   model: dem
   rigid: {x_start_m: -0.8, length_m: 0.8, width_m: 0.48, cells_x: 16, cells_y: 4}
@@ -15,12 +20,15 @@ terrain:
     bin_hi_m: [1.5, 0.24, 0.0]
     sand:
       material: {youngs_modulus_pa: 1.0e8, poisson_ratio: 0.3, density_kg_m3: 2400.0}
-      contact: {friction: 0.5, rolling_friction: 0.1, damping_model: restitution, restitution: 0.3}
-    time_step_s: 1.0e-5
-    domain_lo_m: [-0.9, -0.4, -0.4]
-    domain_hi_m: [1.7, 0.4, 0.8]
+      contact: {friction: 0.8, rolling_friction: 0.5, damping_model: restitution, restitution: 0.3}
+    time_step_s: 2.0e-5
+    impact_speed_m_s: 0.8
+    domain_lo_m: [-1.0, -0.8, -0.4]
+    domain_hi_m: [1.9, 0.8, 0.8]
     generation_method: hierarchical
     generation: {seed: 1, radius_min_m: 0.005, radius_max_m: 0.007, target_count: 93024}
-    consolidation: {max_time_s: 1.5}
+    consolidation: {max_time_s: 1.5, packing_friction: 0.0}
+    guards: {max_overlap_fraction: 0.35}
+    active_region: {enabled: true, behind_m: 0.3, ahead_m: 0.5}
 integrator:
-  time_step_s: 1.0e-5
+  time_step_s: 2.0e-5
