@@ -65,6 +65,7 @@ class Pass:
         self.next_report = 0.1
         self.result = None  # 0 done, 1 stuck
         self.got_state = False
+        self.last_state_wall = time.time()
         self.pub = rospy.Publisher("cmd", WheelCommand, queue_size=10)
         self.sub = rospy.Subscriber("wheel_state", WheelState, self.on_state, queue_size=100)
 
@@ -77,6 +78,7 @@ class Pass:
 
     def on_state(self, st):
         self.got_state = True
+        self.last_state_wall = time.time()
         if self.result is not None:
             return
         t, x = st.header.stamp.to_sec(), st.wheel_position.x

@@ -27,7 +27,9 @@ class SandPass(unittest.TestCase):
     def test_pass_from_hard_terrain_into_sand(self):
         run = pass_controller.Pass()
         deadline = time.time() + 240
-        while not rospy.is_shutdown() and run.result is None and time.time() < deadline:
+        # (30 s without a state: the simulator has stopped; its output says why)
+        while (not rospy.is_shutdown() and run.result is None and time.time() < deadline and
+               time.time() - run.last_state_wall < 30.0):
             if not run.got_state:
                 run.command(rospy.Time(0))
             time.sleep(0.05)
