@@ -4,7 +4,10 @@
 Once the simulator reports the wheel driving (it has settled on the hard terrain under its load), it
 commands w = ~angular_velocity and v = (1 - ~slip) r w, so the wheel travels from the hard terrain into
 the sand. Every WheelState from then on (the node's publish rate; ~sample_period_s thins them) becomes a
-row of ~csv: time, wheel position, P, N, G, R, driving torque, sinkage, slip. A progress line is printed
+row of ~csv: time, wheel position, P, N, G, R, driving torque, sinkage, slip. With ~clouds (default on
+when ~csv is set) it also keeps the first and the last terrain_cloud it receives and writes them beside
+the CSV as <csv>.cloud_start.csv and <csv>.cloud_end.csv (id, x, y, z, vx, vy, vz, radius: the bed
+before and after the pass, for the seed's Figs. 11-12). A progress line is printed
 every tenth of the way. The pass ends when the wheel centre reaches ~end_x_m (exit 0), or fails when
 ~max_time_s of simulated driving pass first (exit 1: the wheel is stuck). It answers every WheelState with
 a WheelCommand, so it drives a lock-step simulator one control period at a time.
@@ -16,6 +19,7 @@ import time
 
 import rospy
 from fedem_terramechanics.msg import WheelCommand, WheelState
+from sensor_msgs.msg import PointCloud2
 
 COLUMNS = ("time_s,x_m,z_m,phase,slip,angular_velocity_rad_s,linear_velocity_m_s,normal_force_n,"
            "drawbar_pull_n,gross_traction_n,resistance_n,driving_torque_nm,sinkage_m,contacts")
@@ -68,6 +72,16 @@ class Pass:
         self.last_state_wall = time.time()
         self.pub = rospy.Publisher("cmd", WheelCommand, queue_size=10)
         self.sub = rospy.Subscriber("wheel_state", WheelState, self.on_state, queue_size=100)
+        self.clouds = [None, None]  # first and last terrain cloud
+        if bool(rospy.get_param("~clouds", bool(self.csv))):
+            self.cloud_sub = rospy.Subscriber("terrain_cloud", PointCloud2, self.on_cloud, queue_size=2)
+
+    def on_cloud(self, msg):
+        if self.result is not None:
+            return
+        if self.clouds[0] is None:
+            self.clouds[0] = msg
+        self.clouds[1] = msg
 
     def command(self, stamp):
         msg = WheelCommand()
@@ -119,6 +133,18 @@ class Pass:
             for r in self.rows:
                 f.write(",".join(str(v) for v in r) + "\n")
         os.replace(tmp, self.csv)
+        for name, msg in (("cloud_start", self.clouds[0]), ("cloud_end", self.clouds[1])):
+            if msg is None or self.clouds[0] is self.clouds[1]:
+                continue
+            from sensor_msgs import point_cloud2
+            path = "%s.%s.csv" % (self.csv, name)
+            with open(path + ".tmp", "w") as f:
+                f.write("# stamp=%r\nid,x,y,z,vx,vy,vz,radius\n" % msg.header.stamp.to_sec())
+                for x, y, z, r, vx, vy, vz, i in point_cloud2.read_points(
+                        msg, field_names=("x", "y", "z", "radius", "vx", "vy", "vz", "id")):
+                    if r > 0.0:  # particles, not surface vertices
+                        f.write("%d,%.6g,%.6g,%.6g,%.5g,%.5g,%.5g,%.5g\n" % (i, x, y, z, vx, vy, vz, r))
+            os.replace(path + ".tmp", path)
 
 
 def main():

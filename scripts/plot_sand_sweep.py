@@ -8,6 +8,11 @@
                        (the seed's Fig. 16)
   sinkage_vs_distance.png  sinkage against the distance travelled on the sand, one line per slip
                        (the seed's Fig. 17)
+  bed_top_view.png     the bed after the pass nearest --figure-slip, seen from above, each sphere coloured
+                       by its vertical displacement over the pass (the seed's Fig. 11)
+  bed_side_section.png particle velocity vectors in the mid-plane slice under the wheel at the end of that
+                       pass (the seed's Fig. 12)
+  (these two need the pass's cloud files, written by the pass controller)
 
   plot_sand_sweep.py SWEEP_DIR --bin-x X
 """
@@ -30,10 +35,11 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("dir")
     ap.add_argument("--bin-x", type=float, default=0.0, help="x of the bin's front edge [m]")
+    ap.add_argument("--figure-slip", type=float, default=0.3, help="the pass shown in the bed figures")
     args = ap.parse_args()
     passes = []
     for path in sorted(glob.glob(os.path.join(args.dir, "pass_s*.csv"))):
-        if "_region_x" in path:  # the region-doubling check's passes
+        if "_region_x" in path or ".cloud_" in path:  # the region check's passes; cloud files
             continue
         try:
             passes.append(sand_runs.load_pass(path))
@@ -96,7 +102,65 @@ def main():
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(os.path.join(args.dir, "sinkage_vs_distance.png"), dpi=120)
-    print("plot_sand_sweep: wrote time_series.png, drawbar_vs_slip.png, sinkage_vs_distance.png in %s" % args.dir)
+    bed_figures(args)
+    print("plot_sand_sweep: wrote the charts in %s" % args.dir)
+
+
+def read_cloud(path):
+    with open(path) as f:
+        f.readline()
+        return {int(r["id"]): {k: float(v) for k, v in r.items()} for r in csv.DictReader(f)}
+
+
+def bed_figures(args):
+    best = None
+    for path in sorted(glob.glob(os.path.join(args.dir, "pass_s*.csv"))):
+        start, end = path + ".cloud_start.csv", path + ".cloud_end.csv"
+        if "_region_x" in path or ".cloud_" in path or not (os.path.exists(start) and os.path.exists(end)):
+            continue
+        try:
+            meta, rows = sand_runs.load_pass(path)
+        except (OSError, ValueError):
+            continue
+        if rows:
+            if best is None or abs(meta["slip_cmd"] - args.figure_slip) < abs(best[0]["slip_cmd"] - args.figure_slip):
+                best = (meta, rows, start, end)
+    if best is None:
+        print("plot_sand_sweep: no pass has its cloud files; no bed figures", file=sys.stderr)
+        return
+    meta, rows, start, end = best
+    a, b = read_cloud(start), read_cloud(end)
+    ids = [i for i in b if i in a]
+    wheel_x, wheel_z, r = rows[-1]["x_m"], rows[-1]["z_m"], meta["wheel_radius"]
+    fig, ax = plt.subplots(figsize=(9, 4))
+    dz = [1e3 * (b[i]["z"] - a[i]["z"]) for i in ids]
+    lim = max(1.0, max(abs(v) for v in dz)) if dz else 1.0
+    sc = ax.scatter([b[i]["x"] for i in ids], [b[i]["y"] for i in ids], c=dz, s=4, cmap="coolwarm_r",
+                    vmin=-lim, vmax=lim)
+    fig.colorbar(sc, ax=ax, label="vertical displacement over the pass [mm]")
+    ax.axvline(wheel_x, color="k", ls=":", lw=0.8)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_title("The bed after the pass at s = %.1f, from above\n(cf. seed Fig. 11; dotted: the wheel centre)"
+                 % meta["slip_cmd"], fontsize=9)
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.dir, "bed_top_view.png"), dpi=130)
+    half = 0.25 * max(r, 0.05)
+    sl = [i for i in ids if abs(b[i]["y"]) < half and abs(b[i]["x"] - wheel_x) < 2.0 * r]
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    speed = [(b[i]["vx"] ** 2 + b[i]["vz"] ** 2) ** 0.5 for i in sl]
+    q = ax.quiver([b[i]["x"] for i in sl], [b[i]["z"] for i in sl], [b[i]["vx"] for i in sl],
+                  [b[i]["vz"] for i in sl], speed, cmap="viridis", scale=8.0, width=0.003)
+    fig.colorbar(q, ax=ax, label="speed in the x-z plane [m/s]")
+    ax.add_patch(plt.Circle((wheel_x, wheel_z), r, fill=False, color="k", lw=1.0))
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("z [m]")
+    ax.set_title("Particle velocities, slice |y| < %.0f mm, at the end of the pass at s = %.1f\n"
+                 "(cf. seed Fig. 12)" % (1e3 * half, meta["slip_cmd"]), fontsize=9)
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.dir, "bed_side_section.png"), dpi=130)
 
 
 if __name__ == "__main__":

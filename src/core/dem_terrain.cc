@@ -175,7 +175,8 @@ double DemTerrain::stableTimeStep(double load, double mass) const {
 void DemTerrain::samplePoints(std::vector<TerrainPoint>& out) const {
   const Particles& p = dem_.particles();
   for (std::size_t i = 0; i < p.size(); ++i)
-    out.push_back({p.position[i].cast<float>(), float(p.radius[i]), p.velocity[i].cast<float>()});
+    out.push_back({p.position[i].cast<float>(), float(p.radius[i]), p.velocity[i].cast<float>(),
+                   std::uint32_t(p.id[i])});
 }
 
 void DemTerrain::reset() {

@@ -90,11 +90,11 @@ sensor_msgs::PointCloud2 toPointCloud(const std::vector<core::TerrainPoint>& poi
   sensor_msgs::PointCloud2 cloud;
   cloud.header.frame_id = frame_id;
   sensor_msgs::PointCloud2Modifier mod(cloud);
-  mod.setPointCloud2Fields(7, "x", 1, sensor_msgs::PointField::FLOAT32, "y", 1,
+  mod.setPointCloud2Fields(8, "x", 1, sensor_msgs::PointField::FLOAT32, "y", 1,
                            sensor_msgs::PointField::FLOAT32, "z", 1, sensor_msgs::PointField::FLOAT32,
                            "radius", 1, sensor_msgs::PointField::FLOAT32, "vx", 1,
                            sensor_msgs::PointField::FLOAT32, "vy", 1, sensor_msgs::PointField::FLOAT32, "vz",
-                           1, sensor_msgs::PointField::FLOAT32);
+                           1, sensor_msgs::PointField::FLOAT32, "id", 1, sensor_msgs::PointField::UINT32);
   const std::size_t step = static_cast<std::size_t>(std::max(1, stride));
   std::vector<const core::TerrainPoint*> kept;
   for (std::size_t i = 0; i < points.size(); i += step) {
@@ -104,7 +104,10 @@ sensor_msgs::PointCloud2 toPointCloud(const std::vector<core::TerrainPoint>& poi
   }
   mod.resize(kept.size());
   sensor_msgs::PointCloud2Iterator<float> x(cloud, "x"), rad(cloud, "radius"), vx(cloud, "vx");
+  sensor_msgs::PointCloud2Iterator<std::uint32_t> id(cloud, "id");
   for (const auto* p : kept) {
+    *id = p->id;
+    ++id;
     x[0] = p->position_m.x();
     x[1] = p->position_m.y();
     x[2] = p->position_m.z();
@@ -122,8 +125,9 @@ sensor_msgs::PointCloud2 toPointCloud(const std::vector<core::TerrainPoint>& poi
 std::vector<core::TerrainPoint> fromPointCloud(const sensor_msgs::PointCloud2& cloud) {
   std::vector<core::TerrainPoint> out;
   sensor_msgs::PointCloud2ConstIterator<float> x(cloud, "x"), rad(cloud, "radius"), vx(cloud, "vx");
-  for (; x != x.end(); ++x, ++rad, ++vx)
-    out.push_back({Eigen::Vector3f(x[0], x[1], x[2]), *rad, Eigen::Vector3f(vx[0], vx[1], vx[2])});
+  sensor_msgs::PointCloud2ConstIterator<std::uint32_t> id(cloud, "id");
+  for (; x != x.end(); ++x, ++rad, ++vx, ++id)
+    out.push_back({Eigen::Vector3f(x[0], x[1], x[2]), *rad, Eigen::Vector3f(vx[0], vx[1], vx[2]), *id});
   return out;
 }
 

@@ -60,13 +60,15 @@ TEST(Conversions, WrenchIsExpressedInTheWheelLinkFrame) {
 TEST(Conversions, PointCloudRoundTripsWithStrideAndRegion) {
   std::vector<core::TerrainPoint> pts;
   for (int i = 0; i < 10; ++i)
-    pts.push_back({Eigen::Vector3f(i * 0.1f, 0, 0), 0.005f + i * 1e-4f, Eigen::Vector3f(0, 0, -float(i))});
+    pts.push_back({Eigen::Vector3f(i * 0.1f, 0, 0), 0.005f + i * 1e-4f, Eigen::Vector3f(0, 0, -float(i)),
+                   std::uint32_t(1000 + i)});
   const auto all = ros_conv::fromPointCloud(
       ros_conv::toPointCloud(pts, "world", 1, Eigen::Vector3f::Constant(-1), Eigen::Vector3f::Constant(1)));
   ASSERT_EQ(all.size(), 10u);
   EXPECT_EQ(all[7].radius_m, pts[7].radius_m);
   EXPECT_EQ(all[7].velocity_m_s, pts[7].velocity_m_s);
   EXPECT_EQ(all[7].position_m, pts[7].position_m);
+  EXPECT_EQ(all[7].id, 1007u);  // a particle can be followed from cloud to cloud
   const auto some = ros_conv::fromPointCloud(
       ros_conv::toPointCloud(pts, "world", 2, Eigen::Vector3f::Constant(-1), Eigen::Vector3f(0.45f, 1, 1)));
   EXPECT_EQ(some.size(), 3u);  // 0.0, 0.2, 0.4

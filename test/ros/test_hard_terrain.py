@@ -103,7 +103,7 @@ class HardTerrain(unittest.TestCase):
         clouds = []
         rospy.Subscriber("terrain_cloud", PointCloud2, clouds.append)
         wait_for(lambda: clouds, 30, "a terrain cloud")
-        self.assertEqual([f.name for f in clouds[0].fields], ["x", "y", "z", "radius", "vx", "vy", "vz"])
+        self.assertEqual([f.name for f in clouds[0].fields], ["x", "y", "z", "radius", "vx", "vy", "vz", "id"])
         self.assertGreater(clouds[0].width, 0)
 
         # Services: pause holds simulated time, unpause resumes, save_state writes, reset restarts.

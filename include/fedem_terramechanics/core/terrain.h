@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,6 +33,7 @@ struct TerrainPoint {
   Eigen::Vector3f position_m;
   float radius_m;
   Eigen::Vector3f velocity_m_s;
+  std::uint32_t id = 0;  ///< a particle's stable id (follow it from cloud to cloud); 0 for surface points
 };
 
 class Terrain {
