@@ -38,7 +38,7 @@ def run_pass(job, args, port, threads, lock, results):
     tag = "s%.2f" % slip + ("" if scale == 1 else "_region_x%g" % scale)
     csv = os.path.join(args.out, "pass_%s.csv" % tag)
     log = os.path.join(args.out, "pass_%s.log" % tag)
-    for stale in (csv,):
+    for stale in (csv, csv + ".cloud_start.csv", csv + ".cloud_end.csv"):
         if os.path.exists(stale):
             os.remove(stale)
     cmd = ["roslaunch", "-p", str(port), "fedem_terramechanics", "pass.launch", "config:=" + args.config,
@@ -114,6 +114,8 @@ def main():
     if model != "dem":
         raise SystemExit("sand_sweep: %s has terrain.model %r; the sweep needs the 'dem' sand bin" % (args.config, model))
     os.makedirs(args.out, exist_ok=True)
+    if os.path.exists(os.path.join(args.out, "sweep.csv")):  # a stale summary would outlive a failed sweep
+        os.remove(os.path.join(args.out, "sweep.csv"))
     threads = args.threads or max(1, (os.cpu_count() or 1) // args.jobs)
     print("sand_sweep: %d passes (slips %s) on %s, %d at a time with %d thread(s) each, to x = %.2f m" %
           (len(slips), ",".join("%.2f" % s for s in slips), os.path.basename(args.config), args.jobs, threads,
