@@ -21,20 +21,11 @@ import rospy
 from fedem_terramechanics.msg import WheelCommand, WheelState
 from sensor_msgs.msg import PointCloud2
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import rig_params  # noqa: E402
+
 COLUMNS = ("time_s,x_m,z_m,phase,slip,angular_velocity_rad_s,linear_velocity_m_s,normal_force_n,"
            "drawbar_pull_n,gross_traction_n,resistance_n,driving_torque_nm,sinkage_m,contacts")
-
-
-def wheel_radius_from_urdf():
-    import xml.etree.ElementTree as ET
-    urdf = rospy.get_param("robot_description")
-    link = rospy.get_param("fedem_sim/node/wheel_link", "wheel")
-    for l in ET.fromstring(urdf).iter("link"):
-        if l.get("name") == link:
-            cyl = l.find("collision/geometry/cylinder")
-            if cyl is not None:
-                return float(cyl.get("radius"))
-    return 0.0
 
 
 class Pass:
@@ -45,7 +36,7 @@ class Pass:
         self.max_time = float(rospy.get_param("~max_time_s", 30.0))
         self.period = float(rospy.get_param("~sample_period_s", 0.0))
         self.csv = rospy.get_param("~csv", "")
-        self.radius = float(rospy.get_param("~wheel_radius", 0.0)) or wheel_radius_from_urdf()
+        self.radius = float(rospy.get_param("~wheel_radius", 0.0)) or rig_params.wheel_radius_from_urdf()
         problems = []
         if not (math.isfinite(self.slip) and -1.0 < self.slip < 1.0):
             problems.append("~slip %r is not in (-1, 1)" % self.slip)

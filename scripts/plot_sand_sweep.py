@@ -31,6 +31,12 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import sand_runs  # noqa: E402
 
 
+def pass_csvs(directory):
+    """The passes' CSVs in a sweep folder (not the region check's passes, not the cloud files)."""
+    return [p for p in sorted(glob.glob(os.path.join(directory, "pass_s*.csv")))
+            if "_region_x" not in p and ".cloud_" not in p]
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("dir")
@@ -38,9 +44,7 @@ def main():
     ap.add_argument("--figure-slip", type=float, default=0.3, help="the pass shown in the bed figures")
     args = ap.parse_args()
     passes = []
-    for path in sorted(glob.glob(os.path.join(args.dir, "pass_s*.csv"))):
-        if "_region_x" in path or ".cloud_" in path:  # the region check's passes; cloud files
-            continue
+    for path in pass_csvs(args.dir):
         try:
             passes.append(sand_runs.load_pass(path))
         except (OSError, ValueError) as e:
@@ -114,9 +118,9 @@ def read_cloud(path):
 
 def bed_figures(args):
     best = None
-    for path in sorted(glob.glob(os.path.join(args.dir, "pass_s*.csv"))):
+    for path in pass_csvs(args.dir):
         start, end = path + ".cloud_start.csv", path + ".cloud_end.csv"
-        if "_region_x" in path or ".cloud_" in path or not (os.path.exists(start) and os.path.exists(end)):
+        if not (os.path.exists(start) and os.path.exists(end)):
             continue
         try:
             meta, rows = sand_runs.load_pass(path)

@@ -8,11 +8,15 @@ it as CSV. It answers every WheelState with a WheelCommand, so it drives a lock-
 control period at a time and a free-running one at its publish rate. It exits when the sweep is done.
 """
 import math
+import os
 import sys
 import time
 
 import rospy
 from fedem_terramechanics.msg import WheelCommand, WheelState
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import rig_params  # noqa: E402
 
 
 class SlipSweep:
@@ -39,14 +43,9 @@ class SlipSweep:
         r = rospy.get_param("~wheel_radius", 0.0)
         if r > 0:
             return float(r)
-        import xml.etree.ElementTree as ET
-        urdf = rospy.get_param("robot_description")
-        link = rospy.get_param("fedem_sim/node/wheel_link", "wheel")
-        for l in ET.fromstring(urdf).iter("link"):
-            if l.get("name") == link:
-                cyl = l.find("collision/geometry/cylinder")
-                if cyl is not None:
-                    return float(cyl.get("radius"))
+        r = rig_params.wheel_radius_from_urdf()
+        if r > 0:
+            return r
         rospy.logfatal("slip_sweep: cannot find the wheel radius; set ~wheel_radius")
         sys.exit(1)
 

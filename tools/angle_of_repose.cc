@@ -23,23 +23,25 @@
 using namespace fedem_terramechanics::core;
 
 namespace {
-// A rectangle in the x-z plane (a wall normal to y) from the xy-plane rectangle mesh.
-std::shared_ptr<MeshSurface> sideWall(const std::string& name, double x0, double x1, double z1, double y) {
-  auto s = std::make_shared<MeshSurface>(name, makeRectangleMesh(x0, x1, 0.0, z1, 0.0, 16, 4), 1);
+// A flat mesh held still at `offset`, turned by `rotation`.
+std::shared_ptr<MeshSurface> placed(const std::string& name, TriangleMesh mesh, const Eigen::Vector3d& offset,
+                                    const Eigen::AngleAxisd& rotation) {
+  auto s = std::make_shared<MeshSurface>(name, std::move(mesh), 1);
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.translate(Eigen::Vector3d(0.0, y, 0.0));
-  pose.rotate(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()));  // (x, y, 0) -> (x, 0, y)
+  pose.translate(offset);
+  pose.rotate(rotation);
   s->setMotion(pose, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
   return s;
 }
-// A wall normal to x at x, spanning y0..y1 and 0..z1.
+// A wall normal to y at y, spanning x0..x1 and 0..z1: the xy rectangle turned (x, y, 0) -> (x, 0, y).
+std::shared_ptr<MeshSurface> sideWall(const std::string& name, double x0, double x1, double z1, double y) {
+  return placed(name, makeRectangleMesh(x0, x1, 0.0, z1, 0.0, 16, 4), Eigen::Vector3d(0.0, y, 0.0),
+                Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()));
+}
+// A wall normal to x at x, spanning y0..y1 and 0..z1: the xy rectangle turned (x, y, 0) -> (0, y, x).
 std::shared_ptr<MeshSurface> endWall(const std::string& name, double x, double y0, double y1, double z1) {
-  auto s = std::make_shared<MeshSurface>(name, makeRectangleMesh(0.0, z1, y0, y1, 0.0, 4, 4), 1);
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.translate(Eigen::Vector3d(x, 0.0, 0.0));
-  pose.rotate(Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()));  // (x, y, 0) -> (0, y, x)
-  s->setMotion(pose, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
-  return s;
+  return placed(name, makeRectangleMesh(0.0, z1, y0, y1, 0.0, 4, 4), Eigen::Vector3d(x, 0.0, 0.0),
+                Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()));
 }
 }  // namespace
 

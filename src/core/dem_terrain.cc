@@ -29,6 +29,9 @@ void DemTerrainConfig::validate(const std::string& path, ValidationReport& r) co
 }
 
 namespace {
+// The values a bed must have been made with to serve this terrain.
+BedDescription bedFor(const DemTerrainConfig& c) { return describeBed(c.dem, c.bin_lo, c.bin_hi); }
+
 DemState loadBedFor(const DemTerrainConfig& c) {
   {
     std::ifstream probe(c.bed_file);
@@ -36,7 +39,7 @@ DemState loadBedFor(const DemTerrainConfig& c) {
       throw ConfigError({"terrain.dem.bed_file = '" + c.bed_file +
                          "' cannot be read: make the bed first (make_bed --config <this scene>)"});
   }
-  DemState s = loadBed(c.bed_file, describeBed(c.dem, c.bin_lo, c.bin_hi));
+  DemState s = loadBed(c.bed_file, bedFor(c));
   if (s.particles.size() == 0) throw ConfigError({"bed file '" + c.bed_file + "' holds no spheres"});
   return s;
 }
@@ -105,9 +108,7 @@ DemTerrain::DemTerrain(const DemTerrainConfig& c, const RigidTerrainConfig& stri
   dem_.setState(initial_);
 }
 
-BedDescription DemTerrain::expectedBed() const {
-  return describeBed(config_.dem, config_.bin_lo, config_.bin_hi);
-}
+BedDescription DemTerrain::expectedBed() const { return bedFor(config_); }
 
 TerrainForces DemTerrain::step(const WheelKinematics& wheel, double dt) {
   const double dem_dt = config_.dem.time_step_s;
