@@ -7,6 +7,18 @@ endif()
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
+# The DEM pair loop is written to vectorise (core/pair_batch.h): sqrt must not set errno, and the
+# contact law's selects must be free to compute both sides. Neither changes a result.
+add_compile_options(-fno-math-errno -fno-trapping-math)
+# Gathers (AVX2, AVX-512) are what lets it vectorise, so the package is built for the CPU it is
+# built on (it is built from source where it runs). Every target gets the same flag: Eigen's
+# alignment, and so its objects' layout, follows the instruction set.
+option(FEDEM_NATIVE_ARCH "Build for this machine's CPU (-march=native)" ON)
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native FEDEM_HAS_MARCH_NATIVE)
+if(FEDEM_NATIVE_ARCH AND FEDEM_HAS_MARCH_NATIVE)
+  add_compile_options(-march=native)
+endif()
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp roslib std_msgs std_srvs geometry_msgs sensor_msgs diagnostic_msgs rosgraph_msgs tf2_ros
@@ -37,6 +49,7 @@ add_library(fedem_core
   src/core/scene_config.cc
   src/core/terrain_factory.cc
   src/core/wheel_simulation.cc
+  src/core/pair_batch.cc
   src/core/state_file.cc
   src/core/particles.cc
   src/core/neighbor_list.cc
@@ -83,10 +96,12 @@ add_executable(bed_study tools/bed_study.cc)
 target_link_libraries(bed_study fedem_core)
 add_executable(angle_of_repose tools/angle_of_repose.cc)
 target_link_libraries(angle_of_repose fedem_core)
+add_executable(stability_map tools/stability_map.cc)
+target_link_libraries(stability_map fedem_core)
 add_executable(wong_reece_table tools/wong_reece_table.cc)
 target_link_libraries(wong_reece_table fedem_core)
 
-install(TARGETS fedem_core fedem_io fedem_ros sim_node dem_benchmark bed_study make_bed wong_reece_table angle_of_repose
+install(TARGETS fedem_core fedem_io fedem_ros sim_node dem_benchmark bed_study make_bed wong_reece_table angle_of_repose stability_map
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -108,7 +123,8 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_bed_generation.cc
     test/core/test_consolidation.cc
     test/core/test_dem_terrain.cc
-    test/core/test_wong_reece.cc)
+    test/core/test_wong_reece.cc
+    test/core/test_pair_batch.cc)
   target_link_libraries(test_core fedem_core gtest_main)
 
   catkin_add_gtest(test_io
@@ -129,6 +145,9 @@ if(CATKIN_ENABLE_TESTING)
 
   add_test(NAME angle_of_repose_end_to_end
     COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_angle_of_repose.sh $<TARGET_FILE:angle_of_repose>)
+
+  add_test(NAME stability_map_end_to_end
+    COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_stability_map.sh $<TARGET_FILE:stability_map>)
 
   add_test(NAME make_bed_end_to_end
     COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_make_bed.sh $<TARGET_FILE:make_bed>)

@@ -10,6 +10,7 @@ OUT=$FEDEM_ROOT/_out
 mkdir -p "$OUT"
 BENCH=$FEDEM_BUILD/devel/lib/fedem_terramechanics/dem_benchmark
 STEPS=${STEPS:-500}
+REPEATS=${REPEATS:-3}
 sizes=("$@")
 ((${#sizes[@]})) || sizes=(10000 93024)
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(free -g | awk '/Mem/{print $2}') GB"
@@ -18,18 +19,29 @@ for n in "${sizes[@]}"; do
   if [[ ! -f $bed || ! -f $data ]]; then
     "$BENCH" --particles "$n" --steps 1 --threads 2 --write-bed "$bed" --liggghts-data "$data" > /dev/null
   fi
-  echo
-  echo "== fedem_terramechanics, $n spheres =="
-  "$BENCH" --bed "$bed" --steps "$STEPS" --threads 1,2
   lx=$(awk '/xlo xhi/{print $2}' "$data") ly=$(awk '/ylo yhi/{print $2}' "$data")
-  echo "== LIGGGHTS 3.8, same bed (walls as primitive planes) =="
-  printf '%8s %8s %16s %12s\n' procs spheres particle-steps/s ns/p-step
-  for np in 1 2; do
-    log=$OUT/liggghts_${n}_np$np.log
-    (cd "$OUT" && mpirun --allow-run-as-root -np $np liggghts -in "$FEDEM_ROOT/tools/liggghts_bench.in" \
-      -var bed "$data" -var lx "$lx" -var ly "$ly" -var steps "$STEPS" -log "$log" -screen none > /dev/null 2>&1) || true
-    loop=$(grep -h "Loop time of .* for $STEPS steps" "$log" 2>/dev/null | awk '{print $4}')
-    if [[ -z $loop ]]; then echo "  LIGGGHTS run failed (np = $np), see $log"; continue; fi
-    awk -v t="$loop" -v n="$n" -v s="$STEPS" -v np="$np" 'BEGIN{ps=n*s/t; printf "%8d %8d %16.3e %12.1f\n", np, n, ps, 1e9/ps}'
+  echo
+  echo "== $n spheres: ours (threads 1, 2) and LIGGGHTS 3.8 (1, 2 MPI processes, walls as primitive planes), interleaved, $REPEATS rounds =="
+  rows=$OUT/bench_rows_$n.txt
+  : > "$rows"
+  for ((round = 1; round <= REPEATS; round++)); do
+    ours=$("$BENCH" --bed "$bed" --steps "$STEPS" --threads 1,2)
+    echo "$ours"
+    awk '$1 ~ /^[0-9]+$/ { print "ours", $1, $4 }' <<< "$ours" >> "$rows"
+    for np in 1 2; do
+      log=$OUT/liggghts_${n}_np$np.log
+      (cd "$OUT" && mpirun --allow-run-as-root -np $np liggghts -in "$FEDEM_ROOT/tools/liggghts_bench.in" \
+        -var bed "$data" -var lx "$lx" -var ly "$ly" -var steps "$STEPS" -log "$log" -screen none > /dev/null 2>&1) || true
+      loop=$(grep -h "Loop time of .* for $STEPS steps" "$log" 2>/dev/null | awk '{print $4}')
+      if [[ -z $loop ]]; then echo "  LIGGGHTS run failed (np = $np), see $log"; continue; fi
+      ns=$(awk -v t="$loop" -v n="$n" -v s="$STEPS" 'BEGIN { printf "%.1f", 1e9 * t / (n * s) }')
+      echo "  LIGGGHTS, $np process(es): $ns ns per particle-step"
+      echo "liggghts $np $ns" >> "$rows"
+    done
   done
+  echo "-- $n spheres, best of $REPEATS rounds (ns per particle-step; this VM varies from run to run) --"
+  awk -v n="$n" '$1 == "ours" || $1 == "liggghts" { k = $1 " " $2; if (!(k in best) || $3 < best[k]) best[k] = $3 }
+    END { printf "%8s %8s %14s %14s %16s\n", "threads", "spheres", "ours ns", "LIGGGHTS ns", "ours / LIGGGHTS";
+          for (t = 1; t <= 2; ++t) { o = best["ours " t]; l = best["liggghts " t];
+            printf "%8d %8d %14.1f %14.1f %16.2f\n", t, n, o, l, (o > 0 ? l / o : 0) } }' "$rows"
 done

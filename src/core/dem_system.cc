@@ -6,6 +6,8 @@
 #include <sstream>
 #include <tuple>
 
+#include "fedem_terramechanics/core/pair_batch.h"
+
 namespace fedem_terramechanics {
 namespace core {
 namespace {
@@ -230,7 +232,8 @@ void DemSystem::rebuildSurfaceLists() {
   surf_pose_.resize(n_surf);
   for (int si = 0; si < n_surf; ++si) surf_pose_[si] = surfaces_[si].surface->pose();
   surf_offsets_.assign(n + 1, 0);
-  surf_items_.clear();
+  surf_item_surface_.clear();
+  surf_item_triangle_.clear();
   std::vector<int> found;
   for (std::size_t i = 0; i < n; ++i) {
     const double reach = p.radius[i] + config_.skin_m;
@@ -244,10 +247,13 @@ void DemSystem::rebuildSurfaceLists() {
         const auto& tri = m.mesh().triangles[t];
         const ClosestPoint cp = closestPointOnTriangle(c, m.mesh().vertices[tri[0]],
                                                        m.mesh().vertices[tri[1]], m.mesh().vertices[tri[2]]);
-        if ((c - cp.point).squaredNorm() < reach * reach) surf_items_.emplace_back(si, t);
+        if ((c - cp.point).squaredNorm() < reach * reach) {
+          surf_item_surface_.push_back(si);
+          surf_item_triangle_.push_back(t);
+        }
       }
     }
-    surf_offsets_[i + 1] = int(surf_items_.size());
+    surf_offsets_[i + 1] = int(surf_item_surface_.size());
   }
 }
 
@@ -289,49 +295,74 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
   // is energy put into the system, like the initial motion.
   const bool measure_elastic = measure_elastic_;
   const ContactLaw& law = particle_law_;
+  const double e_star = law.e_star_pa;
+  Eigen::Vector3d* shear = st.pair_shear.data();
   for (int parity = 0; parity < 2; ++parity) {
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : contacts, elastic) reduction(max : max_overlap) if (n > 4096)
     for (int s = parity; s < slabs; s += 2) {
-      for (int i = nl.slabBegin(s); i < nl.slabBegin(s + 1); ++i) {
-        for (int k = nl.begin(i); k < nl.begin(i + 1); ++k) {
-          const int j = nl.neighbor(k);
-          if (!(act[i] | act[j])) continue;  // both frozen: the contact (and its spring) stays as it is
-          const Eigen::Vector3d d = p.position[j] - p.position[i];
-          const double dist2 = d.squaredNorm(), reach = p.radius[i] + p.radius[j];
-          if (dist2 >= reach * reach) {
-            st.pair_shear[k].setZero();  // the contact opened
-            continue;
+      static thread_local PairBatch tls_batch;
+      static thread_local std::vector<int> tls_opened;
+      PairBatch& batch = tls_batch;  // (one lookup of the thread's buffers per slab)
+      std::vector<int>& opened = tls_opened;
+      std::size_t n_opened = 0;
+      batch.clear();
+      // Adds the batch's forces in list order, then empties it.
+      auto flush = [&]() {
+        evaluatePairBatch(law, p, dt, batch, shear);
+        const bool rolling = law.rolling_friction > 0.0;
+        for (std::size_t c = 0; c < batch.size; ++c) {
+          const int i = batch.i[c], j = batch.j[c];
+          const Eigen::Vector3d f(batch.fx[c], batch.fy[c], batch.fz[c]);
+          const Eigen::Vector3d nxf(batch.cx[c], batch.cy[c], batch.cz[c]);
+          p.force[j] += f;
+          p.force[i] -= f;
+          p.torque[j] -= batch.arm_j[c] * nxf;
+          p.torque[i] -= batch.arm_i[c] * nxf;
+          if (rolling) {
+            const Eigen::Vector3d m(batch.mx[c], batch.my[c], batch.mz[c]);
+            p.torque[i] += m;
+            p.torque[j] -= m;
           }
-          const double dist = std::sqrt(dist2);
-          const Eigen::Vector3d nrm = d / dist;
-          const double overlap = reach - dist;
-          const Eigen::Vector3d ri = (p.radius[i] - 0.5 * overlap) * nrm,
-                                rj = -(p.radius[j] - 0.5 * overlap) * nrm;
-          const Eigen::Vector3d v_rel = (p.velocity[j] + p.angular_velocity[j].cross(rj)) -
-                                        (p.velocity[i] + p.angular_velocity[i].cross(ri));
-          const double r_eff = p.radius[i] * p.radius[j] / reach;
-          const double m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
-          const ContactForce f =
-              evaluateHertzMindlin(law, r_eff, m_eff, overlap, nrm, v_rel, st.pair_shear[k], dt);
-          p.force[j] += f.force_on_j;
-          p.force[i] -= f.force_on_j;
-          p.torque[j] += rj.cross(f.force_on_j);
-          p.torque[i] -= ri.cross(f.force_on_j);
-          if (law.rolling_friction > 0.0) {
-            const Eigen::Vector3d w_rel = p.angular_velocity[i] - p.angular_velocity[j];
-            // The torque that stops w_rel in one step: |w_rel| / (dt (1/I_i + 1/I_j)).
-            const double stop = w_rel.norm() / (dt * (1.0 / p.inertia[i] + 1.0 / p.inertia[j]));
-            const Eigen::Vector3d mr =
-                rollingResistanceTorque(law.rolling_friction, r_eff, f.normal_force_n, w_rel, stop);
-            p.torque[i] += mr;
-            p.torque[j] -= mr;
+          max_overlap = std::max(max_overlap, batch.overlap_frac[c]);
+          if (measure_elastic) {
+            const double overlap = batch.overlap_frac[c] * std::min(p.radius[i], p.radius[j]);
+            elastic += 8.0 / 15.0 * e_star * std::sqrt(batch.r_eff[c]) * std::pow(overlap, 2.5);
           }
-          ++contacts;
-          max_overlap = std::max(max_overlap, overlap / std::min(p.radius[i], p.radius[j]));
-          if (measure_elastic)
-            elastic += 8.0 / 15.0 * law.e_star_pa * std::sqrt(r_eff) * std::pow(overlap, 2.5);
         }
+        contacts += int(batch.size);
+        batch.clear();
+      };
+      for (int i = nl.slabBegin(s); i < nl.slabBegin(s + 1); ++i) {
+        const int k0 = nl.begin(i), k1 = nl.begin(i + 1);
+        batch.reserve(batch.size + std::size_t(k1 - k0));
+        if (opened.size() < std::size_t(k1 - k0)) opened.resize(std::size_t(k1 - k0));
+        const double* xi = p.position[i].data();
+        const double ri = p.radius[i];
+        const int act_i = act[i];
+        std::size_t c = batch.size;
+        // Without branches (whether a listed pair touches is a coin toss): every pair is written to
+        // the next slot, and the slot advances only for a pair that touches; the pairs that do not
+        // touch (their contact opened: the spring goes) are noted the same way.
+        for (int k = k0; k < k1; ++k) {
+          const int j = nl.neighbor(k);
+          const double* xj = p.position[j].data();
+          const double dx = xj[0] - xi[0], dy = xj[1] - xi[1], dz = xj[2] - xi[2];
+          const double reach = ri + p.radius[j];
+          const int touch = dx * dx + dy * dy + dz * dz < reach * reach;
+          const int live = act_i | act[j];  // both frozen: the contact (and its spring) stays as it is
+          batch.i[c] = i;
+          batch.j[c] = j;
+          batch.entry[c] = k;
+          c += std::size_t(touch & live);
+          opened[n_opened] = k;
+          n_opened += std::size_t(live & (1 - touch));
+        }
+        batch.size = c;
+        for (std::size_t q = 0; q < n_opened; ++q) shear[opened[q]].setZero();
+        n_opened = 0;
+        if (batch.size >= 256) flush();
       }
+      flush();
     }
   }
   timings_.pair_s += seconds(t0);
@@ -345,21 +376,20 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
     for (int s = 0; s < slabs; ++s) {
       std::vector<SurfaceHit> hits;
       std::vector<SurfaceContactState> current;
-      std::vector<int> tris;
       for (int i = nl.slabBegin(s); i < nl.slabBegin(s + 1); ++i) {
         if (!act[i]) continue;  // frozen: its surface contacts and their history stay as they are
         current.clear();
         for (int q = surf_offsets_[i]; q < surf_offsets_[i + 1];) {
           // The run of this particle's candidate triangles on one surface.
-          const int si = surf_items_[q].first;
+          const int si = surf_item_surface_[q];
           int q_end = q;
-          while (q_end < surf_offsets_[i + 1] && surf_items_[q_end].first == si) ++q_end;
-          tris.clear();
-          for (int k = q; k < q_end; ++k) tris.push_back(surf_items_[k].second);
+          while (q_end < surf_offsets_[i + 1] && surf_item_surface_[q_end] == si) ++q_end;
+          const int* tris = surf_item_triangle_.data() + q;
+          const int n_tris = q_end - q;
           q = q_end;
           const DemSurface& surf = surfaces_[si];
           hits.clear();
-          surf.surface->findContactsAmong(p.position[i], p.radius[i], tris.data(), int(tris.size()), hits);
+          surf.surface->findContactsAmong(p.position[i], p.radius[i], tris, n_tris, hits);
           for (const auto& h : hits) {
             // Surface = body i of the law (a sphere of infinite radius), particle = body j.
             const Eigen::Vector3d rj = h.point - p.position[i];

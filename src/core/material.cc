@@ -96,6 +96,13 @@ ContactLaw ContactLaw::make(const Material& a, const Material& b, const ContactP
   law.tangential_damping_ratio = std::sqrt(4.0 * law.g_star_pa / law.e_star_pa);
   law.normal_rate_per_s = p.normal_damping_rate_per_s;
   law.tangential_rate_per_s = p.tangential_damping_rate_per_s;
+  if (law.damping_model == DampingModel::kRestitution) {
+    law.root_damping_n = law.damping_factor;
+    law.root_damping_t = law.damping_factor * law.tangential_damping_ratio;
+  } else {
+    law.mass_damping_n = law.normal_rate_per_s;
+    law.mass_damping_t = law.tangential_rate_per_s;
+  }
   return law;
 }
 

@@ -77,13 +77,14 @@ void MeshSurface::buildGrid() {
 void MeshSurface::setMotion(const Eigen::Isometry3d& pose, const Eigen::Vector3d& v,
                             const Eigen::Vector3d& w) {
   pose_ = pose;
+  inverse_pose_ = pose.inverse();
   linear_velocity_ = v;
   angular_velocity_ = w;
 }
 
 void MeshSurface::candidates(const Eigen::Vector3d& centre_world, double reach, std::vector<int>& out) const {
   out.clear();
-  const Eigen::Vector3d c = pose_.inverse() * centre_world;  // body frame
+  const Eigen::Vector3d c = inverse_pose_ * centre_world;  // body frame
   int lo[3], hi[3];
   const int n[3] = {nx_, ny_, nz_};
   for (int k = 0; k < 3; ++k) {
@@ -120,9 +121,17 @@ void MeshSurface::findContacts(const Eigen::Vector3d& centre_world, double radiu
 
 void MeshSurface::findContactsAmong(const Eigen::Vector3d& centre_world, double radius, const int* triangles,
                                     int count, std::vector<SurfaceHit>& out) const {
-  const Eigen::Vector3d c = pose_.inverse() * centre_world;  // body frame
-  thread_local std::vector<SurfaceHit> hits;
-  hits.clear();
+  const Eigen::Vector3d c = inverse_pose_ * centre_world;  // body frame
+  // Hits in a small local array (a sphere touches a handful of triangles); the heap only past that.
+  constexpr int kLocal = 24;
+  SurfaceHit local[kLocal];
+  std::vector<SurfaceHit> heap;
+  SurfaceHit* hits = local;
+  if (count > kLocal) {
+    heap.resize(std::size_t(count));
+    hits = heap.data();
+  }
+  int n_hits = 0;
   const double r2 = radius * radius;
   for (int q = 0; q < count; ++q) {
     const int t = triangles[q];
@@ -133,14 +142,24 @@ void MeshSurface::findContactsAmong(const Eigen::Vector3d& centre_world, double 
     const double dist2 = d.squaredNorm();
     if (dist2 >= r2) continue;
     const double dist = std::sqrt(dist2);
-    SurfaceHit h;
+    SurfaceHit& h = hits[n_hits++];
     h.point = cp.point;
     // A sphere centre exactly on the surface takes the face normal.
     h.normal = dist > 1e-12 * radius ? Eigen::Vector3d(d / dist) : face_normals_[t];
     h.overlap_m = radius - dist;
     h.triangle = t;
     h.region = cp.region;
-    hits.push_back(h);
+  }
+  auto emit = [&](const SurfaceHit& h) {
+    SurfaceHit w = h;
+    w.point = pose_ * h.point;
+    w.normal = pose_.linear() * h.normal;
+    out.push_back(w);
+  };
+  if (n_hits == 0) return;
+  if (n_hits == 1) {  // the common case: nothing to rank or merge
+    emit(hits[0]);
+    return;
   }
   // A hit is "planar" when the sphere centre lies straight above it along its triangle's normal (every
   // face hit, and an edge or vertex hit whose centre is exactly over that edge or vertex): its plane
@@ -151,27 +170,26 @@ void MeshSurface::findContactsAmong(const Eigen::Vector3d& centre_world, double 
   auto planar = [&](const SurfaceHit& h) {
     return h.region == TriangleRegion::kFace || h.normal.dot(face_normals_[h.triangle]) > 1.0 - 1e-12;
   };
-  std::stable_sort(hits.begin(), hits.end(), [&](const SurfaceHit& a, const SurfaceHit& b) {
+  auto before = [&](const SurfaceHit& a, const SurfaceHit& b) {
     const bool pa = planar(a), pb = planar(b);
     if (pa != pb) return pa;
     return a.overlap_m > b.overlap_m;
-  });
+  };
+  for (int q = 1; q < n_hits; ++q)  // insertion sort: stable, and no allocation for a handful
+    for (int k = q; k > 0 && before(hits[k], hits[k - 1]); --k) std::swap(hits[k], hits[k - 1]);
   const double tol = 1e-9 + 1e-7 * radius;
-  thread_local std::vector<SurfaceHit> kept;  // body frame
-  kept.clear();
-  for (const auto& h : hits) {
+  int n_kept = 0;  // the kept hits are moved to the front of `hits`
+  for (int q = 0; q < n_hits; ++q) {
+    const SurfaceHit h = hits[q];
     bool keep = true;
-    for (std::size_t k = 0; k < kept.size() && keep; ++k) {
-      const SurfaceHit& a = kept[k];
+    for (int k = 0; k < n_kept && keep; ++k) {
+      const SurfaceHit& a = hits[k];
       if ((a.point - h.point).norm() < tol) keep = false;
       if (planar(a) && std::abs(face_normals_[a.triangle].dot(h.point - a.point)) < tol) keep = false;
     }
     if (!keep) continue;
-    kept.push_back(h);
-    SurfaceHit w = h;
-    w.point = pose_ * h.point;
-    w.normal = pose_.linear() * h.normal;
-    out.push_back(w);
+    hits[n_kept++] = h;
+    emit(h);
   }
 }
 

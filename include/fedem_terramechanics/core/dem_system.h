@@ -170,7 +170,7 @@ class DemSystem {
   // Surface neighbour lists: for each particle, the (surface, triangle) pairs within radius + skin at
   // the last build; rebuilt with the pair list or when a surface has moved more than half the skin.
   std::vector<int> surf_offsets_;
-  std::vector<std::pair<int, int>> surf_items_;
+  std::vector<int> surf_item_surface_, surf_item_triangle_;
   std::vector<Eigen::Isometry3d> surf_pose_;
   DemTimings timings_;
   // Active region: flags in particle order (recomputed after every re-sort), 1 = active.

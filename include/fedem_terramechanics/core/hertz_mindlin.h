@@ -38,6 +38,9 @@ struct ContactLaw {
   double tangential_damping_ratio = 0.0;  ///< gamma_t / gamma_n = sqrt(S_t / S_n) = sqrt(4 G* / E*)
   double normal_rate_per_s = 0.0;         ///< c_n for kMassProportionalRate
   double tangential_rate_per_s = 0.0;
+  // The damping of the chosen model as gamma = root_damping sqrt(S_n m*) + mass_damping m* (one of
+  // the two terms is zero), so that the kernel needs no branch on the model.
+  double root_damping_n = 0.0, root_damping_t = 0.0, mass_damping_n = 0.0, mass_damping_t = 0.0;
 
   static ContactLaw make(const Material& a, const Material& b, const ContactPairParams& params);
 };
@@ -60,56 +63,74 @@ struct ContactForce {
   bool sliding = false;
 };
 
+/// The law on plain numbers, free of branches so that a loop over a batch of contacts vectorises
+/// (DemSystem's pair loop); evaluateHertzMindlin below is the same law on Eigen vectors. n = (nx, ny,
+/// nz) is the unit normal from i to j, v = v_j - v_i at the contact point, s the tangential spring
+/// (updated in place); writes the force on j and |F_n|; returns true when the contact slides.
+__attribute__((always_inline)) inline bool hertzMindlinKernel(const ContactLaw& law, double r_eff_m,
+                                                              double m_eff_kg, double overlap_m, double nx,
+                                                              double ny, double nz, double vx, double vy,
+                                                              double vz, double& sx, double& sy, double& sz,
+                                                              double dt_s, double& fx, double& fy, double& fz,
+                                                              double& f_normal) {
+  const double sqrt_rd = std::sqrt(r_eff_m * overlap_m);
+  const double s_t = 8.0 * law.g_star_pa * sqrt_rd;
+  const double k_n = (4.0 / 3.0) * law.e_star_pa * sqrt_rd;
+  // gamma = a sqrt(S_n m*) + b m*: the restitution form has b = 0, the mass-proportional form a = 0.
+  const double root = std::sqrt(2.0 * law.e_star_pa * sqrt_rd * m_eff_kg);
+  const double gamma_n = law.root_damping_n * root + law.mass_damping_n * m_eff_kg;
+  const double gamma_t = law.root_damping_t * root + law.mass_damping_t * m_eff_kg;
+  const double v_n = vx * nx + vy * ny + vz * nz;
+  const double f_n = std::max(k_n * overlap_m - gamma_n * v_n, 0.0);
+  f_normal = f_n;
+  // Keep the spring in the current contact plane, preserving its length (the contact rotated).
+  const double old_len2 = sx * sx + sy * sy + sz * sz;
+  const double s_n = sx * nx + sy * ny + sz * nz;
+  double px = sx - s_n * nx, py = sy - s_n * ny, pz = sz - s_n * nz;
+  const double new_len2 = px * px + py * py + pz * pz;
+  // (new_len2 = 0 means the projected spring is zero, and any finite factor keeps it so.)
+  const double keep = std::sqrt(old_len2 / std::max(new_len2, 1e-200));
+  const double tx = vx - v_n * nx, ty = vy - v_n * ny, tz = vz - v_n * nz;
+  px = px * keep + tx * dt_s;
+  py = py * keep + ty * dt_s;
+  pz = pz * keep + tz * dt_s;
+  double gx = -s_t * px - gamma_t * tx, gy = -s_t * py - gamma_t * ty, gz = -s_t * pz - gamma_t * tz;
+  const double g2 = gx * gx + gy * gy + gz * gz;
+  const double f_max = law.friction * f_n;
+  const bool sliding = g2 > f_max * f_max;
+  // Sliding: the force is cut to mu F_n and the spring carries the whole friction force. (Keeping
+  // the damping part out of it, as LIGGGHTS does, lets the stored spring point against the slip;
+  // when the contact then unloads, the trial force falls below mu F_n and an oblique impact loses
+  // ~14 % of its Coulomb impulse.)
+  const double cut = sliding ? f_max / std::sqrt(std::max(g2, 1e-300)) : 1.0;
+  gx *= cut;
+  gy *= cut;
+  gz *= cut;
+  const double inv_st = 1.0 / std::max(s_t, 1e-300);
+  sx = sliding ? -gx * inv_st : px;
+  sy = sliding ? -gy * inv_st : py;
+  sz = sliding ? -gz * inv_st : pz;
+  fx = f_n * nx + gx;
+  fy = f_n * ny + gy;
+  fz = f_n * nz + gz;
+  return sliding;
+}
+
 /// Evaluates the law for one contact.
 /// @param overlap_m      d > 0 [m]
 /// @param normal         unit normal from i to j
 /// @param v_rel          v_j - v_i at the contact point [m/s]
 /// @param shear_m        tangential spring xi_t [m], per-contact history, updated in place
 /// @param dt_s           time step [s]
-__attribute__((always_inline)) inline ContactForce evaluateHertzMindlin(
-    const ContactLaw& law, double r_eff_m, double m_eff_kg, double overlap_m, const Eigen::Vector3d& normal,
-    const Eigen::Vector3d& v_rel, Eigen::Vector3d& shear_m, double dt_s) {
+inline ContactForce evaluateHertzMindlin(const ContactLaw& law, double r_eff_m, double m_eff_kg,
+                                         double overlap_m, const Eigen::Vector3d& normal,
+                                         const Eigen::Vector3d& v_rel, Eigen::Vector3d& shear_m,
+                                         double dt_s) {
   ContactForce out;
-  const double sqrt_rd = std::sqrt(r_eff_m * overlap_m);
-  const double s_n = 2.0 * law.e_star_pa * sqrt_rd;
-  const double s_t = 8.0 * law.g_star_pa * sqrt_rd;
-  const double k_n = (4.0 / 3.0) * law.e_star_pa * sqrt_rd;
-  double gamma_n, gamma_t;
-  if (law.damping_model == DampingModel::kRestitution) {
-    gamma_n = law.damping_factor * std::sqrt(s_n * m_eff_kg);
-    gamma_t = law.tangential_damping_ratio * gamma_n;
-  } else {
-    gamma_n = law.normal_rate_per_s * m_eff_kg;
-    gamma_t = law.tangential_rate_per_s * m_eff_kg;
-  }
-  const double v_n = v_rel.dot(normal);
-  double f_n = k_n * overlap_m - gamma_n * v_n;
-  if (f_n < 0.0) f_n = 0.0;
-  out.normal_force_n = f_n;
-
-  // Keep the spring in the current contact plane, preserving its length (the contact rotated).
-  const double old_len2 = shear_m.squaredNorm();
-  if (old_len2 > 0.0) {
-    shear_m -= shear_m.dot(normal) * normal;
-    const double new_len2 = shear_m.squaredNorm();
-    if (new_len2 > 0.0) shear_m *= std::sqrt(old_len2 / new_len2);
-  }
-  const Eigen::Vector3d v_t = v_rel - v_n * normal;
-  shear_m += v_t * dt_s;
-  Eigen::Vector3d f_t = -s_t * shear_m - gamma_t * v_t;
-  const double f_t_len = f_t.norm();
-  const double f_max = law.friction * f_n;
-  if (f_t_len > f_max) {
-    out.sliding = true;
-    if (f_t_len > 0.0) {
-      f_t *= f_max / f_t_len;
-    }
-    // The spring carries the whole friction force. (Keeping the damping part out of it, as LIGGGHTS
-    // does, lets the stored spring point against the slip; when the contact then unloads, the trial
-    // force falls below mu F_n and an oblique impact loses ~14 % of its Coulomb impulse.)
-    shear_m = (s_t > 0.0) ? Eigen::Vector3d(-f_t / s_t) : Eigen::Vector3d::Zero();
-  }
-  out.force_on_j = f_n * normal + f_t;
+  out.sliding =
+      hertzMindlinKernel(law, r_eff_m, m_eff_kg, overlap_m, normal.x(), normal.y(), normal.z(), v_rel.x(),
+                         v_rel.y(), v_rel.z(), shear_m.x(), shear_m.y(), shear_m.z(), dt_s,
+                         out.force_on_j.x(), out.force_on_j.y(), out.force_on_j.z(), out.normal_force_n);
   return out;
 }
 

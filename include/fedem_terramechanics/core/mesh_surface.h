@@ -58,6 +58,7 @@ class MeshSurface {
   TriangleMesh mesh_;
   int material_;
   Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d inverse_pose_ = Eigen::Isometry3d::Identity();  // world -> body
   Eigen::Vector3d linear_velocity_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d angular_velocity_ = Eigen::Vector3d::Zero();
   std::vector<Eigen::Vector3d> face_normals_;  // body frame

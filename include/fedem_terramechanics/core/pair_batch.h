@@ -1,0 +1,41 @@
+// Sphere-sphere contacts evaluated in batches: the DEM's hot loop.
+//
+// The pair loop runs in three passes over a block of the neighbour list: (1) the pairs that touch are
+// gathered into a batch (their indices, structure of arrays), (2) the contact
+// law is evaluated for the whole batch by a branch-free loop that the compiler vectorises, and (3)
+// the forces and torques are added to the particles in list order (so the sums, and so the run, do
+// not depend on the batch size or the vector width). The physics is hertzMindlinKernel's, the law
+// evaluateHertzMindlin gives for one contact; test_pair_batch checks one against the other.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "fedem_terramechanics/core/hertz_mindlin.h"
+#include "fedem_terramechanics/core/particles.h"
+
+namespace fedem_terramechanics {
+namespace core {
+
+/// A batch of touching pairs and, after evaluatePairBatch, what their contacts do.
+struct PairBatch {
+  // In: the pair (i < j) and its neighbour-list entry (for the spring).
+  std::vector<int> i, j, entry;
+  // Out: force on j, c = n x F (torque on i is -R_i' c, on j -R_j' c, R' = R - overlap / 2),
+  // R_i', R_j', the rolling-resistance torque on i, |F_n|, R*, and overlap / min(R_i, R_j).
+  std::vector<double> fx, fy, fz, cx, cy, cz, arm_i, arm_j, mx, my, mz, normal_force, r_eff, overlap_frac;
+  std::size_t size = 0;
+
+  /// Room for n pairs (keeps what it holds).
+  void reserve(std::size_t n);
+  void clear() { size = 0; }
+};
+
+/// Evaluates the law for every pair of the batch, updating the springs `shear` (indexed by entry).
+/// Rolling resistance (the constant directional torque, capped at the torque that stops the relative
+/// spin in one step) is added when law.rolling_friction > 0.
+void evaluatePairBatch(const ContactLaw& law, const Particles& p, double dt_s, PairBatch& batch,
+                       Eigen::Vector3d* shear);
+
+}  // namespace core
+}  // namespace fedem_terramechanics

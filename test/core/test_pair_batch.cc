@@ -1,0 +1,118 @@
+// The batched pair loop against the contact law evaluated one contact at a time (evaluateHertzMindlin
+// and rollingResistanceTorque, the functions test_hertz_mindlin checks against theory).
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "fedem_terramechanics/core/pair_batch.h"
+
+using namespace fedem_terramechanics::core;
+
+namespace {
+
+struct Expected {
+  Eigen::Vector3d force_on_j, torque_i, torque_j, shear;
+  bool sliding;
+};
+
+// The pair contact as DemSystem computed it before the batch: one pair, Eigen vectors.
+Expected reference(const ContactLaw& law, const Particles& p, int i, int j, Eigen::Vector3d shear,
+                   double dt) {
+  const Eigen::Vector3d d = p.position[j] - p.position[i];
+  const double dist = d.norm(), reach = p.radius[i] + p.radius[j];
+  const Eigen::Vector3d n = d / dist;
+  const double overlap = reach - dist;
+  const Eigen::Vector3d ri = (p.radius[i] - 0.5 * overlap) * n, rj = -(p.radius[j] - 0.5 * overlap) * n;
+  const Eigen::Vector3d v_rel =
+      (p.velocity[j] + p.angular_velocity[j].cross(rj)) - (p.velocity[i] + p.angular_velocity[i].cross(ri));
+  const double r_eff = p.radius[i] * p.radius[j] / reach;
+  const double m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+  const ContactForce f = evaluateHertzMindlin(law, r_eff, m_eff, overlap, n, v_rel, shear, dt);
+  Expected e{f.force_on_j, -ri.cross(f.force_on_j), rj.cross(f.force_on_j), shear, f.sliding};
+  if (law.rolling_friction > 0.0) {
+    const Eigen::Vector3d w_rel = p.angular_velocity[i] - p.angular_velocity[j];
+    const double stop = w_rel.norm() / (dt * (1.0 / p.inertia[i] + 1.0 / p.inertia[j]));
+    const Eigen::Vector3d m =
+        rollingResistanceTorque(law.rolling_friction, r_eff, f.normal_force_n, w_rel, stop);
+    e.torque_i += m;
+    e.torque_j -= m;
+  }
+  return e;
+}
+
+void expectNear(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double scale, const char* what, int c) {
+  EXPECT_LE((a - b).norm(), 1e-9 * scale + 1e-300)
+      << what << " of pair " << c << ": " << a.transpose() << " vs " << b.transpose();
+}
+
+void checkBatch(const ContactPairParams& params, std::uint32_t seed) {
+  const Material sand{1e8, 0.3, 2600.0};
+  const ContactLaw law = ContactLaw::make(sand, sand, params);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), radius(0.005, 0.007), gap(0.0, 0.0015);
+  Particles p;
+  PairBatch batch;
+  const int pairs = 301;  // not a multiple of any vector width
+  batch.reserve(pairs);
+  std::vector<Eigen::Vector3d> shear(pairs), shear_before(pairs);
+  int sliding = 0;
+  for (int c = 0; c < pairs; ++c) {
+    // Pair c: spheres 2c and 2c+1, overlapping by up to 1.5 mm in a random direction.
+    const double ra = radius(rng), rb = radius(rng);
+    const Eigen::Vector3d dir = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+    p.add(Eigen::Vector3d(u(rng), u(rng), u(rng)), ra, 2600.0);
+    p.add(p.position.back() + (ra + rb - gap(rng)) * dir, rb, 2600.0);
+    for (int k : {2 * c, 2 * c + 1}) {
+      p.velocity[k] = 0.3 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+      p.angular_velocity[k] = 40.0 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    }
+    // Springs from none to far past the friction limit (sliding), not quite in the contact plane.
+    shear[c] = (c % 3 == 0 ? 0.0 : 6e-5 * (c % 7)) * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    shear_before[c] = shear[c];
+    batch.i[c] = 2 * c;
+    batch.j[c] = 2 * c + 1;
+    batch.entry[c] = c;
+  }
+  batch.size = pairs;
+  const double dt = 2e-5;
+  evaluatePairBatch(law, p, dt, batch, shear.data());
+  for (int c = 0; c < pairs; ++c) {
+    const Expected e = reference(law, p, 2 * c, 2 * c + 1, shear_before[c], dt);
+    sliding += e.sliding;
+    const double f_scale = e.force_on_j.norm(), t_scale = f_scale * 0.007;
+    const Eigen::Vector3d f(batch.fx[c], batch.fy[c], batch.fz[c]);
+    const Eigen::Vector3d nxf(batch.cx[c], batch.cy[c], batch.cz[c]);
+    Eigen::Vector3d t_i = -batch.arm_i[c] * nxf, t_j = -batch.arm_j[c] * nxf;
+    if (law.rolling_friction > 0.0) {
+      const Eigen::Vector3d m(batch.mx[c], batch.my[c], batch.mz[c]);
+      t_i += m;
+      t_j -= m;
+    }
+    expectNear(f, e.force_on_j, f_scale, "force", c);
+    expectNear(t_i, e.torque_i, t_scale, "torque on i", c);
+    expectNear(t_j, e.torque_j, t_scale, "torque on j", c);
+    expectNear(shear[c], e.shear, e.shear.norm() + 1e-12, "spring", c);
+  }
+  // The set must have exercised both branches of the friction law.
+  EXPECT_GT(sliding, pairs / 10);
+  EXPECT_LT(sliding, pairs - pairs / 10);
+}
+
+}  // namespace
+
+TEST(PairBatch, MatchesTheLawContactByContactRestitutionDamping) {
+  ContactPairParams c;
+  c.friction = 0.5;
+  c.restitution = 0.4;
+  checkBatch(c, 1);
+}
+
+TEST(PairBatch, MatchesTheLawContactByContactRateDampingAndRollingResistance) {
+  ContactPairParams c;
+  c.friction = 0.3;
+  c.rolling_friction = 0.2;
+  c.damping_model = DampingModel::kMassProportionalRate;
+  c.normal_damping_rate_per_s = 80.0;
+  c.tangential_damping_rate_per_s = 60.0;
+  checkBatch(c, 2);
+}
