@@ -1,12 +1,12 @@
 #include "fedem_terramechanics/core/dem_system.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
 #include <tuple>
-
-#include "fedem_terramechanics/core/pair_batch.h"
 
 namespace fedem_terramechanics {
 namespace core {
@@ -297,13 +297,13 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
   const ContactLaw& law = particle_law_;
   const double e_star = law.e_star_pa;
   Eigen::Vector3d* shear = st.pair_shear.data();
+  if (pair_scratch_.size() < std::size_t(omp_get_max_threads())) pair_scratch_.resize(omp_get_max_threads());
   for (int parity = 0; parity < 2; ++parity) {
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : contacts, elastic) reduction(max : max_overlap) if (n > 4096)
     for (int s = parity; s < slabs; s += 2) {
-      static thread_local PairBatch tls_batch;
-      static thread_local std::vector<int> tls_opened;
-      PairBatch& batch = tls_batch;  // (one lookup of the thread's buffers per slab)
-      std::vector<int>& opened = tls_opened;
+      PairScratch& scratch = pair_scratch_[std::size_t(omp_get_thread_num())];
+      PairBatch& batch = scratch.batch;
+      std::vector<int>& opened = scratch.opened;
       std::size_t n_opened = 0;
       batch.clear();
       // Adds the batch's forces in list order, then empties it.

@@ -28,6 +28,7 @@
 #include "fedem_terramechanics/core/hertz_mindlin.h"
 #include "fedem_terramechanics/core/mesh_surface.h"
 #include "fedem_terramechanics/core/neighbor_list.h"
+#include "fedem_terramechanics/core/pair_batch.h"
 #include "fedem_terramechanics/core/particles.h"
 #include "fedem_terramechanics/core/surface_history.h"
 
@@ -171,6 +172,12 @@ class DemSystem {
   // the last build; rebuilt with the pair list or when a surface has moved more than half the skin.
   std::vector<int> surf_offsets_;
   std::vector<int> surf_item_surface_, surf_item_triangle_;
+  // The pair loop's scratch, one per thread (touching pairs, and list entries whose contact opened).
+  struct PairScratch {
+    PairBatch batch;
+    std::vector<int> opened;
+  };
+  std::vector<PairScratch> pair_scratch_;
   std::vector<Eigen::Isometry3d> surf_pose_;
   DemTimings timings_;
   // Active region: flags in particle order (recomputed after every re-sort), 1 = active.
