@@ -178,8 +178,8 @@ int run(const Args& a) {
       "bed: %zu spheres, bin %.3f x %.3f m; model: Hertz-Mindlin, E = %g Pa, nu = 0.3, mu = %g, e = %g, "
       "dt = %g s, %d steps\n",
       bed.size(), lx, ly, a.youngs, a.friction, a.restitution, a.dt, a.steps);
-  std::printf("%8s %8s %16s %12s %14s %12s %10s\n", "threads", "spheres", "particle-steps/s", "ns/p-step",
-              "contact det. %", "contacts/p", "bytes/p");
+  std::printf("%8s %8s %16s %12s %14s %12s %10s %8s %8s %8s\n", "threads", "spheres", "particle-steps/s",
+              "ns/p-step", "contact det. %", "contacts/p", "bytes/p", "pairs %", "walls %", "integr %");
   for (int t : a.threads) {
     omp_set_num_threads(t);
     auto system = makeSystem(a, lx, ly);
@@ -194,11 +194,13 @@ int run(const Args& a) {
       const core::DemTimings t1 = dem.timings();
       const double total = (t1.neighbor_s + t1.pair_s + t1.surface_s + t1.integrate_s + t1.guard_s) -
                            (t0.neighbor_s + t0.pair_s + t0.surface_s + t0.integrate_s + t0.guard_s);
-      const double detect = t1.neighbor_s - t0.neighbor_s;
+      const double detect = t1.neighbor_s - t0.neighbor_s, pairs = t1.pair_s - t0.pair_s,
+                   walls = t1.surface_s - t0.surface_s, integrate = t1.integrate_s - t0.integrate_s;
       const double ps = double(bed.size()) * a.steps / wall_s;
-      std::printf("%8d %8zu %16.3e %12.1f %14.1f %12.2f %10.0f\n", t, bed.size(), ps, 1e9 / ps,
-                  100.0 * detect / total, 2.0 * dem.pairContacts() / double(bed.size()),
-                  dem.bytesPerParticle());
+      std::printf("%8d %8zu %16.3e %12.1f %14.1f %12.2f %10.0f %8.1f %8.1f %8.1f\n", t, bed.size(), ps,
+                  1e9 / ps, 100.0 * detect / total, 2.0 * dem.pairContacts() / double(bed.size()),
+                  dem.bytesPerParticle(), 100.0 * pairs / total, 100.0 * walls / total,
+                  100.0 * integrate / total);
     } catch (const core::Error& e) {
       std::fprintf(stderr, "dem_benchmark: %s\n", e.what());
       return 1;
