@@ -149,6 +149,9 @@ if(CATKIN_ENABLE_TESTING)
   add_test(NAME stability_map_end_to_end
     COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_stability_map.sh $<TARGET_FILE:stability_map>)
 
+  add_test(NAME wong_reece_table_end_to_end
+    COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_wong_reece_table.sh $<TARGET_FILE:wong_reece_table>)
+
   add_test(NAME make_bed_end_to_end
     COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_make_bed.sh $<TARGET_FILE:make_bed>)
 

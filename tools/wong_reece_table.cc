@@ -1,10 +1,15 @@
-// The Wong-Reece model's steady answer for a wheel, a load and a soil, slip by slip: where W(z) = load,
+// The Wong-Reece model's steady answer for a wheel, loads and soils, slip by slip: where W(z) = load,
 // the sinkage, drawbar pull and torque; or why there is no answer (the soil does not carry the load
-// within max_fraction of the radius).
+// within max_fraction of the radius). With several loads and soils it is the model's regime map
+// (scripts/plot_wong_reece_regimes.py charts it).
 //
-//   wong_reece_table [--soil dry_sand|lete_sand|lunar_simulant] [--radius R] [--width B] [--load W]
+//   wong_reece_table [--soil S[,S...]] [--radius R] [--width B] [--load W[,W...]]
 //                    [--slips 0,0.1,...] [--max-fraction F] [--csv FILE]
-// Exit codes: 0 every slip has an answer, 1 bad input, 3 some slip has none.
+// S: dry_sand, lete_sand, lunar_simulant. The CSV has one row per soil, load and slip:
+// "soil,load_n,slip,sinkage_m,sinkage_fraction,drawbar_pull_n,torque_nm,gross_traction_n,resistance_n,
+// answer" (answer: yes, or no with the numbers NaN). Exit codes: 0 every cell has an answer, 1 bad
+// input, 3 some cell has none.
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -15,60 +20,96 @@
 
 using namespace fedem_terramechanics::core;
 
+namespace {
+std::vector<std::string> split(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream s(text);
+  std::string item;
+  while (std::getline(s, item, ',')) out.push_back(item);
+  return out;
+}
+
+double number(const std::string& option, const std::string& text) {
+  std::size_t used = 0;
+  double v = NAN;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !std::isfinite(v)) throw Error(option + ": '" + text + "' is not a number");
+  return v;
+}
+
+std::vector<double> numbers(const std::string& option, const std::string& text) {
+  std::vector<double> out;
+  for (const auto& item : split(text)) out.push_back(number(option, item));
+  if (out.empty()) throw Error(option + " needs at least one value");
+  return out;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
-  std::string soil_name = "dry_sand", csv;
-  double r = 0.16, b = 0.15, load = 1295.0, max_fraction = 0.5;
-  std::vector<double> slips = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6};
+  std::vector<std::string> soils{"dry_sand"};
+  std::string csv;
+  double r = 0.16, b = 0.15, max_fraction = 0.5;
+  std::vector<double> loads{1295.0}, slips{0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6};
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string k = argv[i];
       if (i + 1 >= argc) throw Error(k + " needs a value");
       const std::string v = argv[++i];
       if (k == "--soil")
-        soil_name = v;
+        soils = split(v);
       else if (k == "--radius")
-        r = std::stod(v);
+        r = number(k, v);
       else if (k == "--width")
-        b = std::stod(v);
+        b = number(k, v);
       else if (k == "--load")
-        load = std::stod(v);
+        loads = numbers(k, v);
       else if (k == "--max-fraction")
-        max_fraction = std::stod(v);
+        max_fraction = number(k, v);
       else if (k == "--csv")
         csv = v;
-      else if (k == "--slips") {
-        slips.clear();
-        std::stringstream ss(v);
-        std::string item;
-        while (std::getline(ss, item, ',')) slips.push_back(std::stod(item));
-      } else
+      else if (k == "--slips")
+        slips = numbers(k, v);
+      else
         throw Error("unknown option " + k);
     }
-    if (!(r > 0 && b > 0 && load > 0 && max_fraction > 0 && max_fraction <= 1))
-      throw Error("radius, width and load must be positive and max-fraction in (0, 1]");
-    const WongReeceSoil soil = wongReeceSoilPreset(soil_name);
+    if (!(r > 0 && b > 0 && max_fraction > 0 && max_fraction <= 1))
+      throw Error("radius and width must be positive and max-fraction in (0, 1]");
+    for (double w : loads)
+      if (!(w > 0)) throw Error("--load: every load must be positive");
+    std::vector<WongReeceSoil> presets;
+    for (const auto& name : soils) presets.push_back(wongReeceSoilPreset(name));
     std::FILE* out = csv.empty() ? nullptr : std::fopen(csv.c_str(), "w");
     if (!csv.empty() && !out) throw Error("cannot write " + csv);
     if (out)
-      std::fprintf(out, "slip,sinkage_m,drawbar_pull_n,torque_nm,gross_traction_n,resistance_n,answer\n");
-    std::printf("Wong-Reece, %s, wheel r %.3f m b %.3f m, load %.1f N (Bekker static sinkage %.1f mm)\n",
-                soil_name.c_str(), r, b, load, 1e3 * bekkerStaticSinkage(soil, r, b, load));
-    std::printf("  slip  sinkage mm  drawbar pull N  torque N m\n");
+      std::fprintf(out,
+                   "soil,load_n,slip,sinkage_m,sinkage_fraction,drawbar_pull_n,torque_nm,gross_traction_n,"
+                   "resistance_n,answer\n");
     int missing = 0;
-    for (double s : slips) {
-      try {
-        const double z = wongReeceSinkage(soil, r, b, load, s, true, max_fraction);
-        const WongReeceForces f = wongReeceForces(soil, r, b, z, s);
-        std::printf("  %4.2f %11.2f %15.1f %11.2f\n", s, 1e3 * z, f.drawbar_pull_n, f.torque_nm);
-        if (out)
-          std::fprintf(out, "%g,%.9g,%.9g,%.9g,%.9g,%.9g,yes\n", s, z, f.drawbar_pull_n, f.torque_nm,
-                       f.gross_traction_n, f.resistance_n);
-      } catch (const Error& e) {
-        ++missing;
-        std::printf("  %4.2f  no answer: %s\n", s, e.what());
-        if (out) std::fprintf(out, "%g,nan,nan,nan,nan,nan,no\n", s);
+    for (std::size_t si = 0; si < presets.size(); ++si)
+      for (double load : loads) {
+        const WongReeceSoil& soil = presets[si];
+        std::printf("Wong-Reece, %s, wheel r %.3f m b %.3f m, load %.1f N (Bekker static sinkage %.1f mm)\n",
+                    soils[si].c_str(), r, b, load, 1e3 * bekkerStaticSinkage(soil, r, b, load));
+        std::printf("  slip  sinkage mm  drawbar pull N  torque N m\n");
+        for (double s : slips) {
+          try {
+            const double z = wongReeceSinkage(soil, r, b, load, s, true, max_fraction);
+            const WongReeceForces f = wongReeceForces(soil, r, b, z, s);
+            std::printf("  %4.2f %11.2f %15.1f %11.2f\n", s, 1e3 * z, f.drawbar_pull_n, f.torque_nm);
+            if (out)
+              std::fprintf(out, "%s,%g,%g,%.9g,%.6g,%.9g,%.9g,%.9g,%.9g,yes\n", soils[si].c_str(), load, s, z,
+                           z / r, f.drawbar_pull_n, f.torque_nm, f.gross_traction_n, f.resistance_n);
+          } catch (const Error& e) {
+            ++missing;
+            std::printf("  %4.2f  no answer: %s\n", s, e.what());
+            if (out) std::fprintf(out, "%s,%g,%g,nan,nan,nan,nan,nan,nan,no\n", soils[si].c_str(), load, s);
+          }
+        }
       }
-    }
     if (out) std::fclose(out);
     return missing ? 3 : 0;
   } catch (const std::exception& e) {

@@ -30,12 +30,12 @@ def read(rel):
 class BadInput(unittest.TestCase):
     count = 0
 
-    def run_node(self, urdf=None, params=None, timeout=60):
+    def run_node(self, urdf=None, params=None, timeout=60, base="config/hard_terrain.yaml"):
         BadInput.count += 1
         name = "bad_%d" % BadInput.count
         if urdf is not None:
             rospy.set_param("/%s/robot_description" % name, urdf)
-        scene = yaml.safe_load(read("config/hard_terrain.yaml"))
+        scene = yaml.safe_load(read(base))
         for path, value in (params or {}).items():
             d = scene
             keys = path.split("/")
@@ -76,6 +76,15 @@ class BadInput(unittest.TestCase):
         self.assertEqual(code, 1, out)
         self.assertIn("exceeds the stability limit", out)
         self.assertIn("largest allowed step", out)
+
+    def test_a_load_the_wong_reece_soil_cannot_carry_is_refused(self):
+        # Dry sand does not carry the seed's 1295 N on this wheel within half its radius (the regime map,
+        # scripts/wong_reece_regimes.sh): the node says so at set-up instead of publishing a sinkage.
+        code, out = self.run_node(read("urdf/single_wheel_rig.urdf"), {"terrain/wong_reece/soil": "dry_sand"},
+                                  base="config/wong_reece.yaml")
+        self.assertEqual(code, 1, out)
+        self.assertIn("terrain.wong_reece:", out)
+        self.assertIn("raise max_sinkage_fraction", out)
 
     def test_divergence_exits_2_and_saves_the_last_good_state(self):
         state = os.path.join(os.environ.get("ROS_HOME", "/tmp"), "diverged_state.bin")
