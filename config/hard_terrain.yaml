@@ -7,6 +7,8 @@ node:
   publish_rate_hz: 100.0
   cloud_rate_hz: 5.0
   cloud_stride: 1
+  cloud_behind_m: 0.0            # the cloud only this far behind / ahead of the wheel (0: no limit)
+  cloud_ahead_m: 0.0
   diagnostics_rate_hz: 1.0
   real_time_factor_cap: 0.0      # 0: as fast as possible
   lock_step: false               # true: one control period per received WheelCommand

@@ -26,6 +26,10 @@ void SceneConfig::validate() const {
   r.require(positive(node.cloud_rate_hz, 1e3), "node.cloud_rate_hz", node.cloud_rate_hz, "(0, 1e3]");
   r.require(node.cloud_stride >= 1 && node.cloud_stride <= 1000000, "node.cloud_stride", node.cloud_stride,
             "[1, 1e6]");
+  r.require(in(node.cloud_behind_m, 0.0, 1e4), "node.cloud_behind_m", node.cloud_behind_m,
+            "[0, 1e4] (0 = no limit)");
+  r.require(in(node.cloud_ahead_m, 0.0, 1e4), "node.cloud_ahead_m", node.cloud_ahead_m,
+            "[0, 1e4] (0 = no limit)");
   r.require(positive(node.diagnostics_rate_hz, 1e3), "node.diagnostics_rate_hz", node.diagnostics_rate_hz,
             "(0, 1e3]");
   r.require(in(node.real_time_factor_cap, 0.0, 1e6), "node.real_time_factor_cap", node.real_time_factor_cap,

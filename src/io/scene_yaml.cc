@@ -36,6 +36,8 @@ void visitScene(V& v, SceneConfig& s) {
     n.field("publish_rate_hz", s.node.publish_rate_hz);
     n.field("cloud_rate_hz", s.node.cloud_rate_hz);
     n.field("cloud_stride", s.node.cloud_stride);
+    n.field("cloud_behind_m", s.node.cloud_behind_m);
+    n.field("cloud_ahead_m", s.node.cloud_ahead_m);
     n.field("diagnostics_rate_hz", s.node.diagnostics_rate_hz);
     n.field("real_time_factor_cap", s.node.real_time_factor_cap);
     n.field("lock_step", s.node.lock_step);

@@ -199,8 +199,12 @@ void SimNode::publishCloud() {
   if (cloud_pub_.getNumSubscribers() == 0) return;
   std::vector<core::TerrainPoint> points;
   sim_->terrain().samplePoints(points);
-  const int stride = sim_->scene().node.cloud_stride;
-  const Eigen::Vector3f lo = Eigen::Vector3f::Constant(-INFINITY), hi = Eigen::Vector3f::Constant(INFINITY);
+  const core::NodeConfig& nc = sim_->scene().node;
+  const int stride = nc.cloud_stride;
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(-INFINITY), hi = Eigen::Vector3f::Constant(INFINITY);
+  const double x = sim_->state().x_m;
+  if (nc.cloud_behind_m > 0.0) lo.x() = float(x - nc.cloud_behind_m);
+  if (nc.cloud_ahead_m > 0.0) hi.x() = float(x + nc.cloud_ahead_m);
   sensor_msgs::PointCloud2 cloud = ros_conv::toPointCloud(points, "world", stride, lo, hi);
   cloud.header.stamp = ros_conv::toRosTime(sim_->state().time_s);
   cloud_pub_.publish(cloud);

@@ -14,6 +14,7 @@ from fedem_terramechanics.msg import WheelState
 from fedem_terramechanics.srv import SaveState
 from geometry_msgs.msg import WrenchStamped
 from rosgraph_msgs.msg import Clock
+from sensor_msgs import point_cloud2
 from sensor_msgs.msg import JointState, PointCloud2
 from std_msgs.msg import Float64
 from std_srvs.srv import Empty
@@ -105,6 +106,14 @@ class HardTerrain(unittest.TestCase):
         wait_for(lambda: clouds, 30, "a terrain cloud")
         self.assertEqual([f.name for f in clouds[0].fields], ["x", "y", "z", "radius", "vx", "vy", "vz", "id"])
         self.assertGreater(clouds[0].width, 0)
+        # ... and holds only the terrain from 2 m behind to 3 m ahead of the wheel (node/cloud_behind_m,
+        # cloud_ahead_m in the launch file) of a 200 m strip.
+        xs = [p[0] for p in point_cloud2.read_points(clouds[-1], field_names=("x",))]
+        wheel_x = self.latest().wheel_position.x
+        self.assertGreater(len(xs), 0)
+        self.assertGreaterEqual(min(xs), wheel_x - 2.0 - 0.5)
+        self.assertLessEqual(max(xs), wheel_x + 3.0 + 0.5)
+        self.assertGreater(max(xs) - min(xs), 3.0)
 
         # Services: pause holds simulated time, unpause resumes, save_state writes, reset restarts.
         rospy.wait_for_service("fedem_sim/pause", 10)

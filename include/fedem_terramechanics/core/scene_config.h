@@ -23,11 +23,14 @@ RigMode rigModeFromName(const std::string& name);  ///< "slip" / "free"; throws 
 const char* rigModeName(RigMode mode);
 
 struct NodeConfig {
-  std::string wheel_link = "wheel";          ///< URDF link of the wheel
-  std::string wheel_joint = "wheel_joint";   ///< URDF joint driving it (continuous or revolute)
-  double publish_rate_hz = 100.0;            ///< state, wrench, sinkage, joint states, tf [Hz, sim time]
-  double cloud_rate_hz = 5.0;                ///< terrain PointCloud2, built only when subscribed [Hz]
-  int cloud_stride = 1;                      ///< keep every n-th terrain point in the cloud
+  std::string wheel_link = "wheel";         ///< URDF link of the wheel
+  std::string wheel_joint = "wheel_joint";  ///< URDF joint driving it (continuous or revolute)
+  double publish_rate_hz = 100.0;           ///< state, wrench, sinkage, joint states, tf [Hz, sim time]
+  double cloud_rate_hz = 5.0;               ///< terrain PointCloud2, built only when subscribed [Hz]
+  int cloud_stride = 1;                     ///< keep every n-th terrain point in the cloud
+  /// The cloud holds only the terrain within this distance behind / ahead of the wheel centre along x
+  /// (the particles that matter; 0: no limit) [m].
+  double cloud_behind_m = 0.0, cloud_ahead_m = 0.0;
   double diagnostics_rate_hz = 1.0;          ///< /diagnostics [Hz, wall time]
   double real_time_factor_cap = 0.0;         ///< 0: as fast as possible; else sim/wall speed limit
   bool lock_step = false;                    ///< advance one control period per received WheelCommand
