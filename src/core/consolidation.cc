@@ -36,7 +36,15 @@ ConsolidationResult consolidate(DemSystem& dem, const ConsolidationConfig& c,
     ConsolidationResult first = consolidate(dem, stage, progress);
     dem.setParticleContact(own);
     dem.resetEnergyBudget();
-    ConsolidationResult second = consolidate(dem, stage, progress);
+    // The second stage reports on the same clock as the first (its own restarts at zero).
+    std::function<void(const EnergySample&)> later;
+    if (progress)
+      later = [&](const EnergySample& e) {
+        EnergySample shifted = e;
+        shifted.time_s += first.time_s;
+        progress(shifted);
+      };
+    ConsolidationResult second = consolidate(dem, stage, later);
     const double t_first = first.time_s;
     for (auto s : second.history) {
       s.time_s += t_first;

@@ -77,7 +77,12 @@ TEST(Consolidation, PackingWithoutFrictionFirstGivesADenserBedWithTheSandsOwnFri
   ConsolidationConfig cc;
   consolidate(*plain, cc);
   cc.packing_friction = 0.0;
-  const ConsolidationResult r = consolidate(*packed, cc);
+  std::vector<double> reported;  // the progress clock runs on through both stages
+  const ConsolidationResult r =
+      consolidate(*packed, cc, [&](const EnergySample& e) { reported.push_back(e.time_s); });
+  ASSERT_FALSE(reported.empty());
+  for (std::size_t k = 1; k < reported.size(); ++k) EXPECT_GT(reported[k], reported[k - 1]) << k;
+  EXPECT_NEAR(reported.back(), r.time_s, 1e-9);
   EXPECT_NE(r.reason.find("packed with friction 0"), std::string::npos) << r.reason;
   EXPECT_GT(phi(*packed), phi(*plain) + 0.01) << phi(*packed) << " vs " << phi(*plain);
   EXPECT_EQ(packed->config().particle_contact.friction, 0.5);  // the sand's own friction is back
