@@ -30,7 +30,7 @@ find_library(URDFDOM_MODEL_LIB urdfdom_model REQUIRED)
 find_library(CONSOLE_BRIDGE_LIB console_bridge REQUIRED)
 
 add_message_files(FILES WheelCommand.msg WheelState.msg)
-add_service_files(FILES SaveState.srv)
+add_service_files(FILES SaveState.srv MakeBed.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
@@ -72,7 +72,8 @@ add_library(fedem_io
   src/io/urdf_wheel.cc
   src/io/particle_text.cc
   src/io/vtk_writer.cc
-  src/io/vtk_series.cc)
+  src/io/vtk_series.cc
+  src/io/bed_maker.cc)
 target_include_directories(fedem_io PUBLIC include)
 target_link_libraries(fedem_io PUBLIC fedem_core yaml-cpp ${URDFDOM_MODEL_LIB} ${CONSOLE_BRIDGE_LIB})
 
@@ -80,13 +81,16 @@ target_link_libraries(fedem_io PUBLIC fedem_core yaml-cpp ${URDFDOM_MODEL_LIB} $
 add_library(fedem_ros
   src/ros/conversions.cc
   src/ros/xmlrpc_yaml.cc
-  src/ros/sim_node.cc)
+  src/ros/sim_node.cc
+  src/ros/bed_maker_node.cc)
 target_include_directories(fedem_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(fedem_ros PUBLIC fedem_io ${catkin_LIBRARIES})
 add_dependencies(fedem_ros ${PROJECT_NAME}_generate_messages_cpp)
 
 add_executable(sim_node src/nodes/sim_node_main.cc)
 target_link_libraries(sim_node fedem_ros)
+add_executable(bed_maker src/nodes/bed_maker_main.cc)
+target_link_libraries(bed_maker fedem_ros)
 
 add_executable(dem_benchmark tools/dem_benchmark.cc)
 target_link_libraries(dem_benchmark fedem_io)
@@ -101,7 +105,7 @@ target_link_libraries(stability_map fedem_core)
 add_executable(wong_reece_table tools/wong_reece_table.cc)
 target_link_libraries(wong_reece_table fedem_core)
 
-install(TARGETS fedem_core fedem_io fedem_ros sim_node dem_benchmark bed_study make_bed wong_reece_table angle_of_repose stability_map
+install(TARGETS fedem_core fedem_io fedem_ros sim_node bed_maker dem_benchmark bed_study make_bed wong_reece_table angle_of_repose stability_map
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -160,6 +164,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/lock_step.test DEPENDENCIES sim_node)
   add_rostest(test/ros/bad_input.test DEPENDENCIES sim_node)
   add_rostest(test/ros/record_bag.test DEPENDENCIES sim_node)
+  add_rostest(test/ros/bed_maker.test DEPENDENCIES bed_maker)
   # The sand-pass rostest's bed: made (or found up to date) by make_bed when the tests are built.
   set(PASS_BED ${CMAKE_CURRENT_BINARY_DIR}/test_beds/pass_bin.fedembed)
   add_custom_target(test_pass_bed

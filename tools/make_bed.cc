@@ -16,32 +16,30 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <memory>
 #include <string>
 
-#include "fedem_terramechanics/core/bed_file.h"
-#include "fedem_terramechanics/core/bed_generation.h"
-#include "fedem_terramechanics/core/consolidation.h"
+#include "fedem_terramechanics/io/bed_maker.h"
 #include "fedem_terramechanics/io/particle_text.h"
 #include "fedem_terramechanics/io/scene_yaml.h"
-#include "fedem_terramechanics/io/urdf_wheel.h"
 #include "fedem_terramechanics/io/vtk_series.h"
 
 using namespace fedem_terramechanics;
 
 int main(int argc, char** argv) {
-  core::BedGenerationConfig gen;
-  core::DemConfig dem;
+  io::BedJob job;  // the settings without --config
+  core::BedGenerationConfig& gen = job.generation;
+  core::DemConfig& dem = job.dem;
   dem.particle_material = core::Material{1e8, 0.3, 2400};
   dem.particle_contact.friction = 0.5;
   dem.particle_contact.restitution = 0.3;
   dem.time_step_s = 1.5e-5;
-  core::ConsolidationConfig cons;
-  std::string method = "hierarchical", out, csv, vtk, xyzr, cache, config;
+  core::ConsolidationConfig& cons = job.consolidation;
+  std::string& method = job.method;
+  std::string out, csv, vtk, xyzr, cache, config;
   bool force = false;
-  core::Material bin_material{7.5e10, 0.3, 2400.0};
-  core::ContactPairParams bin_contact;
-  bin_contact.friction = 0.3;
-  bin_contact.restitution = 0.3;
+  job.bin_contact.friction = 0.3;
+  job.bin_contact.restitution = 0.3;
   for (int i = 1; i < argc; ++i) {
     const std::string k = argv[i];
     auto val = [&]() -> std::string {
@@ -101,20 +99,10 @@ int main(int argc, char** argv) {
   }
   if (!config.empty()) {
     try {
-      const core::SceneConfig scene = io::loadSceneFile(config);
-      if (scene.terrain.model != "dem") {
-        std::fprintf(stderr, "make_bed: %s: terrain.model is '%s'; a bed belongs to a 'dem' terrain\n",
-                     config.c_str(), scene.terrain.model.c_str());
-        return 1;
-      }
-      const core::DemTerrainConfig& t = scene.terrain.dem;
-      gen = t.generationInBin();
-      dem = t.dem;
-      cons = t.consolidation;
-      method = t.generation_method;
-      bin_material = t.bin_material;
-      bin_contact = t.bin_contact;
-      if (out.empty()) out = io::resolveMeshPath(t.bed_file, &io::packagePathFromEnvironment);
+      const std::string saved_out = out;
+      job = io::bedJobFromScene(io::loadSceneFile(config), config);
+      if (!saved_out.empty()) job.out = saved_out;
+      out = job.out;
     } catch (const core::Error& e) {
       std::fprintf(stderr, "make_bed: %s\n", e.what());
       return 1;
@@ -127,27 +115,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "make_bed: --config, --out or --cache is required\n");
     return 1;
   }
-  core::BedDescription extra = {{"generation.method", method},
-                                {"generation.count", std::to_string(gen.target_count)},
-                                {"generation.seed", std::to_string(gen.seed)},
-                                {"generation.radius_min_m", std::to_string(gen.radius_min_m)},
-                                {"generation.radius_max_m", std::to_string(gen.radius_max_m)},
-                                {"consolidation.max_time_s", std::to_string(cons.max_time_s)}};
-  if (cons.packing_friction >= 0.0)  // (only then, so that the beds made before it keep their hash)
-    extra.push_back({"consolidation.packing_friction", std::to_string(cons.packing_friction)});
-  const core::BedDescription description = core::describeBed(dem, gen.box_lo, gen.box_hi, extra);
-  if (!out.empty() && !force && cache.empty()) {
-    std::ifstream probe(out);
-    if (probe.good()) {
-      try {
-        if (core::readBedDescription(out) == description) {
-          std::printf("make_bed: %s is up to date (hash %s); --force makes it again\n", out.c_str(),
-                      core::bedHash(description).c_str());
-          return 0;
-        }
-      } catch (const core::Error&) {
-      }
-    }
+  const core::BedDescription description = job.description();
+  if (!out.empty() && !force && cache.empty() && io::bedUpToDate(out, description)) {
+    std::printf("make_bed: %s is up to date (hash %s); --force makes it again\n", out.c_str(),
+                core::bedHash(description).c_str());
+    return 0;
   }
   if (!cache.empty()) {
     mkdir(cache.c_str(), 0755);
@@ -164,21 +136,10 @@ int main(int argc, char** argv) {
     }
     if (out.empty()) out = cached;
   }
+  job.out = out;
   try {
-    const core::GeneratedBed bed = core::generateBed(method, gen);
-    std::printf("make_bed: %s generated %zu spheres in %.2f s, packing fraction %.3f\n", method.c_str(),
-                bed.spheres.size(), bed.seconds, bed.packing_fraction);
-    core::DemSystem sys(dem);
-    sys.addSurface(
-        std::make_shared<core::MeshSurface>("bin", core::makeOpenBoxMesh(gen.box_lo, gen.box_hi, 8), 0),
-        bin_material, bin_contact);
-    for (const auto& s : bed.spheres)
-      sys.particles().add(s.position_m, s.radius_m, dem.particle_material.density_kg_m3);
     std::unique_ptr<io::VtkSeries> series;
-    if (!vtk.empty()) {
-      series = std::make_unique<io::VtkSeries>(vtk, 1);
-      series->write(sys);
-    }
+    if (!vtk.empty()) series = std::make_unique<io::VtkSeries>(vtk, 1);
     // Progress: one refreshed line on a terminal, a line per 0.05 s of simulated time otherwise.
     const bool tty = isatty(fileno(stderr));
     double next_line = 0.0;
@@ -188,25 +149,32 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "%smake_bed: consolidating t = %.3f s  kinetic %.3e J  potential %.6e J%s",
                    tty ? "\r" : "", s.time_s, s.kinetic_j, s.potential_j, tty ? "   " : "\n");
     };
-    const core::ConsolidationResult r = core::consolidate(sys, cons, progress);
-    if (tty) std::fprintf(stderr, "\n");
-    std::printf("make_bed: %s\n", r.reason.c_str());
-    if (series) series->write(sys);  // frame 1: vertical displacement over the consolidation (Fig. 8)
+    auto before = [&](const core::DemSystem& sys) {
+      std::printf("make_bed: %s generated %zu spheres, consolidating ...\n", method.c_str(),
+                  sys.particles().size());
+      std::fflush(stdout);
+      if (series) series->write(sys);  // frame 0
+    };
+    auto after = [&](const core::DemSystem& sys) {
+      if (tty) std::fprintf(stderr, "\n");
+      if (series) series->write(sys);  // frame 1: vertical displacement over the consolidation (Fig. 8)
+      if (!xyzr.empty()) {
+        std::vector<io::SphereRecord> rec;
+        for (std::size_t i = 0; i < sys.particles().size(); ++i)
+          rec.push_back({sys.particles().position[i], sys.particles().radius[i]});
+        io::writeParticleText(xyzr, rec);
+      }
+    };
+    const io::MadeBed made = io::makeBed(job, progress, before, after);
+    const core::ConsolidationResult& r = made.consolidation;
+    std::printf("make_bed: generated in %.2f s, packing fraction %.3f; %s\n", made.generation_s,
+                made.generated_packing_fraction, r.reason.c_str());
     if (!csv.empty()) {
       std::ofstream f(csv);
       f << "time_s,kinetic_j,potential_j\n";
       for (const auto& s : r.history) f << s.time_s << ',' << s.kinetic_j << ',' << s.potential_j << '\n';
     }
-    if (!xyzr.empty()) {
-      std::vector<io::SphereRecord> rec;
-      for (std::size_t i = 0; i < sys.particles().size(); ++i)
-        rec.push_back({sys.particles().position[i], sys.particles().radius[i]});
-      io::writeParticleText(xyzr, rec);
-    }
-    for (std::size_t k = out.find('/', 1); k != std::string::npos; k = out.find('/', k + 1))
-      mkdir(out.substr(0, k).c_str(), 0755);  // the bed's folders, like mkdir -p
-    core::saveBed(out, sys, description);
-    std::printf("make_bed: wrote %s (hash %s)%s\n", out.c_str(), core::bedHash(description).c_str(),
+    std::printf("make_bed: wrote %s (hash %s)%s\n", made.path.c_str(), made.hash.c_str(),
                 r.steady ? "" : " - NOT steady, see above");
     return 0;
   } catch (const core::SimulationError& e) {
