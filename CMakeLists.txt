@@ -136,6 +136,7 @@ if(CATKIN_ENABLE_TESTING)
     test/io/test_urdf_wheel.cc
     test/io/test_stl.cc
     test/io/test_particle_io.cc
+    test/io/test_bed_maker.cc
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   target_compile_definitions(test_io PRIVATE FEDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(test_io fedem_io gtest_main)

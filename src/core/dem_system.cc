@@ -402,9 +402,9 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
             p.force[i] += f.force_on_j;
             p.torque[i] += rj.cross(f.force_on_j);
             if (surf.law.rolling_friction > 0.0)
-              p.torque[i] += rollingResistanceTorque(surf.law.rolling_friction, p.radius[i], f.normal_force_n,
-                                                     p.angular_velocity[i],
-                                                     p.inertia[i] * p.angular_velocity[i].norm() / dt);
+              p.torque[i] += rollingResistanceTorque(
+                  surf.law.rolling_friction, p.radius[i], f.normal_force_n, p.angular_velocity[i],
+                  kRollingStopShare * p.inertia[i] * p.angular_velocity[i].norm() / dt);
             SurfaceTally& t = tally[std::size_t(s) * n_surf + si];
             t.force -= f.force_on_j;
             t.torque -= (h.point - surf.reference_point).cross(f.force_on_j);

@@ -65,11 +65,12 @@ void evaluate(const ContactLaw& law, const Particles& p, double dt, PairBatch& b
     reff[c] = r_eff;
     ofrac[c] = overlap / std::min(ri, rj);
     if (kRolling) {
-      // M_r = -min(mu_r R* F_n, |w_rel| / (dt (1/I_i + 1/I_j))) w_rel / |w_rel| on i, w_rel = w_i - w_j.
+      // M_r = -min(mu_r R* F_n, share |w_rel| / (dt (1/I_i + 1/I_j))) w_rel / |w_rel| on i, w_rel = w_i -
+      // w_j.
       const double ex = w[3 * i] - w[3 * j], ey = w[3 * i + 1] - w[3 * j + 1],
                    ez = w[3 * i + 2] - w[3 * j + 2];
       const double spin = std::sqrt(ex * ex + ey * ey + ez * ez);
-      const double stop = spin / (dt * (1.0 / inertia[i] + 1.0 / inertia[j]));
+      const double stop = kRollingStopShare * spin / (dt * (1.0 / inertia[i] + 1.0 / inertia[j]));
       const double m = std::min(law.rolling_friction * r_eff * f_n, stop);
       const double scale = spin < 1e-12 ? 0.0 : -m / std::max(spin, 1e-12);
       mx[c] = scale * ex;

@@ -65,11 +65,25 @@ MadeBed makeBed(const BedJob& job, const std::function<void(const core::EnergySa
   made.spheres = bed.spheres.size();
   made.generated_packing_fraction = bed.packing_fraction;
   made.generation_s = bed.seconds;
-  made.consolidation = core::consolidate(sys, job.consolidation, progress);
-  if (after) after(sys);
   const std::string& out = job.out;
   for (std::size_t k = out.find('/', 1); k != std::string::npos; k = out.find('/', k + 1))
     mkdir(out.substr(0, k).c_str(), 0755);  // the bed's folders, like mkdir -p
+  try {
+    made.consolidation = core::consolidate(sys, job.consolidation, progress);
+  } catch (const core::SimulationError& e) {
+    // Nothing lost: the last good state (the engine restored it) is kept beside the bed, under a name
+    // no scene loads by itself.
+    const std::string kept = out + ".diverged";
+    std::string where;
+    try {
+      core::saveBed(kept, sys, description);
+      where = "; the last good state is in " + kept;
+    } catch (const core::Error& w) {
+      where = std::string("; the last good state could not be kept: ") + w.what();
+    }
+    throw core::SimulationError(e.what() + where);
+  }
+  if (after) after(sys);
   core::saveBed(out, sys, description);
   made.path = out;
   made.hash = core::bedHash(description);

@@ -2,6 +2,7 @@
 // resistance, and the same rebound from one big triangle, a tessellated plane and Hertz theory.
 #include <gtest/gtest.h>
 
+#include "fedem_terramechanics/core/bed_generation.h"
 #include "fedem_terramechanics/core/dem_system.h"
 
 using namespace fedem_terramechanics::core;
@@ -181,4 +182,44 @@ TEST(DemPhysics, RollingResistanceDoesNotChatterAtRest) {
   }
   // With the constant torque alone the spin would flip by mu_r R F_n dt / I = 4e-3 rad/s every step.
   EXPECT_LT(worst, 1e-6);
+}
+
+TEST(DemPhysics, AFrictionalBedWithRollingResistanceDoesNotCreepUpward) {
+  // A bed packed without friction, then given sliding friction 0.8 and rolling friction 0.5 (the
+  // package's calibrated sand): it may only settle further. When every contact's rolling torque could
+  // take the whole torque that stops the relative spin in one step, the caps of a sphere's several
+  // contacts together reversed its spin each step, and the bed crept upward, gaining potential energy.
+  BedGenerationConfig gen;
+  gen.box_hi = Eigen::Vector3d(0.2, 0.12, 0.12);
+  const GeneratedBed bed = generateBed("hierarchical", gen);
+  DemConfig c;
+  c.particle_material = Material{1e8, 0.3, 2400};
+  c.particle_contact.friction = 0.0;
+  c.particle_contact.restitution = 0.3;
+  c.time_step_s = 2e-5;
+  c.impact_speed_m_s = 0.8;
+  c.domain_lo = gen.box_lo - Eigen::Vector3d::Constant(0.05);
+  c.domain_hi = gen.box_hi + Eigen::Vector3d::Constant(0.05);
+  DemSystem dem(c);
+  ContactPairParams wall;
+  wall.friction = 0.3;
+  wall.restitution = 0.3;
+  dem.addSurface(std::make_shared<MeshSurface>("bin", makeOpenBoxMesh(gen.box_lo, gen.box_hi, 8), 0),
+                 Material{7.5e10, 0.3, 2400}, wall);
+  for (const auto& s : bed.spheres) dem.particles().add(s.position_m, s.radius_m, 2400);
+  ASSERT_GT(dem.particles().size(), 1000u);
+  for (int k = 0; k < 15000; ++k) dem.step();  // 0.3 s without friction
+  ContactPairParams own = c.particle_contact;
+  own.friction = 0.8;
+  own.rolling_friction = 0.5;
+  dem.setParticleContact(own);
+  dem.resetEnergyBudget();
+  for (int k = 0; k < 2500; ++k) dem.step();  // the switch's transient
+  const double pe0 = dem.potentialEnergy();
+  double weight = 0.0;
+  for (double m : dem.particles().mass) weight += 9.81 * m;
+  for (int k = 0; k < 20000; ++k) dem.step();  // 0.4 s at rest (a guard would throw)
+  // Rising by a micrometre on average would be weight * 1e-6 J.
+  EXPECT_LT(dem.potentialEnergy() - pe0, 0.1 * weight * 1e-6)
+      << "the bed's mass centre rose " << (dem.potentialEnergy() - pe0) / weight * 1e6 << " um";
 }

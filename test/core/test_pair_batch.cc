@@ -31,7 +31,7 @@ Expected reference(const ContactLaw& law, const Particles& p, int i, int j, Eige
   Expected e{f.force_on_j, -ri.cross(f.force_on_j), rj.cross(f.force_on_j), shear, f.sliding};
   if (law.rolling_friction > 0.0) {
     const Eigen::Vector3d w_rel = p.angular_velocity[i] - p.angular_velocity[j];
-    const double stop = w_rel.norm() / (dt * (1.0 / p.inertia[i] + 1.0 / p.inertia[j]));
+    const double stop = kRollingStopShare * w_rel.norm() / (dt * (1.0 / p.inertia[i] + 1.0 / p.inertia[j]));
     const Eigen::Vector3d m =
         rollingResistanceTorque(law.rolling_friction, r_eff, f.normal_force_n, w_rel, stop);
     e.torque_i += m;

@@ -134,11 +134,19 @@ inline ContactForce evaluateHertzMindlin(const ContactLaw& law, double r_eff_m, 
   return out;
 }
 
+/// The share of the spin-stopping torque one contact's rolling resistance may take. A sphere has many
+/// contacts and each one capped at the whole stopping torque together reverse its spin: with sliding
+/// and rolling friction (0.8 / 0.5) a resting bed then crept upward, its potential energy rising
+/// (3e-4 J in 0.5 s for 1557 spheres) until the energy guard stopped a 93k-sphere consolidation. With
+/// the share at most 1 / (number of contacts) the caps cannot overshoot; twelve covers the
+/// coordination of a dense bed of 5-7 mm spheres (test_dem_physics checks that such a bed sinks).
+constexpr double kRollingStopShare = 1.0 / 12.0;
+
 /// Constant directional torque rolling resistance: M_r = -mu_r R* F_n w_rel/|w_rel| on i,
 /// w_rel = w_i - w_j [rad/s]. Returns the torque on i [N m] (j receives its negative).
-/// `max_torque_nm` caps the magnitude: the DEM passes the torque that would just stop the relative
-/// spin within one step, so that near rest the torque brings w_rel to zero instead of reversing it
-/// every step (the constant torque otherwise chatters and a resting bed creeps).
+/// `max_torque_nm` caps the magnitude: the DEM passes kRollingStopShare of the torque that would just
+/// stop the relative spin within one step, so that near rest the torque brings w_rel to zero instead of
+/// reversing it every step (the constant torque otherwise chatters and a resting bed creeps).
 inline Eigen::Vector3d rollingResistanceTorque(double mu_r, double r_eff_m, double normal_force_n,
                                                const Eigen::Vector3d& omega_rel,
                                                double max_torque_nm = INFINITY) {

@@ -44,7 +44,8 @@ struct MadeBed {
 
 /// Generates, consolidates (progress as in core::consolidate) and writes job.out atomically, creating
 /// its folders. `before`/`after` (optional) see the system before and after consolidation (VTK frames).
-/// Throws ConfigError for bad settings, SimulationError when consolidation diverges (nothing written).
+/// Throws ConfigError for bad settings; SimulationError when consolidation diverges, the bed file not
+/// written but the last good state kept in `job.out + ".diverged"` (a bed file; the message says so).
 MadeBed makeBed(const BedJob& job, const std::function<void(const core::EnergySample&)>& progress = {},
                 const std::function<void(const core::DemSystem&)>& before = {},
                 const std::function<void(const core::DemSystem&)>& after = {});
