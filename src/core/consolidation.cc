@@ -19,46 +19,16 @@ void ConsolidationConfig::validate(const std::string& path, ValidationReport& r)
             path + ".packing_friction", packing_friction, "< 0 (off) or [0, 10]");
 }
 
-ConsolidationResult consolidate(DemSystem& dem, const ConsolidationConfig& c,
-                                const std::function<void(const EnergySample&)>& progress) {
-  ValidationReport report;
-  c.validate("consolidation", report);
-  report.throwIfAny();
-  if (c.packing_friction >= 0.0) {
-    // Dense packing: the spheres first slip into place with little friction, then settle with their own.
-    const ContactPairParams own = dem.config().particle_contact;
-    ContactPairParams packing = own;
-    packing.friction = c.packing_friction;
-    packing.rolling_friction = 0.0;
-    ConsolidationConfig stage = c;
-    stage.packing_friction = -1.0;
-    dem.setParticleContact(packing);
-    ConsolidationResult first = consolidate(dem, stage, progress);
-    dem.setParticleContact(own);
-    dem.resetEnergyBudget();
-    // The second stage reports on the same clock as the first (its own restarts at zero).
-    std::function<void(const EnergySample&)> later;
-    if (progress)
-      later = [&](const EnergySample& e) {
-        EnergySample shifted = e;
-        shifted.time_s += first.time_s;
-        progress(shifted);
-      };
-    ConsolidationResult second = consolidate(dem, stage, later);
-    const double t_first = first.time_s;
-    for (auto s : second.history) {
-      s.time_s += t_first;
-      first.history.push_back(s);
-    }
-    second.history = std::move(first.history);
-    second.reason = "packed with friction " + std::to_string(c.packing_friction) + " (" + first.reason +
-                    "), then with the sand's own: " + second.reason;
-    second.time_s += t_first;
-    return second;
-  }
+namespace {
+// One stage: steps until steady or max_time_s. Steady is judged against the potential energy released
+// since `reference_pe` (NaN: this stage's start): a second stage that only finishes what a first one
+// did releases little of its own, and would otherwise never count as steady.
+ConsolidationResult settle(DemSystem& dem, const ConsolidationConfig& c,
+                           const std::function<void(const EnergySample&)>& progress, double reference_pe) {
   ConsolidationResult out;
   const double t0 = dem.time();
   const double pe0 = dem.potentialEnergy();
+  const double pe_ref = std::isnan(reference_pe) ? pe0 : reference_pe;
   out.history.push_back({0.0, dem.particles().kineticEnergy(), pe0});
   const int window = std::max(1, int(std::lround(c.flat_window_s / c.check_interval_s)));
   double next = c.check_interval_s;
@@ -67,7 +37,7 @@ ConsolidationResult consolidate(DemSystem& dem, const ConsolidationConfig& c,
     const EnergySample s{dem.time() - t0, dem.particles().kineticEnergy(), dem.potentialEnergy()};
     out.history.push_back(s);
     if (progress) progress(s);
-    const double released = pe0 - s.potential_j;
+    const double released = pe_ref - s.potential_j;
     const int n = int(out.history.size());
     if (s.time_s >= c.min_time_s && released > 0.0 && n > window) {
       const double flat = std::abs(out.history[n - 1 - window].potential_j - s.potential_j);
@@ -92,6 +62,48 @@ ConsolidationResult consolidate(DemSystem& dem, const ConsolidationConfig& c,
   }
   out.time_s = dem.time() - t0;
   return out;
+}
+}  // namespace
+
+ConsolidationResult consolidate(DemSystem& dem, const ConsolidationConfig& c,
+                                const std::function<void(const EnergySample&)>& progress) {
+  ValidationReport report;
+  c.validate("consolidation", report);
+  report.throwIfAny();
+  if (c.packing_friction >= 0.0) {
+    // Dense packing: the spheres first slip into place with little friction, then settle with their own.
+    const ContactPairParams own = dem.config().particle_contact;
+    ContactPairParams packing = own;
+    packing.friction = c.packing_friction;
+    packing.rolling_friction = 0.0;
+    ConsolidationConfig stage = c;
+    stage.packing_friction = -1.0;
+    dem.setParticleContact(packing);
+    const double pe_start = dem.potentialEnergy();
+    ConsolidationResult first = settle(dem, stage, progress, NAN);
+    dem.setParticleContact(own);
+    dem.resetEnergyBudget();
+    // The second stage reports on the same clock as the first (its own restarts at zero).
+    std::function<void(const EnergySample&)> later;
+    if (progress)
+      later = [&](const EnergySample& e) {
+        EnergySample shifted = e;
+        shifted.time_s += first.time_s;
+        progress(shifted);
+      };
+    ConsolidationResult second = settle(dem, stage, later, pe_start);
+    const double t_first = first.time_s;
+    for (auto s : second.history) {
+      s.time_s += t_first;
+      first.history.push_back(s);
+    }
+    second.history = std::move(first.history);
+    second.reason = "packed with friction " + std::to_string(c.packing_friction) + " (" + first.reason +
+                    "), then with the sand's own: " + second.reason;
+    second.time_s += t_first;
+    return second;
+  }
+  return settle(dem, c, progress, NAN);
 }
 
 }  // namespace core

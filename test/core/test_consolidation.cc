@@ -84,6 +84,8 @@ TEST(Consolidation, PackingWithoutFrictionFirstGivesADenserBedWithTheSandsOwnFri
   for (std::size_t k = 1; k < reported.size(); ++k) EXPECT_GT(reported[k], reported[k - 1]) << k;
   EXPECT_NEAR(reported.back(), r.time_s, 1e-9);
   EXPECT_NE(r.reason.find("packed with friction 0"), std::string::npos) << r.reason;
+  // The second stage, which releases little of its own, is steady against what the whole released.
+  EXPECT_TRUE(r.steady) << r.reason;
   EXPECT_GT(phi(*packed), phi(*plain) + 0.01) << phi(*packed) << " vs " << phi(*plain);
   EXPECT_EQ(packed->config().particle_contact.friction, 0.5);  // the sand's own friction is back
   double weight = 0;
