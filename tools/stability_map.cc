@@ -21,28 +21,14 @@
 
 #include "fedem_terramechanics/core/dem_system.h"
 #include "fedem_terramechanics/core/error.h"
+#include "tool_args.h"
 
 using namespace fedem_terramechanics::core;
 
 namespace {
 std::vector<double> parseList(const std::string& option, const std::string& text) {
-  std::vector<double> out;
-  std::stringstream s(text);
-  std::string item;
-  while (std::getline(s, item, ',')) {
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != item.size() || !std::isfinite(v) || v <= 0.0)
-      throw Error(option + ": '" + item + "' is not a positive number");
-    out.push_back(v);
-  }
-  if (out.empty()) throw Error(option + " needs at least one value");
-  return out;
+  return fedem_terramechanics::tools::parseNumberList(option, text, "a positive number",
+                                                      fedem_terramechanics::tools::positiveNumber);
 }
 
 // Which guard tripped, from its message.

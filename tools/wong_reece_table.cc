@@ -12,40 +12,21 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "fedem_terramechanics/core/wong_reece.h"
+#include "tool_args.h"
 
 using namespace fedem_terramechanics::core;
 
 namespace {
-std::vector<std::string> split(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream s(text);
-  std::string item;
-  while (std::getline(s, item, ',')) out.push_back(item);
-  return out;
-}
-
+using fedem_terramechanics::tools::anyNumber;
 double number(const std::string& option, const std::string& text) {
-  std::size_t used = 0;
-  double v = NAN;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !std::isfinite(v)) throw Error(option + ": '" + text + "' is not a number");
-  return v;
+  return fedem_terramechanics::tools::parseNumber(option, text, "a number", anyNumber);
 }
-
 std::vector<double> numbers(const std::string& option, const std::string& text) {
-  std::vector<double> out;
-  for (const auto& item : split(text)) out.push_back(number(option, item));
-  if (out.empty()) throw Error(option + " needs at least one value");
-  return out;
+  return fedem_terramechanics::tools::parseNumberList(option, text, "a number", anyNumber);
 }
 }  // namespace
 
@@ -60,7 +41,7 @@ int main(int argc, char** argv) {
       if (i + 1 >= argc) throw Error(k + " needs a value");
       const std::string v = argv[++i];
       if (k == "--soil")
-        soils = split(v);
+        soils = fedem_terramechanics::tools::splitList(v);
       else if (k == "--radius")
         r = number(k, v);
       else if (k == "--width")

@@ -23,10 +23,11 @@ bool BedMakerNode::onMakeBed(MakeBed::Request& req, MakeBed::Response& res) {
     io::BedJob job = io::bedJobFromScene(io::loadSceneFile(config), config);
     if (!req.out.empty()) job.out = req.out;
     res.bed_file = job.out;
-    if (!req.force && io::bedUpToDate(job.out, job.description())) {
+    const core::BedDescription description = job.description();
+    if (!req.force && io::bedUpToDate(job.out, description)) {
       res.success = true;
       res.steady = true;
-      res.message = job.out + " is up to date (hash " + core::bedHash(job.description()) + ")";
+      res.message = job.out + " is up to date (hash " + core::bedHash(description) + ")";
     } else {
       ROS_INFO("make_bed: %s -> %s ...", config.c_str(), job.out.c_str());
       double next = 0.0;
