@@ -128,7 +128,8 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_consolidation.cc
     test/core/test_dem_terrain.cc
     test/core/test_wong_reece.cc
-    test/core/test_pair_batch.cc)
+    test/core/test_pair_batch.cc
+    test/core/test_rolling_resistance.cc)
   target_link_libraries(test_core fedem_core gtest_main)
 
   catkin_add_gtest(test_io

@@ -3,9 +3,10 @@
 #   _build/devel/lib/fedem_terramechanics/make_bed --config config/sand_bin_small.yaml
 # (minutes on 2 cores; reused afterwards). The sand is the package's stable default: E = 100 MPa
 # instead of the seed's 75 GPa (see README, "The DEM engine"). Sand-sand friction 0.8 and rolling
-# friction 0.5 (angle of repose 30.4 deg, angle_of_repose), packed dense (consolidated first without
-# friction): the shipped sand 0.5 / 0.1 (15.5 deg, loosely packed) let the wheel sink to the floor
-# (README, "The sand-bin experiment"). The main job (scripts/run_demo.sh) runs its slip sweep.
+# friction 0.8 with the elastic-plastic rolling spring (angle of repose 31.6 deg, the mean of three
+# angle_of_repose columns: 33.1, 29.4, 32.3), packed dense (consolidated first without friction):
+# the first sand 0.5 / 0.1 (15.5 deg, loosely packed) let the wheel sink to the floor (README, "The
+# sand-bin experiment"). The main job (scripts/run_demo.sh) runs its slip sweep.
 rig:
   initial_x_m: -0.2
   load_ramp_time_s: 0.15
@@ -19,7 +20,8 @@ terrain:
     bin_hi_m: [0.8, 0.15, 0.0]
     sand:
       material: {youngs_modulus_pa: 1.0e8, poisson_ratio: 0.3, density_kg_m3: 2400.0}
-      contact: {friction: 0.8, rolling_friction: 0.5, damping_model: restitution, restitution: 0.3}
+      contact: {friction: 0.8, rolling_friction: 0.8, rolling_model: elastic_plastic, rolling_damping_ratio: 0.3,
+                damping_model: restitution, restitution: 0.3}
     time_step_s: 2.0e-5  # 15 % of the Rayleigh time of the smallest sphere
     # The Hertz-time limit is taken at the fastest speed in the scene, the wheel's rim speed r w = 0.8 m/s.
     impact_speed_m_s: 0.8

@@ -4,7 +4,7 @@
 # 85 mm below the bin's rim, and the strip is levelled with it):
 #   _build/devel/lib/fedem_terramechanics/make_bed --config config/seed_sand_bin.yaml
 # then scripts/run_demo.sh config/seed_sand_bin.yaml. The sand is the small bin's calibrated one
-# (config/sand_bin_small.yaml: friction 0.8, rolling friction 0.5, packed dense) with the package's
+# (config/sand_bin_small.yaml: friction 0.8, elastic-plastic rolling friction 0.8, packed dense) with the package's
 # stable modulus (100 MPa). The seed's own pair, E = 75 GPa with dt = 1e-5 s, is twice the Rayleigh
 # time: set youngs_modulus_pa: 7.5e10 and the time-step check refuses it with both figures;
 # allow_unstable_time_step: true runs it anyway.
@@ -21,7 +21,8 @@ terrain:
     bin_hi_m: [1.5, 0.24, 0.0]
     sand:
       material: {youngs_modulus_pa: 1.0e8, poisson_ratio: 0.3, density_kg_m3: 2400.0}
-      contact: {friction: 0.8, rolling_friction: 0.5, damping_model: restitution, restitution: 0.3}
+      contact: {friction: 0.8, rolling_friction: 0.8, rolling_model: elastic_plastic, rolling_damping_ratio: 0.3,
+                damping_model: restitution, restitution: 0.3}
     time_step_s: 2.0e-5
     impact_speed_m_s: 0.8
     domain_lo_m: [-1.0, -0.8, -0.4]

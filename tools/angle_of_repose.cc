@@ -6,9 +6,12 @@
 // height, from the column tops binned one diameter wide) is the angle of repose. The channel's side walls
 // are frictionless so that the heap is a plane-strain one; an end wall stops spheres that roll away.
 //
-//   angle_of_repose [--friction MU] [--rolling-friction MU_R] [--youngs PA] [--restitution E]
+//   angle_of_repose [--friction MU] [--rolling-friction MU_R] [--rolling-model
+//   constant_torque|elastic_plastic]
+//                   [--rolling-damping ETA] [--youngs PA] [--restitution E]
 //                   [--column W H] [--depth D] [--dt S] [--max-time S] [--seed N] [--csv FILE]
-// Prints the angle; --csv appends "friction,rolling_friction,angle_deg,spheres,runout_m,steady".
+// Prints the angle; --csv appends
+// "friction,rolling_friction,angle_deg,spheres,runout_m,steady,rolling_model".
 // Exit codes: 0 done, 1 bad input, 2 diverged.
 #include <cmath>
 #include <cstdio>
@@ -50,6 +53,7 @@ int main(int argc, char** argv) {
   double dt = 1.5e-5, max_time = 3.0, gate_speed = 0.5;
   unsigned seed = 1;
   std::string csv;
+  ContactPairParams rolling;  // the model and its damping
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string k = argv[i];
@@ -61,6 +65,11 @@ int main(int argc, char** argv) {
         mu = val();
       else if (k == "--rolling-friction")
         mu_r = val();
+      else if (k == "--rolling-model") {
+        if (i + 1 >= argc) throw Error("--rolling-model needs a value");
+        rolling.rolling_model = rollingModelFromName(argv[++i]);
+      } else if (k == "--rolling-damping")
+        rolling.rolling_damping_ratio = val();
       else if (k == "--youngs")
         youngs = val();
       else if (k == "--restitution")
@@ -89,6 +98,8 @@ int main(int argc, char** argv) {
     dem.particle_material = Material{youngs, 0.3, 2400.0};
     dem.particle_contact.friction = mu;
     dem.particle_contact.rolling_friction = mu_r;
+    dem.particle_contact.rolling_model = rolling.rolling_model;
+    dem.particle_contact.rolling_damping_ratio = rolling.rolling_damping_ratio;
     dem.particle_contact.restitution = restitution;
     dem.time_step_s = dt;
     const double length = width + 6.0 * height;  // room for the run-out of a 10-degree heap
@@ -125,7 +136,7 @@ int main(int argc, char** argv) {
     MeshSurface& g = *sys.surface(gate).surface;
     const Eigen::Isometry3d gate0 = g.pose();
     const double t0 = sys.time();
-    double ke_peak = 0.0;
+    double ke_peak = 0.0, ke = 0.0;
     bool steady = false;
     const int check = std::max(1, int(0.01 / dt));
     for (long step = 0; sys.time() - t0 < max_time; ++step) {
@@ -137,7 +148,7 @@ int main(int argc, char** argv) {
                   Eigen::Vector3d::Zero());
       sys.step();
       if (step % check == 0) {
-        const double ke = sys.particles().kineticEnergy();
+        ke = sys.particles().kineticEnergy();
         ke_peak = std::max(ke_peak, ke);
         if (t > 0.3 && ke < 1e-4 * ke_peak) {
           steady = true;
@@ -173,12 +184,15 @@ int main(int argc, char** argv) {
     const double slope = (n * sxz - sx * sz) / (n * sxx - sx * sx);
     const double angle = std::atan(-slope) * 180.0 / M_PI;
     std::printf(
-        "angle of repose %.1f deg (friction %.2f, rolling friction %.2f, %zu spheres, run-out %.3f m, %s)\n",
-        angle, mu, mu_r, p.size(), runout, steady ? "at rest" : "NOT at rest at max-time");
+        "angle of repose %.1f deg (friction %.2f, rolling friction %.2f %s, %zu spheres, run-out %.3f m, %s, "
+        "kinetic energy %.1e of its peak)\n",
+        angle, mu, mu_r, rollingModelName(rolling.rolling_model), p.size(), runout,
+        steady ? "at rest" : "NOT at rest at max-time", ke / std::max(ke_peak, 1e-300));
     if (!csv.empty()) {
       std::FILE* f = std::fopen(csv.c_str(), "a");
       if (!f) throw Error("cannot append to " + csv);
-      std::fprintf(f, "%g,%g,%.3f,%zu,%.4f,%d\n", mu, mu_r, angle, p.size(), runout, steady ? 1 : 0);
+      std::fprintf(f, "%g,%g,%.3f,%zu,%.4f,%d,%s\n", mu, mu_r, angle, p.size(), runout, steady ? 1 : 0,
+                   rollingModelName(rolling.rolling_model));
       std::fclose(f);
     }
     return 0;

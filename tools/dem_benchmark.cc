@@ -4,6 +4,7 @@
 //
 //   dem_benchmark --particles N [--bed FILE.xyzr] [--write-bed FILE.xyzr] [--steps S]
 //                 [--threads 1,2] [--youngs E] [--dt DT] [--friction MU] [--restitution E]
+//                 [--rolling-friction MU_R] [--rolling-model constant_torque|elastic_plastic]
 //                 [--liggghts-data FILE]   (also write the bed as a LIGGGHTS data file)
 #include <omp.h>
 
@@ -29,7 +30,8 @@ struct Args {
   std::string bed, write_bed, liggghts_data;
   int steps = 300;
   std::vector<int> threads{1, 2};
-  double youngs = 1e8, dt = 1.5e-5, friction = 0.5, restitution = 0.5;
+  double youngs = 1e8, dt = 1.5e-5, friction = 0.5, restitution = 0.5, rolling_friction = 0.0;
+  std::string rolling_model = "constant_torque";
 };
 
 Args parse(int argc, char** argv) {
@@ -59,6 +61,10 @@ Args parse(int argc, char** argv) {
       a.dt = std::stod(next());
     else if (k == "--friction")
       a.friction = std::stod(next());
+    else if (k == "--rolling-friction")
+      a.rolling_friction = std::stod(next());
+    else if (k == "--rolling-model")
+      a.rolling_model = next();
     else if (k == "--restitution")
       a.restitution = std::stod(next());
     else if (k == "--threads") {
@@ -87,6 +93,8 @@ std::unique_ptr<core::DemSystem> makeSystem(const Args& a, double lx, double ly)
   core::DemConfig c;
   c.particle_material = core::Material{a.youngs, 0.3, 2400};
   c.particle_contact.friction = a.friction;
+  c.particle_contact.rolling_friction = a.rolling_friction;
+  c.particle_contact.rolling_model = core::rollingModelFromName(a.rolling_model);
   c.particle_contact.restitution = a.restitution;
   c.time_step_s = a.dt;
   c.domain_lo = Eigen::Vector3d(-0.1, -0.1, -0.1);
@@ -176,8 +184,9 @@ int run(const Args& a) {
 
   std::printf(
       "bed: %zu spheres, bin %.3f x %.3f m; model: Hertz-Mindlin, E = %g Pa, nu = 0.3, mu = %g, e = %g, "
-      "dt = %g s, %d steps\n",
-      bed.size(), lx, ly, a.youngs, a.friction, a.restitution, a.dt, a.steps);
+      "rolling friction %g (%s), dt = %g s, %d steps\n",
+      bed.size(), lx, ly, a.youngs, a.friction, a.restitution, a.rolling_friction, a.rolling_model.c_str(),
+      a.dt, a.steps);
   std::printf("%8s %8s %16s %12s %14s %12s %10s %8s %8s %8s\n", "threads", "spheres", "particle-steps/s",
               "ns/p-step", "contact det. %", "contacts/p", "bytes/p", "pairs %", "walls %", "integr %");
   for (int t : a.threads) {

@@ -42,6 +42,8 @@ BedDescription describeBed(const DemConfig& c, const Eigen::Vector3d& lo, const 
       {"sand.density_kg_m3", num(c.particle_material.density_kg_m3)},
       {"sand_sand.friction", num(c.particle_contact.friction)},
       {"sand_sand.rolling_friction", num(c.particle_contact.rolling_friction)},
+      {"sand_sand.rolling_model", rollingModelName(c.particle_contact.rolling_model)},
+      {"sand_sand.rolling_damping_ratio", num(c.particle_contact.rolling_damping_ratio)},
       {"sand_sand.damping_model", dampingModelName(c.particle_contact.damping_model)},
       {"sand_sand.restitution", num(c.particle_contact.restitution)},
       {"sand_sand.normal_damping_rate_per_s", num(c.particle_contact.normal_damping_rate_per_s)},
@@ -49,6 +51,10 @@ BedDescription describeBed(const DemConfig& c, const Eigen::Vector3d& lo, const 
       {"gravity_m_s2", vec(c.gravity_m_s2)},
       {"bin.lo_m", vec(lo)},
       {"bin.hi_m", vec(hi)},
+      // Raised when the engine's contact physics changes what a consolidation makes of the same
+      // values (2: the rolling torque's cap cut to 1/12 of the spin-stopping torque, and the rolling
+      // resistance on surfaces taken against the surface's own spin).
+      {"engine.contact_physics", "2"},
   };
   d.insert(d.end(), extra.begin(), extra.end());
   return d;

@@ -44,6 +44,7 @@ void saveDemState(const std::string& path, const DemSystem& dem, const std::stri
   writeVector(w, s.neighbors.builtAt());
   writeVector(w, s.neighbors.slabStarts());
   writeVector(w, s.pair_shear);
+  writeVector(w, s.pair_rolling);
   w.u64(s.surface_history.size());
   for (std::size_t i = 0; i < s.surface_history.size(); ++i) writeVector(w, s.surface_history.contacts(i));
   writeStateFile(path, w.bytes());
@@ -84,9 +85,13 @@ DemState loadDemState(const std::string& path, const std::string& fingerprint) {
     auto built_at = readVector<Eigen::Vector3d>(r, cap);
     auto slabs = readVector<int>(r, cap);
     s.pair_shear = readVector<Eigen::Vector3d>(r, cap);
+    s.pair_rolling = readVector<Eigen::Vector3d>(r, cap);
     if (!offsets.empty() && (offsets.size() != n + 1 || std::size_t(offsets.back()) != neighbors.size() ||
                              s.pair_shear.size() != neighbors.size() || built_at.size() != n))
       throw Error("inconsistent neighbour list");
+    if (!s.pair_rolling.empty() && s.pair_rolling.size() != s.pair_shear.size())
+      throw Error("rolling springs for " + std::to_string(s.pair_rolling.size()) + " of " +
+                  std::to_string(s.pair_shear.size()) + " neighbour pairs");
     for (int j : neighbors)
       if (j < 0 || std::size_t(j) >= n) throw Error("neighbour index out of range");
     s.neighbors.restore(std::move(offsets), std::move(neighbors), std::move(built_at), std::move(slabs));

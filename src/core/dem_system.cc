@@ -176,13 +176,18 @@ void DemSystem::rebuildNeighbors() {
   Particles& p = s.particles;
   const std::size_t n = p.size();
   // Springs of the old list, keyed by particle identity (stable under re-sorting).
-  std::vector<std::tuple<std::uint32_t, std::uint32_t, Eigen::Vector3d>> springs;
-  if (!s.pair_shear.empty()) {
-    for (std::size_t i = 0; i < n; ++i)
-      for (int k = s.neighbors.begin(i); k < s.neighbors.begin(i + 1); ++k)
-        if (s.pair_shear[k].squaredNorm() > 0.0)
-          springs.emplace_back(p.id[i], p.id[s.neighbors.neighbor(k)], s.pair_shear[k]);
-  }
+  struct Spring {
+    std::uint32_t a, b;
+    Eigen::Vector3d shear, rolling;
+  };
+  const bool has_rolling = s.pair_rolling.size() == s.pair_shear.size() && !s.pair_rolling.empty();
+  std::vector<Spring> springs;
+  for (std::size_t i = 0; i < n && !s.pair_shear.empty(); ++i)
+    for (int k = s.neighbors.begin(i); k < s.neighbors.begin(i + 1); ++k) {
+      const Eigen::Vector3d rolling = has_rolling ? s.pair_rolling[k] : Eigen::Vector3d::Zero();
+      if (s.pair_shear[k].squaredNorm() > 0.0 || rolling.squaredNorm() > 0.0)
+        springs.push_back({p.id[i], p.id[s.neighbors.neighbor(k)], s.pair_shear[k], rolling});
+    }
   // Re-sort in cell order, then build the new list on the sorted particles, on a grid over the
   // particles' bounds (within the domain: a stray particle must not blow the grid up).
   Eigen::Vector3d lo = config_.domain_hi, hi = config_.domain_lo;
@@ -197,31 +202,34 @@ void DemSystem::rebuildNeighbors() {
   s.surface_history.permute(order);
   s.neighbors.build(p, lo, hi);
   s.pair_shear.assign(s.neighbors.pairCount(), Eigen::Vector3d::Zero());
+  if (has_rolling) s.pair_rolling.assign(s.neighbors.pairCount(), Eigen::Vector3d::Zero());
   if (springs.empty()) return;
   std::uint32_t max_id = 0;
   for (auto id : p.id) max_id = std::max(max_id, id);
   std::vector<int> index_of(std::size_t(max_id) + 1, -1);
   for (std::size_t i = 0; i < n; ++i) index_of[p.id[i]] = int(i);
-  // The spring is that of j relative to i: it changes sign when the pair's order flips.
-  std::vector<std::tuple<int, int, Eigen::Vector3d>> keyed;
-  keyed.reserve(springs.size());
-  for (auto& [a, b, shear] : springs) {
-    const int ia = index_of[a], ib = index_of[b];
-    if (ia < ib)
-      keyed.emplace_back(ia, ib, shear);
-    else
-      keyed.emplace_back(ib, ia, -shear);
+  // Both springs are those of the pair's second body relative to its first: they change sign when
+  // the pair's order flips.
+  for (Spring& sp : springs) {
+    const int ia = index_of[sp.a], ib = index_of[sp.b];
+    sp.a = std::uint32_t(std::min(ia, ib));
+    sp.b = std::uint32_t(std::max(ia, ib));
+    if (ia > ib) {
+      sp.shear = -sp.shear;
+      sp.rolling = -sp.rolling;
+    }
   }
-  std::sort(keyed.begin(), keyed.end(), [](const auto& x, const auto& y) {
-    return std::tie(std::get<0>(x), std::get<1>(x)) < std::tie(std::get<0>(y), std::get<1>(y));
-  });
+  std::sort(springs.begin(), springs.end(),
+            [](const Spring& x, const Spring& y) { return std::tie(x.a, x.b) < std::tie(y.a, y.b); });
   std::size_t q = 0;
-  for (std::size_t i = 0; i < n && q < keyed.size(); ++i)
-    for (int k = s.neighbors.begin(i); k < s.neighbors.begin(i + 1) && q < keyed.size(); ++k) {
-      const int j = s.neighbors.neighbor(k);
-      while (q < keyed.size() && std::tie(std::get<0>(keyed[q]), std::get<1>(keyed[q])) < std::tie(i, j)) ++q;
-      if (q < keyed.size() && std::get<0>(keyed[q]) == int(i) && std::get<1>(keyed[q]) == j)
-        s.pair_shear[k] = std::get<2>(keyed[q]);
+  for (std::size_t i = 0; i < n && q < springs.size(); ++i)
+    for (int k = s.neighbors.begin(i); k < s.neighbors.begin(i + 1) && q < springs.size(); ++k) {
+      const std::uint32_t j = std::uint32_t(s.neighbors.neighbor(k));
+      while (q < springs.size() && std::tie(springs[q].a, springs[q].b) < std::tie(i, j)) ++q;
+      if (q < springs.size() && springs[q].a == i && springs[q].b == j) {
+        s.pair_shear[k] = springs[q].shear;
+        if (has_rolling) s.pair_rolling[k] = springs[q].rolling;
+      }
     }
 }
 
@@ -296,7 +304,11 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
   const bool measure_elastic = measure_elastic_;
   const ContactLaw& law = particle_law_;
   const double e_star = law.e_star_pa;
+  if (law.rollingSpring() && st.pair_rolling.size() != st.pair_shear.size())
+    st.pair_rolling.assign(st.pair_shear.size(), Eigen::Vector3d::Zero());  // the law has just got them
+  if (!law.rollingSpring()) st.pair_rolling.clear();
   Eigen::Vector3d* shear = st.pair_shear.data();
+  Eigen::Vector3d* rolling_spring = law.rollingSpring() ? st.pair_rolling.data() : nullptr;
   if (pair_scratch_.size() < std::size_t(omp_get_max_threads())) pair_scratch_.resize(omp_get_max_threads());
   for (int parity = 0; parity < 2; ++parity) {
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : contacts, elastic) reduction(max : max_overlap) if (n > 4096)
@@ -308,7 +320,7 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
       batch.clear();
       // Adds the batch's forces in list order, then empties it.
       auto flush = [&]() {
-        evaluatePairBatch(law, p, dt, batch, shear);
+        evaluatePairBatch(law, p, dt, batch, shear, rolling_spring);
         const bool rolling = law.rolling_friction > 0.0;
         for (std::size_t c = 0; c < batch.size; ++c) {
           const int i = batch.i[c], j = batch.j[c];
@@ -359,6 +371,8 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
         }
         batch.size = c;
         for (std::size_t q = 0; q < n_opened; ++q) shear[opened[q]].setZero();
+        if (rolling_spring)
+          for (std::size_t q = 0; q < n_opened; ++q) rolling_spring[opened[q]].setZero();
         n_opened = 0;
         if (batch.size >= 256) flush();
       }
@@ -395,16 +409,29 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
             const Eigen::Vector3d rj = h.point - p.position[i];
             const Eigen::Vector3d v_surf = surf.surface->velocityAt(h.point);
             const Eigen::Vector3d v_rel = p.velocity[i] + p.angular_velocity[i].cross(rj) - v_surf;
-            Eigen::Vector3d shear = st.surface_history.recall(i, si, h.point, 0.5 * p.radius[i]);
+            SurfaceContactState past = st.surface_history.recallState(i, si, h.point, 0.5 * p.radius[i]);
             const ContactForce f = evaluateHertzMindlin(surf.law, p.radius[i], p.mass[i], h.overlap_m,
-                                                        h.normal, v_rel, shear, dt);
-            current.push_back({h.point, shear, si});
+                                                        h.normal, v_rel, past.shear_m, dt);
             p.force[i] += f.force_on_j;
             p.torque[i] += rj.cross(f.force_on_j);
-            if (surf.law.rolling_friction > 0.0)
-              p.torque[i] += rollingResistanceTorque(
-                  surf.law.rolling_friction, p.radius[i], f.normal_force_n, p.angular_velocity[i],
-                  kRollingStopShare * p.inertia[i] * p.angular_velocity[i].norm() / dt);
+            if (surf.law.rolling_friction > 0.0) {
+              // The sphere's spin relative to the surface's (the surface is body i of the law).
+              const Eigen::Vector3d w_rel = surf.surface->angularVelocity() - p.angular_velocity[i];
+              if (surf.law.rollingSpring()) {
+                const double k_n = (4.0 / 3.0) * surf.law.e_star_pa * std::sqrt(p.radius[i] * h.overlap_m);
+                const double i_r = p.inertia[i] + p.mass[i] * p.radius[i] * p.radius[i];
+                p.torque[i] -= elasticPlasticRollingTorque(
+                    surf.law.rolling_friction, surf.law.rolling_damping_ratio, p.radius[i], k_n,
+                    f.normal_force_n, i_r, h.normal, w_rel, past.rolling_nm, dt);
+              } else {
+                p.torque[i] -=
+                    rollingResistanceTorque(surf.law.rolling_friction, p.radius[i], f.normal_force_n, w_rel,
+                                            kRollingStopShare * p.inertia[i] * w_rel.norm() / dt);
+              }
+            }
+            past.point = h.point;
+            past.surface = si;
+            current.push_back(past);
             SurfaceTally& t = tally[std::size_t(s) * n_surf + si];
             t.force -= f.force_on_j;
             t.torque -= (h.point - surf.reference_point).cross(f.force_on_j);
@@ -594,7 +621,8 @@ double DemSystem::bytesPerParticle() const {
   const std::size_t n = state_.particles.size();
   if (n == 0) return 0.0;
   const double b = double(Particles::bytesPerParticle()) * n + state_.neighbors.bytes() +
-                   state_.pair_shear.capacity() * sizeof(Eigen::Vector3d) + state_.surface_history.bytes();
+                   (state_.pair_shear.capacity() + state_.pair_rolling.capacity()) * sizeof(Eigen::Vector3d) +
+                   state_.surface_history.bytes();
   return b / n;
 }
 

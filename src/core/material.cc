@@ -37,11 +37,24 @@ const char* dampingModelName(DampingModel model) {
   return model == DampingModel::kRestitution ? "restitution" : "rate";
 }
 
+RollingModel rollingModelFromName(const std::string& name) {
+  if (name == "constant_torque") return RollingModel::kConstantTorque;
+  if (name == "elastic_plastic") return RollingModel::kElasticPlastic;
+  throw Error("unknown rolling model '" + name + "' (valid: constant_torque, elastic_plastic)");
+}
+
+const char* rollingModelName(RollingModel model) {
+  return model == RollingModel::kConstantTorque ? "constant_torque" : "elastic_plastic";
+}
+
 void ContactPairParams::validate(const std::string& path, ValidationReport& r) const {
   r.require(std::isfinite(friction) && friction >= 0.0 && friction <= 10.0, path + ".friction", friction,
             "[0, 10]");
   r.require(std::isfinite(rolling_friction) && rolling_friction >= 0.0 && rolling_friction <= 1.0,
             path + ".rolling_friction", rolling_friction, "[0, 1]");
+  r.require(
+      std::isfinite(rolling_damping_ratio) && rolling_damping_ratio >= 0.0 && rolling_damping_ratio <= 1.0,
+      path + ".rolling_damping_ratio", rolling_damping_ratio, "[0, 1]");
   if (damping_model == DampingModel::kRestitution) {
     r.require(std::isfinite(restitution) && restitution > 0.0 && restitution <= 1.0, path + ".restitution",
               restitution, "(0, 1]");
@@ -91,6 +104,8 @@ ContactLaw ContactLaw::make(const Material& a, const Material& b, const ContactP
   law.g_star_pa = effectiveShearModulus(a, b);
   law.friction = p.friction;
   law.rolling_friction = p.rolling_friction;
+  law.rolling_model = p.rolling_model;
+  law.rolling_damping_ratio = p.rolling_damping_ratio;
   law.damping_model = p.damping_model;
   law.damping_factor = restitutionDampingFactor(p.restitution);
   law.tangential_damping_ratio = std::sqrt(4.0 * law.g_star_pa / law.e_star_pa);

@@ -7,8 +7,11 @@ namespace fedem_terramechanics {
 namespace core {
 namespace {
 
-template <bool kRolling>
-void evaluate(const ContactLaw& law, const Particles& p, double dt, PairBatch& b, Eigen::Vector3d* shear) {
+enum Rolling { kNoRolling, kConstantTorque, kSpring };
+
+template <Rolling kRolling>
+void evaluate(const ContactLaw& law, const Particles& p, double dt, PairBatch& b, Eigen::Vector3d* shear,
+              Eigen::Vector3d* rolling) {
   // Raw views of the particle arrays (Eigen's 3-vectors are three packed doubles).
   const double* __restrict v = p.velocity.data()->data();
   const double* __restrict w = p.angular_velocity.data()->data();
@@ -16,6 +19,7 @@ void evaluate(const ContactLaw& law, const Particles& p, double dt, PairBatch& b
   const double* __restrict mass = p.mass.data();
   const double* __restrict inertia = p.inertia.data();
   double* __restrict s = shear->data();
+  double* __restrict rs = kRolling == kSpring ? rolling->data() : nullptr;
   const int* __restrict bi = b.i.data();
   const int* __restrict bj = b.j.data();
   const int* __restrict bk = b.entry.data();
@@ -64,7 +68,22 @@ void evaluate(const ContactLaw& law, const Particles& p, double dt, PairBatch& b
     fnorm[c] = f_n;
     reff[c] = r_eff;
     ofrac[c] = overlap / std::min(ri, rj);
-    if (kRolling) {
+    if (kRolling == kSpring) {
+      const double k_n = (4.0 / 3.0) * law.e_star_pa * std::sqrt(r_eff * overlap);
+      const double i_r = rollingInertia(inertia[i], mi, ri, inertia[j], mj, rj);
+      double qx = rs[3 * k], qy = rs[3 * k + 1], qz = rs[3 * k + 2];
+      double tx, ty, tz;
+      elasticPlasticRollingKernel(law.rolling_friction, law.rolling_damping_ratio, r_eff, k_n, f_n, i_r, nx,
+                                  ny, nz, w[3 * i] - w[3 * j], w[3 * i + 1] - w[3 * j + 1],
+                                  w[3 * i + 2] - w[3 * j + 2], qx, qy, qz, dt, tx, ty, tz);
+      rs[3 * k] = qx;
+      rs[3 * k + 1] = qy;
+      rs[3 * k + 2] = qz;
+      mx[c] = tx;
+      my[c] = ty;
+      mz[c] = tz;
+    }
+    if (kRolling == kConstantTorque) {
       // M_r = -min(mu_r R* F_n, share |w_rel| / (dt (1/I_i + 1/I_j))) w_rel / |w_rel| on i, w_rel = w_i -
       // w_j.
       const double ex = w[3 * i] - w[3 * j], ey = w[3 * i + 1] - w[3 * j + 1],
@@ -91,11 +110,13 @@ void PairBatch::reserve(std::size_t n) {
 }
 
 void evaluatePairBatch(const ContactLaw& law, const Particles& p, double dt_s, PairBatch& batch,
-                       Eigen::Vector3d* shear) {
-  if (law.rolling_friction > 0.0)
-    evaluate<true>(law, p, dt_s, batch, shear);
+                       Eigen::Vector3d* shear, Eigen::Vector3d* rolling) {
+  if (law.rollingSpring())
+    evaluate<kSpring>(law, p, dt_s, batch, shear, rolling);
+  else if (law.rolling_friction > 0.0)
+    evaluate<kConstantTorque>(law, p, dt_s, batch, shear, rolling);
   else
-    evaluate<false>(law, p, dt_s, batch, shear);
+    evaluate<kNoRolling>(law, p, dt_s, batch, shear, rolling);
 }
 
 }  // namespace core

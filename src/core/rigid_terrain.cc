@@ -60,7 +60,7 @@ TerrainForces RigidTerrain::step(const WheelKinematics& wheel, double dt) {
       const Eigen::Vector3d v_rel = v_wheel - surface_.velocityAt(h.point);
       Eigen::Vector3d shear = history_.recall(p, 0, h.point, 0.5 * r);
       const ContactForce cf = evaluateHertzMindlin(law_, r, m_eff, h.overlap_m, h.normal, v_rel, shear, dt);
-      current.push_back({h.point, shear, 0});
+      current.push_back({h.point, shear, Eigen::Vector3d::Zero(), 0});
       out.force_n += cf.force_on_j;
       out.torque_nm += (h.point - centre).cross(cf.force_on_j);
       if (cf.force_on_j.x() > 0.0)

@@ -22,6 +22,8 @@ template <class V>
 void visitContact(V& v, ContactPairParams& c) {
   v.field("friction", c.friction);
   v.field("rolling_friction", c.rolling_friction);
+  v.enumField("rolling_model", c.rolling_model, &rollingModelFromName, &rollingModelName);
+  v.field("rolling_damping_ratio", c.rolling_damping_ratio);
   v.enumField("damping_model", c.damping_model, &dampingModelFromName, &dampingModelName);
   v.field("restitution", c.restitution);
   v.field("normal_damping_rate_per_s", c.normal_damping_rate_per_s);

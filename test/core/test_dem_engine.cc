@@ -15,6 +15,7 @@ namespace {
 // A loose lattice of jittered polydisperse spheres falling into an open box.
 struct Bed {
   DemConfig config;
+  ContactPairParams wall;
   std::vector<std::pair<Eigen::Vector3d, double>> spheres;
 };
 
@@ -24,6 +25,7 @@ Bed makeBed(int nx, int ny, int nz, unsigned seed) {
   b.config.particle_contact.friction = 0.4;
   b.config.particle_contact.restitution = 0.4;
   b.config.time_step_s = 2e-5;
+  b.wall.friction = 0.3;
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> r(0.005, 0.007), j(-0.0005, 0.0005);
   for (int k = 0; k < nz; ++k)
@@ -35,17 +37,24 @@ Bed makeBed(int nx, int ny, int nz, unsigned seed) {
   return b;
 }
 
+// The same bed with the elastic-plastic rolling springs (sand-sand and sand-box): more history to keep.
+Bed withRollingSprings(Bed b) {
+  for (ContactPairParams* c : {&b.config.particle_contact, &b.wall}) {
+    c->rolling_friction = 0.3;
+    c->rolling_model = RollingModel::kElasticPlastic;
+  }
+  return b;
+}
+
 std::unique_ptr<DemSystem> build(const Bed& b, const std::vector<int>& order = {}) {
   auto dem = std::make_unique<DemSystem>(b.config);
-  ContactPairParams wall;
-  wall.friction = 0.3;
   double hx = 0, hy = 0;
   for (const auto& s : b.spheres) {
     hx = std::max(hx, s.first.x() + 0.008);
     hy = std::max(hy, s.first.y() + 0.008);
   }
   dem->addSurface(std::make_shared<MeshSurface>("box", makeOpenBoxMesh({0, 0, 0}, {hx, hy, 1.0}, 4), 0),
-                  b.config.particle_material, wall);
+                  b.config.particle_material, b.wall);
   for (std::size_t k = 0; k < b.spheres.size(); ++k) {
     const auto& s = b.spheres[order.empty() ? k : order[k]];
     dem->particles().add(s.first, s.second, 2400);
@@ -62,8 +71,8 @@ std::vector<Eigen::Vector3d> positionsByInput(const DemSystem& dem, const std::v
 }
 }  // namespace
 
-TEST(DemEngine, OneAndTwoThreadsAreBitIdentical) {
-  const Bed b = makeBed(20, 16, 16, 1);  // 5120 spheres: the parallel loops are active
+namespace {
+void expectOneAndTwoThreadsBitIdentical(const Bed& b) {
   std::vector<std::vector<Eigen::Vector3d>> result;
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
@@ -77,8 +86,7 @@ TEST(DemEngine, OneAndTwoThreadsAreBitIdentical) {
   for (std::size_t i = 0; i < result[0].size(); ++i) ASSERT_EQ(result[0][i], result[1][i]) << "sphere " << i;
 }
 
-TEST(DemEngine, ReorderingTheParticlesChangesNothing) {
-  const Bed b = makeBed(8, 8, 6, 2);
+void expectReorderingChangesNothing(const Bed& b) {
   std::vector<int> shuffled(b.spheres.size());
   for (std::size_t i = 0; i < shuffled.size(); ++i) shuffled[i] = int(i);
   std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937(9));
@@ -92,6 +100,21 @@ TEST(DemEngine, ReorderingTheParticlesChangesNothing) {
   for (std::size_t i = 0; i < pa.size(); ++i) worst = std::max(worst, (pa[i] - pc[i]).norm());
   EXPECT_LT(worst, 1e-9);  // the same physics; only the order of summation differs
   EXPECT_GT(a->pairContacts(), 100);
+}
+}  // namespace
+
+TEST(DemEngine, OneAndTwoThreadsAreBitIdentical) {
+  expectOneAndTwoThreadsBitIdentical(makeBed(20, 16, 16, 1));  // 5120 spheres: the parallel loops run
+}
+
+TEST(DemEngine, OneAndTwoThreadsAreBitIdenticalWithRollingSprings) {
+  expectOneAndTwoThreadsBitIdentical(withRollingSprings(makeBed(20, 16, 16, 1)));
+}
+
+TEST(DemEngine, ReorderingTheParticlesChangesNothing) { expectReorderingChangesNothing(makeBed(8, 8, 6, 2)); }
+
+TEST(DemEngine, ReorderingTheParticlesChangesNothingWithRollingSprings) {
+  expectReorderingChangesNothing(withRollingSprings(makeBed(8, 8, 6, 2)));
 }
 
 TEST(DemEngine, TimeStepAboveTheStabilityLimitIsRefusedWithBothFigures) {
@@ -173,9 +196,16 @@ TEST(DemEngine, SpeedDomainNaNAndEnergyGuardsTrip) {
 }
 
 TEST(DemEngine, RestartFromAStateFileIsBitExact) {
-  const Bed b = makeBed(6, 6, 5, 6);
+  const Bed b = withRollingSprings(makeBed(6, 6, 5, 6));  // all the history a contact has
   auto a = build(b);
   for (int s = 0; s < 1500; ++s) a->step();
+  int loaded_springs = 0, loaded_wall_springs = 0;
+  for (const auto& m : a->state().pair_rolling) loaded_springs += m.norm() > 0.0;
+  for (std::size_t i = 0; i < a->particles().size(); ++i)
+    for (const auto& h : a->state().surface_history.contacts(i))
+      loaded_wall_springs += h.rolling_nm.norm() > 0.0;
+  EXPECT_GT(loaded_springs, 5);  // the lattice is still falling in: few contacts yet
+  EXPECT_GT(loaded_wall_springs, 2);
   const std::string path = ::testing::TempDir() + "dem_state.bin";
   saveDemState(path, *a, "bed-v1");
   auto c = build(b);

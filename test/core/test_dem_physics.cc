@@ -70,24 +70,27 @@ TEST(DemPhysics, ASlidingSphereEndsRollingAtFiveSevenths) {
 }
 
 TEST(DemPhysics, RollingResistanceDeceleratesAsPredicted) {
-  const double mu_r = 0.05, v0 = 0.5, duration = 0.5;
-  DemConfig c = softConfig();
-  DemSystem dem(c);
-  ContactPairParams wall;
-  wall.friction = 0.5;
-  wall.restitution = 0.3;
-  wall.rolling_friction = mu_r;
-  dem.addSurface(bigTriangle(), c.particle_material, wall);
-  dem.particles().add({0, 0, kR - 2e-6}, kR, kRho);
-  for (int i = 0; i < 2000; ++i) dem.step();
-  dem.particles().velocity[0] = {v0, 0, 0};
-  dem.particles().angular_velocity[0] = {0, v0 / kR, 0};  // already rolling
-  dem.resetEnergyBudget();
-  const int steps = int(duration / c.time_step_s);
-  for (int i = 0; i < steps; ++i) dem.step();
-  // Rolling: (I/R + m R) a = -mu_r R m g, so a = -(5/7) mu_r g.
-  const double expected = v0 - 5.0 / 7.0 * mu_r * 9.81 * duration;
-  EXPECT_NEAR(dem.particles().velocity[0].x(), expected, 0.02 * (v0 - expected));
+  for (RollingModel model : {RollingModel::kConstantTorque, RollingModel::kElasticPlastic}) {
+    const double mu_r = 0.05, v0 = 0.5, duration = 0.5;
+    DemConfig c = softConfig();
+    DemSystem dem(c);
+    ContactPairParams wall;
+    wall.friction = 0.5;
+    wall.restitution = 0.3;
+    wall.rolling_friction = mu_r;
+    wall.rolling_model = model;
+    dem.addSurface(bigTriangle(), c.particle_material, wall);
+    dem.particles().add({0, 0, kR - 2e-6}, kR, kRho);
+    for (int i = 0; i < 2000; ++i) dem.step();
+    dem.particles().velocity[0] = {v0, 0, 0};
+    dem.particles().angular_velocity[0] = {0, v0 / kR, 0};  // already rolling
+    dem.resetEnergyBudget();
+    const int steps = int(duration / c.time_step_s);
+    for (int i = 0; i < steps; ++i) dem.step();
+    // Rolling: (I/R + m R) a = -mu_r R m g, so a = -(5/7) mu_r g (the spring at its limit throughout).
+    const double expected = v0 - 5.0 / 7.0 * mu_r * 9.81 * duration;
+    EXPECT_NEAR(dem.particles().velocity[0].x(), expected, 0.02 * (v0 - expected)) << rollingModelName(model);
+  }
 }
 
 TEST(DemPhysics, SameReboundFromATriangleATessellatedPlaneAndHertzTheory) {

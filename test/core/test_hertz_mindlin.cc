@@ -150,12 +150,6 @@ TEST(HertzMindlin, NormalForceNeverPulls) {
   EXPECT_EQ(f.normal_force_n, 0.0);
 }
 
-TEST(HertzMindlin, RollingResistanceOpposesRelativeSpin) {
-  const Eigen::Vector3d t = rollingResistanceTorque(0.1, 0.005, 10.0, Eigen::Vector3d(0, 3.0, 0));
-  EXPECT_NEAR(t.y(), -0.1 * 0.005 * 10.0, 1e-15);
-  EXPECT_EQ(rollingResistanceTorque(0.1, 0.005, 10.0, Eigen::Vector3d::Zero()).norm(), 0.0);
-}
-
 TEST(HertzMindlin, ValidationNamesPathValueAndRange) {
   ContactPairParams p;
   p.friction = -1.0;

@@ -11,13 +11,13 @@ using namespace fedem_terramechanics::core;
 namespace {
 
 struct Expected {
-  Eigen::Vector3d force_on_j, torque_i, torque_j, shear;
+  Eigen::Vector3d force_on_j, torque_i, torque_j, shear, rolling;
   bool sliding;
 };
 
 // The pair contact as DemSystem computed it before the batch: one pair, Eigen vectors.
 Expected reference(const ContactLaw& law, const Particles& p, int i, int j, Eigen::Vector3d shear,
-                   double dt) {
+                   Eigen::Vector3d rolling, double dt) {
   const Eigen::Vector3d d = p.position[j] - p.position[i];
   const double dist = d.norm(), reach = p.radius[i] + p.radius[j];
   const Eigen::Vector3d n = d / dist;
@@ -28,8 +28,18 @@ Expected reference(const ContactLaw& law, const Particles& p, int i, int j, Eige
   const double r_eff = p.radius[i] * p.radius[j] / reach;
   const double m_eff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
   const ContactForce f = evaluateHertzMindlin(law, r_eff, m_eff, overlap, n, v_rel, shear, dt);
-  Expected e{f.force_on_j, -ri.cross(f.force_on_j), rj.cross(f.force_on_j), shear, f.sliding};
-  if (law.rolling_friction > 0.0) {
+  Expected e{f.force_on_j, -ri.cross(f.force_on_j), rj.cross(f.force_on_j), shear, rolling, f.sliding};
+  if (law.rollingSpring()) {
+    const Eigen::Vector3d w_rel = p.angular_velocity[i] - p.angular_velocity[j];
+    const double k_n = 4.0 / 3.0 * law.e_star_pa * std::sqrt(r_eff * overlap);
+    const double i_r = 1.0 / (1.0 / (p.inertia[i] + p.mass[i] * p.radius[i] * p.radius[i]) +
+                              1.0 / (p.inertia[j] + p.mass[j] * p.radius[j] * p.radius[j]));
+    const Eigen::Vector3d m =
+        elasticPlasticRollingTorque(law.rolling_friction, law.rolling_damping_ratio, r_eff, k_n,
+                                    f.normal_force_n, i_r, n, w_rel, e.rolling, dt);
+    e.torque_i += m;
+    e.torque_j -= m;
+  } else if (law.rolling_friction > 0.0) {
     const Eigen::Vector3d w_rel = p.angular_velocity[i] - p.angular_velocity[j];
     const double stop = kRollingStopShare * w_rel.norm() / (dt * (1.0 / p.inertia[i] + 1.0 / p.inertia[j]));
     const Eigen::Vector3d m =
@@ -54,7 +64,7 @@ void checkBatch(const ContactPairParams& params, std::uint32_t seed) {
   PairBatch batch;
   const int pairs = 301;  // not a multiple of any vector width
   batch.reserve(pairs);
-  std::vector<Eigen::Vector3d> shear(pairs), shear_before(pairs);
+  std::vector<Eigen::Vector3d> shear(pairs), shear_before(pairs), rolling(pairs), rolling_before(pairs);
   int sliding = 0;
   for (int c = 0; c < pairs; ++c) {
     // Pair c: spheres 2c and 2c+1, overlapping by up to 1.5 mm in a random direction.
@@ -69,15 +79,18 @@ void checkBatch(const ContactPairParams& params, std::uint32_t seed) {
     // Springs from none to far past the friction limit (sliding), not quite in the contact plane.
     shear[c] = (c % 3 == 0 ? 0.0 : 6e-5 * (c % 7)) * Eigen::Vector3d(u(rng), u(rng), u(rng));
     shear_before[c] = shear[c];
+    // Rolling springs from none to past the limit (about mu_r R* F_n ~ 1e-3 N m here).
+    rolling[c] = (c % 4 == 0 ? 0.0 : 4e-4 * (c % 5)) * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    rolling_before[c] = rolling[c];
     batch.i[c] = 2 * c;
     batch.j[c] = 2 * c + 1;
     batch.entry[c] = c;
   }
   batch.size = pairs;
   const double dt = 2e-5;
-  evaluatePairBatch(law, p, dt, batch, shear.data());
+  evaluatePairBatch(law, p, dt, batch, shear.data(), rolling.data());
   for (int c = 0; c < pairs; ++c) {
-    const Expected e = reference(law, p, 2 * c, 2 * c + 1, shear_before[c], dt);
+    const Expected e = reference(law, p, 2 * c, 2 * c + 1, shear_before[c], rolling_before[c], dt);
     sliding += e.sliding;
     const double f_scale = e.force_on_j.norm(), t_scale = f_scale * 0.007;
     const Eigen::Vector3d f(batch.fx[c], batch.fy[c], batch.fz[c]);
@@ -92,6 +105,7 @@ void checkBatch(const ContactPairParams& params, std::uint32_t seed) {
     expectNear(t_i, e.torque_i, t_scale, "torque on i", c);
     expectNear(t_j, e.torque_j, t_scale, "torque on j", c);
     expectNear(shear[c], e.shear, e.shear.norm() + 1e-12, "spring", c);
+    if (law.rollingSpring()) expectNear(rolling[c], e.rolling, e.rolling.norm() + 1e-15, "rolling spring", c);
   }
   // The set must have exercised both branches of the friction law.
   EXPECT_GT(sliding, pairs / 10);
@@ -115,4 +129,13 @@ TEST(PairBatch, MatchesTheLawContactByContactRateDampingAndRollingResistance) {
   c.normal_damping_rate_per_s = 80.0;
   c.tangential_damping_rate_per_s = 60.0;
   checkBatch(c, 2);
+}
+
+TEST(PairBatch, MatchesTheLawContactByContactWithRollingSprings) {
+  ContactPairParams c;
+  c.friction = 0.5;
+  c.restitution = 0.3;
+  c.rolling_friction = 0.3;
+  c.rolling_model = RollingModel::kElasticPlastic;
+  checkBatch(c, 3);
 }

@@ -97,13 +97,26 @@ TEST(SceneYaml, TheSandBinSectionReadsListsAndNestedSections) {
       io::sceneFromYaml(YAML::Load("terrain:\n  model: dem\n  dem:\n    bed_file: beds/small.fedembed\n"
                                    "    bin_lo_m: [0.5, -0.24, -0.1]\n    bin_hi_m: [1.5, 0.24, 0.0]\n"
                                    "    sand: {material: {youngs_modulus_pa: 1.0e8}, contact: {friction: "
-                                   "0.5, rolling_friction: 0.1}}\n"
+                                   "0.5, rolling_friction: 0.1, rolling_model: elastic_plastic, "
+                                   "rolling_damping_ratio: 0.2}}\n"
                                    "    time_step_s: 1.0e-5\n"),
                         "t");
   EXPECT_EQ(s.terrain.dem.bed_file, "beds/small.fedembed");
   EXPECT_EQ(s.terrain.dem.bin_lo, Eigen::Vector3d(0.5, -0.24, -0.1));
   EXPECT_EQ(s.terrain.dem.dem.particle_material.youngs_modulus_pa, 1e8);
   EXPECT_EQ(s.terrain.dem.dem.particle_contact.rolling_friction, 0.1);
+  EXPECT_EQ(s.terrain.dem.dem.particle_contact.rolling_model, core::RollingModel::kElasticPlastic);
+  EXPECT_EQ(s.terrain.dem.dem.particle_contact.rolling_damping_ratio, 0.2);
+  try {
+    io::sceneFromYaml(YAML::Load("terrain: {model: dem, dem: {bed_file: b, sand: {contact: {rolling_model: "
+                                 "spring, rolling_damping_ratio: 2}}}}"),
+                      "t");
+    FAIL();
+  } catch (const core::ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("terrain.dem.sand.contact.rolling_model"), std::string::npos) << m;
+    EXPECT_NE(m.find("valid: constant_torque, elastic_plastic"), std::string::npos) << m;
+  }
   try {
     io::sceneFromYaml(YAML::Load("terrain: {model: dem, dem: {bin_lo_m: [1, 2]}}"), "t");
     FAIL();

@@ -21,13 +21,25 @@ enum class DampingModel {
 DampingModel dampingModelFromName(const std::string& name);
 const char* dampingModelName(DampingModel model);
 
+/// The form of the rolling resistance (core/rolling_resistance.h).
+enum class RollingModel {
+  kConstantTorque,  ///< constant directional torque mu_r R* F_n against the relative spin
+  kElasticPlastic,  ///< elastic-plastic spring-dashpot (LIGGGHTS' epsd): a rolling spring per contact
+};
+
+/// Parses "constant_torque" / "elastic_plastic"; throws Error listing the valid names.
+RollingModel rollingModelFromName(const std::string& name);
+const char* rollingModelName(RollingModel model);
+
 struct ContactPairParams {
   double friction = 0.3;          ///< Coulomb sliding friction mu [-]
-  double rolling_friction = 0.0;  ///< constant-directional-torque rolling friction mu_r [-]
+  double rolling_friction = 0.0;  ///< rolling friction mu_r [-]: the torque limit is mu_r R* F_n
   DampingModel damping_model = DampingModel::kRestitution;
   double restitution = 0.5;                    ///< e in (0, 1], used by kRestitution
   double normal_damping_rate_per_s = 0.0;      ///< c_n [1/s], used by kMassProportionalRate
   double tangential_damping_rate_per_s = 0.0;  ///< c_t [1/s], used by kMassProportionalRate
+  RollingModel rolling_model = RollingModel::kConstantTorque;
+  double rolling_damping_ratio = 0.3;  ///< eta_r of the elastic-plastic model's dashpot [-]
 
   void validate(const std::string& path, ValidationReport& report) const;
 };

@@ -86,6 +86,9 @@ struct DemState {
   Particles particles;
   NeighborList neighbors{1e-3};
   std::vector<Eigen::Vector3d> pair_shear;  ///< aligned with the neighbour list
+  /// Elastic-plastic rolling springs [N m], aligned with the neighbour list; empty unless the
+  /// sand-sand law has them.
+  std::vector<Eigen::Vector3d> pair_rolling;
   SurfaceHistory surface_history;
   double time_s = 0.0;
   std::int64_t step = 0;

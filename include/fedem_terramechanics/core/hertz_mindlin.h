@@ -33,6 +33,12 @@ struct ContactLaw {
   double g_star_pa = 0.0;  ///< G* [Pa]
   double friction = 0.0;   ///< mu [-]
   double rolling_friction = 0.0;
+  RollingModel rolling_model = RollingModel::kConstantTorque;
+  double rolling_damping_ratio = 0.0;
+  /// True when the law has the elastic-plastic rolling spring (which needs per-contact history).
+  bool rollingSpring() const {
+    return rolling_friction > 0.0 && rolling_model == RollingModel::kElasticPlastic;
+  }
   DampingModel damping_model = DampingModel::kRestitution;
   double damping_factor = 0.0;            ///< f in gamma_n = f sqrt(S_n m*), for kRestitution [-]
   double tangential_damping_ratio = 0.0;  ///< gamma_t / gamma_n = sqrt(S_t / S_n) = sqrt(4 G* / E*)
@@ -132,28 +138,6 @@ inline ContactForce evaluateHertzMindlin(const ContactLaw& law, double r_eff_m, 
                          v_rel.y(), v_rel.z(), shear_m.x(), shear_m.y(), shear_m.z(), dt_s,
                          out.force_on_j.x(), out.force_on_j.y(), out.force_on_j.z(), out.normal_force_n);
   return out;
-}
-
-/// The share of the spin-stopping torque one contact's rolling resistance may take. A sphere has many
-/// contacts and each one capped at the whole stopping torque together reverse its spin: with sliding
-/// and rolling friction (0.8 / 0.5) a resting bed then crept upward, its potential energy rising
-/// (3e-4 J in 0.5 s for 1557 spheres) until the energy guard stopped a 93k-sphere consolidation. With
-/// the share at most 1 / (number of contacts) the caps cannot overshoot; twelve covers the
-/// coordination of a dense bed of 5-7 mm spheres (test_dem_physics checks that such a bed sinks).
-constexpr double kRollingStopShare = 1.0 / 12.0;
-
-/// Constant directional torque rolling resistance: M_r = -mu_r R* F_n w_rel/|w_rel| on i,
-/// w_rel = w_i - w_j [rad/s]. Returns the torque on i [N m] (j receives its negative).
-/// `max_torque_nm` caps the magnitude: the DEM passes kRollingStopShare of the torque that would just
-/// stop the relative spin within one step, so that near rest the torque brings w_rel to zero instead of
-/// reversing it every step (the constant torque otherwise chatters and a resting bed creeps).
-inline Eigen::Vector3d rollingResistanceTorque(double mu_r, double r_eff_m, double normal_force_n,
-                                               const Eigen::Vector3d& omega_rel,
-                                               double max_torque_nm = INFINITY) {
-  const double w = omega_rel.norm();
-  if (mu_r <= 0.0 || w < 1e-12) return Eigen::Vector3d::Zero();
-  const double m = std::min(mu_r * r_eff_m * normal_force_n, max_torque_nm);
-  return (-m / w) * omega_rel;
 }
 
 }  // namespace core

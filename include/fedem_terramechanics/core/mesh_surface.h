@@ -35,6 +35,7 @@ class MeshSurface {
   void setMotion(const Eigen::Isometry3d& pose, const Eigen::Vector3d& linear_velocity,
                  const Eigen::Vector3d& angular_velocity);
   const Eigen::Isometry3d& pose() const { return pose_; }
+  const Eigen::Vector3d& angularVelocity() const { return angular_velocity_; }
   /// Velocity of the surface material point at world position p [m/s].
   Eigen::Vector3d velocityAt(const Eigen::Vector3d& p) const {
     return linear_velocity_ + angular_velocity_.cross(p - pose_.translation());

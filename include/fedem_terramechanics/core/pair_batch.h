@@ -13,6 +13,7 @@
 
 #include "fedem_terramechanics/core/hertz_mindlin.h"
 #include "fedem_terramechanics/core/particles.h"
+#include "fedem_terramechanics/core/rolling_resistance.h"
 
 namespace fedem_terramechanics {
 namespace core {
@@ -32,10 +33,12 @@ struct PairBatch {
 };
 
 /// Evaluates the law for every pair of the batch, updating the springs `shear` (indexed by entry).
-/// Rolling resistance (the constant directional torque, capped at the torque that stops the relative
-/// spin in one step) is added when law.rolling_friction > 0.
+/// Rolling resistance is added when law.rolling_friction > 0: the constant directional torque (capped
+/// at kRollingStopShare of the torque that stops the relative spin in one step), or the
+/// elastic-plastic spring, whose per-contact torques `rolling` (indexed by entry, used only then) are
+/// updated like the shear springs.
 void evaluatePairBatch(const ContactLaw& law, const Particles& p, double dt_s, PairBatch& batch,
-                       Eigen::Vector3d* shear);
+                       Eigen::Vector3d* shear, Eigen::Vector3d* rolling = nullptr);
 
 }  // namespace core
 }  // namespace fedem_terramechanics

@@ -14,7 +14,8 @@
 namespace fedem_terramechanics {
 namespace core {
 
-constexpr std::uint32_t kStateFormatVersion = 1;
+/// 2: contact history with the elastic-plastic rolling springs (pairs and surfaces).
+constexpr std::uint32_t kStateFormatVersion = 2;
 
 class ByteWriter {
  public:

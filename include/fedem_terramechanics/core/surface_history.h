@@ -11,6 +11,7 @@ namespace core {
 struct SurfaceContactState {
   Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< last contact point, world [m]
   Eigen::Vector3d shear_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rolling_nm = Eigen::Vector3d::Zero();  ///< elastic-plastic rolling spring [N m]
   int surface = -1;
 };
 
@@ -24,17 +25,22 @@ class SurfaceHistory {
   /// Spring of the previous contact of `owner` with `surface` nearest to `point` (within `match_m`),
   /// or zero for a new contact.
   Eigen::Vector3d recall(std::size_t owner, int surface, const Eigen::Vector3d& point, double match_m) const {
+    return recallState(owner, surface, point, match_m).shear_m;
+  }
+  /// The same for the whole history of the contact (springs zero for a new contact).
+  SurfaceContactState recallState(std::size_t owner, int surface, const Eigen::Vector3d& point,
+                                  double match_m) const {
     double best = match_m * match_m;
-    Eigen::Vector3d shear = Eigen::Vector3d::Zero();
+    SurfaceContactState found;
     for (const auto& c : previous_[owner]) {
       if (c.surface != surface) continue;
       const double d2 = (c.point - point).squaredNorm();
       if (d2 < best) {
         best = d2;
-        shear = c.shear_m;
+        found = c;
       }
     }
-    return shear;
+    return found;
   }
   /// Replaces the contacts of `owner` by those of this step (contacts not listed have opened).
   void store(std::size_t owner, std::vector<SurfaceContactState>& current) { previous_[owner].swap(current); }
