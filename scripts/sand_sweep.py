@@ -44,6 +44,8 @@ def run_pass(job, args, port, threads, lock, results):
     cmd = ["roslaunch", "-p", str(port), "fedem_terramechanics", "pass.launch", "config:=" + args.config,
            "slip:=%r" % slip, "end_x:=%r" % args.end_x, "max_time:=%r" % args.max_time, "csv:=" + csv,
            "state_file:=" + os.path.join(args.out, "pass_%s_state.bin" % tag)]
+    if args.urdf:
+        cmd.append("urdf:=" + os.path.abspath(args.urdf))
     if args.bags:
         cmd.append("bag:=" + os.path.join(args.out, "pass_%s.bag" % tag))
     if args.region:
@@ -79,6 +81,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--config", default=os.path.join(here, "..", "config", "sand_bin_small.yaml"))
     ap.add_argument("--slips", default="0,0.1,0.2,0.3,0.4,0.5,0.6")
+    ap.add_argument("--urdf", default="", help="the wheel's URDF (default: pass.launch's, urdf/single_wheel_rig.urdf)")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--threads", type=int, default=0, help="OpenMP threads per pass (default cores / jobs)")
     ap.add_argument("--end-x", type=float, default=0.35, help="the pass ends when the wheel centre reaches this x [m]")

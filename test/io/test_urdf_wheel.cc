@@ -62,6 +62,25 @@ TEST(UrdfWheel, ShippedRigLoads) {
   EXPECT_NEAR(w.geometry.inertia_diagonal_kg_m2.y(), 0.128, 1e-12);
 }
 
+TEST(UrdfWheel, ShippedGrouseredRigLoadsItsMesh) {
+  const io::UrdfWheel w = io::wheelFromUrdf(read("urdf/grousered_wheel_rig.urdf"), {}, resolver());
+  EXPECT_TRUE(w.geometry.from_mesh);
+  EXPECT_NEAR(w.geometry.radius_m, 0.16, 1e-6);  // the grouser tips (the STL holds floats)
+  EXPECT_NEAR(w.geometry.width_m, 0.15, 1e-6);
+  EXPECT_EQ(w.geometry.mesh.triangles.size(), 528u);
+  // Between the grousers the rim is at 0.15 m; twelve tips at 0.16 m, two corners each, at both ends.
+  int tips = 0;
+  double rim = 1.0;
+  for (const auto& v : w.geometry.mesh.vertices) {
+    const double r = std::hypot(v.x(), v.z());
+    if (r < 1e-9) continue;  // the caps' centres on the axle
+    rim = std::min(rim, r);
+    tips += r > 0.16 - 1e-6;
+  }
+  EXPECT_NEAR(rim, 0.15, 1e-6);
+  EXPECT_EQ(tips, 12 * 2 * 2);
+}
+
 TEST(UrdfWheel, EveryInvalidFixtureNamesLinkAndProblem) {
   EXPECT_NE(errorOf("wheel_invalid_malformed.urdf").find("malformed URDF"), std::string::npos);
   EXPECT_NE(errorOf("wheel_invalid_no_link.urdf").find("link 'wheel': no such link"), std::string::npos);
