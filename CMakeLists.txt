@@ -60,7 +60,8 @@ add_library(fedem_core
   src/core/bed_file.cc
   src/core/dem_terrain.cc
   src/core/wong_reece.cc
-  src/core/wong_reece_terrain.cc)
+  src/core/wong_reece_terrain.cc
+  src/core/bevameter.cc)
 target_include_directories(fedem_core PUBLIC include)
 target_link_libraries(fedem_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 
@@ -104,8 +105,10 @@ add_executable(stability_map tools/stability_map.cc)
 target_link_libraries(stability_map fedem_core)
 add_executable(wong_reece_table tools/wong_reece_table.cc)
 target_link_libraries(wong_reece_table fedem_core)
+add_executable(bevameter tools/bevameter.cc)
+target_link_libraries(bevameter fedem_io)
 
-install(TARGETS fedem_core fedem_io fedem_ros sim_node bed_maker dem_benchmark bed_study make_bed wong_reece_table angle_of_repose stability_map
+install(TARGETS fedem_core fedem_io fedem_ros sim_node bed_maker dem_benchmark bed_study make_bed wong_reece_table angle_of_repose stability_map bevameter
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -129,7 +132,8 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_dem_terrain.cc
     test/core/test_wong_reece.cc
     test/core/test_pair_batch.cc
-    test/core/test_rolling_resistance.cc)
+    test/core/test_rolling_resistance.cc
+    test/core/test_bevameter.cc)
   target_link_libraries(test_core fedem_core gtest_main)
 
   catkin_add_gtest(test_io
@@ -176,4 +180,7 @@ if(CATKIN_ENABLE_TESTING)
     DEPENDS make_bed VERBATIM)
   add_dependencies(tests test_pass_bed)
   add_rostest(test/ros/sand_pass.test ARGS bed:=${PASS_BED} DEPENDENCIES sim_node test_pass_bed)
+  add_test(NAME bevameter_end_to_end
+    COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_bevameter.sh $<TARGET_FILE:bevameter>
+            ${PROJECT_SOURCE_DIR}/test/fixtures/config/pass_bin.yaml ${PASS_BED})
 endif()

@@ -4,8 +4,9 @@
 # (minutes on 2 cores; reused afterwards). The sand is the package's stable default: E = 100 MPa
 # instead of the seed's 75 GPa (see README, "The DEM engine"). Sand-sand friction 0.8 and rolling
 # friction 0.8 with the elastic-plastic rolling spring (angle of repose 31.6 deg, the mean of three
-# angle_of_repose columns: 33.1, 29.4, 32.3), packed dense (consolidated first without friction):
-# the first sand 0.5 / 0.1 (15.5 deg, loosely packed) let the wheel sink to the floor (README, "The
+# angle_of_repose columns: 33.1, 29.4, 32.3), consolidated under gravity with its own friction as
+# the seed does (as settled: packing fraction 0.55). The first sand 0.5 / 0.1 (15.5 deg) let the wheel
+# sink to the floor; packed dense first, this sand carried the wheel like hard ground (README, "The
 # sand-bin experiment"). The main job (scripts/run_demo.sh) runs its slip sweep.
 rig:
   initial_x_m: -0.2
@@ -22,20 +23,26 @@ terrain:
       material: {youngs_modulus_pa: 1.0e8, poisson_ratio: 0.3, density_kg_m3: 2400.0}
       contact: {friction: 0.8, rolling_friction: 0.8, rolling_model: elastic_plastic, rolling_damping_ratio: 0.3,
                 damping_model: restitution, restitution: 0.3}
-    time_step_s: 2.0e-5  # 15 % of the Rayleigh time of the smallest sphere
+    # 12 % of the Rayleigh time of the smallest sphere. Not 2e-5 (15 %): the spin of a grain held by a
+    # dozen neighbours at 20-30 % overlap (a force chain under the wheel) is unstable at 2e-5 with
+    # these contacts, and such a grain was thrown out of the bin (test_rolling_resistance measures both).
+    time_step_s: 1.6e-5
     # The Hertz-time limit is taken at the fastest speed in the scene, the wheel's rim speed r w = 0.8 m/s.
     impact_speed_m_s: 0.8
     domain_lo_m: [-0.8, -0.6, -0.2]
     domain_hi_m: [1.2, 0.6, 0.6]
     generation_method: hierarchical
     generation: {seed: 1, radius_min_m: 0.005, radius_max_m: 0.007}
-    consolidation: {max_time_s: 1.0, packing_friction: 0.0}
+    consolidation: {max_time_s: 1.0}
     # Under the wheel's 1295 N the 100 MPa spheres overlap up to about 10 % of a radius in steady travel
     # (Hertz: 13 N on a 6 mm sphere is 4 % on average) and up to 20-30 % in force chains when the wheel
     # runs onto the dense bed at 0.8 m/s; the guard is there to catch divergence, so it stops at 35 %.
-    guards: {max_overlap_fraction: 0.35}
+    # A grain pinched at the wheel's edge (the seed's 2 MPa wheel takes grains a third of their radius
+    # deep and gives the energy back when one slips out) can be thrown clear of the domain: it is
+    # removed and counted (the pass log's "removed" count) instead of stopping the pass.
+    guards: {max_overlap_fraction: 0.35, remove_escaped: true}
     # Only the sand from 0.3 m behind to 0.5 m ahead of the wheel centre moves (README: the region
     # doubled moves the answer by the amount stated there).
     active_region: {enabled: true, behind_m: 0.3, ahead_m: 0.5}
 integrator:
-  time_step_s: 2.0e-5
+  time_step_s: 1.6e-5

@@ -171,7 +171,7 @@ void DemSystem::updateActive() {
   active_count_ = count;
 }
 
-void DemSystem::rebuildNeighbors() {
+void DemSystem::rebuildNeighbors(const std::vector<std::uint8_t>* keep) {
   DemState& s = state_;
   Particles& p = s.particles;
   const std::size_t n = p.size();
@@ -197,19 +197,26 @@ void DemSystem::rebuildNeighbors() {
   }
   lo = lo.cwiseMax(config_.domain_lo);
   hi = hi.cwiseMin(config_.domain_hi).cwiseMax(lo);
-  const std::vector<int> order = s.neighbors.cellOrder(p, lo, hi);
+  std::vector<int> order = s.neighbors.cellOrder(p, lo, hi);
+  if (keep)
+    order.erase(std::remove_if(order.begin(), order.end(), [&](int i) { return !(*keep)[i]; }), order.end());
   p.permute(order);
   s.surface_history.permute(order);
   s.neighbors.build(p, lo, hi);
   s.pair_shear.assign(s.neighbors.pairCount(), Eigen::Vector3d::Zero());
   if (has_rolling) s.pair_rolling.assign(s.neighbors.pairCount(), Eigen::Vector3d::Zero());
   if (springs.empty()) return;
+  const std::size_t kept = p.size();  // fewer than n when particles were dropped
   std::uint32_t max_id = 0;
+  for (const Spring& sp : springs) max_id = std::max({max_id, sp.a, sp.b});
   for (auto id : p.id) max_id = std::max(max_id, id);
   std::vector<int> index_of(std::size_t(max_id) + 1, -1);
-  for (std::size_t i = 0; i < n; ++i) index_of[p.id[i]] = int(i);
+  for (std::size_t i = 0; i < kept; ++i) index_of[p.id[i]] = int(i);
   // Both springs are those of the pair's second body relative to its first: they change sign when
   // the pair's order flips.
+  springs.erase(std::remove_if(springs.begin(), springs.end(),
+                               [&](const Spring& sp) { return index_of[sp.a] < 0 || index_of[sp.b] < 0; }),
+                springs.end());  // the contacts of dropped particles go with them
   for (Spring& sp : springs) {
     const int ia = index_of[sp.a], ib = index_of[sp.b];
     sp.a = std::uint32_t(std::min(ia, ib));
@@ -222,7 +229,7 @@ void DemSystem::rebuildNeighbors() {
   std::sort(springs.begin(), springs.end(),
             [](const Spring& x, const Spring& y) { return std::tie(x.a, x.b) < std::tie(y.a, y.b); });
   std::size_t q = 0;
-  for (std::size_t i = 0; i < n && q < springs.size(); ++i)
+  for (std::size_t i = 0; i < kept && q < springs.size(); ++i)
     for (int k = s.neighbors.begin(i); k < s.neighbors.begin(i + 1) && q < springs.size(); ++k) {
       const std::uint32_t j = std::uint32_t(s.neighbors.neighbor(k));
       while (q < springs.size() && std::tie(springs[q].a, springs[q].b) < std::tie(i, j)) ++q;
@@ -422,7 +429,8 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
                 const double i_r = p.inertia[i] + p.mass[i] * p.radius[i] * p.radius[i];
                 p.torque[i] -= elasticPlasticRollingTorque(
                     surf.law.rolling_friction, surf.law.rolling_damping_ratio, p.radius[i], k_n,
-                    f.normal_force_n, i_r, h.normal, w_rel, past.rolling_nm, dt);
+                    f.normal_force_n, i_r, kRollingStopShare * p.inertia[i] / dt, h.normal, w_rel,
+                    past.rolling_nm, dt);
               } else {
                 p.torque[i] -=
                     rollingResistanceTorque(surf.law.rolling_friction, p.radius[i], f.normal_force_n, w_rel,
@@ -519,10 +527,11 @@ void DemSystem::step() {
   t0 = std::chrono::steady_clock::now();
   // Second half kick, fused with the scan the guards need.
   double ke = 0.0, v2max = 0.0;
-  int bad = 0;
+  int bad = 0, escaped = 0;
+  const bool remove_escaped = config_.guards.remove_escaped;
   const Eigen::Array3d lo = config_.domain_lo.array(), hi = config_.domain_hi.array();
   const std::uint8_t* act2 = active_.data();  // (recomputed by computeForces)
-#pragma omp parallel for schedule(static) reduction(+ : ke, bad) reduction(max : v2max) if (n > 4096)
+#pragma omp parallel for schedule(static) reduction(+ : ke, bad, escaped) reduction(max : v2max) if (n > 4096)
   for (std::size_t i = 0; i < n; ++i) {
     if (!act2[i]) {
       p.velocity[i].setZero();
@@ -535,8 +544,11 @@ void DemSystem::step() {
     ke += 0.5 * p.mass[i] * v2 + 0.5 * p.inertia[i] * w2;
     v2max = std::max(v2max, std::isfinite(v2) ? v2 : INFINITY);
     const Eigen::Array3d x = p.position[i].array();
-    if (!std::isfinite(v2 + w2) || !(x >= lo).all() || !(x <= hi).all()) ++bad;
+    const bool outside = !(x >= lo).all() || !(x <= hi).all();
+    if (!std::isfinite(v2 + w2) || (outside && !remove_escaped)) ++bad;
+    escaped += outside && remove_escaped && std::isfinite(v2 + w2);
   }
+  if (escaped > 0) removeEscaped();
   state_.time_s += dt;
   ++state_.step;
   state_.energy_in_j += gravity_work + 0.5 * (power_before + surface_power_w_) * dt;
@@ -549,6 +561,19 @@ void DemSystem::step() {
     checkGuards();  // finds the culprit, restores the checkpoint and throws
   timings_.guard_s += seconds(t0);
   if (state_.step % config_.guards.checkpoint_interval_steps == 0) checkpoint_ = state_;
+}
+
+void DemSystem::removeEscaped() {
+  const Particles& p = state_.particles;
+  std::vector<std::uint8_t> keep(p.size(), 1);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    keep[i] = (p.position[i].array() >= config_.domain_lo.array()).all() &&
+              (p.position[i].array() <= config_.domain_hi.array()).all();
+  const std::size_t before = p.size();
+  rebuildNeighbors(&keep);
+  removed_count_ += before - state_.particles.size();
+  rebuildSurfaceLists();
+  updateActive();
 }
 
 void DemSystem::checkGuards() {

@@ -32,6 +32,12 @@ namespace {
 // The values a bed must have been made with to serve this terrain.
 BedDescription bedFor(const DemTerrainConfig& c) { return describeBed(c.dem, c.bin_lo, c.bin_hi); }
 
+RigidTerrainConfig levelled(RigidTerrainConfig strip, const DemTerrainConfig& c, double bed_top_m) {
+  if (c.level_strip_with_bed) strip.surface_z_m = bed_top_m;
+  return strip;
+}
+}  // namespace
+
 DemState loadBedFor(const DemTerrainConfig& c) {
   {
     std::ifstream probe(c.bed_file);
@@ -44,11 +50,13 @@ DemState loadBedFor(const DemTerrainConfig& c) {
   return s;
 }
 
-RigidTerrainConfig levelled(RigidTerrainConfig strip, const DemTerrainConfig& c, double bed_top_m) {
-  if (c.level_strip_with_bed) strip.surface_z_m = bed_top_m;
-  return strip;
+std::unique_ptr<DemSystem> bedInSoilBin(const DemTerrainConfig& c) {
+  auto dem = std::make_unique<DemSystem>(c.dem);
+  dem->addSurface(std::make_shared<MeshSurface>("soil_bin", makeOpenBoxMesh(c.bin_lo, c.bin_hi, 8), 1),
+                  c.bin_material, c.bin_contact);
+  dem->setState(loadBedFor(c));
+  return dem;
 }
-}  // namespace
 
 double meanColumnTop(const Particles& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
   double r_max = 0.0;

@@ -73,8 +73,9 @@ void evaluate(const ContactLaw& law, const Particles& p, double dt, PairBatch& b
       const double i_r = rollingInertia(inertia[i], mi, ri, inertia[j], mj, rj);
       double qx = rs[3 * k], qy = rs[3 * k + 1], qz = rs[3 * k + 2];
       double tx, ty, tz;
-      elasticPlasticRollingKernel(law.rolling_friction, law.rolling_damping_ratio, r_eff, k_n, f_n, i_r, nx,
-                                  ny, nz, w[3 * i] - w[3 * j], w[3 * i + 1] - w[3 * j + 1],
+      const double c_max = kRollingStopShare / (dt * (1.0 / inertia[i] + 1.0 / inertia[j]));
+      elasticPlasticRollingKernel(law.rolling_friction, law.rolling_damping_ratio, r_eff, k_n, f_n, i_r,
+                                  c_max, nx, ny, nz, w[3 * i] - w[3 * j], w[3 * i + 1] - w[3 * j + 1],
                                   w[3 * i + 2] - w[3 * j + 2], qx, qy, qz, dt, tx, ty, tz);
       rs[3 * k] = qx;
       rs[3 * k + 1] = qy;

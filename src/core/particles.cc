@@ -21,7 +21,7 @@ void Particles::add(const Eigen::Vector3d& p, double r, double density) {
 namespace {
 template <typename T>
 void permuteVector(std::vector<T>& v, const std::vector<int>& order) {
-  std::vector<T> out(v.size());
+  std::vector<T> out(order.size());  // a shorter order drops the particles it leaves out
   for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[order[k]];
   v.swap(out);
 }

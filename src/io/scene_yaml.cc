@@ -151,6 +151,7 @@ void visitScene(V& v, SceneConfig& s) {
         g.field("max_surface_overlap_fraction", c.dem.guards.max_surface_overlap_fraction);
         g.field("max_energy_gain_fraction", c.dem.guards.max_energy_gain_fraction);
         g.field("checkpoint_interval_steps", c.dem.guards.checkpoint_interval_steps);
+        g.field("remove_escaped", c.dem.guards.remove_escaped);
       });
     });
   });

@@ -289,3 +289,43 @@ TEST(DemEngine, FrozenParticlesHoldStillAndCarryOnWhenTheRegionReachesThem) {
   for (const auto& v : dem->particles().velocity) v_max = std::max(v_max, v.norm());
   EXPECT_LT(v_max, std::max(2.0 * v_settled, 0.02)) << "settled at " << v_settled << " m/s";
 }
+
+TEST(DemEngine, AGrainThrownOutOfTheDomainStopsTheRunOrIsRemovedWhenAsked) {
+  for (bool remove : {false, true}) {
+    Bed b = withRollingSprings(makeBed(6, 6, 4, 8));
+    b.config.domain_lo = Eigen::Vector3d(-0.05, -0.05, -0.05);
+    b.config.domain_hi = Eigen::Vector3d(0.15, 0.15, 0.2);
+    b.config.guards.remove_escaped = remove;
+    auto dem = build(b);
+    for (int s = 0; s < 2000; ++s) dem->step();
+    const std::size_t n = dem->particles().size();
+    // Throw the highest grain straight up, out of the top of the domain.
+    std::size_t top = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (dem->particles().position[i].z() > dem->particles().position[top].z()) top = i;
+    const std::uint32_t thrown = dem->particles().id[top];
+    dem->particles().velocity[top] = Eigen::Vector3d(0, 0, 3.0);
+    const double thrown_energy = 0.5 * dem->particles().mass[top] * 9.0;
+    dem->resetEnergyBudget();
+    if (!remove) {
+      try {
+        for (int s = 0; s < 10000; ++s) dem->step();
+        FAIL() << "the grain left without a word";
+      } catch (const SimulationError& e) {
+        EXPECT_NE(std::string(e.what()).find("particle " + std::to_string(thrown) + " left the domain"),
+                  std::string::npos)
+            << e.what();
+        EXPECT_EQ(dem->particles().size(), n);  // the last good state, everyone in it
+      }
+      continue;
+    }
+    for (int s = 0; s < 10000; ++s) dem->step();
+    EXPECT_EQ(dem->removedCount(), 1u);
+    ASSERT_EQ(dem->particles().size(), n - 1);
+    for (auto id : dem->particles().id) EXPECT_NE(id, thrown);
+    int springs = 0;
+    for (const auto& m : dem->state().pair_rolling) springs += m.norm() > 0.0;
+    EXPECT_GT(springs, 5);  // the others kept their contact history through the removal
+    EXPECT_LT(dem->particles().kineticEnergy(), 0.2 * thrown_energy);  // it took its energy with it
+  }
+}

@@ -34,9 +34,9 @@ Expected reference(const ContactLaw& law, const Particles& p, int i, int j, Eige
     const double k_n = 4.0 / 3.0 * law.e_star_pa * std::sqrt(r_eff * overlap);
     const double i_r = 1.0 / (1.0 / (p.inertia[i] + p.mass[i] * p.radius[i] * p.radius[i]) +
                               1.0 / (p.inertia[j] + p.mass[j] * p.radius[j] * p.radius[j]));
-    const Eigen::Vector3d m =
-        elasticPlasticRollingTorque(law.rolling_friction, law.rolling_damping_ratio, r_eff, k_n,
-                                    f.normal_force_n, i_r, n, w_rel, e.rolling, dt);
+    const Eigen::Vector3d m = elasticPlasticRollingTorque(
+        law.rolling_friction, law.rolling_damping_ratio, r_eff, k_n, f.normal_force_n, i_r,
+        kRollingStopShare / (dt * (1.0 / p.inertia[i] + 1.0 / p.inertia[j])), n, w_rel, e.rolling, dt);
     e.torque_i += m;
     e.torque_j -= m;
   } else if (law.rolling_friction > 0.0) {

@@ -18,34 +18,44 @@ TEST(RollingResistance, TheSpringGrowsWithTheRotationAndStopsAtFullMobilisation)
   const Eigen::Vector3d n = Eigen::Vector3d::UnitZ(), omega(0, w, 0);
   const double k_r = 2.25 * mu_r * mu_r * r * r * k_n, limit = mu_r * r * f_n;
   Eigen::Vector3d spring = Eigen::Vector3d::Zero();
-  Eigen::Vector3d t = elasticPlasticRollingTorque(mu_r, eta, r, k_n, f_n, i_r, n, omega, spring, dt);
+  Eigen::Vector3d t =
+      elasticPlasticRollingTorque(mu_r, eta, r, k_n, f_n, i_r, INFINITY, n, omega, spring, dt);
   // One step: the spring is -k_r w dt, the dashpot -eta 2 sqrt(I_r k_r) w.
   EXPECT_NEAR(spring.y(), -k_r * w * dt, 1e-18);
   EXPECT_NEAR(t.y(), -k_r * w * dt - eta * 2.0 * std::sqrt(i_r * k_r) * w, 1e-15);
   EXPECT_EQ(spring.x(), 0.0);
   // Rotated far past the elastic range: the spring holds the limit, and the dashpot is off.
   for (int k = 0; k < 10000; ++k)
-    t = elasticPlasticRollingTorque(mu_r, eta, r, k_n, f_n, i_r, n, omega, spring, dt);
+    t = elasticPlasticRollingTorque(mu_r, eta, r, k_n, f_n, i_r, INFINITY, n, omega, spring, dt);
   EXPECT_NEAR(spring.norm(), limit, 1e-15);
   EXPECT_NEAR(t.y(), -limit, 1e-15);
   // Turning back unloads it elastically at once.
   const Eigen::Vector3d back =
-      elasticPlasticRollingTorque(mu_r, eta, r, k_n, f_n, i_r, n, -omega, spring, dt);
+      elasticPlasticRollingTorque(mu_r, eta, r, k_n, f_n, i_r, INFINITY, n, -omega, spring, dt);
   EXPECT_NEAR(spring.y(), -limit + k_r * w * dt, 1e-15);
   EXPECT_GT(back.y(), spring.y());  // the dashpot now works against the reversed rotation
+}
+
+TEST(RollingResistance, TheDashpotIsCappedBelowTheExplicitLimit) {
+  const double mu_r = 0.3, r = 0.005, k_n = 2e4, f_n = 5.0, i_r = 1e-8, dt = 1e-5, w = 2.0, c_max = 1e-9;
+  Eigen::Vector3d spring = Eigen::Vector3d::Zero();
+  const Eigen::Vector3d t = elasticPlasticRollingTorque(
+      mu_r, 1.0, r, k_n, f_n, i_r, c_max, Eigen::Vector3d::UnitZ(), Eigen::Vector3d(0, w, 0), spring, dt);
+  EXPECT_NEAR(t.y(), spring.y() - c_max * w, 1e-18);
 }
 
 TEST(RollingResistance, TwistAboutTheNormalIsNotResistedAndTheSpringFollowsTheContactPlane) {
   const double mu_r = 0.3, r = 0.005, k_n = 2e4, f_n = 5.0, i_r = 1e-8, dt = 1e-5;
   Eigen::Vector3d spring = Eigen::Vector3d::Zero();
-  const Eigen::Vector3d t = elasticPlasticRollingTorque(mu_r, 0.3, r, k_n, f_n, i_r, Eigen::Vector3d::UnitZ(),
-                                                        Eigen::Vector3d(0, 0, 50.0), spring, dt);
+  const Eigen::Vector3d t =
+      elasticPlasticRollingTorque(mu_r, 0.3, r, k_n, f_n, i_r, INFINITY, Eigen::Vector3d::UnitZ(),
+                                  Eigen::Vector3d(0, 0, 50.0), spring, dt);
   EXPECT_EQ(t.norm(), 0.0);
   EXPECT_EQ(spring.norm(), 0.0);
   // A spring in the x-y plane, then the contact turns by 0.1 rad about y: the spring turns with it.
   spring = Eigen::Vector3d(1e-4, 0, 0);
   const Eigen::Vector3d n = Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY()) * Eigen::Vector3d::UnitZ();
-  elasticPlasticRollingTorque(mu_r, 0.3, r, k_n, f_n, i_r, n, Eigen::Vector3d::Zero(), spring, dt);
+  elasticPlasticRollingTorque(mu_r, 0.3, r, k_n, f_n, i_r, INFINITY, n, Eigen::Vector3d::Zero(), spring, dt);
   EXPECT_NEAR(spring.dot(n), 0.0, 1e-18);
   EXPECT_NEAR(spring.norm(), 1e-4, 1e-16);
 }
@@ -113,4 +123,67 @@ TEST(RollingResistance, TheConstantTorqueCannotHoldASphereThatTheSpringHolds) {
   const Travel held = travelOnIncline(std::atan(0.8 * mu_r), RollingModel::kElasticPlastic, mu_r, 0.3);
   EXPECT_GT(crept.end - crept.half, 1e-5) << "constant torque: " << crept.half << " -> " << crept.end << " m";
   EXPECT_GT(crept.end - crept.half, 1000.0 * std::abs(held.end - held.half));
+}
+
+namespace {
+// A grain pressed by twelve held neighbours (a close-packed cluster at `overlap` of a radius, as in a
+// force chain under the wheel), given a small spin: the largest spin it reaches in 400 steps over the
+// spin it was given.
+double spinGrowthInACluster(double overlap, double dt, RollingModel model, double mu_r) {
+  DemConfig c;
+  c.particle_material = Material{1e8, 0.3, 2600.0};
+  c.particle_contact.friction = 0.8;
+  c.particle_contact.restitution = 0.3;
+  c.particle_contact.rolling_friction = mu_r;
+  c.particle_contact.rolling_model = model;
+  c.gravity_m_s2.setZero();
+  c.time_step_s = dt;
+  c.allow_unstable_time_step = true;
+  c.guards.max_overlap_fraction = 0.5;
+  c.guards.max_energy_gain_fraction = 1e9;  // let the spin grow: that is what is measured
+  DemSystem dem(c);
+  const double r = 0.006, d = 2.0 * r - overlap * r;
+  dem.particles().add(Eigen::Vector3d::Zero(), r, 2600.0);
+  for (int a = -1; a <= 1; ++a)
+    for (int b = -1; b <= 1; ++b)
+      for (int e = -1; e <= 1; ++e) {
+        const Eigen::Vector3d v(a, b, e);
+        if (v.squaredNorm() == 2.0) dem.particles().add(v.normalized() * d, r, 2600.0);  // the FCC dozen
+      }
+  dem.setActiveRegion(
+      Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-0.001), Eigen::Vector3d::Constant(0.001)));
+  dem.particles().angular_velocity[0] = Eigen::Vector3d(0.3, -0.2, 0.1);
+  const double given = dem.particles().angular_velocity[0].norm();
+  double worst = 0.0;
+  for (int k = 0; k < 400; ++k) {
+    dem.step();
+    for (std::size_t i = 0; i < dem.particles().size(); ++i)
+      if (dem.particles().id[i] == 0) worst = std::max(worst, dem.particles().angular_velocity[i].norm());
+  }
+  return worst / given;
+}
+}  // namespace
+
+TEST(RollingResistance, AGrainInAForceChainKeepsItsSpinDownAtTheSceneStep) {
+  // The sand scenes' step (1.6e-5 s) with their sand (E = 1e8, friction 0.8, rolling spring 0.8):
+  // from 10 to 40 % overlap the spin only decays (to 0.16-0.24 of what it was given, measured).
+  for (double overlap : {0.1, 0.2, 0.25, 0.3, 0.4})
+    EXPECT_LE(spinGrowthInACluster(overlap, 1.6e-5, RollingModel::kElasticPlastic, 0.8), 1.0) << overlap;
+  // The constant torque of the same size does not settle at this step: its spin grows 1400-2500
+  // times at 20-30 % overlap (measured), one more reason the sand uses the spring.
+  EXPECT_GT(spinGrowthInACluster(0.25, 1.6e-5, RollingModel::kConstantTorque, 0.8), 10.0);
+}
+
+TEST(RollingResistance, AtTwentyMicrosecondsTheSpinOfAGrainInAForceChainGrows) {
+  // Where the step fails: at 2e-5 s (15 % of the Rayleigh time, inside the time-step check, which
+  // looks at free impacts) the spin mode of such a grain is unstable at 20-25 % overlap, with
+  // sliding friction alone and faster with rolling resistance of either model. This is the limit
+  // that set the scenes' step; a guard (speed, domain, energy) stops a run that crosses it.
+  // Measured (growth of the spin over 400 steps): at 10-40 % overlap 440-5500 times with either
+  // rolling model; with sliding friction alone 2600 times at 25 % (decaying at the others).
+  for (double overlap : {0.1, 0.2, 0.4}) {
+    EXPECT_GT(spinGrowthInACluster(overlap, 2e-5, RollingModel::kConstantTorque, 0.8), 10.0) << overlap;
+    EXPECT_GT(spinGrowthInACluster(overlap, 2e-5, RollingModel::kElasticPlastic, 0.8), 10.0) << overlap;
+  }
+  EXPECT_GT(spinGrowthInACluster(0.25, 2e-5, RollingModel::kConstantTorque, 0.0), 10.0);
 }

@@ -43,6 +43,10 @@ struct DemGuardConfig {
   double max_surface_overlap_fraction = 0.5;
   double max_energy_gain_fraction = 0.1;  ///< kinetic energy above (1 + f) x energy put in stops the run
   int checkpoint_interval_steps = 1000;   ///< the last good state is at most this many steps old
+  /// A particle that leaves the domain is removed (and counted: DemSystem::removedCount) instead of
+  /// stopping the run, as LIGGGHTS' "thermo_modify lost ignore". For scenes where the wheel may throw a
+  /// grain out of the box the domain allows; a non-finite particle still stops the run.
+  bool remove_escaped = false;
 };
 
 struct DemConfig {
@@ -127,6 +131,8 @@ class DemSystem {
   std::int64_t stepCount() const { return state_.step; }
   const NeighborList& neighbors() const { return state_.neighbors; }
   int pairContacts() const { return pair_contacts_; }
+  /// Particles removed for leaving the domain (guards.remove_escaped), since construction.
+  std::size_t removedCount() const { return removed_count_; }
   const DemTimings& timings() const { return timings_; }
   const DemConfig& config() const { return config_; }
   const DemState& state() const { return state_; }
@@ -153,12 +159,16 @@ class DemSystem {
   std::size_t activeCount() const { return active_count_; }
 
  private:
-  void rebuildNeighbors();
+  /// Re-sorts the particles in cell order and rebuilds the neighbour list, keeping contact history;
+  /// particles with keep[i] == 0 (when given) are dropped on the way.
+  void rebuildNeighbors(const std::vector<std::uint8_t>* keep = nullptr);
   void rebuildSurfaceLists();
   /// Forces at the present positions. `initialised`: force and torque already hold gravity and zero;
   /// `max_disp2`: the largest squared displacement since the list was built (< 0: compute it here).
   void computeForces(bool initialised, double max_disp2);
   void checkGuards();
+  /// Drops the particles outside the domain (guards.remove_escaped), keeping everyone else's history.
+  void removeEscaped();
 
   DemConfig config_;
   ContactLaw particle_law_;
@@ -168,7 +178,8 @@ class DemSystem {
   bool prepared_ = false;
   bool measure_elastic_ = true;
   int pair_contacts_ = 0;
-  double max_overlap_fraction_ = 0.0;          // sphere-sphere, last force evaluation
+  double max_overlap_fraction_ = 0.0;  // sphere-sphere, last force evaluation
+  std::size_t removed_count_ = 0;
   double max_surface_overlap_fraction_ = 0.0;  // sphere-surface
   double surface_power_w_ = 0.0;
   // Surface neighbour lists: for each particle, the (surface, triangle) pairs within radius + skin at

@@ -18,6 +18,13 @@ namespace core {
 /// across the bin [m] (NaN for no spheres).
 double meanColumnTop(const Particles& p, const Eigen::Vector3d& bin_lo, const Eigen::Vector3d& bin_hi);
 
+/// The bed named by `config.bed_file`, refused (ConfigError) when it is missing, empty or made for
+/// another sand or bin.
+DemState loadBedFor(const DemTerrainConfig& config);
+/// That bed in its soil bin (the bin as the DEM's only surface, surface 0), ready to step: for
+/// experiments on the sand other than the wheel's (the virtual bevameter).
+std::unique_ptr<DemSystem> bedInSoilBin(const DemTerrainConfig& config);
+
 class DemTerrain : public Terrain {
  public:
   /// Loads the bed (refused when it was made for another sand or bin). `strip` is the hard terrain.

@@ -24,6 +24,7 @@ struct Particles {
   void add(const Eigen::Vector3d& p, double radius_m, double density_kg_m3);
   double kineticEnergy() const;
   /// Reorders every array: the particle at new index k is the one at old index order[k].
+  /// New particle k is old particle order[k]; particles the order leaves out are dropped.
   void permute(const std::vector<int>& order);
   /// Memory held per particle by these arrays [bytes].
   static constexpr std::size_t bytesPerParticle() {

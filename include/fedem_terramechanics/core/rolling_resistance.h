@@ -11,7 +11,11 @@
 //   M_d = -eta_r 2 sqrt(I_r k_r) w_roll while the spring is below its limit, with
 //   I_r = 1 / (1 / (I_i + m_i R_i^2) + 1 / (I_j + m_j R_j^2)). The spring is history, kept in the
 //   contact plane as the contact rotates (like the Mindlin spring), so a sphere held by rolling
-//   resistance stays put under a torque below mu_r R* F_n.
+//   resistance stays put under a torque below mu_r R* F_n. The dashpot acts on the spins (inertia
+//   I, not I_r), explicitly: a sphere's dashpots together must not stop its relative spin in less
+//   than a step, or the spin flips and grows (a grain under the wheel, with a dozen contacts at 20 %
+//   overlap, went past that limit and was thrown out of the bin at 5 m/s). So each contact's
+//   coefficient is capped at kRollingStopShare I_rel / dt, I_rel = 1 / (1 / I_i + 1 / I_j).
 //
 // w_rel = w_i - w_j, and w_roll is its part in the contact plane (the twist about the normal is not
 // resisted). Torques are those on i; j receives their negative. A finite-element surface is body i
@@ -50,11 +54,12 @@ inline Eigen::Vector3d rollingResistanceTorque(double mu_r, double r_eff_m, doub
 
 /// The elastic-plastic spring-dashpot on plain numbers (branch-free, for the batched pair loop).
 /// n: unit contact normal; w: w_i - w_j [rad/s]; s: the rolling spring torque [N m], updated in place;
-/// k_n: (4/3) E* sqrt(R* d) [N/m]; i_r: the rolling inertia I_r [kg m^2]; writes the torque on i.
+/// k_n: (4/3) E* sqrt(R* d) [N/m]; i_r: the rolling inertia I_r [kg m^2]; c_max: the cap on the
+/// dashpot's coefficient [N m s] (kRollingStopShare I_rel / dt); writes the torque on i.
 __attribute__((always_inline)) inline void elasticPlasticRollingKernel(
-    double mu_r, double damping_ratio, double r_eff_m, double k_n, double f_normal, double i_r, double nx,
-    double ny, double nz, double wx, double wy, double wz, double& sx, double& sy, double& sz, double dt_s,
-    double& tx, double& ty, double& tz) {
+    double mu_r, double damping_ratio, double r_eff_m, double k_n, double f_normal, double i_r, double c_max,
+    double nx, double ny, double nz, double wx, double wy, double wz, double& sx, double& sy, double& sz,
+    double dt_s, double& tx, double& ty, double& tz) {
   const double w_n = wx * nx + wy * ny + wz * nz;
   const double rx = wx - w_n * nx, ry = wy - w_n * ny, rz = wz - w_n * nz;  // w_roll
   // The spring into the present contact plane, keeping its length (the contact rotated).
@@ -74,7 +79,7 @@ __attribute__((always_inline)) inline void elasticPlasticRollingKernel(
   sy = py * cut;
   sz = pz * cut;
   // The dashpot works only while the spring holds (Ai et al.'s f = 0 at full mobilisation).
-  const double c_r = mobilised ? 0.0 : damping_ratio * 2.0 * std::sqrt(i_r * k_r);
+  const double c_r = mobilised ? 0.0 : std::min(damping_ratio * 2.0 * std::sqrt(i_r * k_r), c_max);
   tx = sx - c_r * rx;
   ty = sy - c_r * ry;
   tz = sz - c_r * rz;
@@ -83,13 +88,13 @@ __attribute__((always_inline)) inline void elasticPlasticRollingKernel(
 /// The same on Eigen vectors: returns the torque on i and updates `spring_nm`.
 inline Eigen::Vector3d elasticPlasticRollingTorque(double mu_r, double damping_ratio, double r_eff_m,
                                                    double k_n, double normal_force_n, double i_r,
-                                                   const Eigen::Vector3d& normal,
+                                                   double c_max, const Eigen::Vector3d& normal,
                                                    const Eigen::Vector3d& omega_rel,
                                                    Eigen::Vector3d& spring_nm, double dt_s) {
   Eigen::Vector3d t;
-  elasticPlasticRollingKernel(mu_r, damping_ratio, r_eff_m, k_n, normal_force_n, i_r, normal.x(), normal.y(),
-                              normal.z(), omega_rel.x(), omega_rel.y(), omega_rel.z(), spring_nm.x(),
-                              spring_nm.y(), spring_nm.z(), dt_s, t.x(), t.y(), t.z());
+  elasticPlasticRollingKernel(mu_r, damping_ratio, r_eff_m, k_n, normal_force_n, i_r, c_max, normal.x(),
+                              normal.y(), normal.z(), omega_rel.x(), omega_rel.y(), omega_rel.z(),
+                              spring_nm.x(), spring_nm.y(), spring_nm.z(), dt_s, t.x(), t.y(), t.z());
   return t;
 }
 

@@ -1,0 +1,359 @@
+#include "fedem_terramechanics/core/bevameter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+namespace fedem_terramechanics {
+namespace core {
+namespace {
+
+// Highest grain top whose sphere reaches into the rectangle (from above) [m]; -inf for none.
+double highestTopOver(const Particles& p, double x0, double x1, double y0, double y1) {
+  double top = -INFINITY;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Eigen::Vector3d& c = p.position[i];
+    const double r = p.radius[i];
+    if (c.x() + r < x0 || c.x() - r > x1 || c.y() + r < y0 || c.y() - r > y1) continue;
+    top = std::max(top, c.z() + r);
+  }
+  return top;
+}
+
+void freezeAllBut(DemSystem& dem, const BevameterSite& s) {
+  const double h = s.region_half_m;
+  dem.setActiveRegion(Eigen::AlignedBox3d(Eigen::Vector3d(s.x_m - h, s.y_m - h, -INFINITY),
+                                          Eigen::Vector3d(s.x_m + h, s.y_m + h, INFINITY)));
+}
+
+void setPose(MeshSurface& m, const Eigen::Vector3d& at, const Eigen::Matrix3d& rotation,
+             const Eigen::Vector3d& v) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translate(at);
+  pose.rotate(rotation);
+  m.setMotion(pose, v, Eigen::Vector3d::Zero());
+}
+
+// Mean of a running sum over a sample.
+struct Sample {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  double position = 0.0;
+  int steps = 0;
+  void add(const Eigen::Vector3d& f, double x) {
+    force += f;
+    position += x;
+    ++steps;
+  }
+  void clear() { *this = Sample(); }
+};
+
+}  // namespace
+
+void PlateTestConfig::validate(const std::string& path, ValidationReport& r) const {
+  r.require(width_m > 0.0 && width_m < 10.0, path + ".width_m", width_m, "(0, 10) m");
+  r.require(length_m >= width_m && length_m < 10.0, path + ".length_m", length_m, "[width_m, 10) m");
+  r.require(speed_m_s > 0.0 && speed_m_s <= 1.0, path + ".speed_m_s", speed_m_s, "(0, 1] m/s");
+  r.require(max_sinkage_m > 0.0 && max_sinkage_m < 1.0, path + ".max_sinkage_m", max_sinkage_m, "(0, 1) m");
+  r.require(max_pressure_pa > 0.0 && max_pressure_pa <= 1e8, path + ".max_pressure_pa", max_pressure_pa,
+            "(0, 1e8] Pa");
+  r.require(sample_s > 0.0 && sample_s < 1.0, path + ".sample_s", sample_s, "(0, 1) s");
+}
+
+void ShearTestConfig::validate(const std::string& path, ValidationReport& r) const {
+  r.require(side_m > 0.0 && side_m < 10.0, path + ".side_m", side_m, "(0, 10) m");
+  r.require(wall_depth_m > 0.0 && wall_depth_m < side_m, path + ".wall_depth_m", wall_depth_m, "(0, side_m)");
+  r.require(normal_pressure_pa > 0.0 && normal_pressure_pa <= 1e7, path + ".normal_pressure_pa",
+            normal_pressure_pa, "(0, 1e7] Pa");
+  r.require(servo_speed_m_s > 0.0 && servo_speed_m_s <= 1.0, path + ".servo_speed_m_s", servo_speed_m_s,
+            "(0, 1] m/s");
+  r.require(settle_s >= 0.0 && settle_s <= 10.0, path + ".settle_s", settle_s, "[0, 10] s");
+  r.require(shear_speed_m_s > 0.0 && shear_speed_m_s <= 1.0, path + ".shear_speed_m_s", shear_speed_m_s,
+            "(0, 1] m/s");
+  r.require(shear_distance_m > 0.0 && shear_distance_m < 1.0, path + ".shear_distance_m", shear_distance_m,
+            "(0, 1) m");
+  r.require(sample_s > 0.0 && sample_s < 1.0, path + ".sample_s", sample_s, "(0, 1) s");
+}
+
+double surfaceUnder(const Particles& p, double x0, double x1, double y0, double y1) {
+  double r_max = 0.0;
+  for (double r : p.radius) r_max = std::max(r_max, r);
+  const double bin = 2.0 * r_max;
+  if (!(bin > 0.0)) return NAN;
+  const int nx = std::max(1, int((x1 - x0) / bin)), ny = std::max(1, int((y1 - y0) / bin));
+  std::vector<double> top(std::size_t(nx) * ny, -INFINITY);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Eigen::Vector3d& c = p.position[i];
+    if (c.x() < x0 || c.x() >= x1 || c.y() < y0 || c.y() >= y1) continue;
+    const int ix = std::min(nx - 1, int((c.x() - x0) / bin)), iy = std::min(ny - 1, int((c.y() - y0) / bin));
+    double& t = top[std::size_t(ix) * ny + iy];
+    t = std::max(t, c.z() + p.radius[i]);
+  }
+  double sum = 0.0;
+  int n = 0;
+  for (double t : top)
+    if (std::isfinite(t)) sum += t, ++n;
+  return n ? sum / n : NAN;
+}
+
+PlateTestResult runPlateTest(DemSystem& dem, const BevameterSite& site, const PlateTestConfig& c,
+                             const BevameterProgress& progress) {
+  ValidationReport report;
+  c.validate("plate", report);
+  report.throwIfAny();
+  const double hl = 0.5 * c.length_m, hb = 0.5 * c.width_m;
+  const double x0 = site.x_m - hl, x1 = site.x_m + hl, y0 = site.y_m - hb, y1 = site.y_m + hb;
+  PlateTestResult out;
+  out.width_m = c.width_m;
+  out.length_m = c.length_m;
+  out.surface_z_m = surfaceUnder(dem.particles(), x0, x1, y0, y1);
+  const double top = highestTopOver(dem.particles(), x0, x1, y0, y1);
+  if (!std::isfinite(out.surface_z_m) || !std::isfinite(top))
+    throw Error("plate test: no sand under the plate at (" + std::to_string(site.x_m) + ", " +
+                std::to_string(site.y_m) + ")");
+  // The plate's length along x, its width along y; about 1 cm cells.
+  const int nx = std::max(2, int(std::ceil(c.length_m / 0.01))),
+            ny = std::max(2, int(std::ceil(c.width_m / 0.01)));
+  auto plate = std::make_shared<MeshSurface>("plate", makeRectangleMesh(-hl, hl, -hb, hb, 0.0, nx, ny), 5);
+  const int si = dem.addSurface(plate, site.material, site.contact);
+  freezeAllBut(dem, site);
+  const double dt = dem.config().time_step_s, area = c.width_m * c.length_m;
+  const int per_sample = std::max(1, int(std::lround(c.sample_s / dt)));
+  double z = top + 1e-3;
+  const Eigen::Vector3d v(0.0, 0.0, -c.speed_m_s);
+  Sample s;
+  int reported = 0;
+  while (out.surface_z_m - z < c.max_sinkage_m &&
+         (out.curve.empty() || out.curve.back().pressure_pa < c.max_pressure_pa)) {
+    setPose(*plate, Eigen::Vector3d(site.x_m, site.y_m, z), Eigen::Matrix3d::Identity(), v);
+    dem.step();
+    s.add(dem.surface(si).force_n, out.surface_z_m - z);
+    z -= c.speed_m_s * dt;
+    if (s.steps == per_sample) {
+      out.curve.push_back({s.position / s.steps, s.force.z() / s.steps / area});
+      s.clear();
+      const int tenth = int(10.0 * (out.surface_z_m - z) / c.max_sinkage_m);
+      if (progress && tenth > reported && tenth > 0) {
+        reported = tenth;
+        char line[160];
+        std::snprintf(line, sizeof line, "plate %.3f m: sinkage %.1f mm, pressure %.1f kPa", c.width_m,
+                      1e3 * out.curve.back().sinkage_m, 1e-3 * out.curve.back().pressure_pa);
+        progress(line);
+      }
+    }
+  }
+  return out;
+}
+
+ShearTestResult runShearTest(DemSystem& dem, const BevameterSite& site, const ShearTestConfig& c,
+                             const BevameterProgress& progress) {
+  ValidationReport report;
+  c.validate("shear", report);
+  report.throwIfAny();
+  const double ha = 0.5 * c.side_m;
+  const double top =
+      highestTopOver(dem.particles(), site.x_m - ha, site.x_m + ha, site.y_m - ha, site.y_m + ha);
+  if (!std::isfinite(top)) throw Error("shear test: no sand under the ring");
+  // The ring: an open box turned upside down (its floor is the lid, at the body origin; the walls
+  // reach d below it).
+  auto ring = std::make_shared<MeshSurface>(
+      "shear_ring",
+      makeOpenBoxMesh(Eigen::Vector3d(-ha, -ha, 0.0), Eigen::Vector3d(ha, ha, c.wall_depth_m),
+                      std::max(4, int(std::ceil(c.side_m / 0.01)))),
+      5);
+  const Eigen::Matrix3d flip = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const int si = dem.addSurface(ring, site.material, site.contact);
+  freezeAllBut(dem, site);
+  const double dt = dem.config().time_step_s, area = c.side_m * c.side_m;
+  const double target = c.normal_pressure_pa * area;
+  const int per_sample = std::max(1, int(std::lround(c.sample_s / dt)));
+  Eigen::Vector3d at(site.x_m, site.y_m, top + c.wall_depth_m + 1e-3);
+  double filtered = 0.0, loaded_for = 0.0, t = 0.0;
+  const double tau_f = 0.005;
+  // The servo: down at full speed while unloaded, up when over the target, in proportion between.
+  auto servo = [&]() {
+    const double err = std::clamp((target - filtered) / target, -1.0, 1.0);
+    return -c.servo_speed_m_s * err;
+  };
+  auto advance = [&](double vx) {
+    const double vz = servo();
+    setPose(*ring, at, flip, Eigen::Vector3d(vx, 0.0, vz));
+    dem.step();
+    t += dt;
+    filtered += (dem.surface(si).force_n.z() - filtered) * std::min(1.0, dt / tau_f);
+    at += dt * Eigen::Vector3d(vx, 0.0, vz);
+  };
+  // Set the ring in and hold the pressure for settle_s (from when it is first within 10 %).
+  const double max_set_in = c.wall_depth_m / c.servo_speed_m_s * 4.0 + 0.5;
+  while (loaded_for < c.settle_s || loaded_for == 0.0) {
+    advance(0.0);
+    if (std::abs(filtered - target) < 0.1 * target || loaded_for > 0.0) loaded_for += dt;
+    if (t > max_set_in + c.settle_s) {
+      char m[200];
+      std::snprintf(
+          m, sizeof m,
+          "shear test: the ring did not take up %.0f Pa within %.2f s (it carries %.0f Pa): the bed is "
+          "too soft or too shallow for this pressure",
+          c.normal_pressure_pa, t, filtered / area);
+      throw Error(m);
+    }
+  }
+  if (progress) {
+    char line[160];
+    std::snprintf(line, sizeof line, "shear %.1f kPa: ring set in, lid %.1f mm below the highest grain",
+                  1e-3 * c.normal_pressure_pa, 1e3 * (top - (at.z())));
+    progress(line);
+  }
+  ShearTestResult out;
+  out.normal_pressure_pa = c.normal_pressure_pa;
+  const double x_start = at.x();
+  Sample s;
+  int reported = 0;
+  while (at.x() - x_start < c.shear_distance_m) {
+    advance(c.shear_speed_m_s);
+    s.add(dem.surface(si).force_n, at.x() - x_start);
+    if (s.steps == per_sample) {
+      const Eigen::Vector3d f = s.force / s.steps;
+      // The sand resists the ring's motion along +x: the force on the ring is along -x.
+      out.curve.push_back({s.position / s.steps, -f.x() / area, f.z() / area});
+      s.clear();
+      const int tenth = int(10.0 * (at.x() - x_start) / c.shear_distance_m);
+      if (progress && tenth > reported) {
+        reported = tenth;
+        char line[160];
+        std::snprintf(line, sizeof line, "shear %.1f kPa: j %.1f mm, tau %.1f kPa, sigma %.1f kPa",
+                      1e-3 * c.normal_pressure_pa, 1e3 * out.curve.back().displacement_m,
+                      1e-3 * out.curve.back().shear_stress_pa, 1e-3 * out.curve.back().normal_stress_pa);
+        progress(line);
+      }
+    }
+  }
+  return out;
+}
+
+BekkerFit fitBekker(const std::vector<PlateTestResult>& plates, double min_sinkage_m) {
+  std::vector<double> widths;
+  for (const auto& pl : plates)
+    if (std::find(widths.begin(), widths.end(), pl.width_m) == widths.end()) widths.push_back(pl.width_m);
+  if (widths.size() < 2) throw Error("Bekker fit: needs plates of two widths or more (k_c and k_phi)");
+  // ln p = a_i + n ln z: the pooled within-plate regression gives n, then a_i = mean(ln p - n ln z).
+  struct Curve {
+    std::vector<double> lz, lp;
+    double mz = 0, mp = 0;
+  };
+  std::vector<Curve> curves;
+  for (const auto& pl : plates) {
+    Curve cv;
+    for (const auto& q : pl.curve)
+      if (q.sinkage_m >= min_sinkage_m && q.pressure_pa > 0.0) {
+        cv.lz.push_back(std::log(q.sinkage_m));
+        cv.lp.push_back(std::log(q.pressure_pa));
+      }
+    if (cv.lz.size() < 3) {
+      char m[160];
+      std::snprintf(m, sizeof m, "Bekker fit: the %.3f m plate has %zu loaded points past %.1f mm (needs 3)",
+                    pl.width_m, cv.lz.size(), 1e3 * min_sinkage_m);
+      throw Error(m);
+    }
+    for (std::size_t k = 0; k < cv.lz.size(); ++k) cv.mz += cv.lz[k], cv.mp += cv.lp[k];
+    cv.mz /= cv.lz.size();
+    cv.mp /= cv.lz.size();
+    curves.push_back(cv);
+  }
+  double sxy = 0.0, sxx = 0.0;
+  for (const auto& cv : curves)
+    for (std::size_t k = 0; k < cv.lz.size(); ++k) {
+      sxy += (cv.lz[k] - cv.mz) * (cv.lp[k] - cv.mp);
+      sxx += (cv.lz[k] - cv.mz) * (cv.lz[k] - cv.mz);
+    }
+  if (!(sxx > 0.0)) throw Error("Bekker fit: the sinkages do not vary");
+  BekkerFit f;
+  f.n = sxy / sxx;
+  double sq = 0.0;
+  // k_eq = k_c / b + k_phi: least squares over the plates.
+  double s1 = 0, sx = 0, sy = 0, sxx2 = 0, sxy2 = 0;
+  for (std::size_t i = 0; i < curves.size(); ++i) {
+    const Curve& cv = curves[i];
+    const double a = cv.mp - f.n * cv.mz;
+    f.k_eq.push_back(std::exp(a));
+    for (std::size_t k = 0; k < cv.lz.size(); ++k) {
+      const double e = cv.lp[k] - (a + f.n * cv.lz[k]);
+      sq += e * e;
+      ++f.points;
+    }
+    const double x = 1.0 / plates[i].width_m, y = f.k_eq.back();
+    s1 += 1, sx += x, sy += y, sxx2 += x * x, sxy2 += x * y;
+  }
+  const double det = s1 * sxx2 - sx * sx;
+  f.k_c = (s1 * sxy2 - sx * sy) / det;
+  f.k_phi = (sy - f.k_c * sx) / s1;
+  f.rms_log_error = std::sqrt(sq / f.points);
+  return f;
+}
+
+ShearFit fitJanosiHanamoto(const std::vector<ShearTestResult>& tests) {
+  if (tests.size() < 2) throw Error("Janosi-Hanamoto fit: needs shear tests at two normal pressures or more");
+  ShearFit f;
+  for (const auto& t : tests) {
+    if (t.curve.size() < 5) throw Error("Janosi-Hanamoto fit: a shear test has fewer than 5 points");
+    double sigma = 0.0;
+    for (const auto& q : t.curve) sigma += q.normal_stress_pa;
+    f.normal_pa.push_back(sigma / t.curve.size());
+  }
+  // For a K, each test's tau_max is linear least squares of tau on g = 1 - exp(-j / K); K minimises
+  // the squared error over all tests (golden-section search on ln K).
+  auto fitPeaks = [&](double k, std::vector<double>* peaks) {
+    double sq = 0.0;
+    for (std::size_t i = 0; i < tests.size(); ++i) {
+      double sgg = 0.0, stg = 0.0;
+      for (const auto& q : tests[i].curve) {
+        const double g = 1.0 - std::exp(-q.displacement_m / k);
+        sgg += g * g;
+        stg += q.shear_stress_pa * g;
+      }
+      const double peak = sgg > 0.0 ? stg / sgg : 0.0;
+      for (const auto& q : tests[i].curve) {
+        const double e = q.shear_stress_pa - peak * (1.0 - std::exp(-q.displacement_m / k));
+        sq += e * e;
+      }
+      if (peaks) peaks->push_back(peak);
+    }
+    return sq;
+  };
+  double lo = std::log(1e-5), hi = std::log(0.5);
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
+  double fa = fitPeaks(std::exp(a), nullptr), fb = fitPeaks(std::exp(b), nullptr);
+  for (int it = 0; it < 120; ++it) {
+    if (fa < fb) {
+      hi = b, b = a, fb = fa;
+      a = hi - g * (hi - lo);
+      fa = fitPeaks(std::exp(a), nullptr);
+    } else {
+      lo = a, a = b, fa = fb;
+      b = lo + g * (hi - lo);
+      fb = fitPeaks(std::exp(b), nullptr);
+    }
+  }
+  f.shear_modulus_m = std::exp(0.5 * (lo + hi));
+  const double sq = fitPeaks(f.shear_modulus_m, &f.peak_pa);
+  int n = 0;
+  for (const auto& t : tests) n += int(t.curve.size());
+  f.rms_error_pa = std::sqrt(sq / n);
+  // Mohr-Coulomb through the fitted tau_max against the normal stress each test held.
+  double s1 = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t i = 0; i < tests.size(); ++i) {
+    const double x = f.normal_pa[i], y = f.peak_pa[i];
+    s1 += 1, sx += x, sy += y, sxx += x * x, sxy += x * y;
+  }
+  const double det = s1 * sxx - sx * sx;
+  if (!(std::abs(det) > 1e-12 * sxx * s1))
+    throw Error("Janosi-Hanamoto fit: the tests' normal stresses do not differ");
+  const double tan_phi = (s1 * sxy - sx * sy) / det;
+  f.cohesion_pa = (sy - tan_phi * sx) / s1;
+  f.friction_angle_deg = std::atan(tan_phi) * 180.0 / M_PI;
+  return f;
+}
+
+}  // namespace core
+}  // namespace fedem_terramechanics

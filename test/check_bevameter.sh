@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# bevameter end to end on the sand-pass test bed (500 spheres, 40 mm deep): two plates and two shear
+# tests run, their curves and the fitted Wong-Reece section are written, the plate pressure rises
+# with sinkage; bad input exits 1 with the option named.
+set -euo pipefail
+bin=$1 config=$2 bed=$3
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+set +e
+out=$(OMP_NUM_THREADS=1 "$bin" --config "$config" --bed "$bed" --out "$dir" --at 0.15,0 --region-half 0.2 \
+  --plates 0.03,0.05 --plate-length 0.08 --plate-speed 0.05 --max-sinkage 0.01 --max-pressure 2e4 --min-sinkage 0.002 \
+  --pressures 2e3,6e3 --ring 0.06 --ring-depth 0.012 --settle 0.05 --shear-distance 0.015 --shear-speed 0.1 2>&1)
+code=$?
+set -e
+echo "$out" | grep -v "^bevameter: \(plate\|shear\) " || true
+# A fit that is not a valid soil exits 1 after writing the curves; either way the curves are there.
+[[ $code == 0 || ( $code == 1 && $out == *"not a valid soil"* ) ]] || { echo "FAIL: exit $code"; exit 1; }
+[[ -s $dir/plate_sinkage.csv && -s $dir/shear.csv && -s $dir/wong_reece_fit.yaml ]] || { echo "FAIL: outputs"; exit 1; }
+for w in 0.03 0.05; do
+  # The loaded part of each curve: its last third presses harder than its first.
+  awk -F, -v w=$w 'NR > 1 && $1 == w && $2 > 0 { z[++n] = $3 }
+    END { t = int(n / 3); if (n < 15) { print "FAIL: plate " w ": " n " points"; exit 1 }
+          for (i = 1; i <= t; i++) { a += z[i]; b += z[n + 1 - i] }
+          if (b <= 2 * a) { print "FAIL: plate " w ": pressure " a / t " -> " b / t; exit 1 } }' "$dir/plate_sinkage.csv"
+done
+[[ $(awk -F, 'NR > 1' "$dir/shear.csv" | cut -d, -f1 | sort -u | wc -l) == 2 ]] || { echo "FAIL: shear tests"; exit 1; }
+grep -q "soil: custom" "$dir/wong_reece_fit.yaml" || { echo "FAIL: no fitted section"; exit 1; }
+set +e
+err=$("$bin" --config "$config" --bed "$bed" --plates 0.05 --out "$dir/one" 2>&1); code=$?
+set -e
+[[ $code == 1 && $err == *"two widths"* ]] || { echo "FAIL: one plate: $code $err"; exit 1; }
+set +e
+err=$("$bin" --config "$config" --pressures 5e3,-1 2>&1); code=$?
+set -e
+[[ $code == 1 && $err == *"--pressures"* ]] || { echo "FAIL: negative pressure: $code $err"; exit 1; }
+echo "OK: the bevameter measures plates and shear on a bed, fits them, and refuses bad input"

@@ -1,0 +1,212 @@
+// The virtual bevameter: plate-sinkage and shear-ring tests on a scene's consolidated DEM bed, and the
+// Bekker and Janosi-Hanamoto parameters fitted to them (core/bevameter.h), written as the
+// terrain.wong_reece section that calibrates the semi-empirical model to this sand.
+//
+//   bevameter --config SCENE [--bed FILE] [--out DIR] [--at X,Y] [--region-half M]
+//             [--plates B1,B2,...] [--plate-length L] [--plate-speed V] [--max-sinkage Z] [--max-pressure P]
+//             [--min-sinkage Z]
+//             [--pressures P1,P2,...] [--ring A] [--ring-depth D] [--shear-distance J] [--shear-speed V]
+//             [--settle S]
+// Writes DIR/plate_sinkage.csv (width_m,sinkage_m,pressure_pa), DIR/shear.csv
+// (normal_pressure_pa,displacement_m,shear_stress_pa,normal_stress_pa) and DIR/wong_reece_fit.yaml, and
+// prints the fit. Every test starts from the bed as consolidated. Exit codes: 0 done, 1 bad input or a
+// fit that has no answer, 2 a test that diverged.
+#include "fedem_terramechanics/core/bevameter.h"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "fedem_terramechanics/core/dem_terrain.h"
+#include "fedem_terramechanics/core/wong_reece.h"
+#include "fedem_terramechanics/io/scene_yaml.h"
+#include "fedem_terramechanics/io/urdf_wheel.h"
+#include "tool_args.h"
+
+using namespace fedem_terramechanics;
+using namespace fedem_terramechanics::core;
+
+namespace {
+struct Args {
+  std::string config, bed, out = "_out/bevameter";
+  std::vector<double> plates{0.05, 0.1}, pressures{10e3, 25e3, 50e3}, at;
+  PlateTestConfig plate;
+  ShearTestConfig shear;
+  double region_half = 0.2, min_sinkage = 0.003;
+};
+
+Args parse(int argc, char** argv) {
+  Args a;
+  a.plate.max_sinkage_m = 0.03;
+  a.shear.wall_depth_m = 0.02;
+  for (int i = 1; i < argc; ++i) {
+    const std::string k = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) throw Error(k + " needs a value");
+      return argv[++i];
+    };
+    auto positive = [&]() {
+      return tools::parseNumber(k, next(), "a positive number", tools::positiveNumber);
+    };
+    if (k == "--config")
+      a.config = next();
+    else if (k == "--bed")
+      a.bed = next();
+    else if (k == "--out")
+      a.out = next();
+    else if (k == "--at")
+      a.at = tools::parseNumberList(k, next(), "a number", tools::anyNumber);
+    else if (k == "--region-half")
+      a.region_half = positive();
+    else if (k == "--plates")
+      a.plates = tools::parseNumberList(k, next(), "a positive width", tools::positiveNumber);
+    else if (k == "--plate-length")
+      a.plate.length_m = positive();
+    else if (k == "--plate-speed")
+      a.plate.speed_m_s = positive();
+    else if (k == "--max-sinkage")
+      a.plate.max_sinkage_m = positive();
+    else if (k == "--max-pressure")
+      a.plate.max_pressure_pa = positive();
+    else if (k == "--min-sinkage")
+      a.min_sinkage = positive();
+    else if (k == "--pressures")
+      a.pressures = tools::parseNumberList(k, next(), "a positive pressure", tools::positiveNumber);
+    else if (k == "--ring")
+      a.shear.side_m = positive();
+    else if (k == "--ring-depth")
+      a.shear.wall_depth_m = positive();
+    else if (k == "--shear-distance")
+      a.shear.shear_distance_m = positive();
+    else if (k == "--shear-speed")
+      a.shear.shear_speed_m_s = positive();
+    else if (k == "--settle")
+      a.shear.settle_s = positive();
+    else
+      throw Error("unknown option " + k);
+  }
+  if (a.config.empty()) throw Error("--config SCENE is required (a scene with terrain.model: dem)");
+  if (!a.at.empty() && a.at.size() != 2) throw Error("--at needs two numbers, X,Y");
+  ValidationReport r;
+  for (double b : a.plates) {
+    PlateTestConfig p = a.plate;
+    p.width_m = b;
+    p.validate("--plates " + std::to_string(b), r);
+  }
+  for (double s : a.pressures) {
+    ShearTestConfig c = a.shear;
+    c.normal_pressure_pa = s;
+    c.validate("--pressures " + std::to_string(s), r);
+  }
+  r.throwIfAny();
+  return a;
+}
+
+void say(const std::string& line) { std::fprintf(stderr, "bevameter: %s\n", line.c_str()); }
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const Args a = parse(argc, argv);
+    SceneConfig scene = io::loadSceneFile(a.config);
+    if (scene.terrain.model != "dem")
+      throw ConfigError(
+          {a.config + ": terrain.model is '" + scene.terrain.model + "'; the bevameter needs 'dem'"});
+    DemTerrainConfig& t = scene.terrain.dem;
+    t.bed_file = a.bed.empty() ? io::resolveMeshPath(t.bed_file, &io::packagePathFromEnvironment) : a.bed;
+    BevameterSite site;
+    site.x_m = a.at.empty() ? 0.5 * (t.bin_lo.x() + t.bin_hi.x()) : a.at[0];
+    site.y_m = a.at.empty() ? 0.5 * (t.bin_lo.y() + t.bin_hi.y()) : a.at[1];
+    site.region_half_m = a.region_half;
+    site.contact = t.wheel_contact;  // the wheel's contact with the sand (seed Table 2)
+    const auto start = std::chrono::steady_clock::now();
+    auto wall = [&]() {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+
+    std::vector<PlateTestResult> plates;
+    for (double b : a.plates) {
+      PlateTestConfig c = a.plate;
+      c.width_m = b;
+      auto dem = bedInSoilBin(t);
+      plates.push_back(runPlateTest(*dem, site, c, &say));
+    }
+    std::vector<ShearTestResult> shears;
+    for (double s : a.pressures) {
+      ShearTestConfig c = a.shear;
+      c.normal_pressure_pa = s;
+      auto dem = bedInSoilBin(t);
+      shears.push_back(runShearTest(*dem, site, c, &say));
+    }
+    const double seconds = wall();
+
+    const std::string mk = "mkdir -p '" + a.out + "'";
+    if (std::system(mk.c_str()) != 0) throw Error("cannot create " + a.out);
+    {
+      std::ofstream f(a.out + "/plate_sinkage.csv");
+      f << "width_m,sinkage_m,pressure_pa\n";
+      for (const auto& p : plates)
+        for (const auto& q : p.curve) f << p.width_m << "," << q.sinkage_m << "," << q.pressure_pa << "\n";
+      std::ofstream g(a.out + "/shear.csv");
+      g << "normal_pressure_pa,displacement_m,shear_stress_pa,normal_stress_pa\n";
+      for (const auto& s : shears)
+        for (const auto& q : s.curve)
+          g << s.normal_pressure_pa << "," << q.displacement_m << "," << q.shear_stress_pa << ","
+            << q.normal_stress_pa << "\n";
+      if (!f || !g) throw Error("cannot write the curves in " + a.out);
+    }
+    const BekkerFit bekker = fitBekker(plates, a.min_sinkage);
+    const ShearFit shear = fitJanosiHanamoto(shears);
+    std::printf("virtual bevameter on %s (%zu spheres; %zu plates, %zu shear tests; %.0f s wall)\n",
+                a.config.c_str(), bedInSoilBin(t)->particles().size(), plates.size(), shears.size(), seconds);
+    std::printf(
+        "  Bekker: n = %.3f, k_c = %.4g N/m^(n+1), k_phi = %.4g N/m^(n+2) (rms error of ln p %.3f over %d "
+        "points)\n",
+        bekker.n, bekker.k_c, bekker.k_phi, bekker.rms_log_error, bekker.points);
+    for (std::size_t i = 0; i < plates.size(); ++i)
+      std::printf("    plate b = %.3f m: k_c / b + k_phi = %.4g\n", plates[i].width_m, bekker.k_eq[i]);
+    std::printf("  Janosi-Hanamoto: c = %.0f Pa, phi = %.1f deg, K = %.4f m (rms error of tau %.0f Pa)\n",
+                shear.cohesion_pa, shear.friction_angle_deg, shear.shear_modulus_m, shear.rms_error_pa);
+    if (shear.shear_modulus_m < 1.1e-5 || shear.shear_modulus_m > 0.45)
+      std::printf(
+          "    (K is at the edge of the range searched, 1e-5 .. 0.5 m: the curves do not resolve it)\n");
+    for (std::size_t i = 0; i < shears.size(); ++i)
+      std::printf("    sigma %.1f kPa (held %.1f): tau_max %.1f kPa\n", 1e-3 * shears[i].normal_pressure_pa,
+                  1e-3 * shear.normal_pa[i], 1e-3 * shear.peak_pa[i]);
+    WongReeceSoil soil;  // c1, c2 and the rear ratio keep their defaults: a bevameter does not measure them
+    soil.n = bekker.n;
+    soil.k_c = bekker.k_c;
+    soil.k_phi = bekker.k_phi;
+    soil.cohesion_pa = shear.cohesion_pa;
+    soil.friction_angle_deg = shear.friction_angle_deg;
+    soil.shear_modulus_m = shear.shear_modulus_m;
+    ValidationReport check;
+    soil.validate("fit", check);
+    {
+      std::ofstream y(a.out + "/wong_reece_fit.yaml");
+      y << "# Fitted by tools/bevameter on " << a.config << " (bed " << t.bed_file << ").\n"
+        << "# c1, c2 and rear_ratio are the model's defaults (a bevameter does not measure them).\n";
+      for (const auto& p : check.problems()) y << "# NOT USABLE AS IS: " << p << "\n";
+      y << "terrain:\n  wong_reece:\n    soil: custom\n    custom:\n"
+        << "      n: " << soil.n << "\n      k_c: " << soil.k_c << "\n      k_phi: " << soil.k_phi
+        << "\n      cohesion_pa: " << soil.cohesion_pa
+        << "\n      friction_angle_deg: " << soil.friction_angle_deg
+        << "\n      shear_modulus_m: " << soil.shear_modulus_m << "\n";
+    }
+    if (!check.problems().empty()) {
+      for (const auto& p : check.problems())
+        std::fprintf(stderr, "bevameter: the fit is not a valid soil: %s\n", p.c_str());
+      return 1;
+    }
+    std::printf("  wrote %s/{plate_sinkage.csv, shear.csv, wong_reece_fit.yaml}\n", a.out.c_str());
+    return 0;
+  } catch (const SimulationError& e) {
+    std::fprintf(stderr, "bevameter: a test diverged: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bevameter: %s\n", e.what());
+    return 1;
+  }
+}
