@@ -33,16 +33,21 @@ def profile(r_rim, n, height, thick, arc_points):
     return pts
 
 
-def triangles(pts, width):
-    y0, y1 = -0.5 * width, 0.5 * width
+def triangles(pts, width, segments):
+    """The profile extruded across the width in `segments` strips (so that the tread has vertices
+    across it: the hard terrain touches a mesh wheel through probes at its vertices), capped at both
+    ends by fans from the axle."""
+    ys = [-0.5 * width + width * k / segments for k in range(segments + 1)]
+    y0, y1 = ys[0], ys[-1]
     tris = []
     m = len(pts)
     for i in range(m):
         (xa, za), (xb, zb) = pts[i], pts[(i + 1) % m]
-        a0, b0, a1, b1 = (xa, y0, za), (xb, y0, zb), (xa, y1, za), (xb, y1, zb)
-        tris += [(a0, a1, b1), (a0, b1, b0)]  # side quad
-        tris.append(((0.0, y1, 0.0), b1, a1))  # cap at +y
-        tris.append(((0.0, y0, 0.0), a0, b0))  # cap at -y
+        for ya, yb in zip(ys[:-1], ys[1:]):
+            a0, b0, a1, b1 = (xa, ya, za), (xb, ya, zb), (xa, yb, za), (xb, yb, zb)
+            tris += [(a0, a1, b1), (a0, b1, b0)]  # side quad
+        tris.append(((0.0, y1, 0.0), (xb, y1, zb), (xa, y1, za)))  # cap at +y
+        tris.append(((0.0, y0, 0.0), (xa, y0, za), (xb, y0, zb)))  # cap at -y
     return tris
 
 
@@ -63,12 +68,15 @@ def main():
     ap.add_argument("--height", type=float, default=0.01)
     ap.add_argument("--thickness", type=float, default=0.005)
     ap.add_argument("--arc-points", type=int, default=8, help="rim segments between two grousers")
+    ap.add_argument("--width-segments", type=int, default=6, help="strips across the width")
     a = ap.parse_args()
-    if not (a.rim_radius > 0 and a.width > 0 and a.grousers >= 2 and a.height > 0 and a.thickness > 0):
+    if not (a.rim_radius > 0 and a.width > 0 and a.grousers >= 2 and a.height > 0 and a.thickness > 0
+            and a.width_segments >= 1 and a.arc_points >= 1):
         ap.error("radius, width, height and thickness must be positive, and there must be two grousers or more")
     if a.grousers * a.thickness >= 2 * math.pi * a.rim_radius:
         ap.error("the grousers do not fit round the rim")
-    tris = triangles(profile(a.rim_radius, a.grousers, a.height, a.thickness, a.arc_points), a.width)
+    tris = triangles(profile(a.rim_radius, a.grousers, a.height, a.thickness, a.arc_points), a.width,
+                     a.width_segments)
     with open(a.out, "wb") as f:
         f.write(b"fedem_terramechanics grousered wheel".ljust(80, b" "))
         f.write(struct.pack("<I", len(tris)))

@@ -142,6 +142,14 @@ PlateTestResult runPlateTest(DemSystem& dem, const BevameterSite& site, const Pl
       }
     }
   }
+  if (progress && !out.curve.empty()) {
+    char line[200];
+    const bool load = out.curve.back().pressure_pa >= c.max_pressure_pa;
+    std::snprintf(line, sizeof line, "plate %.3f m: done at sinkage %.1f mm, pressure %.1f kPa (%s)",
+                  c.width_m, 1e3 * out.curve.back().sinkage_m, 1e-3 * out.curve.back().pressure_pa,
+                  load ? "the load limit, max_pressure_pa" : "the sinkage limit");
+    progress(line);
+  }
   return out;
 }
 
@@ -151,9 +159,10 @@ ShearTestResult runShearTest(DemSystem& dem, const BevameterSite& site, const Sh
   c.validate("shear", report);
   report.throwIfAny();
   const double ha = 0.5 * c.side_m;
-  const double top =
-      highestTopOver(dem.particles(), site.x_m - ha, site.x_m + ha, site.y_m - ha, site.y_m + ha);
-  if (!std::isfinite(top)) throw Error("shear test: no sand under the ring");
+  const double x0 = site.x_m - ha, x1 = site.x_m + ha, y0 = site.y_m - ha, y1 = site.y_m + ha;
+  const double top = highestTopOver(dem.particles(), x0, x1, y0, y1);
+  const double surface = surfaceUnder(dem.particles(), x0, x1, y0, y1);
+  if (!std::isfinite(top) || !std::isfinite(surface)) throw Error("shear test: no sand under the ring");
   // The ring: an open box turned upside down (its floor is the lid, at the body origin; the walls
   // reach d below it).
   auto ring = std::make_shared<MeshSurface>(
@@ -183,8 +192,18 @@ ShearTestResult runShearTest(DemSystem& dem, const BevameterSite& site, const Sh
     filtered += (dem.surface(si).force_n.z() - filtered) * std::min(1.0, dt / tau_f);
     at += dt * Eigen::Vector3d(vx, 0.0, vz);
   };
-  // Set the ring in and hold the pressure for settle_s (from when it is first within 10 %).
-  const double max_set_in = c.wall_depth_m / c.servo_speed_m_s * 4.0 + 0.5;
+  // Press the ring in until its lid is at the sand's surface (its walls reach d into the sand, as a
+  // shear ring's grousers are pushed in) or it carries three times the normal load, then hold the
+  // pressure for settle_s (from when it is first within 10 %).
+  while (at.z() > surface && filtered < 3.0 * target) {
+    const Eigen::Vector3d v(0.0, 0.0, -c.servo_speed_m_s);
+    setPose(*ring, at, flip, v);
+    dem.step();
+    t += dt;
+    filtered += (dem.surface(si).force_n.z() - filtered) * std::min(1.0, dt / tau_f);
+    at += dt * v;
+  }
+  const double max_set_in = t + 1.0;
   while (loaded_for < c.settle_s || loaded_for == 0.0) {
     advance(0.0);
     if (std::abs(filtered - target) < 0.1 * target || loaded_for > 0.0) loaded_for += dt;
@@ -200,8 +219,8 @@ ShearTestResult runShearTest(DemSystem& dem, const BevameterSite& site, const Sh
   }
   if (progress) {
     char line[160];
-    std::snprintf(line, sizeof line, "shear %.1f kPa: ring set in, lid %.1f mm below the highest grain",
-                  1e-3 * c.normal_pressure_pa, 1e3 * (top - (at.z())));
+    std::snprintf(line, sizeof line, "shear %.1f kPa: ring set in, lid %.1f mm below the sand's surface",
+                  1e-3 * c.normal_pressure_pa, 1e3 * (surface - at.z()));
     progress(line);
   }
   ShearTestResult out;

@@ -50,6 +50,9 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
            urdf_.geometry.link_name.c_str(), urdf_.geometry.radius_m, urdf_.geometry.width_m,
            urdf_.geometry.from_mesh ? "mesh" : "cylinder", sim_->terrain().modelName().c_str(),
            sim_->timeStep(), sim_->stableTimeStep());
+  // The wheel's radius as loaded (for a mesh wheel, its largest distance from the axle), for
+  // controllers that command v = (1 - s) r w: ~wheel_radius_m.
+  pnh_.setParam("wheel_radius_m", urdf_.geometry.radius_m);
 
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   state_pub_ = nh_.advertise<fedem_terramechanics::WheelState>("wheel_state", 100);
@@ -249,6 +252,7 @@ void SimNode::publishDiagnostics(bool force) {
   kv("kinetic_energy_j", std::to_string(sim_->kineticEnergy()));
   kv("phase", core::rigPhaseName(sim_->state().phase));
   kv("rejected_commands", std::to_string(rejected_commands_));
+  kv("removed_particles", std::to_string(sim_->removedParticles()));
   arr.status.push_back(st);
   diag_pub_.publish(arr);
 }

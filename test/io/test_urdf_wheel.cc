@@ -67,8 +67,8 @@ TEST(UrdfWheel, ShippedGrouseredRigLoadsItsMesh) {
   EXPECT_TRUE(w.geometry.from_mesh);
   EXPECT_NEAR(w.geometry.radius_m, 0.16, 1e-6);  // the grouser tips (the STL holds floats)
   EXPECT_NEAR(w.geometry.width_m, 0.15, 1e-6);
-  EXPECT_EQ(w.geometry.mesh.triangles.size(), 528u);
-  // Between the grousers the rim is at 0.15 m; twelve tips at 0.16 m, two corners each, at both ends.
+  EXPECT_EQ(w.geometry.mesh.triangles.size(), 1848u);  // 132 profile edges x (6 strips x 2 + 2 caps)
+  // Between the grousers the rim is at 0.15 m; twelve tips at 0.16 m, two corners each, at 7 places across.
   int tips = 0;
   double rim = 1.0;
   for (const auto& v : w.geometry.mesh.vertices) {
@@ -78,7 +78,7 @@ TEST(UrdfWheel, ShippedGrouseredRigLoadsItsMesh) {
     tips += r > 0.16 - 1e-6;
   }
   EXPECT_NEAR(rim, 0.15, 1e-6);
-  EXPECT_EQ(tips, 12 * 2 * 2);
+  EXPECT_EQ(tips, 12 * 2 * 7);
 }
 
 TEST(UrdfWheel, EveryInvalidFixtureNamesLinkAndProblem) {

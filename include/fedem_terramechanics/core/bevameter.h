@@ -8,7 +8,8 @@
 //   widths or more: one exponent n for all (pooled least squares of ln p on ln z), then k_c and k_phi
 //   from the per-plate moduli k_eq = k_c / b + k_phi.
 // - Shear: a square shear ring (side a, walls reaching d below its lid) set into the bed under a
-//   normal pressure sigma held by a servo on the ring's height, then dragged sideways at a constant
+//   normal pressure sigma (pressed in until its lid is at the surface, then a servo on its height holds
+//   sigma), then dragged sideways at a constant
 //   rate; tau = F_x / a^2 against the displacement j. Janosi-Hanamoto: tau = tau_max (1 - exp(-j / K))
 //   fitted by least squares with one K for all tests and a tau_max per test, then Mohr-Coulomb
 //   tau_max = c + sigma tan(phi) through the tests' tau_max against the normal stress each held.

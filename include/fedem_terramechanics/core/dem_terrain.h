@@ -39,6 +39,7 @@ class DemTerrain : public Terrain {
   double highestPointUnder(double x_m, double y_m, double hx_m, double hy_m) const override;
   double stableTimeStep(double vertical_load_n, double vertical_mass_kg) const override;
   double kineticEnergy() const override { return dem_.particles().kineticEnergy(); }
+  std::size_t removedParticles() const override { return dem_.removedCount(); }
   void samplePoints(std::vector<TerrainPoint>& out) const override;
   void reset() override;
 

@@ -55,6 +55,8 @@ class Terrain {
   virtual double stableTimeStep(double vertical_load_n, double vertical_mass_kg) const = 0;
   /// Kinetic energy of the terrain's own bodies [J] (0 for rigid models).
   virtual double kineticEnergy() const { return 0.0; }
+  /// Particles the terrain has removed for leaving its domain (DEM, guards.remove_escaped).
+  virtual std::size_t removedParticles() const { return 0; }
   /// Appends the points that show the terrain (particles, or surface vertices for rigid models).
   virtual void samplePoints(std::vector<TerrainPoint>& out) const = 0;
   /// Forgets contact history and returns to the initial state.

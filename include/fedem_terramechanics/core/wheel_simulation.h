@@ -88,6 +88,8 @@ class WheelSimulation {
   double verticalMass() const { return vertical_mass_kg_; }
   /// Kinetic energy of rig and terrain [J].
   double kineticEnergy() const;
+  /// Terrain particles removed for leaving the domain (see Terrain::removedParticles).
+  std::size_t removedParticles() const { return terrain_->removedParticles(); }
   WheelKinematics kinematics() const { return kinematicsOf(state_); }
 
  private:
