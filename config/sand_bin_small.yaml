@@ -24,8 +24,8 @@ terrain:
       contact: {friction: 0.8, rolling_friction: 0.8, rolling_model: elastic_plastic, rolling_damping_ratio: 0.3,
                 damping_model: restitution, restitution: 0.3}
     # 12 % of the Rayleigh time of the smallest sphere. Not 2e-5 (15 %): the spin of a grain held by a
-    # dozen neighbours at 20-30 % overlap (a force chain under the wheel) is unstable at 2e-5 with
-    # these contacts, and such a grain was thrown out of the bin (test_rolling_resistance measures both).
+    # dozen neighbours at 10-40 % overlap (a force chain under the wheel) grows at 2e-5 with these
+    # contacts and decays at 1.6e-5 (test_rolling_resistance measures both).
     time_step_s: 1.6e-5
     # The Hertz-time limit is taken at the fastest speed in the scene, the wheel's rim speed r w = 0.8 m/s.
     impact_speed_m_s: 0.8

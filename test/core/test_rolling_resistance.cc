@@ -176,9 +176,9 @@ TEST(RollingResistance, AGrainInAForceChainKeepsItsSpinDownAtTheSceneStep) {
 
 TEST(RollingResistance, AtTwentyMicrosecondsTheSpinOfAGrainInAForceChainGrows) {
   // Where the step fails: at 2e-5 s (15 % of the Rayleigh time, inside the time-step check, which
-  // looks at free impacts) the spin mode of such a grain is unstable at 20-25 % overlap, with
-  // sliding friction alone and faster with rolling resistance of either model. This is the limit
-  // that set the scenes' step; a guard (speed, domain, energy) stops a run that crosses it.
+  // looks at free impacts) the spin mode of such a grain is unstable with rolling resistance of
+  // either model, and at 25 % overlap with sliding friction alone. This is the limit that set the
+  // scenes' step; a guard (speed, domain, energy) stops a run that crosses it.
   // Measured (growth of the spin over 400 steps): at 10-40 % overlap 440-5500 times with either
   // rolling model; with sliding friction alone 2600 times at 25 % (decaying at the others).
   for (double overlap : {0.1, 0.2, 0.4}) {

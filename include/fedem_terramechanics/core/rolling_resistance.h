@@ -13,9 +13,10 @@
 //   contact plane as the contact rotates (like the Mindlin spring), so a sphere held by rolling
 //   resistance stays put under a torque below mu_r R* F_n. The dashpot acts on the spins (inertia
 //   I, not I_r), explicitly: a sphere's dashpots together must not stop its relative spin in less
-//   than a step, or the spin flips and grows (a grain under the wheel, with a dozen contacts at 20 %
-//   overlap, went past that limit and was thrown out of the bin at 5 m/s). So each contact's
-//   coefficient is capped at kRollingStopShare I_rel / dt, I_rel = 1 / (1 / I_i + 1 / I_j).
+//   than a step, or the spin flips and grows (a grain in a force chain has a dozen contacts). So each
+//   contact's coefficient is capped at kRollingStopShare I_rel / dt, I_rel = 1 / (1 / I_i + 1 / I_j).
+//   The cap alone does not make every step stable: test_rolling_resistance measures the step at
+//   which a grain held by twelve neighbours at 10-40 % overlap keeps its spin down.
 //
 // w_rel = w_i - w_j, and w_roll is its part in the contact plane (the twist about the normal is not
 // resisted). Torques are those on i; j receives their negative. A finite-element surface is body i
