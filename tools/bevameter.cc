@@ -126,11 +126,13 @@ int main(int argc, char** argv) {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     };
 
+    std::size_t spheres = 0;
     std::vector<PlateTestResult> plates;
     for (double b : a.plates) {
       PlateTestConfig c = a.plate;
       c.width_m = b;
       auto dem = bedInSoilBin(t);
+      spheres = dem->particles().size();
       plates.push_back(runPlateTest(*dem, site, c, &say));
     }
     std::vector<ShearTestResult> shears;
@@ -160,7 +162,7 @@ int main(int argc, char** argv) {
     const BekkerFit bekker = fitBekker(plates, a.min_sinkage);
     const ShearFit shear = fitJanosiHanamoto(shears);
     std::printf("virtual bevameter on %s (%zu spheres; %zu plates, %zu shear tests; %.0f s wall)\n",
-                a.config.c_str(), bedInSoilBin(t)->particles().size(), plates.size(), shears.size(), seconds);
+                a.config.c_str(), spheres, plates.size(), shears.size(), seconds);
     std::printf(
         "  Bekker: n = %.3f, k_c = %.4g N/m^(n+1), k_phi = %.4g N/m^(n+2) (rms error of ln p %.3f over %d "
         "points)\n",

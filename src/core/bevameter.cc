@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <memory>
 
+#include "fedem_terramechanics/core/dem_terrain.h"
+
 namespace fedem_terramechanics {
 namespace core {
 namespace {
@@ -75,27 +77,6 @@ void ShearTestConfig::validate(const std::string& path, ValidationReport& r) con
   r.require(sample_s > 0.0 && sample_s < 1.0, path + ".sample_s", sample_s, "(0, 1) s");
 }
 
-double surfaceUnder(const Particles& p, double x0, double x1, double y0, double y1) {
-  double r_max = 0.0;
-  for (double r : p.radius) r_max = std::max(r_max, r);
-  const double bin = 2.0 * r_max;
-  if (!(bin > 0.0)) return NAN;
-  const int nx = std::max(1, int((x1 - x0) / bin)), ny = std::max(1, int((y1 - y0) / bin));
-  std::vector<double> top(std::size_t(nx) * ny, -INFINITY);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const Eigen::Vector3d& c = p.position[i];
-    if (c.x() < x0 || c.x() >= x1 || c.y() < y0 || c.y() >= y1) continue;
-    const int ix = std::min(nx - 1, int((c.x() - x0) / bin)), iy = std::min(ny - 1, int((c.y() - y0) / bin));
-    double& t = top[std::size_t(ix) * ny + iy];
-    t = std::max(t, c.z() + p.radius[i]);
-  }
-  double sum = 0.0;
-  int n = 0;
-  for (double t : top)
-    if (std::isfinite(t)) sum += t, ++n;
-  return n ? sum / n : NAN;
-}
-
 PlateTestResult runPlateTest(DemSystem& dem, const BevameterSite& site, const PlateTestConfig& c,
                              const BevameterProgress& progress) {
   ValidationReport report;
@@ -106,7 +87,8 @@ PlateTestResult runPlateTest(DemSystem& dem, const BevameterSite& site, const Pl
   PlateTestResult out;
   out.width_m = c.width_m;
   out.length_m = c.length_m;
-  out.surface_z_m = surfaceUnder(dem.particles(), x0, x1, y0, y1);
+  out.surface_z_m =
+      meanColumnTop(dem.particles(), Eigen::Vector3d(x0, y0, 0.0), Eigen::Vector3d(x1, y1, 0.0));
   const double top = highestTopOver(dem.particles(), x0, x1, y0, y1);
   if (!std::isfinite(out.surface_z_m) || !std::isfinite(top))
     throw Error("plate test: no sand under the plate at (" + std::to_string(site.x_m) + ", " +
@@ -161,7 +143,8 @@ ShearTestResult runShearTest(DemSystem& dem, const BevameterSite& site, const Sh
   const double ha = 0.5 * c.side_m;
   const double x0 = site.x_m - ha, x1 = site.x_m + ha, y0 = site.y_m - ha, y1 = site.y_m + ha;
   const double top = highestTopOver(dem.particles(), x0, x1, y0, y1);
-  const double surface = surfaceUnder(dem.particles(), x0, x1, y0, y1);
+  const double surface =
+      meanColumnTop(dem.particles(), Eigen::Vector3d(x0, y0, 0.0), Eigen::Vector3d(x1, y1, 0.0));
   if (!std::isfinite(top) || !std::isfinite(surface)) throw Error("shear test: no sand under the ring");
   // The ring: an open box turned upside down (its floor is the lid, at the body origin; the walls
   // reach d below it).
@@ -184,8 +167,8 @@ ShearTestResult runShearTest(DemSystem& dem, const BevameterSite& site, const Sh
     const double err = std::clamp((target - filtered) / target, -1.0, 1.0);
     return -c.servo_speed_m_s * err;
   };
-  auto advance = [&](double vx) {
-    const double vz = servo();
+  // One step of the ring at velocity (vx, 0, vz), with the filtered normal force.
+  auto advance = [&](double vx, double vz) {
     setPose(*ring, at, flip, Eigen::Vector3d(vx, 0.0, vz));
     dem.step();
     t += dt;
@@ -195,17 +178,10 @@ ShearTestResult runShearTest(DemSystem& dem, const BevameterSite& site, const Sh
   // Press the ring in until its lid is at the sand's surface (its walls reach d into the sand, as a
   // shear ring's grousers are pushed in) or it carries three times the normal load, then hold the
   // pressure for settle_s (from when it is first within 10 %).
-  while (at.z() > surface && filtered < 3.0 * target) {
-    const Eigen::Vector3d v(0.0, 0.0, -c.servo_speed_m_s);
-    setPose(*ring, at, flip, v);
-    dem.step();
-    t += dt;
-    filtered += (dem.surface(si).force_n.z() - filtered) * std::min(1.0, dt / tau_f);
-    at += dt * v;
-  }
+  while (at.z() > surface && filtered < 3.0 * target) advance(0.0, -c.servo_speed_m_s);
   const double max_set_in = t + 1.0;
   while (loaded_for < c.settle_s || loaded_for == 0.0) {
-    advance(0.0);
+    advance(0.0, servo());
     if (std::abs(filtered - target) < 0.1 * target || loaded_for > 0.0) loaded_for += dt;
     if (t > max_set_in + c.settle_s) {
       char m[200];
@@ -229,7 +205,7 @@ ShearTestResult runShearTest(DemSystem& dem, const BevameterSite& site, const Sh
   Sample s;
   int reported = 0;
   while (at.x() - x_start < c.shear_distance_m) {
-    advance(c.shear_speed_m_s);
+    advance(c.shear_speed_m_s, servo());
     s.add(dem.surface(si).force_n, at.x() - x_start);
     if (s.steps == per_sample) {
       const Eigen::Vector3d f = s.force / s.steps;

@@ -66,10 +66,12 @@ double meanColumnTop(const Particles& p, const Eigen::Vector3d& lo, const Eigen:
   const int nx = std::max(1, int((hi.x() - lo.x()) / bin)), ny = std::max(1, int((hi.y() - lo.y()) / bin));
   std::vector<double> top(std::size_t(nx) * ny, -INFINITY);
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const int ix = std::clamp(int((p.position[i].x() - lo.x()) / bin), 0, nx - 1);
-    const int iy = std::clamp(int((p.position[i].y() - lo.y()) / bin), 0, ny - 1);
+    const Eigen::Vector3d& c = p.position[i];
+    if (c.x() < lo.x() || c.x() >= hi.x() || c.y() < lo.y() || c.y() >= hi.y()) continue;
+    const int ix = std::min(nx - 1, int((c.x() - lo.x()) / bin)),
+              iy = std::min(ny - 1, int((c.y() - lo.y()) / bin));
     double& t = top[std::size_t(ix) * ny + iy];
-    t = std::max(t, p.position[i].z() + p.radius[i]);
+    t = std::max(t, c.z() + p.radius[i]);
   }
   double sum = 0.0;
   int n = 0;
@@ -78,7 +80,7 @@ double meanColumnTop(const Particles& p, const Eigen::Vector3d& lo, const Eigen:
       sum += t;
       ++n;
     }
-  return sum / n;
+  return n ? sum / n : NAN;
 }
 
 DemTerrain::DemTerrain(const DemTerrainConfig& c, const RigidTerrainConfig& strip, const WheelGeometry& wheel,

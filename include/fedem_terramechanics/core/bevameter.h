@@ -72,9 +72,6 @@ struct ShearTestResult {
 
 using BevameterProgress = std::function<void(const std::string& line)>;
 
-/// The sand's surface under the rectangle [x0, x1] x [y0, y1]: the mean of its column tops [m].
-double surfaceUnder(const Particles& p, double x0, double x1, double y0, double y1);
-
 /// Runs the plate test on `dem` (which it changes: run it on a copy of the bed).
 PlateTestResult runPlateTest(DemSystem& dem, const BevameterSite& site, const PlateTestConfig& config,
                              const BevameterProgress& progress = {});

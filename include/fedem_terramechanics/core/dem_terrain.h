@@ -14,9 +14,11 @@
 namespace fedem_terramechanics {
 namespace core {
 
-/// The bed's undisturbed surface: the mean of its column tops over square columns one diameter wide
-/// across the bin [m] (NaN for no spheres).
-double meanColumnTop(const Particles& p, const Eigen::Vector3d& bin_lo, const Eigen::Vector3d& bin_hi);
+/// The sand's surface over the x-y rectangle [lo, hi) (z ignored): the mean of the column tops over
+/// square columns one diameter wide, counting the spheres whose centre lies in the rectangle [m] (NaN
+/// for none). Over the whole bin it is the bed's undisturbed surface, the sinkage datum; over a
+/// footprint, the surface under a bevameter's plate.
+double meanColumnTop(const Particles& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
 
 /// The bed named by `config.bed_file`, refused (ConfigError) when it is missing, empty or made for
 /// another sand or bin.
