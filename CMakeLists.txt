@@ -54,6 +54,7 @@ add_library(fedem_core
   src/core/particles.cc
   src/core/neighbor_list.cc
   src/core/dem_system.cc
+  src/core/spin_mode.cc
   src/core/dem_state_file.cc
   src/core/bed_generation.cc
   src/core/consolidation.cc
@@ -133,6 +134,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_wong_reece.cc
     test/core/test_pair_batch.cc
     test/core/test_rolling_resistance.cc
+    test/core/test_spin_mode.cc
     test/core/test_bevameter.cc)
   target_link_libraries(test_core fedem_core gtest_main)
 
@@ -180,6 +182,8 @@ if(CATKIN_ENABLE_TESTING)
     DEPENDS make_bed VERBATIM)
   add_dependencies(tests test_pass_bed)
   add_rostest(test/ros/sand_pass.test ARGS bed:=${PASS_BED} DEPENDENCIES sim_node test_pass_bed)
+  add_test(NAME speed_accuracy_end_to_end
+    COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_speed_accuracy.sh ${PROJECT_SOURCE_DIR} ${PASS_BED})
   add_test(NAME bevameter_end_to_end
     COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_bevameter.sh $<TARGET_FILE:bevameter>
             ${PROJECT_SOURCE_DIR}/test/fixtures/config/pass_bin.yaml ${PASS_BED})

@@ -27,7 +27,7 @@ def main():
     ax1.set_ylabel("wall time [s]")
     ax1.set_xscale("log")
     ax1.set_yscale("log")
-    ax1.set_title("generation time (2 cores; 93,024 in the 1500x480x280 mm bin)")
+    ax1.set_title("generation time (one thread; 93,024 in the 1500x480x280 mm bin)")
     ax1.grid(True, which="both", alpha=0.3)
     ax1.legend()
     ax2.set_xlabel("spheres")

@@ -59,13 +59,15 @@ def summarise(path, bin_x, complete=True):
     out["sinkage_end_m"] = rows[-1]["sinkage_m"] if rows else math.nan
     out["x_end_m"] = rows[-1]["x_m"] if rows else math.nan
     out["sand_distance_m"] = (rows[-1]["x_m"] - bin_x) if rows else math.nan
+    out["simulated_s"] = rows[-1]["time_s"] if rows else math.nan  # the node's clock starts at 0
+    out["wall_s"] = math.nan  # the pass's wall time, when the runner knows it
     return out
 
 
 SUMMARY_COLUMNS = ["slip_cmd", "complete", "hard_slip", "sand_slip", "hard_drawbar_pull_n", "hard_drawbar_pull_n_sd",
                    "hard_normal_force_n", "sand_drawbar_pull_n", "sand_drawbar_pull_n_sd", "sand_normal_force_n",
                    "sand_normal_force_n_sd", "sand_torque_nm", "sand_sinkage_m", "sinkage_end_m",
-                   "sand_distance_m", "samples_hard", "samples_sand"]
+                   "sand_distance_m", "samples_hard", "samples_sand", "simulated_s", "wall_s"]
 
 
 def write_summary(path, summaries):

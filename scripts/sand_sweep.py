@@ -25,12 +25,17 @@ import sand_runs  # noqa: E402
 
 
 def bin_front(config):
+    """Where the soft ground begins (the DEM bin's front wall, or the Wong-Reece soil's start), and the model."""
     with open(config) as f:
         scene = yaml.safe_load(f)
     try:
-        return float(scene["terrain"]["dem"]["bin_lo_m"][0]), scene["terrain"]["model"]
+        model = scene["terrain"]["model"]
+        if model == "wong_reece":
+            return float(scene["terrain"]["wong_reece"]["x_start_m"]), model
+        return float(scene["terrain"]["dem"]["bin_lo_m"][0]), model
     except (KeyError, TypeError, IndexError):
-        raise SystemExit("sand_sweep: %s has no terrain.dem.bin_lo_m (not a sand-bin scene)" % config)
+        raise SystemExit("sand_sweep: %s has no terrain.dem.bin_lo_m or terrain.wong_reece.x_start_m "
+                         "(not a sand-bin scene)" % config)
 
 
 def run_pass(job, args, port, threads, lock, results):
@@ -114,8 +119,9 @@ def main():
     if args.jobs < 1:
         raise SystemExit("sand_sweep: --jobs must be at least 1")
     bin_x, model = bin_front(args.config)
-    if model != "dem":
-        raise SystemExit("sand_sweep: %s has terrain.model %r; the sweep needs the 'dem' sand bin" % (args.config, model))
+    if model not in ("dem", "wong_reece"):
+        raise SystemExit("sand_sweep: %s has terrain.model %r; the sweep needs soft ground ('dem' or 'wong_reece')"
+                         % (args.config, model))
     os.makedirs(args.out, exist_ok=True)
     if os.path.exists(os.path.join(args.out, "sweep.csv")):  # a stale summary would outlive a failed sweep
         os.remove(os.path.join(args.out, "sweep.csv"))
@@ -138,11 +144,12 @@ def main():
     def summaries_at(scale):
         out = []
         for s in slips:
-            ok, csv, _, _ = results[(s, scale)]
+            ok, csv, _, wall = results[(s, scale)]
             try:
                 out.append(sand_runs.summarise(csv, bin_x, complete=ok))
             except (OSError, ValueError):
                 continue
+            out[-1]["wall_s"] = wall
         return out
 
     summaries = summaries_at(1)

@@ -3,7 +3,9 @@
 // plus pouring the same count under gravity with the DEM engine. Writes a CSV; measures only.
 //
 //   bed_study [--out FILE.csv] [--counts 2000,5000,...] [--pour-max N] [--seed S]
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -22,12 +24,29 @@ struct Row {
   std::size_t count;
   double seconds, fraction, height;
   long queries;
+  double simulated_s = 0.0;  ///< pour only: simulated time until at rest (or the limit)
+  bool steady = true;        ///< pour only: came to rest within the limit
 };
 
-// Pour: random loose placement, then the DEM settles it under gravity (E = 1e8 Pa, mu = 0.5, e = 0.3)
-// until the kinetic energy is below 1e-4 of the potential energy released, or 1.5 s.
-Row pour(const BedGenerationConfig& c, const std::string& box) {
+// The container a DEM user pours the count into: the bin's footprint, walls raised until the spheres
+// fit loosely (solid fraction 0.2, below the random placement's 0.25 stop), as LIGGGHTS users insert
+// above the bin and let it fall.
+BedGenerationConfig pourContainer(const BedGenerationConfig& c) {
+  BedGenerationConfig p = c;
+  const double a = c.radius_min_m, b = c.radius_max_m;
+  const double mean_r3 = b > a ? (b * b * b * b - a * a * a * a) / (4.0 * (b - a)) : a * a * a;
+  const double solid = c.target_count * 4.0 / 3.0 * M_PI * mean_r3;
+  const Eigen::Vector3d size = c.box_hi - c.box_lo;
+  p.box_hi.z() = c.box_lo.z() + std::max(size.z(), solid / (0.2 * size.x() * size.y()));
+  return p;
+}
+
+// Pour: random loose placement in the raised container, then the DEM settles it under gravity
+// (E = 1e8 Pa, mu = 0.5, e = 0.3) until the kinetic energy is below 1e-4 of the potential energy
+// released, or 1.5 s of simulated time past the fall from the container's top.
+Row pour(const BedGenerationConfig& bin, const std::string& box) {
   const auto start = std::chrono::steady_clock::now();
+  const BedGenerationConfig c = pourContainer(bin);
   GeneratedBed loose = generateRandomBed(c);
   DemConfig d;
   d.particle_material = Material{1e8, 0.3, 2400};
@@ -44,20 +63,30 @@ Row pour(const BedGenerationConfig& c, const std::string& box) {
                  d.particle_material, wall);
   for (const auto& s : loose.spheres) dem.particles().add(s.position_m, s.radius_m, 2400);
   const double pe0 = dem.potentialEnergy();
-  for (int s = 0; s < int(1.5 / d.time_step_s); ++s) {
+  const double fall_s = std::sqrt(2.0 * (c.box_hi.z() - c.box_lo.z()) / 9.81);
+  const int steps = int((1.5 + fall_s) / d.time_step_s), report = int(0.05 / d.time_step_s);
+  bool steady = false;
+  int s = 0;
+  for (; s < steps && !steady; ++s) {
     dem.step();
-    if (s > 2000 && s % 200 == 0 && dem.particles().kineticEnergy() < 1e-4 * (pe0 - dem.potentialEnergy()))
-      break;
+    if (s > 2000 && s % 200 == 0)
+      steady = dem.particles().kineticEnergy() < 1e-4 * (pe0 - dem.potentialEnergy());
+    if (s % report == 0 && c.target_count >= 30000) {
+      std::fprintf(stderr, "  pour %d: t %.2f s of at most %.2f, KE/PE released %.1e\n", c.target_count,
+                   s * d.time_step_s, steps * d.time_step_s,
+                   dem.particles().kineticEnergy() / std::max(1e-30, pe0 - dem.potentialEnergy()));
+    }
   }
   std::vector<Sphere> settled;
   for (std::size_t i = 0; i < dem.particles().size(); ++i)
     settled.push_back({dem.particles().position[i], dem.particles().radius[i]});
-  Row r{"dem_pour", box, c.target_count, settled.size(), 0, 0, 0, 0};
+  Row r{"dem_pour", box, c.target_count, settled.size(), 0, 0, 0, 0, s * d.time_step_s, steady};
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   double top = c.box_lo.z();
   for (const auto& s : settled) top = std::max(top, s.position_m.z() + s.radius_m);
   r.height = top - c.box_lo.z() - 2 * c.radius_max_m;
-  r.fraction = slabPackingFraction(settled, c.box_lo, c.box_hi, c.box_lo.z(), c.box_lo.z() + r.height);
+  r.fraction =
+      slabPackingFraction(settled, bin.box_lo, bin.box_hi, bin.box_lo.z(), bin.box_lo.z() + r.height);
   return r;
 }
 }  // namespace
@@ -103,18 +132,19 @@ int main(int argc, char** argv) {
     if (n <= pour_max) {
       rows.push_back(pour(c, box));
       const Row& r = rows.back();
-      std::printf("%-14s %-16s %7d %7zu %9.2f s  phi %.3f  height %.3f m\n", r.method.c_str(), box, n,
-                  r.count, r.seconds, r.fraction, r.height);
+      std::printf("%-14s %-16s %7d %7zu %9.2f s  phi %.3f  height %.3f m  simulated %.2f s%s\n",
+                  r.method.c_str(), box, n, r.count, r.seconds, r.fraction, r.height, r.simulated_s,
+                  r.steady ? "" : "  NOT at rest");
       std::fflush(stdout);
     }
   };
   for (int n : counts) run("2000x640x380mm", Eigen::Vector3d(2.0, 0.64, 0.38), n);
   run("1500x480x280mm", Eigen::Vector3d(1.5, 0.48, 0.28), 93024);
   std::ofstream f(out);
-  f << "method,box,target,count,seconds,packing_fraction,bed_height_m,neighbour_queries\n";
+  f << "method,box,target,count,seconds,packing_fraction,bed_height_m,neighbour_queries,simulated_s,steady\n";
   for (const auto& r : rows)
     f << r.method << ',' << r.box << ',' << r.target << ',' << r.count << ',' << r.seconds << ','
-      << r.fraction << ',' << r.height << ',' << r.queries << '\n';
+      << r.fraction << ',' << r.height << ',' << r.queries << ',' << r.simulated_s << ',' << r.steady << '\n';
   std::printf("wrote %s\n", out.c_str());
   return 0;
 }

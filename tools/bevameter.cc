@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
     site.x_m = a.at.empty() ? 0.5 * (t.bin_lo.x() + t.bin_hi.x()) : a.at[0];
     site.y_m = a.at.empty() ? 0.5 * (t.bin_lo.y() + t.bin_hi.y()) : a.at[1];
     site.region_half_m = a.region_half;
-    site.contact = t.wheel_contact;  // the wheel's contact with the sand (seed Table 2)
+    site.contact = t.wheelContact();  // the wheel's contact with the sand (seed Table 2)
     const auto start = std::chrono::steady_clock::now();
     auto wall = [&]() {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

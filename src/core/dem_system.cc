@@ -8,6 +8,8 @@
 #include <sstream>
 #include <tuple>
 
+#include "fedem_terramechanics/core/spin_mode.h"
+
 namespace fedem_terramechanics {
 namespace core {
 namespace {
@@ -82,9 +84,25 @@ DemTimeScales DemSystem::timeScales() const {
   const double mass = m.density_kg_m3 * 4.0 / 3.0 * M_PI * r * r * r;
   const double m_eff = 0.5 * mass, r_eff = 0.5 * r, e_star = particle_law_.e_star_pa;
   t.hertz_s = 2.87 * std::pow(m_eff * m_eff / (r_eff * e_star * e_star * config_.impact_speed_m_s), 0.2);
+  t.spin_mode_s =
+      forceChainSpinStepUpTo(particle_law_, r, m.density_kg_m3, config_.guards.max_overlap_fraction);
   t.max_time_step_s =
       std::min(config_.rayleigh_fraction * t.rayleigh_s, t.hertz_s / config_.steps_per_collision);
   return t;
+}
+
+std::vector<std::string> DemSystem::setUpWarnings() const {
+  std::vector<std::string> w;
+  const DemTimeScales t = timeScales();
+  if (t.spin_mode_s > 0.0 && config_.time_step_s > t.spin_mode_s) {
+    std::ostringstream s;
+    s << "dem time step " << config_.time_step_s << " s is above the force-chain spin limit " << t.spin_mode_s
+      << " s: the spin of the smallest sphere held by " << kForceChainContacts << " like spheres at up to "
+      << config_.guards.max_overlap_fraction * 100.0
+      << " % overlap would grow (core/spin_mode.h); the guards stop the run if it does";
+    w.push_back(s.str());
+  }
+  return w;
 }
 
 void DemSystem::prepare() {

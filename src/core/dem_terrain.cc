@@ -22,6 +22,7 @@ void DemTerrainConfig::validate(const std::string& path, ValidationReport& r) co
             path + ".generation_method", generation_method, "{random, han_feng_owen, hierarchical}");
   generationInBin().validate(path + ".generation", r);
   consolidation.validate(path + ".consolidation", r);
+  r.require(coarse_grain >= 1.0 && coarse_grain <= 10.0, path + ".coarse_grain", coarse_grain, "[1, 10]");
   r.require(active_region.behind_m >= 0.0 && std::isfinite(active_region.behind_m),
             path + ".active_region.behind_m", active_region.behind_m, "[0, inf) m");
   r.require(active_region.ahead_m > 0.0 && std::isfinite(active_region.ahead_m),
@@ -29,8 +30,46 @@ void DemTerrainConfig::validate(const std::string& path, ValidationReport& r) co
 }
 
 namespace {
+ContactPairParams coarseGrained(ContactPairParams p, double f) {
+  p.normal_damping_rate_per_s /= f;
+  p.tangential_damping_rate_per_s /= f;
+  return p;
+}
+}  // namespace
+
+DemConfig DemTerrainConfig::demConfig() const {
+  DemConfig d = dem;
+  d.particle_contact = coarseGrained(d.particle_contact, coarse_grain);
+  return d;
+}
+ContactPairParams DemTerrainConfig::binContact() const { return coarseGrained(bin_contact, coarse_grain); }
+ContactPairParams DemTerrainConfig::wheelContact() const {
+  return coarseGrained(wheel_contact, coarse_grain);
+}
+
+namespace {
 // The values a bed must have been made with to serve this terrain.
-BedDescription bedFor(const DemTerrainConfig& c) { return describeBed(c.dem, c.bin_lo, c.bin_hi); }
+BedDescription bedFor(const DemTerrainConfig& c) { return describeBed(c.demConfig(), c.bin_lo, c.bin_hi); }
+
+// The bed's spheres must be of the scene's radius range (a bed of coarse-grained or other sand is
+// refused): the range is not part of the description a bed is checked against, so the spheres are.
+void checkRadii(const DemTerrainConfig& c, const Particles& p) {
+  const BedGenerationConfig g = c.generationInBin();
+  double lo = INFINITY, hi = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    lo = std::min(lo, p.radius[i]);
+    hi = std::max(hi, p.radius[i]);
+  }
+  const double tol = 1e-9 * g.radius_max_m;
+  if (lo < g.radius_min_m - tol || hi > g.radius_max_m + tol) {
+    std::ostringstream s;
+    s << "bed file '" << c.bed_file << "' holds spheres of radius " << lo * 1e3 << " to " << hi * 1e3
+      << " mm; the scene's sand is " << g.radius_min_m * 1e3 << " to " << g.radius_max_m * 1e3
+      << " mm (terrain.dem.generation radii x coarse_grain " << c.coarse_grain
+      << "): make the bed for this scene (make_bed --config <this scene>)";
+    throw ConfigError({s.str()});
+  }
+}
 
 RigidTerrainConfig levelled(RigidTerrainConfig strip, const DemTerrainConfig& c, double bed_top_m) {
   if (c.level_strip_with_bed) strip.surface_z_m = bed_top_m;
@@ -47,13 +86,14 @@ DemState loadBedFor(const DemTerrainConfig& c) {
   }
   DemState s = loadBed(c.bed_file, bedFor(c));
   if (s.particles.size() == 0) throw ConfigError({"bed file '" + c.bed_file + "' holds no spheres"});
+  checkRadii(c, s.particles);
   return s;
 }
 
 std::unique_ptr<DemSystem> bedInSoilBin(const DemTerrainConfig& c) {
-  auto dem = std::make_unique<DemSystem>(c.dem);
+  auto dem = std::make_unique<DemSystem>(c.demConfig());
   dem->addSurface(std::make_shared<MeshSurface>("soil_bin", makeOpenBoxMesh(c.bin_lo, c.bin_hi, 8), 1),
-                  c.bin_material, c.bin_contact);
+                  c.bin_material, c.binContact());
   dem->setState(loadBedFor(c));
   return dem;
 }
@@ -89,12 +129,12 @@ DemTerrain::DemTerrain(const DemTerrainConfig& c, const RigidTerrainConfig& stri
       initial_(loadBedFor(c)),
       bed_top_m_(meanColumnTop(initial_.particles, c.bin_lo, c.bin_hi)),
       strip_(levelled(strip, c, bed_top_m_), wheel, wheel_contact, vertical_mass_kg),
-      dem_(c.dem) {
+      dem_(c.demConfig()) {
   // Levelled: the bin's front wall (x = bin_lo, where the strip leads in) ends at the sand surface too.
   const double front_top = c.level_strip_with_bed ? std::min(bed_top_m_, c.bin_hi.z()) : NAN;
   dem_.addSurface(
       std::make_shared<MeshSurface>("soil_bin", makeOpenBoxMesh(c.bin_lo, c.bin_hi, 8, front_top), 1),
-      c.bin_material, c.bin_contact);
+      c.bin_material, c.binContact());
   // The strip is a surface of the sand too: grains the wheel throws back over the front wall land on it.
   const RigidTerrainConfig& sc = strip_.config();
   dem_.addSurface(std::make_shared<MeshSurface>(
@@ -102,7 +142,7 @@ DemTerrain::DemTerrain(const DemTerrainConfig& c, const RigidTerrainConfig& stri
                       makeRectangleMesh(sc.x_start_m, sc.x_start_m + sc.length_m, -0.5 * sc.width_m,
                                         0.5 * sc.width_m, sc.surface_z_m, sc.cells_x, sc.cells_y),
                       3),
-                  sc.material, c.bin_contact);
+                  sc.material, c.binContact());
   // The lab floor under the whole domain, just below the bin: grains the wheel flings out of the bin
   // land there (as in a lab) instead of falling out of the domain and stopping the run.
   {
@@ -111,10 +151,10 @@ DemTerrain::DemTerrain(const DemTerrainConfig& c, const RigidTerrainConfig& stri
     if (z > lo.z())
       dem_.addSurface(std::make_shared<MeshSurface>(
                           "lab_floor", makeRectangleMesh(lo.x(), hi.x(), lo.y(), hi.y(), z, 8, 8), 4),
-                      c.bin_material, c.bin_contact);
+                      c.bin_material, c.binContact());
   }
   wheel_surface_ = dem_.addSurface(std::make_shared<MeshSurface>("wheel", wheel.mesh, 2),
-                                   wheel_contact.material, c.wheel_contact);
+                                   wheel_contact.material, c.wheelContact());
   dem_.setState(initial_);
 }
 

@@ -29,11 +29,11 @@ BedJob bedJobFromScene(const core::SceneConfig& scene, const std::string& where)
   const core::DemTerrainConfig& t = scene.terrain.dem;
   BedJob job;
   job.generation = t.generationInBin();
-  job.dem = t.dem;
+  job.dem = t.demConfig();
   job.consolidation = t.consolidation;
   job.method = t.generation_method;
   job.bin_material = t.bin_material;
-  job.bin_contact = t.bin_contact;
+  job.bin_contact = t.binContact();
   job.out = resolveMeshPath(t.bed_file, &packagePathFromEnvironment);
   return job;
 }

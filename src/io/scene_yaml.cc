@@ -101,6 +101,7 @@ void visitScene(V& v, SceneConfig& s) {
       DemTerrainConfig& c = s.terrain.dem;
       d.field("bed_file", c.bed_file);
       d.field("level_strip_with_bed", c.level_strip_with_bed);
+      d.field("coarse_grain", c.coarse_grain);
       d.section("active_region", [&](V& a) {
         a.field("enabled", c.active_region.enabled);
         a.field("behind_m", c.active_region.behind_m);

@@ -110,6 +110,49 @@ TEST(DemTerrain, ABedMadeForAnotherSandIsRefused) {
   }
 }
 
+TEST(DemTerrain, CoarseGrainingScalesTheSpheresAndTheRateDampingAndNeedsItsOwnBed) {
+  SandBin bin = sandBin();
+  DemTerrainConfig coarse = bin.terrain;
+  coarse.coarse_grain = 2.0;
+  coarse.dem.particle_contact.damping_model = DampingModel::kMassProportionalRate;
+  coarse.dem.particle_contact.normal_damping_rate_per_s = 50.0;
+  coarse.dem.particle_contact.tangential_damping_rate_per_s = 45.0;
+  EXPECT_DOUBLE_EQ(coarse.generationInBin().radius_min_m, 2.0 * bin.terrain.generationInBin().radius_min_m);
+  EXPECT_DOUBLE_EQ(coarse.generationInBin().radius_max_m, 2.0 * bin.terrain.generationInBin().radius_max_m);
+  EXPECT_DOUBLE_EQ(coarse.demConfig().particle_contact.normal_damping_rate_per_s, 25.0);
+  EXPECT_DOUBLE_EQ(coarse.demConfig().particle_contact.tangential_damping_rate_per_s, 22.5);
+  EXPECT_DOUBLE_EQ(coarse.wheelContact().normal_damping_rate_per_s,
+                   0.5 * bin.terrain.wheel_contact.normal_damping_rate_per_s);
+  EXPECT_DOUBLE_EQ(coarse.binContact().tangential_damping_rate_per_s,
+                   0.5 * bin.terrain.bin_contact.tangential_damping_rate_per_s);
+  // The fine bed does not serve the coarse scene (its spheres are half the size), and says why.
+  coarse.dem.particle_contact = bin.terrain.dem.particle_contact;
+  try {
+    loadBedFor(coarse);
+    FAIL() << "a bed of fine spheres served a coarse-grained scene";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("the scene's sand is 10 to 14 mm"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("coarse_grain 2"), std::string::npos) << e.what();
+  }
+  // A bed of the coarse spheres serves it, and not the fine scene.
+  DemSystem dem(coarse.demConfig());
+  const GeneratedBed b = generateHierarchicalBed(coarse.generationInBin());
+  for (const auto& sp : b.spheres) dem.particles().add(sp.position_m, sp.radius_m, 2400);
+  coarse.bed_file = ::testing::TempDir() + "dem_terrain_coarse_bed.fedembed";
+  saveBed(coarse.bed_file, dem, describeBed(coarse.demConfig(), coarse.bin_lo, coarse.bin_hi));
+  EXPECT_EQ(loadBedFor(coarse).particles.size(), b.spheres.size());
+  DemTerrainConfig fine = bin.terrain;
+  fine.bed_file = coarse.bed_file;
+  EXPECT_THROW(loadBedFor(fine), ConfigError);
+  // Out of range is refused by name.
+  coarse.coarse_grain = 0.5;
+  ValidationReport r;
+  coarse.validate("terrain.dem", r);
+  std::string all;
+  for (const auto& p : r.problems()) all += p + "\n";
+  EXPECT_NE(all.find("terrain.dem.coarse_grain"), std::string::npos) << all;
+}
+
 TEST(DemTerrain, TheFactoryBuildsItByNameAndItsSettingsAreValidated) {
   const SandBin& bin = sandBin();
   SceneConfig scene;

@@ -70,7 +70,11 @@ struct DemConfig {
 struct DemTimeScales {
   double rayleigh_s = 0.0;       ///< t_R = pi R sqrt(rho / G) / (0.1631 nu + 0.8766), smallest radius
   double hertz_s = 0.0;          ///< t_H = 2.87 (m*^2 / (R* E*^2 v))^(1/5), two smallest spheres
-  double max_time_step_s = 0.0;  ///< min(rayleigh_fraction t_R, t_H / steps_per_collision)
+  double max_time_step_s = 0.0;  ///< min(rayleigh_fraction t_R, t_H / steps_per_collision): enforced
+  /// The largest stable step for the spin of the smallest sphere held by a dozen like spheres at up to
+  /// the overlap guard's depth (core/spin_mode.h). Reported and warned about, not enforced: it is the
+  /// worst case of a dense force chain, which a loose frictional bed seldom forms (DemSystem::setUpWarnings).
+  double spin_mode_s = 0.0;
 };
 
 /// A surface in the DEM and what the particles did to it this step (world frame).
@@ -113,6 +117,8 @@ class DemSystem {
 
   Particles& particles() { return state_.particles; }
   const Particles& particles() const { return state_.particles; }
+  /// The sphere-sphere contact law built from the configuration.
+  const ContactLaw& particleLaw() const { return particle_law_; }
   /// Adds a surface of `material` touching the sand with `contact`; returns its index.
   int addSurface(std::shared_ptr<MeshSurface> surface, const Material& material,
                  const ContactPairParams& contact,
@@ -122,6 +128,9 @@ class DemSystem {
   int surfaceCount() const { return int(surfaces_.size()); }
 
   DemTimeScales timeScales() const;
+  /// What the set-up check allows but the engine's own analysis doubts (a step above the force-chain
+  /// spin limit), one message each; empty when there is nothing to say.
+  std::vector<std::string> setUpWarnings() const;
   /// Checks the particles and the time step; the first step() calls it. Throws ConfigError.
   void prepare();
   /// One velocity-Verlet step; throws SimulationError after restoring the last checkpoint.

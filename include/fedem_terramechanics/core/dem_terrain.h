@@ -42,6 +42,8 @@ class DemTerrain : public Terrain {
   double stableTimeStep(double vertical_load_n, double vertical_mass_kg) const override;
   double kineticEnergy() const override { return dem_.particles().kineticEnergy(); }
   std::size_t removedParticles() const override { return dem_.removedCount(); }
+  std::size_t particleCount() const override { return dem_.particles().size(); }
+  std::vector<std::string> setUpWarnings() const override { return dem_.setUpWarnings(); }
   void samplePoints(std::vector<TerrainPoint>& out) const override;
   void reset() override;
 

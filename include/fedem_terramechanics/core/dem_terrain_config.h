@@ -36,14 +36,27 @@ struct DemTerrainConfig {
   std::string generation_method = "hierarchical";  ///< hierarchical | han_feng_owen | random
   BedGenerationConfig generation;
   ConsolidationConfig consolidation;
+  /// A reduction: coarse graining by a factor f >= 1. The spheres are f times the generation's radii
+  /// (f^-3 as many in the bin) with the same E, nu, density, friction, rolling friction and restitution,
+  /// which keeps a Hertz contact's stress and strain (overlap / radius) under a given bulk stress; a
+  /// mass-proportional damping rate [1/s] is divided by f because the contact time grows with f. The
+  /// time step may grow with f too (the set-up check says by how much); it is not changed here.
+  double coarse_grain = 1.0;
 
-  /// The generation settings with the box set to the bin.
+  /// The generation settings with the box set to the bin and the radii coarse-grained.
   BedGenerationConfig generationInBin() const {
     BedGenerationConfig g = generation;
     g.box_lo = bin_lo;
     g.box_hi = bin_hi;
+    g.radius_min_m *= coarse_grain;
+    g.radius_max_m *= coarse_grain;
     return g;
   }
+  /// The DEM settings, the soil-bin contact and the wheel-sand contact with coarse graining applied;
+  /// the engine is built from these, never from the raw fields.
+  DemConfig demConfig() const;
+  ContactPairParams binContact() const;
+  ContactPairParams wheelContact() const;
   void validate(const std::string& path, ValidationReport& report) const;
 };
 

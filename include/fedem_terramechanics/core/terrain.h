@@ -55,6 +55,11 @@ class Terrain {
   virtual double stableTimeStep(double vertical_load_n, double vertical_mass_kg) const = 0;
   /// Kinetic energy of the terrain's own bodies [J] (0 for rigid models).
   virtual double kineticEnergy() const { return 0.0; }
+  /// What the terrain's set-up allowed but doubts (e.g. a DEM step above the force-chain spin limit),
+  /// for the node to log; empty when there is nothing to say.
+  virtual std::vector<std::string> setUpWarnings() const { return {}; }
+  /// Particles the terrain models (DEM spheres; 0 for continuum models).
+  virtual std::size_t particleCount() const { return 0; }
   /// Particles the terrain has removed for leaving its domain (DEM, guards.remove_escaped).
   virtual std::size_t removedParticles() const { return 0; }
   /// Appends the points that show the terrain (particles, or surface vertices for rigid models).
