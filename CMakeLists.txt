@@ -135,6 +135,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_pair_batch.cc
     test/core/test_rolling_resistance.cc
     test/core/test_spin_mode.cc
+    test/core/test_sleep.cc
     test/core/test_bevameter.cc)
   target_link_libraries(test_core fedem_core gtest_main)
 

@@ -4,7 +4,8 @@
   plot_speed_accuracy.py DIR [--reference dem_full] [--out DIR/speed_accuracy.png]
 
 Two panels, drawbar pull and sinkage: x the cost (wall seconds per simulated second on the machine
-that ran the matrix, log scale), y the RMS error over the slips against the reference variant. The
+that ran the matrix, log scale), y the RMS error over the slips against the reference variant (the drawbar-pull panel also shows the
+reference's own standard error, below which differences are noise). The
 Pareto front joins the variants that no other variant beats on both cost and error. Headless (Agg).
 """
 import argparse
@@ -49,10 +50,16 @@ def main():
             ax.scatter([cost], [err], s=40, zorder=3)
             ax.annotate("%s\n(%s particles)" % (r["variant"], r["particles"]) if r["particles"] != "0" else r["variant"],
                         (cost, err), textcoords="offset points", xytext=(6, 4), fontsize=8)
+        ref = [r for r in rows if r["variant"] == args.reference]
+        if key.startswith("dp_") and ref and "dp_rms_standard_error_n" in ref[0]:
+            floor = float(ref[0]["dp_rms_standard_error_n"])
+            ax.axhline(floor, color="0.5", ls=":", lw=1,
+                       label="the reference's own standard error (%.0f N)" % floor)
         front = pareto(points)
         if len(front) > 1:
             ax.step([p[0] for p in front], [p[1] for p in front], where="post", color="k", lw=1, ls="--",
                     label="Pareto front", zorder=2)
+        if ax.get_legend_handles_labels()[0]:
             ax.legend(loc="upper right", fontsize=8)
         ax.set_xscale("log")
         ax.set_xlabel("cost: wall seconds per simulated second")

@@ -11,7 +11,8 @@ base's gets its own bed (make_bed, cached in DIR/beds). Measured per pass: its c
 simulated second on this machine, and the particle count) and its answer (drawbar pull and sinkage,
 means over the sand part). Errors are RMS over the slips against each reference variant (the finest
 DEM run, and the Wong-Reece model). Writes DIR/matrix.csv (a row per variant and slip),
-DIR/summary.csv (a row per variant) and prints the table; scripts/plot_speed_accuracy.py charts it.
+DIR/summary.csv (a row per variant; with the RMS over the slips of each pass's standard error of its
+mean drawbar pull, the noise floor an error must clear to mean anything) and prints the table; scripts/plot_speed_accuracy.py charts it.
 --bed replaces the base scene's bed file, --urdf the wheel (as in sand_sweep.py).
 --reuse keeps a variant's earlier sweep when its DIR/<variant>/sweep.csv exists (to resume).
 Measures only: nothing here asserts a time. Exit 1 when a variant failed (its passes are still used).
@@ -68,6 +69,10 @@ def region(scene):
     dem(scene).setdefault("active_region", {})["enabled"] = True
 
 
+def sleep(scene):
+    dem(scene)["sleep"] = {"enabled": True, "speed_m_s": 0.002, "rest_steps": 2000, "wake_distance_m": 0.05}
+
+
 def wong_reece(soil):
     def apply(scene):
         d = dem(scene)
@@ -82,6 +87,8 @@ def wong_reece(soil):
 VARIANTS = {
     "dem_full": ("DEM, every sphere moves (the finest run: the reference)", [no_region], False),
     "dem_region": ("DEM, active region (the shipped default)", [region], False),
+    "dem_region_sleep": ("DEM, active region, sleeping (2 mm/s for 2000 steps, 5 cm from the wheel)",
+                         [region, sleep], False),
     "dem_region_cg1.5": ("DEM, active region, coarse-grained x1.5", [region, coarse(1.5)], True),
     "dem_region_cg2": ("DEM, active region, coarse-grained x2", [region, coarse(2.0)], True),
     "dem_region_E5e7": ("DEM, active region, E = 50 MPa (half), dt 2.2e-5 s", [region, softer(5e7, 2.2e-5)], True),
@@ -187,6 +194,10 @@ def main():
             row = {"variant": name, "slip": s, "particles": count, "complete": int(r["complete"]),
                    "wall_s": wall, "simulated_s": sim, "cost_wall_per_sim_s": wall / sim if sim > 0 else math.nan,
                    "drawbar_pull_n": float(r["sand_drawbar_pull_n"]), "sinkage_m": float(r["sand_sinkage_m"])}
+            # The pass's own scatter: the standard error of its sand-part mean drawbar pull if the
+            # samples were independent (a lower bound: neighbouring samples are correlated).
+            samples = max(1, int(r["samples_sand"]))
+            row["dp_standard_error_n"] = float(r["sand_drawbar_pull_n_sd"]) / math.sqrt(samples)
             for ref in REFERENCES:
                 q = sweeps[ref].get(round(s, 6))
                 row["dp_error_vs_%s_n" % ref] = (row["drawbar_pull_n"] - float(q["sand_drawbar_pull_n"])) if q else math.nan
@@ -208,6 +219,7 @@ def main():
         s = {"variant": name, "description": VARIANTS[name][0], "passes": len(mine),
              "complete": sum(r["complete"] for r in mine), "particles": mine[0]["particles"],
              "cost_wall_per_sim_s": sum(r["wall_s"] for r in mine) / sum(r["simulated_s"] for r in mine)}
+        s["dp_rms_standard_error_n"] = rms([r["dp_standard_error_n"] for r in mine])
         for ref in REFERENCES:
             s["dp_rms_error_vs_%s_n" % ref] = rms([r["dp_error_vs_%s_n" % ref] for r in mine])
             s["sinkage_rms_error_vs_%s_m" % ref] = rms([r["sinkage_error_vs_%s_m" % ref] for r in mine])
@@ -218,10 +230,12 @@ def main():
         for s in summary:
             f.write(",".join('"%s"' % s[c] if c == "description" else str(s[c]) for c in columns) + "\n")
     print("Speed and accuracy (slips %s; errors RMS over the slips, sand part):" % args.slips)
-    print("  variant            particles  wall s / sim s | vs dem_full: DP [N]  sinkage [mm] | vs wong_reece_lete: DP [N]  sinkage [mm]")
+    print("  variant            particles  wall s / sim s  DP s.e. [N] | vs dem_full: DP [N]  sinkage [mm] |"
+          " vs wong_reece_lete: DP [N]  sinkage [mm]")
     for s in summary:
-        print("  %-18s %9d %14.1f | %19.1f %13.2f | %26.1f %13.2f%s" % (
-            s["variant"], s["particles"], s["cost_wall_per_sim_s"], s["dp_rms_error_vs_dem_full_n"],
+        print("  %-18s %9d %14.1f %12.1f | %19.1f %13.2f | %26.1f %13.2f%s" % (
+            s["variant"], s["particles"], s["cost_wall_per_sim_s"], s["dp_rms_standard_error_n"],
+            s["dp_rms_error_vs_dem_full_n"],
             1e3 * s["sinkage_rms_error_vs_dem_full_m"], s["dp_rms_error_vs_wong_reece_lete_n"],
             1e3 * s["sinkage_rms_error_vs_wong_reece_lete_m"],
             "" if s["complete"] == s["passes"] else "  (%d of %d passes complete)" % (s["complete"], s["passes"])))

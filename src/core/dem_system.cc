@@ -27,6 +27,13 @@ struct SurfaceTally {
 
 }  // namespace
 
+void DemSleepConfig::validate(const std::string& path, ValidationReport& r) const {
+  r.require(speed_m_s > 0.0 && std::isfinite(speed_m_s), path + ".speed_m_s", speed_m_s, "(0, inf) m/s");
+  r.require(rest_steps >= 1, path + ".rest_steps", rest_steps, "[1, inf)");
+  r.require(wake_distance_m >= 0.0 && std::isfinite(wake_distance_m), path + ".wake_distance_m",
+            wake_distance_m, "[0, inf) m");
+}
+
 void DemConfig::validate(const std::string& path, ValidationReport& r) const {
   particle_material.validate(path + ".particle_material", r);
   particle_contact.validate(path + ".particle_contact", r);
@@ -52,6 +59,7 @@ void DemConfig::validate(const std::string& path, ValidationReport& r) const {
             guards.max_energy_gain_fraction, "(0, inf)");
   r.require(guards.checkpoint_interval_steps >= 1, path + ".guards.checkpoint_interval_steps",
             guards.checkpoint_interval_steps, "[1, inf)");
+  sleep.validate(path + ".sleep", r);
 }
 
 DemSystem::DemSystem(const DemConfig& c)
@@ -69,6 +77,9 @@ int DemSystem::addSurface(std::shared_ptr<MeshSurface> s, const Material& m, con
   d.surface = std::move(s);
   d.law = ContactLaw::make(config_.particle_material, m, c);
   d.reference_point = ref;
+  Eigen::AlignedBox3d box;
+  for (const auto& v : d.surface->mesh().vertices) box.extend(v);
+  surf_local_box_.push_back(box);
   surfaces_.push_back(d);
   return int(surfaces_.size()) - 1;
 }
@@ -154,6 +165,7 @@ void DemSystem::setState(DemState s) {
   const std::size_t n = state_.particles.size();
   if (state_.particles.force.size() != n || state_.particles.torque.size() != n) state_.forces_valid = false;
   surf_offsets_.clear();  // the surface lists follow the particle order: rebuild them
+  rest_steps_.clear();    // a restart wakes everyone
   prepared_ = false;
 }
 
@@ -175,18 +187,48 @@ void DemSystem::setParticleContact(const ContactPairParams& contact) {
 void DemSystem::updateActive() {
   const Particles& p = state_.particles;
   const std::size_t n = p.size();
-  if (!region_on_) {
+  const DemSleepConfig& sleep = config_.sleep;
+  sleeping_count_ = 0;
+  if (!region_on_ && !sleep.enabled) {
     if (active_.size() != n || active_count_ != n) active_.assign(n, 1);
     active_count_ = n;
     return;
   }
+  if (sleep.enabled && rest_steps_.size() != n) rest_steps_.assign(n, 0);
+  // Sleeping: the moving surfaces' world boxes, grown by the wake distance (their sand stays awake).
+  std::vector<Eigen::AlignedBox3d> moving;
+  for (std::size_t si = 0; si < surfaces_.size() && sleep.enabled; ++si) {
+    const MeshSurface& m = *surfaces_[si].surface;
+    const Eigen::AlignedBox3d& local = surf_local_box_[si];
+    if (local.isEmpty() || (m.angularVelocity().squaredNorm() == 0.0 &&
+                            m.velocityAt(m.pose().translation()).squaredNorm() == 0.0))
+      continue;
+    Eigen::AlignedBox3d world;
+    for (int c = 0; c < 8; ++c)
+      world.extend(m.pose() * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+    world.min().array() -= sleep.wake_distance_m;
+    world.max().array() += sleep.wake_distance_m;
+    moving.push_back(world);
+  }
+  const std::uint32_t asleep_after = std::uint32_t(sleep.rest_steps);
+  std::uint32_t* rest = sleep.enabled ? rest_steps_.data() : nullptr;
   active_.resize(n);
-  std::size_t count = 0;
+  std::size_t count = 0, sleeping = 0;
+#pragma omp parallel for schedule(static) reduction(+ : count, sleeping) if (n > 4096)
   for (std::size_t i = 0; i < n; ++i) {
-    active_[i] = region_.contains(p.position[i]) ? 1 : 0;
+    const bool in_region = !region_on_ || region_.contains(p.position[i]);
+    bool asleep = false;
+    if (rest && in_region) {
+      for (const auto& box : moving)
+        if (box.contains(p.position[i])) rest[i] = 0;
+      asleep = rest[i] >= asleep_after;
+    }
+    active_[i] = in_region && !asleep ? 1 : 0;
     count += active_[i];
+    sleeping += asleep;
   }
   active_count_ = count;
+  sleeping_count_ = sleeping;
 }
 
 void DemSystem::rebuildNeighbors(const std::vector<std::uint8_t>* keep) {
@@ -220,6 +262,13 @@ void DemSystem::rebuildNeighbors(const std::vector<std::uint8_t>* keep) {
     order.erase(std::remove_if(order.begin(), order.end(), [&](int i) { return !(*keep)[i]; }), order.end());
   p.permute(order);
   s.surface_history.permute(order);
+  if (rest_steps_.size() == n) {
+    std::vector<std::uint32_t> rest(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) rest[k] = rest_steps_[std::size_t(order[k])];
+    rest_steps_.swap(rest);
+  } else {
+    rest_steps_.clear();
+  }
   s.neighbors.build(p, lo, hi);
   s.pair_shear.assign(s.neighbors.pairCount(), Eigen::Vector3d::Zero());
   if (has_rolling) s.pair_rolling.assign(s.neighbors.pairCount(), Eigen::Vector3d::Zero());
@@ -335,6 +384,8 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
   Eigen::Vector3d* shear = st.pair_shear.data();
   Eigen::Vector3d* rolling_spring = law.rollingSpring() ? st.pair_rolling.data() : nullptr;
   if (pair_scratch_.size() < std::size_t(omp_get_max_threads())) pair_scratch_.resize(omp_get_max_threads());
+  const double wake_speed2 =
+      config_.sleep.enabled && sleeping_count_ > 0 ? config_.sleep.speed_m_s * config_.sleep.speed_m_s : 0.0;
   for (int parity = 0; parity < 2; ++parity) {
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : contacts, elastic) reduction(max : max_overlap) if (n > 4096)
     for (int s = parity; s < slabs; s += 2) {
@@ -345,6 +396,18 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
       batch.clear();
       // Adds the batch's forces in list order, then empties it.
       auto flush = [&]() {
+        if (wake_speed2 > 0.0) {
+          // A sleeping particle touched by a fast awake one wakes at the next step.
+          for (std::size_t c = 0; c < batch.size; ++c) {
+            const int i = batch.i[c], j = batch.j[c];
+            if (act[i] == act[j]) continue;
+            const int a = act[i] ? i : j;
+            const double r2 = p.radius[a] * p.radius[a];
+            if (p.velocity[a].squaredNorm() > wake_speed2 ||
+                p.angular_velocity[a].squaredNorm() * r2 > wake_speed2)
+              scratch.wake.push_back(act[i] ? j : i);
+          }
+        }
         evaluatePairBatch(law, p, dt, batch, shear, rolling_spring);
         const bool rolling = law.rolling_friction > 0.0;
         for (std::size_t c = 0; c < batch.size; ++c) {
@@ -403,6 +466,10 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
       }
       flush();
     }
+  }
+  for (auto& scratch : pair_scratch_) {
+    for (int b : scratch.wake) rest_steps_[std::size_t(b)] = 0;
+    scratch.wake.clear();
   }
   timings_.pair_s += seconds(t0);
   t0 = std::chrono::steady_clock::now();
@@ -549,6 +616,9 @@ void DemSystem::step() {
   const bool remove_escaped = config_.guards.remove_escaped;
   const Eigen::Array3d lo = config_.domain_lo.array(), hi = config_.domain_hi.array();
   const std::uint8_t* act2 = active_.data();  // (recomputed by computeForces)
+  std::uint32_t* rest = config_.sleep.enabled && rest_steps_.size() == n ? rest_steps_.data() : nullptr;
+  const double rest_speed2 = config_.sleep.speed_m_s * config_.sleep.speed_m_s;
+  const std::uint32_t rest_cap = std::uint32_t(config_.sleep.rest_steps);
 #pragma omp parallel for schedule(static) reduction(+ : ke, bad, escaped) reduction(max : v2max) if (n > 4096)
   for (std::size_t i = 0; i < n; ++i) {
     if (!act2[i]) {
@@ -559,6 +629,10 @@ void DemSystem::step() {
     p.velocity[i] += 0.5 * dt / p.mass[i] * p.force[i];
     p.angular_velocity[i] += 0.5 * dt / p.inertia[i] * p.torque[i];
     const double v2 = p.velocity[i].squaredNorm(), w2 = p.angular_velocity[i].squaredNorm();
+    if (rest) {
+      const bool still = v2 < rest_speed2 && w2 * p.radius[i] * p.radius[i] < rest_speed2;
+      rest[i] = still ? std::min(rest[i] + 1, rest_cap) : 0;
+    }
     ke += 0.5 * p.mass[i] * v2 + 0.5 * p.inertia[i] * w2;
     v2max = std::max(v2max, std::isfinite(v2) ? v2 : INFINITY);
     const Eigen::Array3d x = p.position[i].array();
@@ -648,6 +722,7 @@ void DemSystem::checkGuards() {
   if (!bad) return;
   const double t_good = checkpoint_.time_s;
   state_ = checkpoint_;
+  rest_steps_.clear();
   state_.forces_valid = false;
   s << "; restored the last good state at t = " << t_good << " s";
   throw SimulationError(s.str());

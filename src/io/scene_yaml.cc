@@ -154,6 +154,12 @@ void visitScene(V& v, SceneConfig& s) {
         g.field("checkpoint_interval_steps", c.dem.guards.checkpoint_interval_steps);
         g.field("remove_escaped", c.dem.guards.remove_escaped);
       });
+      d.section("sleep", [&](V& z) {
+        z.field("enabled", c.dem.sleep.enabled);
+        z.field("speed_m_s", c.dem.sleep.speed_m_s);
+        z.field("rest_steps", c.dem.sleep.rest_steps);
+        z.field("wake_distance_m", c.dem.sleep.wake_distance_m);
+      });
     });
   });
   v.section("wheel", [&](V& w) {

@@ -49,6 +49,21 @@ struct DemGuardConfig {
   bool remove_escaped = false;
 };
 
+/// A reduction: particles at rest away from moving surfaces are put to sleep - held still and
+/// skipped like frozen ones (DemSystem::setActiveRegion) - and woken by contact. Off by default.
+struct DemSleepConfig {
+  bool enabled = false;
+  /// A particle counts as at rest while its speed and its spin times its radius are below this [m/s];
+  /// an awake particle faster than this wakes the sleeping ones it touches.
+  double speed_m_s = 0.002;
+  int rest_steps = 2000;  ///< steps in a row at rest before it sleeps
+  /// Particles within this distance of a moving surface's bounding box stay awake [m] (the wheel:
+  /// the sand it is about to reach is awake before it touches it).
+  double wake_distance_m = 0.05;
+
+  void validate(const std::string& path, ValidationReport& report) const;
+};
+
 struct DemConfig {
   Material particle_material;          ///< the sand (seed Table 1: 75 GPa, 0.3, 2400)
   ContactPairParams particle_contact;  ///< sand-sand
@@ -62,6 +77,7 @@ struct DemConfig {
   double impact_speed_m_s = 1.0;   ///< speed at which the Hertz collision time is evaluated
   bool allow_unstable_time_step = false;
   DemGuardConfig guards;
+  DemSleepConfig sleep;
 
   void validate(const std::string& path, ValidationReport& report) const;
 };
@@ -164,8 +180,10 @@ class DemSystem {
   /// Replaces the sand-sand contact parameters from the next step on (e.g. frictionless packing, then
   /// the sand's own friction). Throws ConfigError for invalid parameters.
   void setParticleContact(const ContactPairParams& contact);
-  /// Active particles at the last step (all of them without a region).
+  /// Active particles at the last step (all of them without a region or sleeping).
   std::size_t activeCount() const { return active_count_; }
+  /// Particles asleep at the last step (DemConfig::sleep).
+  std::size_t sleepingCount() const { return sleeping_count_; }
 
  private:
   /// Re-sorts the particles in cell order and rebuilds the neighbour list, keeping contact history;
@@ -199,6 +217,7 @@ class DemSystem {
   struct PairScratch {
     PairBatch batch;
     std::vector<int> opened;
+    std::vector<int> wake;  // sleeping particles touched by a fast awake one this step
   };
   std::vector<PairScratch> pair_scratch_;
   std::vector<Eigen::Isometry3d> surf_pose_;
@@ -208,6 +227,11 @@ class DemSystem {
   Eigen::AlignedBox3d region_;
   std::vector<std::uint8_t> active_;
   std::size_t active_count_ = 0;
+  // Sleeping: steps each particle has been at rest (in particle order, re-sorted with the particles;
+  // not in the state: a restart wakes everyone), and the surfaces' own bounding boxes.
+  std::vector<std::uint32_t> rest_steps_;
+  std::size_t sleeping_count_ = 0;
+  std::vector<Eigen::AlignedBox3d> surf_local_box_;
   void updateActive();
 };
 
