@@ -13,7 +13,8 @@ means over the sand part). Errors are RMS over the slips against each reference 
 DEM run, and the Wong-Reece model). Writes DIR/matrix.csv (a row per variant and slip),
 DIR/summary.csv (a row per variant; with the RMS over the slips of each pass's standard error of its
 mean drawbar pull, the noise floor an error must clear to mean anything) and prints the table; scripts/plot_speed_accuracy.py charts it.
---bed replaces the base scene's bed file, --urdf the wheel (as in sand_sweep.py).
+--bed replaces the base scene's bed file, --urdf the wheel (as in sand_sweep.py). The variant
+wong_reece_fitted (not in the default list) needs --wong-reece-fit, a bevameter fit of the same sand.
 --reuse keeps a variant's earlier sweep when its DIR/<variant>/sweep.csv exists (to resume).
 Measures only: nothing here asserts a time. Exit 1 when a variant failed (its passes are still used).
 Needs the ROS environment (scripts/setup.sh).
@@ -70,7 +71,8 @@ def region(scene):
 
 
 def sleep(scene):
-    dem(scene)["sleep"] = {"enabled": True, "speed_m_s": 0.002, "rest_steps": 2000, "wake_distance_m": 0.05}
+    dem(scene)["sleep"] = {"enabled": True, "speed_m_s": 0.002, "wake_speed_m_s": 0.02, "rest_steps": 2000,
+                           "wake_distance_m": 0.05}
 
 
 def wong_reece(soil):
@@ -83,17 +85,31 @@ def wong_reece(soil):
     return apply
 
 
+FIT = {}  # the terrain.wong_reece section of a bevameter fit (--wong-reece-fit), for wong_reece_fitted
+
+
+def wong_reece_fitted(scene):
+    if not FIT:
+        raise SystemExit("speed_accuracy: wong_reece_fitted needs --wong-reece-fit FILE (tools/bevameter's "
+                         "wong_reece_fit.yaml, or a section like it)")
+    wong_reece("custom")(scene)
+    scene["terrain"]["wong_reece"]["custom"] = dict(FIT["custom"])
+
+
 # name: (what it is, changes to the base scene, whether its sand needs its own bed)
 VARIANTS = {
     "dem_full": ("DEM, every sphere moves (the finest run: the reference)", [no_region], False),
     "dem_region": ("DEM, active region (the shipped default)", [region], False),
-    "dem_region_sleep": ("DEM, active region, sleeping (2 mm/s for 2000 steps, 5 cm from the wheel)",
+    "dem_region_sleep": ("DEM, active region, sleeping (below 2 mm/s for 2000 steps, woken at 2 cm/s, 5 cm from the wheel)",
                          [region, sleep], False),
     "dem_region_cg1.5": ("DEM, active region, coarse-grained x1.5", [region, coarse(1.5)], True),
     "dem_region_cg2": ("DEM, active region, coarse-grained x2", [region, coarse(2.0)], True),
     "dem_region_E5e7": ("DEM, active region, E = 50 MPa (half), dt 2.2e-5 s", [region, softer(5e7, 2.2e-5)], True),
     "wong_reece_lete": ("Wong-Reece, LETE sand preset (uncalibrated)", [wong_reece("lete_sand")], False),
+    "wong_reece_fitted": ("Wong-Reece, soil fitted by the virtual bevameter on this sand (--wong-reece-fit)",
+                          [wong_reece_fitted], False),
 }
+DEFAULT_VARIANTS = [v for v in VARIANTS if v != "wong_reece_fitted"]  # that one needs a fit file
 REFERENCES = ("dem_full", "wong_reece_lete")
 
 
@@ -137,7 +153,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--config", default=os.path.join(ROOT, "config", "sand_bin_small.yaml"))
     ap.add_argument("--slips", default="0.1,0.2,0.3,0.4,0.5,0.6")
-    ap.add_argument("--variants", default=",".join(VARIANTS))
+    ap.add_argument("--variants", default=",".join(DEFAULT_VARIANTS))
+    ap.add_argument("--wong-reece-fit", default="", help="a bevameter fit (YAML with terrain.wong_reece.custom) "
+                    "for the wong_reece_fitted variant")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--end-x", type=float, default=0.35)
     ap.add_argument("--out", default=os.path.join(ROOT, "_out", "speed_accuracy"))
@@ -156,6 +174,14 @@ def main():
         raise SystemExit("speed_accuracy: --slips %r is not a comma-separated list of numbers" % args.slips)
     with open(args.config) as f:
         base = yaml.safe_load(f)
+    if args.wong_reece_fit:
+        with open(args.wong_reece_fit) as f:
+            fit = yaml.safe_load(f)
+        try:
+            FIT.update(fit["terrain"]["wong_reece"])
+            FIT["custom"]["n"]
+        except (KeyError, TypeError):
+            raise SystemExit("speed_accuracy: %s has no terrain.wong_reece.custom section" % args.wong_reece_fit)
     if base.get("terrain", {}).get("model") != "dem":
         raise SystemExit("speed_accuracy: the base scene %s must be a 'dem' sand bin" % args.config)
     if args.bed:
@@ -183,6 +209,7 @@ def main():
 
     # The matrix: a row per variant and slip, errors against each reference at the same slip.
     sweeps = {n: read_sweep(os.path.join(out, n)) for n in VARIANTS}
+    references = [r for r in REFERENCES + ("wong_reece_fitted",) if sweeps[r] or r in REFERENCES]
     rows = []
     for name in names:
         count = particles_in(os.path.join(out, name))
@@ -198,7 +225,7 @@ def main():
             # samples were independent (a lower bound: neighbouring samples are correlated).
             samples = max(1, int(r["samples_sand"]))
             row["dp_standard_error_n"] = float(r["sand_drawbar_pull_n_sd"]) / math.sqrt(samples)
-            for ref in REFERENCES:
+            for ref in references:
                 q = sweeps[ref].get(round(s, 6))
                 row["dp_error_vs_%s_n" % ref] = (row["drawbar_pull_n"] - float(q["sand_drawbar_pull_n"])) if q else math.nan
                 row["sinkage_error_vs_%s_m" % ref] = (row["sinkage_m"] - float(q["sand_sinkage_m"])) if q else math.nan
@@ -220,7 +247,7 @@ def main():
              "complete": sum(r["complete"] for r in mine), "particles": mine[0]["particles"],
              "cost_wall_per_sim_s": sum(r["wall_s"] for r in mine) / sum(r["simulated_s"] for r in mine)}
         s["dp_rms_standard_error_n"] = rms([r["dp_standard_error_n"] for r in mine])
-        for ref in REFERENCES:
+        for ref in references:
             s["dp_rms_error_vs_%s_n" % ref] = rms([r["dp_error_vs_%s_n" % ref] for r in mine])
             s["sinkage_rms_error_vs_%s_m" % ref] = rms([r["sinkage_error_vs_%s_m" % ref] for r in mine])
         summary.append(s)
@@ -229,16 +256,18 @@ def main():
         f.write(",".join(columns) + "\n")
         for s in summary:
             f.write(",".join('"%s"' % s[c] if c == "description" else str(s[c]) for c in columns) + "\n")
-    print("Speed and accuracy (slips %s; errors RMS over the slips, sand part):" % args.slips)
-    print("  variant            particles  wall s / sim s  DP s.e. [N] | vs dem_full: DP [N]  sinkage [mm] |"
-          " vs wong_reece_lete: DP [N]  sinkage [mm]")
+    print("Speed and accuracy (slips %s; errors RMS over the slips, sand part: drawbar pull [N] / sinkage [mm]):"
+          % args.slips)
+    print("  %-18s %9s %14s %12s" % ("variant", "particles", "wall s / sim s", "DP s.e. [N]") +
+          "".join(" | vs %-17s" % ref for ref in references))
     for s in summary:
-        print("  %-18s %9d %14.1f %12.1f | %19.1f %13.2f | %26.1f %13.2f%s" % (
-            s["variant"], s["particles"], s["cost_wall_per_sim_s"], s["dp_rms_standard_error_n"],
-            s["dp_rms_error_vs_dem_full_n"],
-            1e3 * s["sinkage_rms_error_vs_dem_full_m"], s["dp_rms_error_vs_wong_reece_lete_n"],
-            1e3 * s["sinkage_rms_error_vs_wong_reece_lete_m"],
-            "" if s["complete"] == s["passes"] else "  (%d of %d passes complete)" % (s["complete"], s["passes"])))
+        line = "  %-18s %9d %14.1f %12.1f" % (s["variant"], s["particles"], s["cost_wall_per_sim_s"],
+                                             s["dp_rms_standard_error_n"])
+        for ref in references:
+            line += " | %8.1f N %6.2f mm" % (s["dp_rms_error_vs_%s_n" % ref], 1e3 * s["sinkage_rms_error_vs_%s_m" % ref])
+        if s["complete"] != s["passes"]:
+            line += "  (%d of %d passes complete)" % (s["complete"], s["passes"])
+        print(line)
     print("speed_accuracy: wrote %s and %s" % (os.path.join(out, "matrix.csv"), os.path.join(out, "summary.csv")))
     if failed:
         print("speed_accuracy: failed: %s" % ", ".join(failed), file=sys.stderr)

@@ -3,7 +3,8 @@
 # wheel under 30 N): the finest DEM run, a coarse-grained one (its own bed, made here) and the
 # Wong-Reece model, one slip each through the node; the matrix and summary are written with costs and
 # errors, coarse graining cuts the particle count by about 1.5^3, the reference's error against itself
-# is zero, the chart is drawn; an unknown variant is refused by name.
+# is zero, the chart is drawn; an unknown variant is refused by name, the fitted Wong-Reece variant
+# without its fit file too.
 set -euo pipefail
 root=$1 bed=$2
 dir=$(mktemp -d)
@@ -39,4 +40,9 @@ set +e
 err=$("$py" "$root/scripts/speed_accuracy.py" --variants dem_fast --out "$dir/x" 2>&1); code=$?
 set -e
 [[ $code != 0 && $err == *"unknown variant(s) dem_fast"* ]] || { echo "FAIL: unknown variant: $code $err"; exit 1; }
+set +e
+err=$("$py" "$root/scripts/speed_accuracy.py" --config "$root/test/fixtures/config/pass_bin.yaml" --bed "$bed" \
+  --variants wong_reece_fitted --out "$dir/y" 2>&1); code=$?
+set -e
+[[ $code != 0 && $err == *"wong_reece_fitted needs --wong-reece-fit"* ]] || { echo "FAIL: fit file: $code $err"; exit 1; }
 echo "speed_accuracy end to end: OK"

@@ -29,6 +29,8 @@ struct SurfaceTally {
 
 void DemSleepConfig::validate(const std::string& path, ValidationReport& r) const {
   r.require(speed_m_s > 0.0 && std::isfinite(speed_m_s), path + ".speed_m_s", speed_m_s, "(0, inf) m/s");
+  r.require(wake_speed_m_s >= speed_m_s && std::isfinite(wake_speed_m_s), path + ".wake_speed_m_s",
+            wake_speed_m_s, "[speed_m_s, inf) m/s");
   r.require(rest_steps >= 1, path + ".rest_steps", rest_steps, "[1, inf)");
   r.require(wake_distance_m >= 0.0 && std::isfinite(wake_distance_m), path + ".wake_distance_m",
             wake_distance_m, "[0, inf) m");
@@ -384,8 +386,9 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
   Eigen::Vector3d* shear = st.pair_shear.data();
   Eigen::Vector3d* rolling_spring = law.rollingSpring() ? st.pair_rolling.data() : nullptr;
   if (pair_scratch_.size() < std::size_t(omp_get_max_threads())) pair_scratch_.resize(omp_get_max_threads());
-  const double wake_speed2 =
-      config_.sleep.enabled && sleeping_count_ > 0 ? config_.sleep.speed_m_s * config_.sleep.speed_m_s : 0.0;
+  const double wake_speed2 = config_.sleep.enabled && sleeping_count_ > 0
+                                 ? config_.sleep.wake_speed_m_s * config_.sleep.wake_speed_m_s
+                                 : 0.0;
   for (int parity = 0; parity < 2; ++parity) {
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : contacts, elastic) reduction(max : max_overlap) if (n > 4096)
     for (int s = parity; s < slabs; s += 2) {

@@ -157,6 +157,7 @@ void visitScene(V& v, SceneConfig& s) {
       d.section("sleep", [&](V& z) {
         z.field("enabled", c.dem.sleep.enabled);
         z.field("speed_m_s", c.dem.sleep.speed_m_s);
+        z.field("wake_speed_m_s", c.dem.sleep.wake_speed_m_s);
         z.field("rest_steps", c.dem.sleep.rest_steps);
         z.field("wake_distance_m", c.dem.sleep.wake_distance_m);
       });

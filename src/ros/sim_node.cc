@@ -256,6 +256,9 @@ void SimNode::publishDiagnostics(bool force) {
   kv("phase", core::rigPhaseName(sim_->state().phase));
   kv("rejected_commands", std::to_string(rejected_commands_));
   kv("removed_particles", std::to_string(sim_->removedParticles()));
+  kv("particles", std::to_string(sim_->terrain().particleCount()));
+  kv("moving_particles", std::to_string(sim_->terrain().movingParticles()));
+  kv("sleeping_particles", std::to_string(sim_->terrain().sleepingParticles()));
   arr.status.push_back(st);
   diag_pub_.publish(arr);
 }

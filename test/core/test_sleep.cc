@@ -150,9 +150,13 @@ TEST(Sleep, ItsSettingsAreValidatedByName) {
   c.sleep.rest_steps = 0;
   c.sleep.speed_m_s = -1.0;
   ValidationReport r;
+  DemConfig d = sand(true);
+  d.sleep.wake_speed_m_s = 0.5 * d.sleep.speed_m_s;  // would wake what it has just put to sleep
+  d.validate("terrain.dem", r);
   c.validate("terrain.dem", r);
   std::string all;
   for (const auto& p : r.problems()) all += p + "\n";
   EXPECT_NE(all.find("terrain.dem.sleep.rest_steps"), std::string::npos) << all;
   EXPECT_NE(all.find("terrain.dem.sleep.speed_m_s"), std::string::npos) << all;
+  EXPECT_NE(all.find("terrain.dem.sleep.wake_speed_m_s"), std::string::npos) << all;
 }

@@ -53,9 +53,12 @@ struct DemGuardConfig {
 /// skipped like frozen ones (DemSystem::setActiveRegion) - and woken by contact. Off by default.
 struct DemSleepConfig {
   bool enabled = false;
-  /// A particle counts as at rest while its speed and its spin times its radius are below this [m/s];
-  /// an awake particle faster than this wakes the sleeping ones it touches.
+  /// A particle counts as at rest while its speed and its spin times its radius are below this [m/s].
   double speed_m_s = 0.002;
+  /// An awake particle faster than this wakes the sleeping ones it touches [m/s]. Well above
+  /// speed_m_s: a woken grain jolts as the contacts it slept in meet its moved neighbours, and with
+  /// the two thresholds equal that jolt wakes the next grain, and so on through the whole bed.
+  double wake_speed_m_s = 0.02;
   int rest_steps = 2000;  ///< steps in a row at rest before it sleeps
   /// Particles within this distance of a moving surface's bounding box stay awake [m] (the wheel:
   /// the sand it is about to reach is awake before it touches it).

@@ -43,6 +43,8 @@ class DemTerrain : public Terrain {
   double kineticEnergy() const override { return dem_.particles().kineticEnergy(); }
   std::size_t removedParticles() const override { return dem_.removedCount(); }
   std::size_t particleCount() const override { return dem_.particles().size(); }
+  std::size_t movingParticles() const override { return dem_.activeCount(); }
+  std::size_t sleepingParticles() const override { return dem_.sleepingCount(); }
   std::vector<std::string> setUpWarnings() const override { return dem_.setUpWarnings(); }
   void samplePoints(std::vector<TerrainPoint>& out) const override;
   void reset() override;

@@ -60,6 +60,10 @@ class Terrain {
   virtual std::vector<std::string> setUpWarnings() const { return {}; }
   /// Particles the terrain models (DEM spheres; 0 for continuum models).
   virtual std::size_t particleCount() const { return 0; }
+  /// Of those, the ones that moved at the last step (not frozen outside an active region, not asleep).
+  virtual std::size_t movingParticles() const { return particleCount(); }
+  /// Of those, the ones asleep at the last step.
+  virtual std::size_t sleepingParticles() const { return 0; }
   /// Particles the terrain has removed for leaving its domain (DEM, guards.remove_escaped).
   virtual std::size_t removedParticles() const { return 0; }
   /// Appends the points that show the terrain (particles, or surface vertices for rigid models).
