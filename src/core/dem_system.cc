@@ -446,19 +446,39 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
         // Without branches (whether a listed pair touches is a coin toss): every pair is written to
         // the next slot, and the slot advances only for a pair that touches; the pairs that do not
         // touch (their contact opened: the spring goes) are noted the same way.
-        for (int k = k0; k < k1; ++k) {
-          const int j = nl.neighbor(k);
-          const double* xj = p.position[j].data();
-          const double dx = xj[0] - xi[0], dy = xj[1] - xi[1], dz = xj[2] - xi[2];
-          const double reach = ri + p.radius[j];
-          const int touch = dx * dx + dy * dy + dz * dz < reach * reach;
-          const int live = act_i | act[j];  // both frozen: the contact (and its spring) stays as it is
-          batch.i[c] = i;
-          batch.j[c] = j;
-          batch.entry[c] = k;
-          c += std::size_t(touch & live);
-          opened[n_opened] = k;
-          n_opened += std::size_t(live & (1 - touch));
+        if (act_i) {
+          for (int k = k0; k < k1; ++k) {
+            const int j = nl.neighbor(k);
+            const double* xj = p.position[j].data();
+            const double dx = xj[0] - xi[0], dy = xj[1] - xi[1], dz = xj[2] - xi[2];
+            const double reach = ri + p.radius[j];
+            const int touch = dx * dx + dy * dy + dz * dz < reach * reach;
+            batch.i[c] = i;
+            batch.j[c] = j;
+            batch.entry[c] = k;
+            c += std::size_t(touch);
+            opened[n_opened] = k;
+            n_opened += std::size_t(1 - touch);
+          }
+        } else {
+          // A frozen or sleeping sphere: only its pairs with active ones are looked at (both frozen:
+          // the contact and its spring stay as they are), and the neighbours' flags are read before
+          // their positions, so that a sphere among frozen ones costs a byte per neighbour. The same
+          // pairs in the same order as the loop above would take.
+          for (int k = k0; k < k1; ++k) {
+            const int j = nl.neighbor(k);
+            if (!act[j]) continue;
+            const double* xj = p.position[j].data();
+            const double dx = xj[0] - xi[0], dy = xj[1] - xi[1], dz = xj[2] - xi[2];
+            const double reach = ri + p.radius[j];
+            const int touch = dx * dx + dy * dy + dz * dz < reach * reach;
+            batch.i[c] = i;
+            batch.j[c] = j;
+            batch.entry[c] = k;
+            c += std::size_t(touch);
+            opened[n_opened] = k;
+            n_opened += std::size_t(1 - touch);
+          }
         }
         batch.size = c;
         for (std::size_t q = 0; q < n_opened; ++q) shear[opened[q]].setZero();
