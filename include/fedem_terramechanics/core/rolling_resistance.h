@@ -15,8 +15,8 @@
 //   I, not I_r), explicitly: a sphere's dashpots together must not stop its relative spin in less
 //   than a step, or the spin flips and grows (a grain in a force chain has a dozen contacts). So each
 //   contact's coefficient is capped at kRollingStopShare I_rel / dt, I_rel = 1 / (1 / I_i + 1 / I_j).
-//   The cap alone does not make every step stable: test_rolling_resistance measures the step at
-//   which a grain held by twelve neighbours at 10-40 % overlap keeps its spin down.
+//   The cap alone does not make every step stable: core/spin_mode.h computes (and test_spin_mode
+//   measures) the step at which a grain held by twelve neighbours keeps its spin down.
 //
 // w_rel = w_i - w_j, and w_roll is its part in the contact plane (the twist about the normal is not
 // resisted). Torques are those on i; j receives their negative. A finite-element surface is body i
