@@ -7,6 +7,7 @@
 #include <cmath>
 #include <sstream>
 #include <tuple>
+#include <type_traits>
 
 #include "fedem_terramechanics/core/spin_mode.h"
 
@@ -441,14 +442,19 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
         if (opened.size() < std::size_t(k1 - k0)) opened.resize(std::size_t(k1 - k0));
         const double* xi = p.position[i].data();
         const double ri = p.radius[i];
-        const int act_i = act[i];
         std::size_t c = batch.size;
         // Without branches (whether a listed pair touches is a coin toss): every pair is written to
         // the next slot, and the slot advances only for a pair that touches; the pairs that do not
-        // touch (their contact opened: the spring goes) are noted the same way.
-        if (act_i) {
+        // touch (their contact opened: the spring goes) are noted the same way. For a frozen or
+        // sleeping sphere i only its pairs with active ones are looked at (both frozen: the contact
+        // and its spring stay as they are), the neighbours' flags read before their positions, so that
+        // a sphere among frozen ones costs a byte per neighbour: the same pairs in the same order.
+        auto gather = [&](auto frozen_i) {
           for (int k = k0; k < k1; ++k) {
             const int j = nl.neighbor(k);
+            if constexpr (decltype(frozen_i)::value) {
+              if (!act[j]) continue;
+            }
             const double* xj = p.position[j].data();
             const double dx = xj[0] - xi[0], dy = xj[1] - xi[1], dz = xj[2] - xi[2];
             const double reach = ri + p.radius[j];
@@ -460,26 +466,11 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
             opened[n_opened] = k;
             n_opened += std::size_t(1 - touch);
           }
-        } else {
-          // A frozen or sleeping sphere: only its pairs with active ones are looked at (both frozen:
-          // the contact and its spring stay as they are), and the neighbours' flags are read before
-          // their positions, so that a sphere among frozen ones costs a byte per neighbour. The same
-          // pairs in the same order as the loop above would take.
-          for (int k = k0; k < k1; ++k) {
-            const int j = nl.neighbor(k);
-            if (!act[j]) continue;
-            const double* xj = p.position[j].data();
-            const double dx = xj[0] - xi[0], dy = xj[1] - xi[1], dz = xj[2] - xi[2];
-            const double reach = ri + p.radius[j];
-            const int touch = dx * dx + dy * dy + dz * dz < reach * reach;
-            batch.i[c] = i;
-            batch.j[c] = j;
-            batch.entry[c] = k;
-            c += std::size_t(touch);
-            opened[n_opened] = k;
-            n_opened += std::size_t(1 - touch);
-          }
-        }
+        };
+        if (act[i])
+          gather(std::false_type{});
+        else
+          gather(std::true_type{});
         batch.size = c;
         for (std::size_t q = 0; q < n_opened; ++q) shear[opened[q]].setZero();
         if (rolling_spring)
