@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <tuple>
 #include <type_traits>
@@ -167,8 +168,8 @@ void DemSystem::setState(DemState s) {
   state_ = std::move(s);
   const std::size_t n = state_.particles.size();
   if (state_.particles.force.size() != n || state_.particles.torque.size() != n) state_.forces_valid = false;
-  surf_offsets_.clear();  // the surface lists follow the particle order: rebuild them
-  rest_steps_.clear();    // a restart wakes everyone
+  for (auto& list : surf_lists_) list.clear();  // they follow the particle order: rebuild them
+  rest_steps_.clear();                          // a restart wakes everyone
   prepared_ = false;
 }
 
@@ -310,35 +311,14 @@ void DemSystem::rebuildNeighbors(const std::vector<std::uint8_t>* keep) {
     }
 }
 
-void DemSystem::rebuildSurfaceLists() {
-  const Particles& p = state_.particles;
-  const std::size_t n = p.size();
-  const int n_surf = int(surfaces_.size());
-  surf_pose_.resize(n_surf);
-  for (int si = 0; si < n_surf; ++si) surf_pose_[si] = surfaces_[si].surface->pose();
-  surf_offsets_.assign(n + 1, 0);
-  surf_item_surface_.clear();
-  surf_item_triangle_.clear();
-  std::vector<int> found;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double reach = p.radius[i] + config_.skin_m;
-    for (int si = 0; si < n_surf; ++si) {
-      const MeshSurface& m = *surfaces_[si].surface;
-      m.candidates(p.position[i], reach, found);
-      if (found.empty()) continue;
-      // Keep only triangles really within reach (the grid cells are coarse).
-      const Eigen::Vector3d c = m.pose().inverse() * p.position[i];
-      for (int t : found) {
-        const auto& tri = m.mesh().triangles[t];
-        const ClosestPoint cp = closestPointOnTriangle(c, m.mesh().vertices[tri[0]],
-                                                       m.mesh().vertices[tri[1]], m.mesh().vertices[tri[2]]);
-        if ((c - cp.point).squaredNorm() < reach * reach) {
-          surf_item_surface_.push_back(si);
-          surf_item_triangle_.push_back(t);
-        }
-      }
-    }
-    surf_offsets_[i + 1] = int(surf_item_surface_.size());
+void DemSystem::rebuildSurfaceLists(bool all) {
+  const std::size_t n = state_.particles.size();
+  surf_lists_.resize(surfaces_.size());
+  for (std::size_t si = 0; si < surfaces_.size(); ++si) {
+    SurfaceNeighborList& list = surf_lists_[si];
+    const MeshSurface& m = *surfaces_[si].surface;
+    if (all || !list.valid(n) || m.displacementSince(list.builtPose()) > 0.5 * config_.skin_m)
+      list.build(m, surf_local_box_[si], state_.particles, config_.skin_m);
   }
 }
 
@@ -347,18 +327,12 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
   Particles& p = st.particles;
   const std::size_t n = p.size();
   auto t0 = std::chrono::steady_clock::now();
-  bool rebuild_surfaces = surf_offsets_.size() != n + 1 || surf_pose_.size() != surfaces_.size();
   const double half_skin = 0.5 * config_.skin_m;
   const bool rebuild = max_disp2 < 0.0
                            ? st.neighbors.needsRebuild(p)
                            : (!(max_disp2 <= half_skin * half_skin) || st.neighbors.builtAt().size() != n);
-  if (rebuild) {
-    rebuildNeighbors();
-    rebuild_surfaces = true;
-  }
-  for (std::size_t si = 0; si < surfaces_.size() && !rebuild_surfaces; ++si)
-    rebuild_surfaces = surfaces_[si].surface->displacementSince(surf_pose_[si]) > 0.5 * config_.skin_m;
-  if (rebuild_surfaces) rebuildSurfaceLists();
+  if (rebuild) rebuildNeighbors();
+  rebuildSurfaceLists(rebuild);
   updateActive();  // after a re-sort, and for positions that have just drifted
   const std::uint8_t* act = active_.data();
   timings_.neighbor_s += seconds(t0);
@@ -496,20 +470,38 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
     for (int s = 0; s < slabs; ++s) {
       std::vector<SurfaceHit> hits;
       std::vector<SurfaceContactState> current;
+      // A cursor into each surface's list (ordered by particle), walked along with i.
+      std::vector<int> cursor(surf_lists_.size());
+      for (int si = 0; si < n_surf; ++si) cursor[si] = surf_lists_[si].firstEntryFrom(nl.slabBegin(s));
+      // The next particle any list names (the rest of the slab only forget contacts that have ended).
+      const auto next_listed = [&] {
+        int next = std::numeric_limits<int>::max();
+        for (int si = 0; si < n_surf; ++si)
+          if (cursor[si] < surf_lists_[si].entryCount())
+            next = std::min(next, surf_lists_[si].particle(cursor[si]));
+        return next;
+      };
+      int next = next_listed();
       for (int i = nl.slabBegin(s); i < nl.slabBegin(s + 1); ++i) {
-        if (!act[i]) continue;  // frozen: its surface contacts and their history stay as they are
-        current.clear();
-        for (int q = surf_offsets_[i]; q < surf_offsets_[i + 1];) {
-          // The run of this particle's candidate triangles on one surface.
-          const int si = surf_item_surface_[q];
-          int q_end = q;
-          while (q_end < surf_offsets_[i + 1] && surf_item_surface_[q_end] == si) ++q_end;
-          const int* tris = surf_item_triangle_.data() + q;
-          const int n_tris = q_end - q;
-          q = q_end;
+        const bool active = act[i] != 0;  // frozen: its surface contacts and their history stay as they are
+        if (i < next) {
+          if (active && !st.surface_history.contacts(i).empty()) {
+            current.clear();
+            st.surface_history.store(i, current);
+          }
+          continue;
+        }
+        if (active) current.clear();
+        for (int si = 0; si < n_surf; ++si) {
+          const SurfaceNeighborList& list = surf_lists_[si];
+          const int e = cursor[si];
+          if (e >= list.entryCount() || list.particle(e) != i) continue;
+          ++cursor[si];
+          if (!active) continue;
           const DemSurface& surf = surfaces_[si];
           hits.clear();
-          surf.surface->findContactsAmong(p.position[i], p.radius[i], tris, n_tris, hits);
+          surf.surface->findContactsAmong(p.position[i], p.radius[i], list.triangles(e),
+                                          list.triangleCount(e), hits);
           for (const auto& h : hits) {
             // Surface = body i of the law (a sphere of infinite radius), particle = body j.
             const Eigen::Vector3d rj = h.point - p.position[i];
@@ -554,7 +546,9 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
                   8.0 / 15.0 * surf.law.e_star_pa * std::sqrt(p.radius[i]) * std::pow(h.overlap_m, 2.5);
           }
         }
-        if (!current.empty() || !st.surface_history.contacts(i).empty()) st.surface_history.store(i, current);
+        if (active && (!current.empty() || !st.surface_history.contacts(i).empty()))
+          st.surface_history.store(i, current);
+        next = next_listed();
       }
     }
   }
@@ -678,7 +672,7 @@ void DemSystem::removeEscaped() {
   const std::size_t before = p.size();
   rebuildNeighbors(&keep);
   removed_count_ += before - state_.particles.size();
-  rebuildSurfaceLists();
+  rebuildSurfaceLists(true);
   updateActive();
 }
 
@@ -737,6 +731,7 @@ void DemSystem::checkGuards() {
   const double t_good = checkpoint_.time_s;
   state_ = checkpoint_;
   rest_steps_.clear();
+  for (auto& list : surf_lists_) list.clear();  // the checkpoint may be in another particle order
   state_.forces_valid = false;
   s << "; restored the last good state at t = " << t_good << " s";
   throw SimulationError(s.str());
@@ -755,7 +750,9 @@ double DemSystem::bytesPerParticle() const {
   const double b = double(Particles::bytesPerParticle()) * n + state_.neighbors.bytes() +
                    (state_.pair_shear.capacity() + state_.pair_rolling.capacity()) * sizeof(Eigen::Vector3d) +
                    state_.surface_history.bytes();
-  return b / n;
+  double lists = 0.0;
+  for (const auto& list : surf_lists_) lists += double(list.bytes());
+  return (b + lists) / n;
 }
 
 }  // namespace core

@@ -105,10 +105,12 @@ void MeshSurface::candidates(const Eigen::Vector3d& centre_world, double reach, 
 }
 
 double MeshSurface::displacementSince(const Eigen::Isometry3d& pose) const {
-  // Every vertex v moves by |(R1 - R0) v + (t1 - t0)| <= ||R1 - R0|| |v| + |t1 - t0|.
+  // Every vertex v moves by |(R1 - R0) v + (t1 - t0)| <= ||R1 - R0||_2 |v| + |t1 - t0|, and the
+  // spectral norm of R1 - R0 = R0 (R0^T R1 - I) is 2 sin(phi / 2), phi the angle of R0^T R1.
   double r_max = 0.0;
   for (const auto& v : mesh_.vertices) r_max = std::max(r_max, v.norm());
-  return (pose_.linear() - pose.linear()).norm() * r_max + (pose_.translation() - pose.translation()).norm();
+  const double phi = Eigen::AngleAxisd(pose.linear().transpose() * pose_.linear()).angle();
+  return 2.0 * std::sin(0.5 * phi) * r_max + (pose_.translation() - pose.translation()).norm();
 }
 
 void MeshSurface::findContacts(const Eigen::Vector3d& centre_world, double radius,

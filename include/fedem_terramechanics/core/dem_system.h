@@ -30,6 +30,7 @@
 #include "fedem_terramechanics/core/neighbor_list.h"
 #include "fedem_terramechanics/core/pair_batch.h"
 #include "fedem_terramechanics/core/particles.h"
+#include "fedem_terramechanics/core/surface_neighbor_list.h"
 #include "fedem_terramechanics/core/surface_history.h"
 
 namespace fedem_terramechanics {
@@ -192,7 +193,9 @@ class DemSystem {
   /// Re-sorts the particles in cell order and rebuilds the neighbour list, keeping contact history;
   /// particles with keep[i] == 0 (when given) are dropped on the way.
   void rebuildNeighbors(const std::vector<std::uint8_t>* keep = nullptr);
-  void rebuildSurfaceLists();
+  /// Rebuilds the surface lists that are invalid or whose surface moved more than half the skin
+  /// (all of them with `all`).
+  void rebuildSurfaceLists(bool all);
   /// Forces at the present positions. `initialised`: force and torque already hold gravity and zero;
   /// `max_disp2`: the largest squared displacement since the list was built (< 0: compute it here).
   void computeForces(bool initialised, double max_disp2);
@@ -212,10 +215,9 @@ class DemSystem {
   std::size_t removed_count_ = 0;
   double max_surface_overlap_fraction_ = 0.0;  // sphere-surface
   double surface_power_w_ = 0.0;
-  // Surface neighbour lists: for each particle, the (surface, triangle) pairs within radius + skin at
-  // the last build; rebuilt with the pair list or when a surface has moved more than half the skin.
-  std::vector<int> surf_offsets_;
-  std::vector<int> surf_item_surface_, surf_item_triangle_;
+  // Surface neighbour lists, one per surface: all rebuilt with the pair list (a re-sort), and one alone
+  // when its surface has moved more than half the skin.
+  std::vector<SurfaceNeighborList> surf_lists_;
   // The pair loop's scratch, one per thread (touching pairs, and list entries whose contact opened).
   struct PairScratch {
     PairBatch batch;
@@ -223,7 +225,6 @@ class DemSystem {
     std::vector<int> wake;  // sleeping particles touched by a fast awake one this step
   };
   std::vector<PairScratch> pair_scratch_;
-  std::vector<Eigen::Isometry3d> surf_pose_;
   DemTimings timings_;
   // Active region: flags in particle order (recomputed after every re-sort), 1 = active.
   bool region_on_ = false;

@@ -1,0 +1,85 @@
+#include "fedem_terramechanics/core/surface_neighbor_list.h"
+
+#include <algorithm>
+
+namespace fedem_terramechanics {
+namespace core {
+
+void SurfaceNeighborList::build(const MeshSurface& m, const Eigen::AlignedBox3d& local_box,
+                                const Particles& p, double skin_m) {
+  const std::size_t n = p.size();
+  pose_ = m.pose();
+  built_for_ = n;
+  built_ = true;
+  particle_.clear();
+  triangle_.clear();
+  begin_.assign(1, 0);
+  double r_max = 0.0;
+  for (double r : p.radius) r_max = std::max(r_max, r);
+  // The mesh's world box grown by the largest reach: a particle outside it touches nothing.
+  Eigen::AlignedBox3d world;
+  if (!local_box.isEmpty())
+    for (int c = 0; c < 8; ++c)
+      world.extend(m.pose() * local_box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+  if (world.isEmpty() || n == 0) return;
+  world.min().array() -= r_max + skin_m;
+  world.max().array() += r_max + skin_m;
+  const Eigen::Isometry3d to_body = m.pose().inverse();
+  // Fixed chunks of particles, each filled on its own and joined in order: the same list on any
+  // number of threads.
+  struct Chunk {
+    std::vector<int> particle, count, triangle;
+  };
+  const std::size_t chunk_size = 2048;
+  std::vector<Chunk> chunks((n + chunk_size - 1) / chunk_size);
+#pragma omp parallel for schedule(dynamic, 1) if (n > 4096)
+  for (std::size_t k = 0; k < chunks.size(); ++k) {
+    Chunk& ch = chunks[k];
+    std::vector<int> found;
+    const std::size_t end = std::min(n, (k + 1) * chunk_size);
+    for (std::size_t i = k * chunk_size; i < end; ++i) {
+      if (!world.contains(p.position[i])) continue;
+      const double reach = p.radius[i] + skin_m;
+      m.candidates(p.position[i], reach, found);
+      if (found.empty()) continue;
+      // Keep only triangles really within reach (the grid cells are coarse).
+      const Eigen::Vector3d c = to_body * p.position[i];
+      int kept = 0;
+      for (int t : found) {
+        const auto& tri = m.mesh().triangles[t];
+        const ClosestPoint cp = closestPointOnTriangle(c, m.mesh().vertices[tri[0]],
+                                                       m.mesh().vertices[tri[1]], m.mesh().vertices[tri[2]]);
+        if ((c - cp.point).squaredNorm() < reach * reach) {
+          ch.triangle.push_back(t);
+          ++kept;
+        }
+      }
+      if (kept == 0) continue;
+      ch.particle.push_back(int(i));
+      ch.count.push_back(kept);
+    }
+  }
+  for (const Chunk& ch : chunks) {
+    particle_.insert(particle_.end(), ch.particle.begin(), ch.particle.end());
+    triangle_.insert(triangle_.end(), ch.triangle.begin(), ch.triangle.end());
+    for (int c : ch.count) begin_.push_back(begin_.back() + c);
+  }
+}
+
+void SurfaceNeighborList::clear() {
+  built_ = false;
+  particle_.clear();
+  triangle_.clear();
+  begin_.assign(1, 0);
+}
+
+int SurfaceNeighborList::firstEntryFrom(int i) const {
+  return int(std::lower_bound(particle_.begin(), particle_.end(), i) - particle_.begin());
+}
+
+std::size_t SurfaceNeighborList::bytes() const {
+  return (particle_.capacity() + begin_.capacity() + triangle_.capacity()) * sizeof(int);
+}
+
+}  // namespace core
+}  // namespace fedem_terramechanics
