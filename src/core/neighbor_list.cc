@@ -30,12 +30,16 @@ NeighborList::Grid NeighborList::grid(const Particles& p, const Eigen::Vector3d&
 
 std::vector<int> NeighborList::cellOrder(const Particles& p, const Eigen::Vector3d& lo,
                                          const Eigen::Vector3d& hi) const {
+  // Counting sort by cell, stable: within a cell, particles keep their order.
   const Grid g = grid(p, lo, hi);
-  std::vector<std::pair<int, int>> keyed(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) keyed[i] = {g.cellOf(p.position[i]), int(i)};
-  std::sort(keyed.begin(), keyed.end());
-  std::vector<int> order(p.size());
-  for (std::size_t k = 0; k < p.size(); ++k) order[k] = keyed[k].second;
+  const std::size_t n = p.size(), n_cells = std::size_t(g.dims[0]) * g.dims[1] * g.dims[2];
+  std::vector<int> cell_of(n), start(n_cells + 1, 0), order(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    cell_of[i] = g.cellOf(p.position[i]);
+    ++start[std::size_t(cell_of[i]) + 1];
+  }
+  for (std::size_t c = 0; c < n_cells; ++c) start[c + 1] += start[c];
+  for (std::size_t i = 0; i < n; ++i) order[std::size_t(start[std::size_t(cell_of[i])]++)] = int(i);
   return order;
 }
 
@@ -72,25 +76,39 @@ void NeighborList::build(const Particles& p, const Eigen::Vector3d& lo, const Ei
   slab_start_.assign(g.dims[0] + 1, int(n));
   for (int i = int(n) - 1; i >= 0; --i) slab_start_[cell_of[i] / (g.dims[1] * g.dims[2])] = i;
   for (int s = g.dims[0] - 1; s >= 0; --s) slab_start_[s] = std::min(slab_start_[s], slab_start_[s + 1]);
-  neighbors_.reserve(n * 8);
-  for (std::size_t i = 0; i < n; ++i) {
-    Eigen::Array3i c;
-    g.cellOf(p.position[i], &c);
-    const std::size_t first = neighbors_.size();
-    for (int x = std::max(0, c[0] - 1); x <= std::min(g.dims[0] - 1, c[0] + 1); ++x)
-      for (int y = std::max(0, c[1] - 1); y <= std::min(g.dims[1] - 1, c[1] + 1); ++y)
-        for (int z = std::max(0, c[2] - 1); z <= std::min(g.dims[2] - 1, c[2] + 1); ++z) {
-          const int cell = (x * g.dims[1] + y) * g.dims[2] + z;
-          for (int k = start[cell]; k < start[cell + 1]; ++k) {
-            const int j = order[k];
-            if (j <= int(i)) continue;
-            const double reach = p.radius[i] + p.radius[j] + skin_m_;
-            if ((p.position[j] - p.position[i]).squaredNorm() < reach * reach) neighbors_.push_back(j);
+  // Rows in fixed chunks of particles, each filled on its own and copied in place: the same list on
+  // any number of threads.
+  const std::size_t chunk_size = 1024, n_chunks = (n + chunk_size - 1) / chunk_size;
+  std::vector<std::vector<int>> chunk_rows(n_chunks);
+#pragma omp parallel for schedule(dynamic, 1) if (n > 4096)
+  for (std::size_t ch = 0; ch < n_chunks; ++ch) {
+    std::vector<int>& rows = chunk_rows[ch];
+    rows.reserve(chunk_size * 8);
+    const std::size_t end = std::min(n, (ch + 1) * chunk_size);
+    for (std::size_t i = ch * chunk_size; i < end; ++i) {
+      Eigen::Array3i c;
+      g.cellOf(p.position[i], &c);
+      const std::size_t first = rows.size();
+      for (int x = std::max(0, c[0] - 1); x <= std::min(g.dims[0] - 1, c[0] + 1); ++x)
+        for (int y = std::max(0, c[1] - 1); y <= std::min(g.dims[1] - 1, c[1] + 1); ++y)
+          for (int z = std::max(0, c[2] - 1); z <= std::min(g.dims[2] - 1, c[2] + 1); ++z) {
+            const int cell = (x * g.dims[1] + y) * g.dims[2] + z;
+            for (int k = start[cell]; k < start[cell + 1]; ++k) {
+              const int j = order[k];
+              if (j <= int(i)) continue;
+              const double reach = p.radius[i] + p.radius[j] + skin_m_;
+              if ((p.position[j] - p.position[i]).squaredNorm() < reach * reach) rows.push_back(j);
+            }
           }
-        }
-    std::sort(neighbors_.begin() + first, neighbors_.end());
-    offsets_[i + 1] = int(neighbors_.size());
+      std::sort(rows.begin() + first, rows.end());
+      offsets_[i + 1] = int(rows.size() - first);  // the row's length for now
+    }
   }
+  for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
+  neighbors_.resize(std::size_t(offsets_[n]));
+#pragma omp parallel for schedule(static) if (n > 4096)
+  for (std::size_t ch = 0; ch < n_chunks; ++ch)
+    std::copy(chunk_rows[ch].begin(), chunk_rows[ch].end(), neighbors_.begin() + offsets_[ch * chunk_size]);
 }
 
 bool NeighborList::needsRebuild(const Particles& p) const {
