@@ -168,8 +168,8 @@ void DemSystem::setState(DemState s) {
   state_ = std::move(s);
   const std::size_t n = state_.particles.size();
   if (state_.particles.force.size() != n || state_.particles.torque.size() != n) state_.forces_valid = false;
-  for (auto& list : surf_lists_) list.clear();  // they follow the particle order: rebuild them
-  rest_steps_.clear();                          // a restart wakes everyone
+  clearSurfaceLists();  // they follow the particle order: rebuild them
+  rest_steps_.clear();  // a restart wakes everyone
   prepared_ = false;
 }
 
@@ -274,6 +274,7 @@ void DemSystem::rebuildNeighbors(const std::vector<std::uint8_t>* keep) {
     rest_steps_.clear();
   }
   s.neighbors.build(p, lo, hi);
+  resortSurfaceLists(order, n);
   s.pair_shear.assign(s.neighbors.pairCount(), Eigen::Vector3d::Zero());
   if (has_rolling) s.pair_rolling.assign(s.neighbors.pairCount(), Eigen::Vector3d::Zero());
   if (springs.empty()) return;
@@ -283,43 +284,95 @@ void DemSystem::rebuildNeighbors(const std::vector<std::uint8_t>* keep) {
   for (auto id : p.id) max_id = std::max(max_id, id);
   std::vector<int> index_of(std::size_t(max_id) + 1, -1);
   for (std::size_t i = 0; i < kept; ++i) index_of[p.id[i]] = int(i);
-  // Both springs are those of the pair's second body relative to its first: they change sign when
-  // the pair's order flips.
   springs.erase(std::remove_if(springs.begin(), springs.end(),
                                [&](const Spring& sp) { return index_of[sp.a] < 0 || index_of[sp.b] < 0; }),
                 springs.end());  // the contacts of dropped particles go with them
-  for (Spring& sp : springs) {
+  // Each spring into its pair's entry of the new list (rows are sorted: a binary search; every
+  // pair is listed once, so no two springs write one entry).
+  const std::vector<int>& rows = s.neighbors.offsets();
+  const std::vector<int>& cols = s.neighbors.neighborArray();
+#pragma omp parallel for schedule(static) if (springs.size() > 4096)
+  for (std::size_t q = 0; q < springs.size(); ++q) {
+    const Spring& sp = springs[q];
     const int ia = index_of[sp.a], ib = index_of[sp.b];
-    sp.a = std::uint32_t(std::min(ia, ib));
-    sp.b = std::uint32_t(std::max(ia, ib));
-    if (ia > ib) {
-      sp.shear = -sp.shear;
-      sp.rolling = -sp.rolling;
-    }
+    const int first = std::min(ia, ib), second = std::max(ia, ib);
+    const auto row_begin = cols.begin() + rows[std::size_t(first)],
+               row_end = cols.begin() + rows[std::size_t(first) + 1];
+    const auto it = std::lower_bound(row_begin, row_end, second);
+    if (it == row_end || *it != second) continue;  // the pair is no longer listed: its spring goes
+    const std::size_t k = std::size_t(it - cols.begin());
+    // Both springs are those of the pair's second body relative to its first: they change sign when
+    // the pair's order flips.
+    s.pair_shear[k] = ia > ib ? Eigen::Vector3d(-sp.shear) : sp.shear;
+    if (has_rolling) s.pair_rolling[k] = ia > ib ? Eigen::Vector3d(-sp.rolling) : sp.rolling;
   }
-  std::sort(springs.begin(), springs.end(),
-            [](const Spring& x, const Spring& y) { return std::tie(x.a, x.b) < std::tie(y.a, y.b); });
-  std::size_t q = 0;
-  for (std::size_t i = 0; i < kept && q < springs.size(); ++i)
-    for (int k = s.neighbors.begin(i); k < s.neighbors.begin(i + 1) && q < springs.size(); ++k) {
-      const std::uint32_t j = std::uint32_t(s.neighbors.neighbor(k));
-      while (q < springs.size() && std::tie(springs[q].a, springs[q].b) < std::tie(i, j)) ++q;
-      if (q < springs.size() && springs[q].a == i && springs[q].b == j) {
-        s.pair_shear[k] = springs[q].shear;
-        if (has_rolling) s.pair_rolling[k] = springs[q].rolling;
-      }
-    }
 }
 
-void DemSystem::rebuildSurfaceLists(bool all) {
-  const std::size_t n = state_.particles.size();
+void DemSystem::clearSurfaceLists() {
+  for (auto& list : surf_lists_) list.clear();
+  surf_synced_.assign(surf_synced_.size(), 0);
+  surf_ref_.clear();
+}
+
+void DemSystem::rebuildSurfaceLists() {
+  const Particles& p = state_.particles;
+  const std::size_t n = p.size();
   surf_lists_.resize(surfaces_.size());
-  for (std::size_t si = 0; si < surfaces_.size(); ++si) {
-    SurfaceNeighborList& list = surf_lists_[si];
-    const MeshSurface& m = *surfaces_[si].surface;
-    if (all || !list.valid(n) || m.displacementSince(list.builtPose()) > 0.5 * config_.skin_m)
-      list.build(m, surf_local_box_[si], state_.particles, config_.skin_m);
+  surf_synced_.resize(surfaces_.size(), 0);
+  std::vector<std::size_t> todo;
+  for (std::size_t si = 0; si < surfaces_.size(); ++si)
+    if (!surf_lists_[si].valid(n) ||
+        surfaces_[si].surface->displacementSince(surf_lists_[si].builtPose()) > 0.5 * config_.skin_m)
+      todo.push_back(si);
+  for (std::size_t si : todo)
+    surf_lists_[si].build(*surfaces_[si].surface, surf_local_box_[si], p, config_.skin_m);
+  if (!todo.empty() && todo.size() == surfaces_.size()) {
+    surf_ref_ = p.position;  // every list made here and now
+    surf_synced_.assign(surfaces_.size(), 1);
+  } else {
+    for (std::size_t si : todo) surf_synced_[si] = 0;  // made at other positions than the rest
   }
+}
+
+void DemSystem::resortSurfaceLists(const std::vector<int>& order, std::size_t n_old) {
+  const Particles& p = state_.particles;
+  const std::size_t n = p.size();
+  surf_lists_.resize(surfaces_.size());
+  surf_synced_.resize(surfaces_.size(), 0);
+  // A particle keeps its entries of a fixed surface when it has not moved half the skin since they were
+  // made (at surf_ref_): until the next re-sort it moves at most another half skin, so whatever it can
+  // touch is within radius + skin of where they were made. The others are searched again.
+  const bool have_ref = surf_ref_.size() == n_old;
+  std::vector<std::uint8_t> keep(n, 0);
+  if (have_ref) {
+    std::vector<Eigen::Vector3d> ref(n);
+    for (std::size_t k = 0; k < n; ++k) ref[k] = surf_ref_[std::size_t(order[k])];
+    surf_ref_.swap(ref);
+    const double limit2 = 0.25 * config_.skin_m * config_.skin_m;
+    for (std::size_t k = 0; k < n; ++k) keep[k] = (p.position[k] - surf_ref_[k]).squaredNorm() <= limit2;
+  }
+  std::vector<std::uint8_t> carried(surfaces_.size(), 0);
+  bool any_carried = false;
+  for (std::size_t si = 0; si < surfaces_.size(); ++si) {
+    const MeshSurface& m = *surfaces_[si].surface;
+    SurfaceNeighborList previous = std::move(surf_lists_[si]);
+    surf_lists_[si] = SurfaceNeighborList();
+    const SurfaceNeighborList::Carry carry{previous, order, keep};
+    // Only lists whose every entry was made at surf_ref_, of a surface that has not moved since.
+    const bool can =
+        have_ref && surf_synced_[si] && previous.valid(n_old) && SurfaceNeighborList::canCarry(m, carry);
+    surf_lists_[si].build(m, surf_local_box_[si], p, config_.skin_m, can ? &carry : nullptr);
+    carried[si] = can;
+    any_carried = any_carried || can;
+  }
+  if (!any_carried) {
+    surf_ref_ = p.position;
+    surf_synced_.assign(surfaces_.size(), 1);
+    return;
+  }
+  for (std::size_t k = 0; k < n; ++k)
+    if (!keep[k]) surf_ref_[k] = p.position[k];
+  surf_synced_ = carried;  // the lists made afresh here hold entries made at other positions
 }
 
 void DemSystem::computeForces(bool initialised, double max_disp2) {
@@ -332,7 +385,7 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
                            ? st.neighbors.needsRebuild(p)
                            : (!(max_disp2 <= half_skin * half_skin) || st.neighbors.builtAt().size() != n);
   if (rebuild) rebuildNeighbors();
-  rebuildSurfaceLists(rebuild);
+  rebuildSurfaceLists();
   updateActive();  // after a re-sort, and for positions that have just drifted
   const std::uint8_t* act = active_.data();
   timings_.neighbor_s += seconds(t0);
@@ -672,7 +725,6 @@ void DemSystem::removeEscaped() {
   const std::size_t before = p.size();
   rebuildNeighbors(&keep);
   removed_count_ += before - state_.particles.size();
-  rebuildSurfaceLists(true);
   updateActive();
 }
 
@@ -731,7 +783,7 @@ void DemSystem::checkGuards() {
   const double t_good = checkpoint_.time_s;
   state_ = checkpoint_;
   rest_steps_.clear();
-  for (auto& list : surf_lists_) list.clear();  // the checkpoint may be in another particle order
+  clearSurfaceLists();  // the checkpoint may be in another particle order
   state_.forces_valid = false;
   s << "; restored the last good state at t = " << t_good << " s";
   throw SimulationError(s.str());
@@ -752,6 +804,7 @@ double DemSystem::bytesPerParticle() const {
                    state_.surface_history.bytes();
   double lists = 0.0;
   for (const auto& list : surf_lists_) lists += double(list.bytes());
+  lists += double(surf_ref_.capacity() * sizeof(Eigen::Vector3d));
   return (b + lists) / n;
 }
 

@@ -76,6 +76,9 @@ void NeighborList::build(const Particles& p, const Eigen::Vector3d& lo, const Ei
   slab_start_.assign(g.dims[0] + 1, int(n));
   for (int i = int(n) - 1; i >= 0; --i) slab_start_[cell_of[i] / (g.dims[1] * g.dims[2])] = i;
   for (int s = g.dims[0] - 1; s >= 0; --s) slab_start_[s] = std::min(slab_start_[s], slab_start_[s + 1]);
+  // In cell order (as after a re-sort) every particle of a later cell has a larger index, so a row
+  // needs only its own cell and the 13 later cells of the stencil: each pair is looked at once.
+  const bool sorted = std::is_sorted(cell_of.begin(), cell_of.end());
   // Rows in fixed chunks of particles, each filled on its own and copied in place: the same list on
   // any number of threads.
   const std::size_t chunk_size = 1024, n_chunks = (n + chunk_size - 1) / chunk_size;
@@ -93,6 +96,7 @@ void NeighborList::build(const Particles& p, const Eigen::Vector3d& lo, const Ei
         for (int y = std::max(0, c[1] - 1); y <= std::min(g.dims[1] - 1, c[1] + 1); ++y)
           for (int z = std::max(0, c[2] - 1); z <= std::min(g.dims[2] - 1, c[2] + 1); ++z) {
             const int cell = (x * g.dims[1] + y) * g.dims[2] + z;
+            if (sorted && cell < cell_of[i]) continue;
             for (int k = start[cell]; k < start[cell + 1]; ++k) {
               const int j = order[k];
               if (j <= int(i)) continue;

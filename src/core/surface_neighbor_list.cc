@@ -5,9 +5,25 @@
 namespace fedem_terramechanics {
 namespace core {
 
+bool SurfaceNeighborList::canCarry(const MeshSurface& m, const Carry& carry) {
+  const SurfaceNeighborList& prev = carry.previous;
+  return prev.built_ && carry.order.size() == carry.keep.size() &&
+         (prev.pose_.matrix().array() == m.pose().matrix().array()).all();
+}
+
 void SurfaceNeighborList::build(const MeshSurface& m, const Eigen::AlignedBox3d& local_box,
-                                const Particles& p, double skin_m) {
+                                const Particles& p, double skin_m, const Carry* carry) {
   const std::size_t n = p.size();
+  if (carry && (&carry->previous == this || !canCarry(m, *carry) || carry->order.size() != n))
+    carry = nullptr;
+  // The previous list's entry of every old particle (-1: none).
+  std::vector<int> old_entry;
+  if (carry) {
+    const SurfaceNeighborList& prev = carry->previous;
+    old_entry.assign(prev.built_for_, -1);
+    for (std::size_t e = 0; e < prev.particle_.size(); ++e)
+      old_entry[std::size_t(prev.particle_[e])] = int(e);
+  }
   pose_ = m.pose();
   built_for_ = n;
   built_ = true;
@@ -38,6 +54,16 @@ void SurfaceNeighborList::build(const MeshSurface& m, const Eigen::AlignedBox3d&
     std::vector<int> found;
     const std::size_t end = std::min(n, (k + 1) * chunk_size);
     for (std::size_t i = k * chunk_size; i < end; ++i) {
+      if (carry && carry->keep[i]) {  // its old entries, as they were
+        const int old = carry->order[i];
+        const int e = old >= 0 && std::size_t(old) < old_entry.size() ? old_entry[std::size_t(old)] : -1;
+        if (e < 0) continue;
+        const SurfaceNeighborList& prev = carry->previous;
+        ch.particle.push_back(int(i));
+        ch.count.push_back(prev.triangleCount(e));
+        ch.triangle.insert(ch.triangle.end(), prev.triangles(e), prev.triangles(e) + prev.triangleCount(e));
+        continue;
+      }
       if (!world.contains(p.position[i])) continue;
       const double reach = p.radius[i] + skin_m;
       m.candidates(p.position[i], reach, found);

@@ -27,6 +27,23 @@ TEST(NeighborList, GridEqualsBruteForceOnARandomPolydisperseSet) {
   EXPECT_EQ(grid, brute);
 }
 
+// In cell order the list is built from half the stencil (each pair looked at once): the same pairs.
+TEST(NeighborList, GridEqualsBruteForceInCellOrder) {
+  Particles p = randomSet(6000, 0.25, 11);
+  NeighborList list(0.001);
+  Eigen::Vector3d lo = p.position[0], hi = lo;
+  for (const auto& x : p.position) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  p.permute(list.cellOrder(p, lo, hi));
+  list.build(p, lo, hi);
+  const auto grid = list.pairs(), brute = bruteForcePairs(p, 0.001);
+  EXPECT_GT(brute.size(), 4000u);
+  EXPECT_EQ(grid, brute);
+  for (int s = 0; s < list.slabCount(); ++s) EXPECT_LE(list.slabBegin(s), list.slabBegin(s + 1));
+}
+
 TEST(NeighborList, RebuildsOnlyAfterHalfTheSkin) {
   Particles p = randomSet(100, 0.1, 3);
   NeighborList list(0.002);

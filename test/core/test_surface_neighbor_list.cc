@@ -6,6 +6,7 @@
 #include <set>
 #include <utility>
 
+#include "fedem_terramechanics/core/dem_system.h"
 #include "fedem_terramechanics/core/surface_neighbor_list.h"
 #include "fedem_terramechanics/core/triangle_mesh.h"
 
@@ -80,6 +81,65 @@ TEST(SurfaceNeighborList, EqualsBruteForceOnAMovedWheel) {
     EXPECT_EQ(list.entryCount(), 0);
   }
   omp_set_num_threads(2);
+}
+
+// Every triangle a particle can touch before the next re-sort (within radius + half the skin) is in
+// its surface lists, through many re-sorts in which the fixed box's entries of particles at rest are
+// carried over, while a plate moves down into the falling sand, and after it has stopped.
+TEST(SurfaceNeighborList, EngineListsCoverEveryReachableTriangle) {
+  DemConfig c;
+  c.particle_material = Material{1e8, 0.3, 2400.0};
+  c.particle_contact.friction = 0.5;
+  c.particle_contact.restitution = 0.3;
+  c.time_step_s = 1.5e-5;
+  c.skin_m = 0.001;
+  const Eigen::Vector3d lo(0.0, 0.0, 0.0), hi(0.1, 0.1, 0.12);
+  c.domain_lo = lo - Eigen::Vector3d::Constant(0.05);
+  c.domain_hi = hi + Eigen::Vector3d::Constant(0.1);
+  DemSystem dem(c);
+  dem.addSurface(std::make_shared<MeshSurface>("bin", makeOpenBoxMesh(lo, hi, 4), 0),
+                 Material{7.5e10, 0.3, 2400}, ContactPairParams{});
+  auto plate_mesh =
+      std::make_shared<MeshSurface>("plate", makeRectangleMesh(-0.03, 0.03, -0.03, 0.03, 0.0, 4, 4), 1);
+  const int plate = dem.addSurface(plate_mesh, Material{7.5e10, 0.3, 2400}, ContactPairParams{});
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> jitter(-0.0005, 0.0005), r(0.005, 0.006);
+  for (int ix = 0; ix < 7; ++ix)
+    for (int iy = 0; iy < 7; ++iy)
+      for (int iz = 0; iz < 6; ++iz)
+        dem.particles().add(
+            Eigen::Vector3d(0.008 + 0.014 * ix + jitter(rng), 0.008 + 0.014 * iy + jitter(rng),
+                            0.007 + 0.014 * iz + jitter(rng)),
+            r(rng), 2400.0);
+  const double plate_speed = 0.2;  // m/s down, for the first 3000 steps
+  double plate_z = 0.11;
+  int checks = 0;
+  for (int k = 0; k < 6000; ++k) {
+    const bool moving = k < 3000;
+    if (moving) plate_z -= plate_speed * c.time_step_s;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translate(Eigen::Vector3d(0.05, 0.05, plate_z));
+    plate_mesh->setMotion(pose, Eigen::Vector3d(0.0, 0.0, moving ? -plate_speed : 0.0),
+                          Eigen::Vector3d::Zero());
+    ASSERT_NO_THROW(dem.step()) << "step " << k;
+    if (k % 100 != 99) continue;
+    const Particles& p = dem.particles();
+    for (int si = 0; si < dem.surfaceCount(); ++si) {
+      const MeshSurface& m = *dem.surface(si).surface;
+      const Entries listed_now = listed(dem.surfaceList(si));
+      const Entries reachable = bruteForce(m, p, 0.5 * c.skin_m);
+      for (const auto& e : reachable)
+        ASSERT_TRUE(listed_now.count(e)) << "step " << k << ": surface " << si << " particle " << e.first
+                                         << " triangle " << e.second << " is within reach but not listed";
+      ++checks;
+    }
+  }
+  EXPECT_EQ(checks, 120);
+  EXPECT_GT(dem.neighbors().builds(), 20);  // many re-sorts happened
+  // The plate went down into the sand: the test saw contacts with both surfaces.
+  EXPECT_GT(bruteForce(*dem.surface(plate).surface, dem.particles(), 0.0).size() +
+                bruteForce(*dem.surface(0).surface, dem.particles(), 0.0).size(),
+            50u);
 }
 
 // The displacement bound is tight for a rotation: a point at the largest radius turned by phi moves

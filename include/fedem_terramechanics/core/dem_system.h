@@ -30,8 +30,8 @@
 #include "fedem_terramechanics/core/neighbor_list.h"
 #include "fedem_terramechanics/core/pair_batch.h"
 #include "fedem_terramechanics/core/particles.h"
-#include "fedem_terramechanics/core/surface_neighbor_list.h"
 #include "fedem_terramechanics/core/surface_history.h"
+#include "fedem_terramechanics/core/surface_neighbor_list.h"
 
 namespace fedem_terramechanics {
 namespace core {
@@ -165,6 +165,8 @@ class DemSystem {
   const DemTimings& timings() const { return timings_; }
   const DemConfig& config() const { return config_; }
   const DemState& state() const { return state_; }
+  /// Surface si's contact list (for tests).
+  const SurfaceNeighborList& surfaceList(int si) const { return surf_lists_[std::size_t(si)]; }
   /// Velocities were changed from outside (a kick, an imposed motion): the energy put in restarts from
   /// the present kinetic and elastic energy, so that the energy guard does not take it for instability.
   void resetEnergyBudget();
@@ -193,9 +195,12 @@ class DemSystem {
   /// Re-sorts the particles in cell order and rebuilds the neighbour list, keeping contact history;
   /// particles with keep[i] == 0 (when given) are dropped on the way.
   void rebuildNeighbors(const std::vector<std::uint8_t>* keep = nullptr);
-  /// Rebuilds the surface lists that are invalid or whose surface moved more than half the skin
-  /// (all of them with `all`).
-  void rebuildSurfaceLists(bool all);
+  /// Rebuilds the surface lists that are invalid or whose surface moved more than half the skin.
+  void rebuildSurfaceLists();
+  /// After a re-sort (new k = old order[k] of n_old particles): every surface list again, the fixed
+  /// surfaces' entries carried over for the particles that have not moved.
+  void resortSurfaceLists(const std::vector<int>& order, std::size_t n_old);
+  void clearSurfaceLists();
   /// Forces at the present positions. `initialised`: force and torque already hold gravity and zero;
   /// `max_disp2`: the largest squared displacement since the list was built (< 0: compute it here).
   void computeForces(bool initialised, double max_disp2);
@@ -218,6 +223,10 @@ class DemSystem {
   // Surface neighbour lists, one per surface: all rebuilt with the pair list (a re-sort), and one alone
   // when its surface has moved more than half the skin.
   std::vector<SurfaceNeighborList> surf_lists_;
+  // Where each particle's entries of the synced lists were made (particle order), and which lists hold
+  // only entries made there (the others are made afresh at every re-sort).
+  std::vector<Eigen::Vector3d> surf_ref_;
+  std::vector<std::uint8_t> surf_synced_;
   // The pair loop's scratch, one per thread (touching pairs, and list entries whose contact opened).
   struct PairScratch {
     PairBatch batch;

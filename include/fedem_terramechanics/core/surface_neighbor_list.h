@@ -9,6 +9,7 @@
 
 #include <Eigen/Geometry>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "fedem_terramechanics/core/mesh_surface.h"
@@ -19,10 +20,22 @@ namespace core {
 
 class SurfaceNeighborList {
  public:
+  /// The entries a rebuild may take over from the previous list instead of searching again: after a
+  /// re-sort, particle k was particle order[k] of `previous`, and keep[k] says its old entries still
+  /// hold (it has not moved far enough to reach another triangle). Used only when `previous` was built
+  /// for the old particles at the surface's present pose.
+  struct Carry {
+    const SurfaceNeighborList& previous;
+    const std::vector<int>& order;
+    const std::vector<std::uint8_t>& keep;
+  };
+
   /// Lists, for every particle, the triangles of `surface` within radius + skin at the surface's
   /// present pose. `local_box` bounds the mesh in its body frame (the broad phase's first cut).
   void build(const MeshSurface& surface, const Eigen::AlignedBox3d& local_box, const Particles& p,
-             double skin_m);
+             double skin_m, const Carry* carry = nullptr);
+  /// Whether `carry` can be used for this surface now (see Carry).
+  static bool canCarry(const MeshSurface& surface, const Carry& carry);
   /// Forgets the list (the particles were reordered or removed): valid() is false until build().
   void clear();
   /// Built for `n` particles and not cleared since.
