@@ -401,6 +401,15 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
   }
   const NeighborList& nl = st.neighbors;
   const int slabs = nl.slabCount();
+  // Slabs without an active sphere (the bed outside the active region, asleep): their pairs, with
+  // their own and the next slab's spheres, are all between held spheres and exert nothing: skipped.
+  std::vector<std::uint8_t> slab_active(std::size_t(std::max(slabs, 0)) + 1, 0);
+  for (int s = 0; s < slabs; ++s)
+    for (int i = nl.slabBegin(s); i < nl.slabBegin(s + 1); ++i)
+      if (act[i]) {
+        slab_active[std::size_t(s)] = 1;
+        break;
+      }
   int contacts = 0;
   double max_overlap = 0.0, elastic = 0.0;
   // The first evaluation after prepare() counts the elastic energy stored in initial overlaps: it
@@ -420,6 +429,7 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
   for (int parity = 0; parity < 2; ++parity) {
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : contacts, elastic) reduction(max : max_overlap) if (n > 4096)
     for (int s = parity; s < slabs; s += 2) {
+      if (!slab_active[std::size_t(s)] && !slab_active[std::size_t(s) + 1]) continue;
       PairScratch& scratch = pair_scratch_[std::size_t(omp_get_thread_num())];
       PairBatch& batch = scratch.batch;
       std::vector<int>& opened = scratch.opened;
@@ -521,6 +531,7 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
   if (n_surf > 0) {
 #pragma omp parallel for schedule(dynamic, 1) reduction(max : max_surface_overlap) reduction(+ : elastic) if (n > 4096)
     for (int s = 0; s < slabs; ++s) {
+      if (!slab_active[std::size_t(s)]) continue;  // held spheres keep their surface contacts as they are
       std::vector<SurfaceHit> hits;
       std::vector<SurfaceContactState> current;
       // A cursor into each surface's list (ordered by particle), walked along with i.
