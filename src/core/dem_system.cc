@@ -25,6 +25,7 @@ struct SurfaceTally {
   Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
   double gross = 0.0, resistance = 0.0, power = 0.0;
   int contacts = 0;
+  std::vector<int> too_deep;  // particles pressed into the surface past the guard
 };
 
 }  // namespace
@@ -527,6 +528,7 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
   // Surfaces: each particle only writes itself; the surfaces' sums are kept per slab, added in order.
   const int n_surf = int(surfaces_.size());
   double max_surface_overlap = 0.0;
+  const double surface_limit = config_.guards.max_surface_overlap_fraction;
   std::vector<SurfaceTally> tally(std::size_t(std::max(slabs, 1)) * std::max(n_surf, 1));
   if (n_surf > 0) {
 #pragma omp parallel for schedule(dynamic, 1) reduction(max : max_surface_overlap) reduction(+ : elastic) if (n > 4096)
@@ -605,6 +607,7 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
             t.power += f.force_on_j.dot(v_surf);  // work the moving surface does on the sand
             ++t.contacts;
             max_surface_overlap = std::max(max_surface_overlap, h.overlap_m / p.radius[i]);
+            if (h.overlap_m > surface_limit * p.radius[i]) t.too_deep.push_back(i);
             if (measure_elastic)
               elastic +=
                   8.0 / 15.0 * surf.law.e_star_pa * std::sqrt(p.radius[i]) * std::pow(h.overlap_m, 2.5);
@@ -633,6 +636,8 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
       surface_power_w_ += t.power;
     }
   }
+  too_deep_.clear();
+  for (const SurfaceTally& t : tally) too_deep_.insert(too_deep_.end(), t.too_deep.begin(), t.too_deep.end());
   pair_contacts_ = contacts;
   if (measure_elastic) state_.energy_in_j += elastic;
   measure_elastic_ = false;
@@ -712,7 +717,7 @@ void DemSystem::step() {
     if (!std::isfinite(v2 + w2) || (outside && !remove_escaped)) ++bad;
     escaped += outside && remove_escaped && std::isfinite(v2 + w2);
   }
-  if (escaped > 0) removeEscaped();
+  if (remove_escaped && (escaped > 0 || !too_deep_.empty())) removeEscaped();
   state_.time_s += dt;
   ++state_.step;
   state_.energy_in_j += gravity_work + 0.5 * (power_before + surface_power_w_) * dt;
@@ -733,6 +738,9 @@ void DemSystem::removeEscaped() {
   for (std::size_t i = 0; i < p.size(); ++i)
     keep[i] = (p.position[i].array() >= config_.domain_lo.array()).all() &&
               (p.position[i].array() <= config_.domain_hi.array()).all();
+  for (int i : too_deep_) keep[std::size_t(i)] = 0;
+  too_deep_.clear();
+  max_surface_overlap_fraction_ = 0.0;  // those past the guard are gone; the others were within it
   const std::size_t before = p.size();
   rebuildNeighbors(&keep);
   removed_count_ += before - state_.particles.size();
@@ -762,6 +770,17 @@ void DemSystem::checkGuards() {
     if (worst > 0.0)
       s << ", between spheres " << p.id[wi] << " and " << p.id[wj] << " at ("
         << (0.5 * (p.position[wi] + p.position[wj])).transpose() << ") m";
+    bad = true;
+  }
+  if (!bad && max_surface_overlap_fraction_ > gc.max_surface_overlap_fraction) {
+    s << "a sphere overlaps a surface by " << max_surface_overlap_fraction_
+      << " of its radius, above max_surface_overlap_fraction = " << gc.max_surface_overlap_fraction;
+    if (!too_deep_.empty()) {
+      const std::size_t i = std::size_t(too_deep_.front());
+      s << " (sphere " << p.id[i] << " at (" << p.position[i].transpose() << ") m)";
+    }
+    s << ": pressed into the surface (a soft surface, a load the sand cannot carry), past its radius it "
+         "goes through; guards.remove_escaped removes such spheres instead";
     bad = true;
   }
   double ke = 0.0;

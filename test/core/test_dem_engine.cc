@@ -329,3 +329,60 @@ TEST(DemEngine, AGrainThrownOutOfTheDomainStopsTheRunOrIsRemovedWhenAsked) {
     EXPECT_LT(dem->particles().kineticEnergy(), 0.2 * thrown_energy);  // it took its energy with it
   }
 }
+
+// A grain pressed into a soft plate past max_surface_overlap_fraction (held by a stiff load, as the
+// sand holds one against the seed's 2 MPa wheel) stops the run with the guard's message, or is removed
+// when asked; below the limit nothing happens.
+TEST(DemEngine, AGrainPressedThroughASurfaceStopsTheRunOrIsRemovedWhenAsked) {
+  for (bool remove : {false, true}) {
+    DemConfig c;
+    c.particle_material = Material{1e8, 0.3, 2400.0};
+    c.gravity_m_s2 = Eigen::Vector3d(0.0, 0.0, -9.81);
+    c.time_step_s = 1e-5;
+    c.guards.max_surface_overlap_fraction = 0.5;
+    c.guards.max_energy_gain_fraction = 1e6;  // the push below does work the budget does not see
+    c.guards.remove_escaped = remove;
+    DemSystem dem(c);
+    // A soft floor (2 MPa, the seed's wheel) and a grain pushed down into it at 0.5 m/s.
+    dem.addSurface(
+        std::make_shared<MeshSurface>("soft", makeRectangleMesh(-0.05, 0.05, -0.05, 0.05, 0.0, 2, 2), 0),
+        Material{2e6, 0.49, 1800.0}, ContactPairParams{});
+    dem.particles().add(Eigen::Vector3d(0.0, 0.0, 0.0059), 0.006, 2400.0);
+    dem.particles().add(Eigen::Vector3d(0.03, 0.0, 0.0059), 0.006, 2400.0);  // a bystander resting on it
+    const std::uint32_t pushed = dem.particles().id[0];
+    auto press = [&] {
+      for (std::size_t i = 0; i < dem.particles().size(); ++i)
+        if (dem.particles().id[i] == pushed) dem.particles().velocity[i] = Eigen::Vector3d(0.0, 0.0, -0.5);
+    };
+    // 0.5 m/s for 400 steps is 2 mm: a third of the radius, within the guard.
+    for (int s = 0; s < 400; ++s) {
+      press();
+      ASSERT_NO_THROW(dem.step()) << s;
+    }
+    EXPECT_EQ(dem.removedCount(), 0u);
+    if (!remove) {
+      try {
+        for (int s = 0; s < 2000; ++s) {
+          press();
+          dem.step();
+        }
+        FAIL() << "the grain went through the surface without a word";
+      } catch (const SimulationError& e) {
+        EXPECT_NE(std::string(e.what()).find("overlaps a surface"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("sphere " + std::to_string(pushed)), std::string::npos)
+            << e.what();
+        EXPECT_EQ(dem.particles().size(), 2u);
+      }
+      continue;
+    }
+    for (int s = 0; s < 2000 && dem.particles().size() == 2; ++s) {
+      press();
+      dem.step();
+    }
+    EXPECT_EQ(dem.removedCount(), 1u);
+    ASSERT_EQ(dem.particles().size(), 1u);
+    EXPECT_NE(dem.particles().id[0], pushed);
+    for (int s = 0; s < 100; ++s) dem.step();  // the bystander carries on
+    EXPECT_EQ(dem.particles().size(), 1u);
+  }
+}

@@ -46,7 +46,10 @@ struct DemGuardConfig {
   int checkpoint_interval_steps = 1000;   ///< the last good state is at most this many steps old
   /// A particle that leaves the domain is removed (and counted: DemSystem::removedCount) instead of
   /// stopping the run, as LIGGGHTS' "thermo_modify lost ignore". For scenes where the wheel may throw a
-  /// grain out of the box the domain allows; a non-finite particle still stops the run.
+  /// grain out of the box the domain allows; a non-finite particle still stops the run. So is a grain
+  /// pressed into a surface beyond max_surface_overlap_fraction (pinched by the sand against a soft
+  /// wheel: past its radius its centre crosses the surface, the contact turns round and shoots it
+  /// through, into the closed wheel).
   bool remove_escaped = false;
 };
 
@@ -160,7 +163,8 @@ class DemSystem {
   std::int64_t stepCount() const { return state_.step; }
   const NeighborList& neighbors() const { return state_.neighbors; }
   int pairContacts() const { return pair_contacts_; }
-  /// Particles removed for leaving the domain (guards.remove_escaped), since construction.
+  /// Particles removed for leaving the domain or being pressed through a surface
+  /// (guards.remove_escaped), since construction.
   std::size_t removedCount() const { return removed_count_; }
   const DemTimings& timings() const { return timings_; }
   const DemConfig& config() const { return config_; }
@@ -205,7 +209,8 @@ class DemSystem {
   /// `max_disp2`: the largest squared displacement since the list was built (< 0: compute it here).
   void computeForces(bool initialised, double max_disp2);
   void checkGuards();
-  /// Drops the particles outside the domain (guards.remove_escaped), keeping everyone else's history.
+  /// Drops the particles outside the domain and those pressed into a surface past the guard
+  /// (guards.remove_escaped), keeping everyone else's history.
   void removeEscaped();
 
   DemConfig config_;
@@ -219,6 +224,7 @@ class DemSystem {
   double max_overlap_fraction_ = 0.0;  // sphere-sphere, last force evaluation
   std::size_t removed_count_ = 0;
   double max_surface_overlap_fraction_ = 0.0;  // sphere-surface
+  std::vector<int> too_deep_;                  // spheres past max_surface_overlap_fraction, last evaluation
   double surface_power_w_ = 0.0;
   // Surface neighbour lists, one per surface: all rebuilt with the pair list (a re-sort), and one alone
   // when its surface has moved more than half the skin.
