@@ -34,7 +34,12 @@ terrain:
     # A grain pinched at the wheel's edge (the seed's 2 MPa wheel takes grains a third of their radius
     # deep and gives the energy back when one slips out) can be thrown clear of the domain: it is
     # removed and counted (the pass log's "removed" count) instead of stopping the pass.
-    guards: {max_overlap_fraction: 0.35, remove_escaped: true}
+    # A grain the sand presses into the soft wheel past 95 % of its radius is about to go through its
+    # skin (past 100 % the contact turns round and shoots it inside the closed wheel, where it stays):
+    # it is removed and counted too. Not at the engine's default 0.5: under the 1295 N load hundreds of
+    # grains pass 50 % in the 2 MPa wheel and come out again (removing them, measured on the seed bin,
+    # took 695 grains from under the wheel and let it sink 38 mm).
+    guards: {max_overlap_fraction: 0.35, max_surface_overlap_fraction: 0.95, remove_escaped: true}
     active_region: {enabled: true, behind_m: 0.3, ahead_m: 0.5}
 integrator:
   time_step_s: 1.6e-5

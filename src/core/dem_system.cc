@@ -325,8 +325,11 @@ void DemSystem::rebuildSurfaceLists() {
     if (!surf_lists_[si].valid(n) ||
         surfaces_[si].surface->displacementSince(surf_lists_[si].builtPose()) > 0.5 * config_.skin_m)
       todo.push_back(si);
+  // Made between re-sorts: each reach grows by how far the particle already is from where the pair
+  // list was built (it may stray another half skin, in any direction, before the next re-sort).
+  const std::vector<Eigen::Vector3d>& built_at = state_.neighbors.builtAt();
   for (std::size_t si : todo)
-    surf_lists_[si].build(*surfaces_[si].surface, surf_local_box_[si], p, config_.skin_m);
+    surf_lists_[si].build(*surfaces_[si].surface, surf_local_box_[si], p, config_.skin_m, nullptr, &built_at);
   if (!todo.empty() && todo.size() == surfaces_.size()) {
     surf_ref_ = p.position;  // every list made here and now
     surf_synced_.assign(surfaces_.size(), 1);

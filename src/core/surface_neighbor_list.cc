@@ -12,8 +12,10 @@ bool SurfaceNeighborList::canCarry(const MeshSurface& m, const Carry& carry) {
 }
 
 void SurfaceNeighborList::build(const MeshSurface& m, const Eigen::AlignedBox3d& local_box,
-                                const Particles& p, double skin_m, const Carry* carry) {
+                                const Particles& p, double skin_m, const Carry* carry,
+                                const std::vector<Eigen::Vector3d>* moved_from) {
   const std::size_t n = p.size();
+  if (moved_from && moved_from->size() != n) moved_from = nullptr;
   if (carry && (&carry->previous == this || !canCarry(m, *carry) || carry->order.size() != n))
     carry = nullptr;
   // The previous list's entry of every old particle (-1: none).
@@ -38,8 +40,9 @@ void SurfaceNeighborList::build(const MeshSurface& m, const Eigen::AlignedBox3d&
     for (int c = 0; c < 8; ++c)
       world.extend(m.pose() * local_box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
   if (world.isEmpty() || n == 0) return;
-  world.min().array() -= r_max + skin_m;
-  world.max().array() += r_max + skin_m;
+  const double stray = moved_from ? 0.5 * skin_m : 0.0;  // the most a particle is from moved_from
+  world.min().array() -= r_max + skin_m + stray;
+  world.max().array() += r_max + skin_m + stray;
   const Eigen::Isometry3d to_body = m.pose().inverse();
   // Fixed chunks of particles, each filled on its own and joined in order: the same list on any
   // number of threads.
@@ -65,7 +68,8 @@ void SurfaceNeighborList::build(const MeshSurface& m, const Eigen::AlignedBox3d&
         continue;
       }
       if (!world.contains(p.position[i])) continue;
-      const double reach = p.radius[i] + skin_m;
+      const double reach =
+          p.radius[i] + skin_m + (moved_from ? (p.position[i] - (*moved_from)[i]).norm() : 0.0);
       m.candidates(p.position[i], reach, found);
       if (found.empty()) continue;
       // Keep only triangles really within reach (the grid cells are coarse).
