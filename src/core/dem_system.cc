@@ -82,9 +82,6 @@ int DemSystem::addSurface(std::shared_ptr<MeshSurface> s, const Material& m, con
   d.surface = std::move(s);
   d.law = ContactLaw::make(config_.particle_material, m, c);
   d.reference_point = ref;
-  Eigen::AlignedBox3d box;
-  for (const auto& v : d.surface->mesh().vertices) box.extend(v);
-  surf_local_box_.push_back(box);
   surfaces_.push_back(d);
   return int(surfaces_.size()) - 1;
 }
@@ -204,13 +201,9 @@ void DemSystem::updateActive() {
   std::vector<Eigen::AlignedBox3d> moving;
   for (std::size_t si = 0; si < surfaces_.size() && sleep.enabled; ++si) {
     const MeshSurface& m = *surfaces_[si].surface;
-    const Eigen::AlignedBox3d& local = surf_local_box_[si];
-    if (local.isEmpty() || (m.angularVelocity().squaredNorm() == 0.0 &&
-                            m.velocityAt(m.pose().translation()).squaredNorm() == 0.0))
+    if (m.angularVelocity().squaredNorm() == 0.0 && m.velocityAt(m.pose().translation()).squaredNorm() == 0.0)
       continue;
-    Eigen::AlignedBox3d world;
-    for (int c = 0; c < 8; ++c)
-      world.extend(m.pose() * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+    Eigen::AlignedBox3d world = m.worldBounds();
     world.min().array() -= sleep.wake_distance_m;
     world.max().array() += sleep.wake_distance_m;
     moving.push_back(world);
@@ -329,7 +322,7 @@ void DemSystem::rebuildSurfaceLists() {
   // list was built (it may stray another half skin, in any direction, before the next re-sort).
   const std::vector<Eigen::Vector3d>& built_at = state_.neighbors.builtAt();
   for (std::size_t si : todo)
-    surf_lists_[si].build(*surfaces_[si].surface, surf_local_box_[si], p, config_.skin_m, nullptr, &built_at);
+    surf_lists_[si].build(*surfaces_[si].surface, p, config_.skin_m, nullptr, &built_at);
   if (!todo.empty() && todo.size() == surfaces_.size()) {
     surf_ref_ = p.position;  // every list made here and now
     surf_synced_.assign(surfaces_.size(), 1);
@@ -365,7 +358,7 @@ void DemSystem::resortSurfaceLists(const std::vector<int>& order, std::size_t n_
     // Only lists whose every entry was made at surf_ref_, of a surface that has not moved since.
     const bool can =
         have_ref && surf_synced_[si] && previous.valid(n_old) && SurfaceNeighborList::canCarry(m, carry);
-    surf_lists_[si].build(m, surf_local_box_[si], p, config_.skin_m, can ? &carry : nullptr);
+    surf_lists_[si].build(m, p, config_.skin_m, can ? &carry : nullptr);
     carried[si] = can;
     any_carried = any_carried || can;
   }

@@ -104,6 +104,14 @@ void MeshSurface::candidates(const Eigen::Vector3d& centre_world, double reach, 
   out.erase(std::unique(out.begin(), out.end()), out.end());
 }
 
+Eigen::AlignedBox3d MeshSurface::worldBounds() const {
+  const Eigen::AlignedBox3d local(mesh_.boundsMin(), mesh_.boundsMax());
+  Eigen::AlignedBox3d world;
+  for (int c = 0; c < 8; ++c)
+    world.extend(pose_ * local.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
+  return world;
+}
+
 double MeshSurface::displacementSince(const Eigen::Isometry3d& pose) const {
   // Every vertex v moves by |(R1 - R0) v + (t1 - t0)| <= ||R1 - R0||_2 |v| + |t1 - t0|, and the
   // spectral norm of R1 - R0 = R0 (R0^T R1 - I) is 2 sin(phi / 2), phi the angle of R0^T R1.

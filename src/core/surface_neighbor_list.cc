@@ -11,8 +11,7 @@ bool SurfaceNeighborList::canCarry(const MeshSurface& m, const Carry& carry) {
          (prev.pose_.matrix().array() == m.pose().matrix().array()).all();
 }
 
-void SurfaceNeighborList::build(const MeshSurface& m, const Eigen::AlignedBox3d& local_box,
-                                const Particles& p, double skin_m, const Carry* carry,
+void SurfaceNeighborList::build(const MeshSurface& m, const Particles& p, double skin_m, const Carry* carry,
                                 const std::vector<Eigen::Vector3d>* moved_from) {
   const std::size_t n = p.size();
   if (moved_from && moved_from->size() != n) moved_from = nullptr;
@@ -35,11 +34,8 @@ void SurfaceNeighborList::build(const MeshSurface& m, const Eigen::AlignedBox3d&
   double r_max = 0.0;
   for (double r : p.radius) r_max = std::max(r_max, r);
   // The mesh's world box grown by the largest reach: a particle outside it touches nothing.
-  Eigen::AlignedBox3d world;
-  if (!local_box.isEmpty())
-    for (int c = 0; c < 8; ++c)
-      world.extend(m.pose() * local_box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
-  if (world.isEmpty() || n == 0) return;
+  Eigen::AlignedBox3d world = m.worldBounds();
+  if (n == 0) return;
   const double stray = moved_from ? 0.5 * skin_m : 0.0;  // the most a particle is from moved_from
   world.min().array() -= r_max + skin_m + stray;
   world.max().array() += r_max + skin_m + stray;

@@ -39,12 +39,6 @@ Entries bruteForce(const MeshSurface& m, const Particles& p, double skin) {
   return out;
 }
 
-Eigen::AlignedBox3d boxOf(const TriangleMesh& mesh) {
-  Eigen::AlignedBox3d box;
-  for (const auto& v : mesh.vertices) box.extend(v);
-  return box;
-}
-
 // A turned, moved wheel among random polydisperse spheres: every triangle within reach is listed,
 // nothing else, in increasing particle order, on 1 and 2 threads alike.
 TEST(SurfaceNeighborList, EqualsBruteForceOnAMovedWheel) {
@@ -65,7 +59,7 @@ TEST(SurfaceNeighborList, EqualsBruteForceOnAMovedWheel) {
     omp_set_num_threads(threads);
     SurfaceNeighborList list;
     EXPECT_FALSE(list.valid(p.size()));
-    list.build(wheel, boxOf(mesh), p, skin);
+    list.build(wheel, p, skin);
     EXPECT_TRUE(list.valid(p.size()));
     EXPECT_FALSE(list.valid(p.size() + 1));
     EXPECT_EQ(listed(list), expected) << threads << " thread(s)";

@@ -247,10 +247,9 @@ class DemSystem {
   std::vector<std::uint8_t> active_;
   std::size_t active_count_ = 0;
   // Sleeping: steps each particle has been at rest (in particle order, re-sorted with the particles;
-  // not in the state: a restart wakes everyone), and the surfaces' own bounding boxes.
+  // not in the state: a restart wakes everyone).
   std::vector<std::uint32_t> rest_steps_;
   std::size_t sleeping_count_ = 0;
-  std::vector<Eigen::AlignedBox3d> surf_local_box_;
   void updateActive();
 };
 

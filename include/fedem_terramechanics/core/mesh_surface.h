@@ -49,6 +49,8 @@ class MeshSurface {
   /// findContacts restricted to the given triangles (a neighbour list kept between rebuilds).
   void findContactsAmong(const Eigen::Vector3d& centre, double radius, const int* triangles, int count,
                          std::vector<SurfaceHit>& out) const;
+  /// The box around the surface at its present pose, world frame [m].
+  Eigen::AlignedBox3d worldBounds() const;
   /// Largest distance any point of the surface can have moved since `pose` (bound) [m].
   double displacementSince(const Eigen::Isometry3d& pose) const;
 

@@ -31,12 +31,11 @@ class SurfaceNeighborList {
   };
 
   /// Lists, for every particle, the triangles of `surface` within radius + skin at the surface's
-  /// present pose. `local_box` bounds the mesh in its body frame (the broad phase's first cut).
+  /// present pose (particles outside its world box, grown by their reach, are not searched).
   /// `moved_from` (when given, one per particle): where the pair list was built. Between its rebuilds a
   /// particle strays up to half the skin from there in any direction, so each reach grows by how far
   /// it already is from it: the list then holds until the pair list's next rebuild however it moves.
-  void build(const MeshSurface& surface, const Eigen::AlignedBox3d& local_box, const Particles& p,
-             double skin_m, const Carry* carry = nullptr,
+  void build(const MeshSurface& surface, const Particles& p, double skin_m, const Carry* carry = nullptr,
              const std::vector<Eigen::Vector3d>* moved_from = nullptr);
   /// Whether `carry` can be used for this surface now (see Carry).
   static bool canCarry(const MeshSurface& surface, const Carry& carry);
