@@ -187,6 +187,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/sand_pass.test ARGS bed:=${PASS_BED} DEPENDENCIES sim_node test_pass_bed)
   add_test(NAME speed_accuracy_end_to_end
     COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_speed_accuracy.sh ${PROJECT_SOURCE_DIR} ${PASS_BED})
+  add_test(NAME sand_trends_end_to_end
+    COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_sand_trends.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:make_bed>)
   add_test(NAME bevameter_end_to_end
     COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_bevameter.sh $<TARGET_FILE:bevameter>
             ${PROJECT_SOURCE_DIR}/test/fixtures/config/pass_bin.yaml ${PASS_BED})

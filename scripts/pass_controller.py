@@ -10,7 +10,9 @@ the CSV as <csv>.cloud_start.csv and <csv>.cloud_end.csv (id, x, y, z, vx, vy, v
 before and after the pass, for the seed's Figs. 11-12). A progress line is printed
 every tenth of the way. The pass ends when the wheel centre reaches ~end_x_m (exit 0), or fails when
 ~max_time_s of simulated driving pass first (exit 1: the wheel is stuck). It answers every WheelState with
-a WheelCommand, so it drives a lock-step simulator one control period at a time.
+a WheelCommand, so it drives a lock-step simulator one control period at a time. The particles the
+simulator's guards removed (its /diagnostics `removed_particles`, as of the last report it received) go
+into the CSV's header line and the last progress line.
 """
 import math
 import os
@@ -19,6 +21,7 @@ import time
 
 import rospy
 from fedem_terramechanics.msg import WheelCommand, WheelState
+from diagnostic_msgs.msg import DiagnosticArray
 from sensor_msgs.msg import PointCloud2
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -63,9 +66,18 @@ class Pass:
         self.last_state_wall = time.time()
         self.pub = rospy.Publisher("cmd", WheelCommand, queue_size=10)
         self.sub = rospy.Subscriber("wheel_state", WheelState, self.on_state, queue_size=100)
+        self.removed = 0  # particles the simulator's guards removed, from /diagnostics
+        self.diag_sub = rospy.Subscriber("/diagnostics", DiagnosticArray, self.on_diagnostics, queue_size=10)
         self.clouds = [None, None]  # first and last terrain cloud
         if bool(rospy.get_param("~clouds", bool(self.csv))):
             self.cloud_sub = rospy.Subscriber("terrain_cloud", PointCloud2, self.on_cloud, queue_size=2)
+
+    def on_diagnostics(self, msg):
+        for status in msg.status:
+            if status.name.startswith("fedem_sim"):
+                for kv in status.values:
+                    if kv.key == "removed_particles":
+                        self.removed = max(self.removed, int(kv.value))
 
     def on_cloud(self, msg):
         if self.result is not None:
@@ -100,9 +112,9 @@ class Pass:
             span = self.end_x - self.start_x
             frac = (x - self.start_x) / span if span > 0 else 1.0
             if frac >= self.next_report:
-                print("pass s=%.2f: %3.0f %% x %.3f m  t %.2f s  P %.0f N  N %.0f N  sinkage %.1f mm" %
-                      (self.slip, 100 * min(frac, 1.0), x, t, st.normal_force, st.drawbar_pull, 1e3 * st.sinkage),
-                      flush=True)
+                print("pass s=%.2f: %3.0f %% x %.3f m  t %.2f s  P %.0f N  N %.0f N  sinkage %.1f mm%s" %
+                      (self.slip, 100 * min(frac, 1.0), x, t, st.normal_force, st.drawbar_pull, 1e3 * st.sinkage,
+                       "  removed %d" % self.removed if self.removed else ""), flush=True)
                 self.next_report = math.floor(frac * 10 + 1e-9) / 10 + 0.1
             if x >= self.end_x:
                 self.result = 0
@@ -118,8 +130,8 @@ class Pass:
             return
         tmp = self.csv + ".tmp"
         with open(tmp, "w") as f:
-            f.write("# slip_cmd=%r angular_velocity_cmd=%r linear_velocity_cmd=%r wheel_radius=%r\n" %
-                    (self.slip, self.w, self.v, self.radius))
+            f.write("# slip_cmd=%r angular_velocity_cmd=%r linear_velocity_cmd=%r wheel_radius=%r "
+                    "removed_particles=%d\n" % (self.slip, self.w, self.v, self.radius, self.removed))
             f.write(COLUMNS + "\n")
             for r in self.rows:
                 f.write(",".join(str(v) for v in r) + "\n")

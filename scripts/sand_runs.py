@@ -61,13 +61,14 @@ def summarise(path, bin_x, complete=True):
     out["sand_distance_m"] = (rows[-1]["x_m"] - bin_x) if rows else math.nan
     out["simulated_s"] = rows[-1]["time_s"] if rows else math.nan  # the node's clock starts at 0
     out["wall_s"] = math.nan  # the pass's wall time, when the runner knows it
+    out["removed_particles"] = int(meta.get("removed_particles", 0))  # by the guards (older CSVs: 0)
     return out
 
 
 SUMMARY_COLUMNS = ["slip_cmd", "complete", "hard_slip", "sand_slip", "hard_drawbar_pull_n", "hard_drawbar_pull_n_sd",
                    "hard_normal_force_n", "sand_drawbar_pull_n", "sand_drawbar_pull_n_sd", "sand_normal_force_n",
                    "sand_normal_force_n_sd", "sand_torque_nm", "sand_sinkage_m", "sinkage_end_m",
-                   "sand_distance_m", "samples_hard", "samples_sand", "simulated_s", "wall_s"]
+                   "sand_distance_m", "samples_hard", "samples_sand", "simulated_s", "wall_s", "removed_particles"]
 
 
 def write_summary(path, summaries):
@@ -83,9 +84,10 @@ def table(summaries):
              "  -----+---------------------+-----------------------------------------------------------------"
              "------------"]
     for s in summaries:
-        lines.append("  %4.2f | %10.1f %7.1f | %10.1f %7.1f %7.1f %7.1f %13.1f %13.1f %12.1f%s" % (
+        lines.append("  %4.2f | %10.1f %7.1f | %10.1f %7.1f %7.1f %7.1f %13.1f %13.1f %12.1f%s%s" % (
             s["slip_cmd"], s["hard_drawbar_pull_n"], s["hard_normal_force_n"], s["sand_drawbar_pull_n"],
             s["sand_drawbar_pull_n_sd"], s["sand_normal_force_n"], s["sand_normal_force_n_sd"], s["sand_torque_nm"],
             1e3 * s["sand_sinkage_m"], 1e3 * s["sinkage_end_m"],
-            "" if s["complete"] else "  STOPPED at x = %.3f m" % s["x_end_m"]))
+            "" if s["complete"] else "  STOPPED at x = %.3f m" % s["x_end_m"],
+            "  (%d removed)" % s["removed_particles"] if s.get("removed_particles") else ""))
     return "\n".join(lines)

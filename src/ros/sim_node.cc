@@ -226,6 +226,13 @@ void SimNode::publishDiagnostics(bool force) {
   }
   last_diag_wall_ = now;
   last_diag_step_ = sim_->state().step;
+  const std::size_t removed = sim_->removedParticles();
+  if (removed > reported_removed_) {
+    ROS_WARN("fedem_sim: %zu particles removed by the guards by t = %.4f s (%zu since the last report): thrown "
+             "out of the domain or pressed through a surface (terrain.dem.guards)",
+             removed, sim_->state().time_s, removed - reported_removed_);
+    reported_removed_ = removed;
+  }
   last_diag_sim_s_ = sim_->state().time_s;
 
   diagnostic_msgs::DiagnosticArray arr;

@@ -55,6 +55,7 @@ class SimNode {
   int pending_periods_ = 0;  // lock-step
   std::string error_;        // set when the run diverged
   long rejected_commands_ = 0;
+  std::size_t reported_removed_ = 0;  // removed particles already logged
   double next_publish_s_ = 0.0, next_cloud_s_ = 0.0;
   ros::WallTime last_diag_wall_;
   std::int64_t last_diag_step_ = 0;
