@@ -9,8 +9,10 @@ when ~csv is set) it also keeps the first and the last terrain_cloud it receives
 the CSV as <csv>.cloud_start.csv and <csv>.cloud_end.csv (id, x, y, z, vx, vy, vz, radius: the bed
 before and after the pass, for the seed's Figs. 11-12). A progress line is printed
 every tenth of the way. The pass ends when the wheel centre reaches ~end_x_m (exit 0), or fails when
-~max_time_s of simulated driving pass first (exit 1: the wheel is stuck). It answers every WheelState with
-a WheelCommand, so it drives a lock-step simulator one control period at a time. The particles the
+~max_time_s of simulated driving pass first (exit 1: the wheel is stuck). It answers each WheelState
+(each stamp once, and only once its command publisher is connected) with a WheelCommand, so it drives
+a lock-step simulator one control period at a time, the same periods on every run: a lock-step
+simulator that waits publishes its last state again, which is what starts the exchange. The particles the
 simulator's guards removed (its /diagnostics `removed_particles`, as of the last report it received) go
 into the CSV's header line and the last progress line.
 """
@@ -62,7 +64,7 @@ class Pass:
         self.last_sample = -math.inf
         self.next_report = 0.1
         self.result = None  # 0 done, 1 stuck
-        self.got_state = False
+        self.last_stamp = None  # the last state answered
         self.last_state_wall = time.time()
         self.pub = rospy.Publisher("cmd", WheelCommand, queue_size=10)
         self.sub = rospy.Subscriber("wheel_state", WheelState, self.on_state, queue_size=100)
@@ -94,10 +96,12 @@ class Pass:
         self.pub.publish(msg)
 
     def on_state(self, st):
-        self.got_state = True
         self.last_state_wall = time.time()
-        if self.result is not None:
-            return
+        if self.result is not None or (self.last_stamp is not None and st.header.stamp <= self.last_stamp):
+            return  # a state repeated by a waiting simulator, already answered
+        if self.pub.get_num_connections() == 0:
+            return  # the answer would be lost; the simulator repeats its state
+        self.last_stamp = st.header.stamp
         t, x = st.header.stamp.to_sec(), st.wheel_position.x
         if st.phase == "driving" and self.start_t is None:
             self.start_t, self.start_x = t, x
@@ -153,10 +157,7 @@ class Pass:
 def main():
     rospy.init_node("pass_controller")
     run = Pass()
-    # Kick a lock-step simulator until its first state arrives; from then on every state is answered.
     while not rospy.is_shutdown() and run.result is None:
-        if not run.got_state:
-            run.command(rospy.Time(0))
         time.sleep(0.05)
     run.write()
     sys.exit(run.result if run.result is not None else 1)

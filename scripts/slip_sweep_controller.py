@@ -37,7 +37,7 @@ class SlipSweep:
         self.done = False
         self.pub = rospy.Publisher("cmd", WheelCommand, queue_size=10)
         self.sub = rospy.Subscriber("wheel_state", WheelState, self.on_state, queue_size=100)
-        self.got_state = False
+        self.last_stamp = None  # the last state answered
 
     def _wheel_radius(self):
         r = rospy.get_param("~wheel_radius", 0.0)
@@ -58,7 +58,11 @@ class SlipSweep:
         self.pub.publish(msg)
 
     def on_state(self, st):
-        self.got_state = True
+        if self.last_stamp is not None and st.header.stamp <= self.last_stamp:
+            return  # a state repeated by a waiting lock-step simulator, already answered
+        if self.pub.get_num_connections() == 0:
+            return  # the answer would be lost; a lock-step simulator repeats its state
+        self.last_stamp = st.header.stamp
         t = st.header.stamp.to_sec()
         if st.phase == "driving" and not self.done:
             if self.index < 0:
@@ -99,10 +103,8 @@ class SlipSweep:
 def main():
     rospy.init_node("slip_sweep")
     sweep = SlipSweep()
-    # Kick a lock-step simulator until its first state arrives; from then on every state is answered.
+    # Every state is answered once (a lock-step simulator repeats its state while it waits).
     while not rospy.is_shutdown() and not sweep.done:
-        if not sweep.got_state:
-            sweep.command(rospy.Time(0))
         time.sleep(0.05)
     if sweep.done:
         sweep.report()

@@ -5,8 +5,11 @@
 # (test/fixtures/config/trend_bin.yaml, the bed made here). Checked: on the strip P = load within 1 %;
 # on the sand the mean P is the load within 5 %, the drawbar pull is below the strip's at s = 0.3 and
 # 0.6 (not at s = 0, where the strip's reads -0.3 P: the compliant rim rolls on a smaller radius than
-# the nominal one, so s = 0 brakes there, see the README's hard-terrain notes), it rises steeply from s = 0 to 0.3 and less from 0.3 to 0.6, the mean sinkage rises with slip, and at
-# s = 0.3 and 0.6 the wheel sinks further in the second half of its way over the sand than in the first.
+# the nominal one, so s = 0 brakes there, see the README's hard-terrain notes), it rises steeply from
+# s = 0 to 0.3 and less from 0.3 to 0.6, the wheel sinks deeper at 0.6 than at 0 and 0.3, and at 0.3 and
+# 0.6 it sinks further in the second half of its way over the sand than in the first. Not checked: 0
+# against 0.3 in sinkage, which this bin does not separate (the same passes started 10 mm earlier or
+# later: 5.5-9.7 mm at s = 0, 7.7-8.4 mm at 0.3, 12.5-16.8 mm at 0.6).
 set -euo pipefail
 root=$1 make_bed=$2
 dir=$(mktemp -d)
@@ -47,7 +50,8 @@ rise_low, rise_high = dp[0.3] - dp[0.0], dp[0.6] - dp[0.3]
 check(rise_low > 20.0, "drawbar pull rises from s = 0 to 0.3: %.1f -> %.1f N" % (dp[0.0], dp[0.3]))
 check(abs(rise_high) < rise_low, "and changes less from 0.3 to 0.6: %.1f -> %.1f N" % (dp[0.3], dp[0.6]))
 sk = {s: 1e3 * r["sand_sinkage_m"] for s, r in rows.items()}
-check(sk[0.0] < sk[0.3] < sk[0.6], "mean sinkage rises with slip: %.1f, %.1f, %.1f mm" % (sk[0.0], sk[0.3], sk[0.6]))
+check(sk[0.6] > max(sk[0.0], sk[0.3]), "mean sinkage deepest at s = 0.6: %.1f, %.1f, %.1f mm at 0, 0.3, 0.6" %
+      (sk[0.0], sk[0.3], sk[0.6]))
 for s in (0.3, 0.6):
     meta, samples = sand_runs.load_pass(os.path.join(d, "pass_s%.2f.csv" % s))
     _, sand = sand_runs.split(samples, 0.0, meta["wheel_radius"])

@@ -20,6 +20,9 @@
 namespace fedem_terramechanics {
 namespace {
 
+// Lock-step: how long the node waits for a command before it publishes its last state again [s].
+constexpr double kLockStepRepeatS = 0.5;
+
 core::SceneConfig loadScene(ros::NodeHandle& pnh) {
   XmlRpc::XmlRpcValue params;
   YAML::Node root(YAML::NodeType::Map);
@@ -160,6 +163,7 @@ void SimNode::publishState() {
   const core::WheelReport& r = sim_->report();
   const ros::Time stamp = ros_conv::toRosTime(r.time_s);
   const std::string& link = urdf_.geometry.link_name;
+  last_state_wall_ = ros::WallTime::now();
   state_pub_.publish(ros_conv::toWheelStateMsg(r, sim_->terrain().modelName(), sim_->state().step, "world"));
   // Wheel link orientation in the world: the joint origin turned by the joint angle about its axis.
   const double joint_angle = urdf_.geometry.joint_axis_sign * sim_->state().spin_angle_rad;
@@ -328,6 +332,12 @@ int SimNode::run() {
       return 0;
     }
     if (paused_ || (cfg.lock_step && pending_periods_ == 0)) {
+      // Waiting in lock-step: the last state again every half second of wall time, for a controller
+      // that connected after it was published (it answers each stamp once, so this adds no period).
+      if (!paused_ && (ros::WallTime::now() - last_state_wall_).toSec() >= kLockStepRepeatS) {
+        publishClock();
+        publishState();
+      }
       ros::WallDuration(0.0005).sleep();
       continue;
     }

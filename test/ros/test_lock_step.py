@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
-"""Lock-step: two simulators fed the same commands publish bit-identical states."""
+"""Lock-step: two simulators fed the same commands publish bit-identical states; one that waits for a
+command repeats its last state and does not advance."""
 import os
 import sys
 import threading
+import time
 import unittest
 
 import rospy
@@ -19,12 +21,16 @@ FIELDS = ["phase", "slip", "angular_velocity", "linear_velocity", "drawbar_pull"
 class LockStep(unittest.TestCase):
     def test_bit_identical(self):
         lock = threading.Lock()
-        got = {"a": [], "b": []}
+        got = {"a": [], "b": []}  # distinct states, in order
+        repeats = {"a": 0, "b": 0}
 
         def cb(ns):
             def f(m):
                 with lock:
-                    got[ns].append(m)
+                    if got[ns] and m.header.stamp <= got[ns][-1].header.stamp:
+                        repeats[ns] += 1
+                    elif m.header.stamp.to_sec() > 0.0:  # the initial state (t = 0) is not an answer
+                        got[ns].append(m)
             return f
 
         subs = {ns: rospy.Subscriber("/%s/wheel_state" % ns, WheelState, cb(ns)) for ns in "ab"}
@@ -53,6 +59,14 @@ class LockStep(unittest.TestCase):
         self.assertAlmostEqual(a[-1].header.stamp.to_sec(), periods * 0.01, places=9)
         self.assertEqual(a[-1].phase, "driving")
         self.assertGreater(a[-1].drawbar_pull, 0.0)
+        # Waiting for the next command, each repeats its last state every 0.5 s and stays where it is.
+        with lock:
+            before = dict(repeats)
+        time.sleep(1.3)
+        with lock:
+            for ns in "ab":
+                self.assertGreaterEqual(repeats[ns] - before[ns], 2, ns)
+                self.assertEqual(len(got[ns]), periods, ns)
 
 
 if __name__ == "__main__":

@@ -30,8 +30,6 @@ class SandPass(unittest.TestCase):
         # (30 s without a state: the simulator has stopped; its output says why)
         while (not rospy.is_shutdown() and run.result is None and time.time() < deadline and
                time.time() - run.last_state_wall < 30.0):
-            if not run.got_state:
-                run.command(rospy.Time(0))
             time.sleep(0.05)
         run.write()
         self.assertEqual(run.result, 0, "the pass did not reach its end (x = %r)" %

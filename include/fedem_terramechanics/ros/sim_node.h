@@ -53,6 +53,7 @@ class SimNode {
   core::RigCommand command_;
   bool paused_ = false;
   int pending_periods_ = 0;  // lock-step
+  ros::WallTime last_state_wall_;  // when wheel_state was last published (the lock-step repeat)
   std::string error_;        // set when the run diverged
   long rejected_commands_ = 0;
   std::size_t reported_removed_ = 0;  // removed particles already logged
