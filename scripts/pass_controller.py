@@ -10,7 +10,7 @@ the CSV as <csv>.cloud_start.csv and <csv>.cloud_end.csv (id, x, y, z, vx, vy, v
 before and after the pass, for the seed's Figs. 11-12). A progress line is printed
 every tenth of the way. The pass ends when the wheel centre reaches ~end_x_m (exit 0), or fails when
 ~max_time_s of simulated driving pass first (exit 1: the wheel is stuck). It answers each WheelState
-(each stamp once, and only once its command publisher is connected) with a WheelCommand, so it drives
+(each stamp once - a repeated stamp is the simulator waiting, an earlier one a reset - and only once its command publisher is connected) with a WheelCommand, so it drives
 a lock-step simulator one control period at a time, the same periods on every run: a lock-step
 simulator that waits publishes its last state again, which is what starts the exchange. The particles the
 simulator's guards removed (its /diagnostics `removed_particles`, as of the last report it received) go
@@ -97,7 +97,7 @@ class Pass:
 
     def on_state(self, st):
         self.last_state_wall = time.time()
-        if self.result is not None or (self.last_stamp is not None and st.header.stamp <= self.last_stamp):
+        if self.result is not None or (self.last_stamp is not None and st.header.stamp == self.last_stamp):
             return  # a state repeated by a waiting simulator, already answered
         if self.pub.get_num_connections() == 0:
             return  # the answer would be lost; the simulator repeats its state

@@ -4,7 +4,8 @@
   sand_sweep.py [--config SCENE.yaml] [--slips 0,0.1,...] [--jobs J] [--end-x X] [--out DIR] [--bags]
 
 Each pass is its own roslaunch of launch/pass.launch (its own ROS master on its own port, so passes
-run one after another or J at a time side by side; each gets cores / J OpenMP threads). Each loads
+run one after another or J at a time side by side, the slowest (highest slip) first; each gets
+cores / J OpenMP threads). Each loads
 the consolidated bed named by the scene, settles the wheel on the hard strip under its load, drives at
 w and v = (1 - s) r w into the sand until the centre reaches --end-x, and writes DIR/pass_s<slip>.csv
 (and a rosbag with --bags). Then the passes are summarised (scripts/sand_runs.py): a table here and
@@ -130,7 +131,10 @@ def main():
           (len(slips), ",".join("%.2f" % s for s in slips), os.path.basename(args.config), args.jobs, threads,
            args.end_x), flush=True)
     jobs = [(s, 1) for s in slips] + ([(s, 2) for s in slips] if args.region_check else [])
-    lock, results, pending, running = threading.Lock(), {}, list(enumerate(jobs)), []
+    # Longest first (a pass's simulated time grows as 1 / (1 - s), a doubled region's cost with its
+    # size), so that the last pass left running alone is a short one.
+    pending = sorted(enumerate(jobs), key=lambda kj: -kj[1][1] / (1.0 - kj[1][0]))
+    lock, results, running = threading.Lock(), {}, []
     start = time.time()
     while pending or running:
         running = [t for t in running if t.is_alive()]

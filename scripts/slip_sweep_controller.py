@@ -58,7 +58,7 @@ class SlipSweep:
         self.pub.publish(msg)
 
     def on_state(self, st):
-        if self.last_stamp is not None and st.header.stamp <= self.last_stamp:
+        if self.last_stamp is not None and st.header.stamp == self.last_stamp:
             return  # a state repeated by a waiting lock-step simulator, already answered
         if self.pub.get_num_connections() == 0:
             return  # the answer would be lost; a lock-step simulator repeats its state

@@ -230,14 +230,15 @@ void SimNode::publishDiagnostics(bool force) {
   }
   last_diag_wall_ = now;
   last_diag_step_ = sim_->state().step;
+  last_diag_sim_s_ = sim_->state().time_s;
   const std::size_t removed = sim_->removedParticles();
   if (removed > reported_removed_) {
-    ROS_WARN("fedem_sim: %zu particles removed by the guards by t = %.4f s (%zu since the last report): thrown "
-             "out of the domain or pressed through a surface (terrain.dem.guards)",
-             removed, sim_->state().time_s, removed - reported_removed_);
+    ROS_WARN(
+        "fedem_sim: %zu particles removed by the guards by t = %.4f s (%zu since the last report): thrown "
+        "out of the domain or pressed through a surface (terrain.dem.guards)",
+        removed, sim_->state().time_s, removed - reported_removed_);
     reported_removed_ = removed;
   }
-  last_diag_sim_s_ = sim_->state().time_s;
 
   diagnostic_msgs::DiagnosticArray arr;
   arr.header.stamp = ros_conv::toRosTime(sim_->state().time_s);
@@ -332,11 +333,13 @@ int SimNode::run() {
       return 0;
     }
     if (paused_ || (cfg.lock_step && pending_periods_ == 0)) {
-      // Waiting in lock-step: the last state again every half second of wall time, for a controller
-      // that connected after it was published (it answers each stamp once, so this adds no period).
+      // Waiting in lock-step: the last wheel_state again every half second of wall time, for a
+      // controller that connected after it was published (it answers each stamp once, so this adds no
+      // period). Only wheel_state: tf listeners warn about a repeated stamp.
       if (!paused_ && (ros::WallTime::now() - last_state_wall_).toSec() >= kLockStepRepeatS) {
-        publishClock();
-        publishState();
+        last_state_wall_ = ros::WallTime::now();
+        state_pub_.publish(ros_conv::toWheelStateMsg(sim_->report(), sim_->terrain().modelName(),
+                                                     sim_->state().step, "world"));
       }
       ros::WallDuration(0.0005).sleep();
       continue;

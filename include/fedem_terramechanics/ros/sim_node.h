@@ -52,9 +52,9 @@ class SimNode {
   std::unique_ptr<core::WheelSimulation> sim_;
   core::RigCommand command_;
   bool paused_ = false;
-  int pending_periods_ = 0;  // lock-step
+  int pending_periods_ = 0;        // lock-step
   ros::WallTime last_state_wall_;  // when wheel_state was last published (the lock-step repeat)
-  std::string error_;        // set when the run diverged
+  std::string error_;              // set when the run diverged
   long rejected_commands_ = 0;
   std::size_t reported_removed_ = 0;  // removed particles already logged
   double next_publish_s_ = 0.0, next_cloud_s_ = 0.0;
