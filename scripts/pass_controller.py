@@ -10,10 +10,9 @@ the CSV as <csv>.cloud_start.csv and <csv>.cloud_end.csv (id, x, y, z, vx, vy, v
 before and after the pass, for the seed's Figs. 11-12). A progress line is printed
 every tenth of the way. The pass ends when the wheel centre reaches ~end_x_m (exit 0), or fails when
 ~max_time_s of simulated driving pass first (exit 1: the wheel is stuck). It answers each WheelState
-(each stamp once - a repeated stamp is the simulator waiting, an earlier one a reset - and only once its command publisher is connected) with a WheelCommand, so it drives
-a lock-step simulator one control period at a time, the same periods on every run: a lock-step
-simulator that waits publishes its last state again, which is what starts the exchange. The particles the
-simulator's guards removed (its /diagnostics `removed_particles`, as of the last report it received) go
+that scripts/lock_step_gate.py admits with a WheelCommand, so it drives a lock-step simulator one
+control period at a time, the same periods on every run (a waiting simulator publishes its last state
+again, which is what starts the exchange). The particles the simulator's guards removed (its /diagnostics `removed_particles`, as of the last report it received) go
 into the CSV's header line and the last progress line.
 """
 import math
@@ -28,6 +27,7 @@ from sensor_msgs.msg import PointCloud2
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import rig_params  # noqa: E402
+from lock_step_gate import StateGate  # noqa: E402
 
 COLUMNS = ("time_s,x_m,z_m,phase,slip,angular_velocity_rad_s,linear_velocity_m_s,normal_force_n,"
            "drawbar_pull_n,gross_traction_n,resistance_n,driving_torque_nm,sinkage_m,contacts")
@@ -64,9 +64,9 @@ class Pass:
         self.last_sample = -math.inf
         self.next_report = 0.1
         self.result = None  # 0 done, 1 stuck
-        self.last_stamp = None  # the last state answered
         self.last_state_wall = time.time()
         self.pub = rospy.Publisher("cmd", WheelCommand, queue_size=10)
+        self.gate = StateGate(self.pub)
         self.sub = rospy.Subscriber("wheel_state", WheelState, self.on_state, queue_size=100)
         self.removed = 0  # particles the simulator's guards removed, from /diagnostics
         self.diag_sub = rospy.Subscriber("/diagnostics", DiagnosticArray, self.on_diagnostics, queue_size=10)
@@ -97,11 +97,8 @@ class Pass:
 
     def on_state(self, st):
         self.last_state_wall = time.time()
-        if self.result is not None or (self.last_stamp is not None and st.header.stamp == self.last_stamp):
-            return  # a state repeated by a waiting simulator, already answered
-        if self.pub.get_num_connections() == 0:
-            return  # the answer would be lost; the simulator repeats its state
-        self.last_stamp = st.header.stamp
+        if self.result is not None or not self.gate.admit(st):
+            return
         t, x = st.header.stamp.to_sec(), st.wheel_position.x
         if st.phase == "driving" and self.start_t is None:
             self.start_t, self.start_x = t, x

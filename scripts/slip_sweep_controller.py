@@ -17,6 +17,7 @@ from fedem_terramechanics.msg import WheelCommand, WheelState
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import rig_params  # noqa: E402
+from lock_step_gate import StateGate  # noqa: E402
 
 
 class SlipSweep:
@@ -37,7 +38,7 @@ class SlipSweep:
         self.done = False
         self.pub = rospy.Publisher("cmd", WheelCommand, queue_size=10)
         self.sub = rospy.Subscriber("wheel_state", WheelState, self.on_state, queue_size=100)
-        self.last_stamp = None  # the last state answered
+        self.gate = StateGate(self.pub)
 
     def _wheel_radius(self):
         r = rospy.get_param("~wheel_radius", 0.0)
@@ -58,11 +59,8 @@ class SlipSweep:
         self.pub.publish(msg)
 
     def on_state(self, st):
-        if self.last_stamp is not None and st.header.stamp == self.last_stamp:
-            return  # a state repeated by a waiting lock-step simulator, already answered
-        if self.pub.get_num_connections() == 0:
-            return  # the answer would be lost; a lock-step simulator repeats its state
-        self.last_stamp = st.header.stamp
+        if not self.gate.admit(st):
+            return
         t = st.header.stamp.to_sec()
         if st.phase == "driving" and not self.done:
             if self.index < 0:

@@ -159,12 +159,17 @@ void SimNode::publishClock() {
   clock_pub_.publish(c);
 }
 
+void SimNode::publishWheelState() {
+  last_state_wall_ = ros::WallTime::now();
+  state_pub_.publish(
+      ros_conv::toWheelStateMsg(sim_->report(), sim_->terrain().modelName(), sim_->state().step, "world"));
+}
+
 void SimNode::publishState() {
   const core::WheelReport& r = sim_->report();
   const ros::Time stamp = ros_conv::toRosTime(r.time_s);
   const std::string& link = urdf_.geometry.link_name;
-  last_state_wall_ = ros::WallTime::now();
-  state_pub_.publish(ros_conv::toWheelStateMsg(r, sim_->terrain().modelName(), sim_->state().step, "world"));
+  publishWheelState();
   // Wheel link orientation in the world: the joint origin turned by the joint angle about its axis.
   const double joint_angle = urdf_.geometry.joint_axis_sign * sim_->state().spin_angle_rad;
   const Eigen::Quaterniond joint_rot(urdf_.joint_origin.linear());
@@ -336,11 +341,8 @@ int SimNode::run() {
       // Waiting in lock-step: the last wheel_state again every half second of wall time, for a
       // controller that connected after it was published (it answers each stamp once, so this adds no
       // period). Only wheel_state: tf listeners warn about a repeated stamp.
-      if (!paused_ && (ros::WallTime::now() - last_state_wall_).toSec() >= kLockStepRepeatS) {
-        last_state_wall_ = ros::WallTime::now();
-        state_pub_.publish(ros_conv::toWheelStateMsg(sim_->report(), sim_->terrain().modelName(),
-                                                     sim_->state().step, "world"));
-      }
+      if (!paused_ && (ros::WallTime::now() - last_state_wall_).toSec() >= kLockStepRepeatS)
+        publishWheelState();
       ros::WallDuration(0.0005).sleep();
       continue;
     }

@@ -42,6 +42,7 @@ class SimNode {
 
   void advance(double until_s, bool publish);
   void publishState();
+  void publishWheelState();  // wheel_state alone (what a lock-step controller answers)
   void publishCloud();
   void publishDiagnostics(bool force);
   void publishClock();
