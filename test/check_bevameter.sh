@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# bevameter end to end on the sand-pass test bed (500 spheres, 40 mm deep): two plates and two shear
-# tests run, their curves and the fitted Wong-Reece section are written, the plate pressure rises
+# bevameter end to end on the sand-pass test bed (500 spheres, 40 mm deep): two plates and two
+# annular shear-ring tests run, their curves and the fitted Wong-Reece section are written, the plate pressure rises
 # with sinkage; bad input exits 1 with the option named.
 set -euo pipefail
 bin=$1 config=$2 bed=$3
@@ -9,7 +9,7 @@ trap 'rm -rf "$dir"' EXIT
 set +e
 out=$(OMP_NUM_THREADS=1 "$bin" --config "$config" --bed "$bed" --out "$dir" --at 0.15,0 --region-half 0.2 \
   --plates 0.03,0.05 --plate-length 0.08 --plate-speed 0.05 --max-sinkage 0.01 --max-pressure 2e4 --min-sinkage 0.002 \
-  --pressures 2e3,6e3 --ring 0.06 --ring-depth 0.012 --settle 0.05 --shear-distance 0.015 --shear-speed 0.1 2>&1)
+  --pressures 2e3,6e3 --ring annular --ring-radii 0.012,0.035 --grousers 6 --ring-depth 0.012 --settle 0.05 --shear-distance 0.015 --shear-speed 0.1 2>&1)
 code=$?
 set -e
 echo "$out" | grep -v "^bevameter: \(plate\|shear\) " || true
@@ -26,11 +26,24 @@ done
 [[ $(awk -F, 'NR > 1' "$dir/shear.csv" | cut -d, -f1 | sort -u | wc -l) == 2 ]] || { echo "FAIL: shear tests"; exit 1; }
 grep -q "soil: custom" "$dir/wong_reece_fit.yaml" || { echo "FAIL: no fitted section"; exit 1; }
 set +e
-err=$("$bin" --config "$config" --bed "$bed" --plates 0.05 --out "$dir/one" 2>&1); code=$?
+err=$("$bin" --config "$config" --bed "$bed" --plates 0.05,0.05 --out "$dir/one" 2>&1); code=$?
 set -e
 [[ $code == 1 && $err == *"two widths"* ]] || { echo "FAIL: one plate: $code $err"; exit 1; }
 set +e
 err=$("$bin" --config "$config" --pressures 5e3,-1 2>&1); code=$?
 set -e
 [[ $code == 1 && $err == *"--pressures"* ]] || { echo "FAIL: negative pressure: $code $err"; exit 1; }
+set +e
+err=$("$bin" --config "$config" --ring round 2>&1); code=$?
+set -e
+[[ $code == 1 && $err == *"--ring: 'round' is not a shear ring"* ]] || { echo "FAIL: ring name: $code $err"; exit 1; }
+set +e
+err=$("$bin" --config "$config" --ring-radii 0.05,0.02 2>&1); code=$?
+set -e
+[[ $code == 1 && $err == *"outer_radius_m"* ]] || { echo "FAIL: ring radii: $code $err"; exit 1; }
+set +e
+err=$("$bin" --config "$config" --bed "$bed" --at 0.15,0 --ring-radii 0.03,0.07 2>&1); code=$?
+set -e
+[[ $code == 1 && $err == *"annular shear ring at (0.150, 0.000) spans"*"beyond the bin's"* ]] ||
+  { echo "FAIL: ring beyond the bin: $code $err"; exit 1; }
 echo "OK: the bevameter measures plates and shear on a bed, fits them, and refuses bad input"

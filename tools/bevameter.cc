@@ -5,14 +5,15 @@
 //   bevameter --config SCENE [--bed FILE] [--out DIR] [--at X,Y] [--region-half M]
 //             [--plates B1,B2,...] [--plate-length L] [--plate-speed V] [--max-sinkage Z] [--max-pressure P]
 //             [--min-sinkage Z]
-//             [--pressures P1,P2,...] [--ring A] [--ring-depth D] [--shear-distance J] [--shear-speed V]
-//             [--settle S]
+//             [--pressures P1,P2,...] [--ring annular|square] [--ring-radii RI,RO] [--grousers N]
+//             [--ring-side A] [--ring-depth D] [--shear-distance J] [--shear-speed V] [--settle S]
 // Writes DIR/plate_sinkage.csv (width_m,sinkage_m,pressure_pa), DIR/shear.csv
 // (normal_pressure_pa,displacement_m,shear_stress_pa,normal_stress_pa) and DIR/wong_reece_fit.yaml, and
 // prints the fit. Every test starts from the bed as consolidated. Exit codes: 0 done, 1 bad input or a
 // fit that has no answer, 2 a test that diverged.
 #include "fedem_terramechanics/core/bevameter.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -75,7 +76,17 @@ Args parse(int argc, char** argv) {
     else if (k == "--pressures")
       a.pressures = tools::parseNumberList(k, next(), "a positive pressure", tools::positiveNumber);
     else if (k == "--ring")
+      a.shear.ring = shearRingFromName(next(), k);
+    else if (k == "--ring-side")
       a.shear.side_m = positive();
+    else if (k == "--ring-radii") {
+      const auto r = tools::parseNumberList(k, next(), "a positive radius", tools::positiveNumber);
+      if (r.size() != 2) throw Error("--ring-radii needs two radii, RI,RO");
+      a.shear.inner_radius_m = r[0];
+      a.shear.outer_radius_m = r[1];
+    } else if (k == "--grousers")
+      a.shear.grousers =
+          int(tools::parseNumber(k, next(), "a whole number of blades", tools::positiveWholeNumber));
     else if (k == "--ring-depth")
       a.shear.wall_depth_m = positive();
     else if (k == "--shear-distance")
@@ -101,7 +112,31 @@ Args parse(int argc, char** argv) {
     c.validate("--pressures " + std::to_string(s), r);
   }
   r.throwIfAny();
+  // The fits need two widths (k_c and k_phi) and two pressures (c and phi): say so before running.
+  auto distinct = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return std::unique(v.begin(), v.end()) - v.begin();
+  };
+  if (distinct(a.plates) < 2) throw Error("--plates: the Bekker fit needs plates of two widths or more");
+  if (distinct(a.pressures) < 2)
+    throw Error("--pressures: the Mohr-Coulomb fit needs shear tests at two normal pressures or more");
   return a;
+}
+
+// A test whose footprint (half sizes hx, hy about the site) reaches past the bin's walls is refused.
+void requireInsideBin(const std::string& what, double hx, double hy, const BevameterSite& s,
+                      const DemTerrainConfig& t) {
+  if (s.x_m - hx < t.bin_lo.x() || s.x_m + hx > t.bin_hi.x() || s.y_m - hy < t.bin_lo.y() ||
+      s.y_m + hy > t.bin_hi.y()) {
+    char m[300];
+    std::snprintf(
+        m, sizeof m,
+        "%s at (%.3f, %.3f) spans x [%.3f, %.3f], y [%.3f, %.3f] m: beyond the bin's x [%.3f, %.3f], y "
+        "[%.3f, %.3f] m (move it with --at or make it smaller)",
+        what.c_str(), s.x_m, s.y_m, s.x_m - hx, s.x_m + hx, s.y_m - hy, s.y_m + hy, t.bin_lo.x(),
+        t.bin_hi.x(), t.bin_lo.y(), t.bin_hi.y());
+    throw Error(m);
+  }
 }
 
 void say(const std::string& line) { std::fprintf(stderr, "bevameter: %s\n", line.c_str()); }
@@ -121,6 +156,15 @@ int main(int argc, char** argv) {
     site.y_m = a.at.empty() ? 0.5 * (t.bin_lo.y() + t.bin_hi.y()) : a.at[1];
     site.region_half_m = a.region_half;
     site.contact = t.wheelContact();  // the wheel's contact with the sand (seed Table 2)
+    for (double b : a.plates) {
+      char what[80];
+      std::snprintf(what, sizeof what, "the %.3f m plate", b);
+      requireInsideBin(what, 0.5 * a.plate.length_m, 0.5 * b, site, t);
+    }
+    const double ring_half =
+        a.shear.ring == ShearRing::kAnnular ? a.shear.outer_radius_m : 0.5 * a.shear.side_m;
+    requireInsideBin(std::string("the ") + shearRingName(a.shear.ring) + " shear ring", ring_half, ring_half,
+                     site, t);
     const auto start = std::chrono::steady_clock::now();
     auto wall = [&]() {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -47,6 +47,7 @@ std::vector<double> parseNumberList(const std::string& option, const std::string
 
 inline bool anyNumber(double) { return true; }
 inline bool positiveNumber(double v) { return v > 0.0; }
+inline bool positiveWholeNumber(double v) { return v >= 1.0 && v <= 1e9 && v == std::floor(v); }
 
 }  // namespace tools
 }  // namespace fedem_terramechanics

@@ -62,9 +62,34 @@ void PlateTestConfig::validate(const std::string& path, ValidationReport& r) con
   r.require(sample_s > 0.0 && sample_s < 1.0, path + ".sample_s", sample_s, "(0, 1) s");
 }
 
+ShearRing shearRingFromName(const std::string& name, const std::string& what) {
+  if (name == "annular") return ShearRing::kAnnular;
+  if (name == "square") return ShearRing::kSquare;
+  throw ConfigError({what + ": '" + name + "' is not a shear ring (annular or square)"});
+}
+
+const char* shearRingName(ShearRing ring) { return ring == ShearRing::kAnnular ? "annular" : "square"; }
+
+double ShearTestConfig::area() const {
+  return ring == ShearRing::kSquare
+             ? side_m * side_m
+             : M_PI * (outer_radius_m * outer_radius_m - inner_radius_m * inner_radius_m);
+}
+
 void ShearTestConfig::validate(const std::string& path, ValidationReport& r) const {
-  r.require(side_m > 0.0 && side_m < 10.0, path + ".side_m", side_m, "(0, 10) m");
-  r.require(wall_depth_m > 0.0 && wall_depth_m < side_m, path + ".wall_depth_m", wall_depth_m, "(0, side_m)");
+  if (ring == ShearRing::kSquare) {
+    r.require(side_m > 0.0 && side_m < 10.0, path + ".side_m", side_m, "(0, 10) m");
+    r.require(wall_depth_m > 0.0 && wall_depth_m < side_m, path + ".wall_depth_m", wall_depth_m,
+              "(0, side_m)");
+  } else {
+    r.require(inner_radius_m > 0.0 && inner_radius_m < 5.0, path + ".inner_radius_m", inner_radius_m,
+              "(0, 5) m");
+    r.require(outer_radius_m > inner_radius_m && outer_radius_m < 5.0, path + ".outer_radius_m",
+              outer_radius_m, "(inner_radius_m, 5) m");
+    r.require(grousers >= 2 && grousers <= 360, path + ".grousers", grousers, "[2, 360]");
+    r.require(wall_depth_m > 0.0 && wall_depth_m < outer_radius_m, path + ".wall_depth_m", wall_depth_m,
+              "(0, outer_radius_m)");
+  }
   r.require(normal_pressure_pa > 0.0 && normal_pressure_pa <= 1e7, path + ".normal_pressure_pa",
             normal_pressure_pa, "(0, 1e7] Pa");
   r.require(servo_speed_m_s > 0.0 && servo_speed_m_s <= 1.0, path + ".servo_speed_m_s", servo_speed_m_s,
@@ -140,26 +165,41 @@ ShearTestResult runShearTest(DemSystem& dem, const BevameterSite& site, const Sh
   ValidationReport report;
   c.validate("shear", report);
   report.throwIfAny();
-  const double ha = 0.5 * c.side_m;
+  const bool annular = c.ring == ShearRing::kAnnular;
+  // The footprint over which the sand's top and surface are read.
+  const double ha = annular ? c.outer_radius_m : 0.5 * c.side_m;
   const double x0 = site.x_m - ha, x1 = site.x_m + ha, y0 = site.y_m - ha, y1 = site.y_m + ha;
   const double top = highestTopOver(dem.particles(), x0, x1, y0, y1);
   const double surface =
       meanColumnTop(dem.particles(), Eigen::Vector3d(x0, y0, 0.0), Eigen::Vector3d(x1, y1, 0.0));
   if (!std::isfinite(top) || !std::isfinite(surface)) throw Error("shear test: no sand under the ring");
-  // The ring: an open box turned upside down (its floor is the lid, at the body origin; the walls
-  // reach d below it).
-  auto ring = std::make_shared<MeshSurface>(
-      "shear_ring",
-      makeOpenBoxMesh(Eigen::Vector3d(-ha, -ha, 0.0), Eigen::Vector3d(ha, ha, c.wall_depth_m),
-                      std::max(4, int(std::ceil(c.side_m / 0.01)))),
-      5);
-  const Eigen::Matrix3d flip = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  // The ring's lid at its body origin, its walls or grousers reaching d below it. The square ring is an
+  // open box turned upside down (its floor the lid).
+  std::shared_ptr<MeshSurface> ring;
+  Eigen::Matrix3d base = Eigen::Matrix3d::Identity();
+  if (annular) {
+    ring = std::make_shared<MeshSurface>(
+        "shear_ring",
+        makeAnnularRingMesh(c.inner_radius_m, c.outer_radius_m, c.wall_depth_m, c.grousers, 0.01), 5);
+  } else {
+    ring = std::make_shared<MeshSurface>(
+        "shear_ring",
+        makeOpenBoxMesh(Eigen::Vector3d(-ha, -ha, 0.0), Eigen::Vector3d(ha, ha, c.wall_depth_m),
+                        std::max(4, int(std::ceil(c.side_m / 0.01)))),
+        5);
+    base = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  }
   const int si = dem.addSurface(ring, site.material, site.contact);
   freezeAllBut(dem, site);
-  const double dt = dem.config().time_step_s, area = c.side_m * c.side_m;
+  const double dt = dem.config().time_step_s, area = c.area();
   const double target = c.normal_pressure_pa * area;
+  const double r_mean = 0.5 * (c.inner_radius_m + c.outer_radius_m);
+  // tau from the torque of a uniform shear stress over the annulus.
+  const double torque_per_pa =
+      2.0 * M_PI / 3.0 * (std::pow(c.outer_radius_m, 3) - std::pow(c.inner_radius_m, 3));
   const int per_sample = std::max(1, int(std::lround(c.sample_s / dt)));
   Eigen::Vector3d at(site.x_m, site.y_m, top + c.wall_depth_m + 1e-3);
+  double turned = 0.0;  // the annular ring's angle about z [rad]
   double filtered = 0.0, loaded_for = 0.0, t = 0.0;
   const double tau_f = 0.005;
   // The servo: down at full speed while unloaded, up when over the target, in proportion between.
@@ -167,13 +207,26 @@ ShearTestResult runShearTest(DemSystem& dem, const BevameterSite& site, const Sh
     const double err = std::clamp((target - filtered) / target, -1.0, 1.0);
     return -c.servo_speed_m_s * err;
   };
-  // One step of the ring at velocity (vx, 0, vz), with the filtered normal force.
-  auto advance = [&](double vx, double vz) {
-    setPose(*ring, at, flip, Eigen::Vector3d(vx, 0.0, vz));
+  // One step of the ring: sheared at `speed` (along x, or at the mean radius about z), vertical
+  // velocity vz; the normal force filtered.
+  auto advance = [&](double speed, double vz) {
+    const double omega = annular ? speed / r_mean : 0.0;
+    const Eigen::Vector3d v(annular ? 0.0 : speed, 0.0, vz);
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translate(at);
+    pose.rotate(Eigen::AngleAxisd(turned, Eigen::Vector3d::UnitZ()).toRotationMatrix() * base);
+    ring->setMotion(pose, v, Eigen::Vector3d(0.0, 0.0, omega));
+    dem.surface(si).reference_point = at;
     dem.step();
     t += dt;
     filtered += (dem.surface(si).force_n.z() - filtered) * std::min(1.0, dt / tau_f);
-    at += dt * Eigen::Vector3d(vx, 0.0, vz);
+    at += dt * v;
+    turned += dt * omega;
+  };
+  auto displacement = [&](double x_start) { return annular ? turned * r_mean : at.x() - x_start; };
+  // The sand resists the shear: a force along -x on the square ring, a torque about -z on the annulus.
+  auto shearStress = [&](const Eigen::Vector3d& f, const Eigen::Vector3d& torque) {
+    return annular ? -torque.z() / torque_per_pa : -f.x() / area;
   };
   // Press the ring in until its lid is at the sand's surface (its walls reach d into the sand, as a
   // shear ring's grousers are pushed in) or it carries three times the normal load, then hold the
@@ -195,24 +248,26 @@ ShearTestResult runShearTest(DemSystem& dem, const BevameterSite& site, const Sh
   }
   if (progress) {
     char line[160];
-    std::snprintf(line, sizeof line, "shear %.1f kPa: ring set in, lid %.1f mm below the sand's surface",
-                  1e-3 * c.normal_pressure_pa, 1e3 * (surface - at.z()));
+    std::snprintf(line, sizeof line, "shear %.1f kPa (%s ring): set in, lid %.1f mm below the sand's surface",
+                  1e-3 * c.normal_pressure_pa, shearRingName(c.ring), 1e3 * (surface - at.z()));
     progress(line);
   }
   ShearTestResult out;
   out.normal_pressure_pa = c.normal_pressure_pa;
   const double x_start = at.x();
   Sample s;
+  Eigen::Vector3d torque_sum = Eigen::Vector3d::Zero();
   int reported = 0;
-  while (at.x() - x_start < c.shear_distance_m) {
+  while (displacement(x_start) < c.shear_distance_m) {
     advance(c.shear_speed_m_s, servo());
-    s.add(dem.surface(si).force_n, at.x() - x_start);
+    s.add(dem.surface(si).force_n, displacement(x_start));
+    torque_sum += dem.surface(si).torque_nm;
     if (s.steps == per_sample) {
       const Eigen::Vector3d f = s.force / s.steps;
-      // The sand resists the ring's motion along +x: the force on the ring is along -x.
-      out.curve.push_back({s.position / s.steps, -f.x() / area, f.z() / area});
+      out.curve.push_back({s.position / s.steps, shearStress(f, torque_sum / s.steps), f.z() / area});
       s.clear();
-      const int tenth = int(10.0 * (at.x() - x_start) / c.shear_distance_m);
+      torque_sum.setZero();
+      const int tenth = int(10.0 * displacement(x_start) / c.shear_distance_m);
       if (progress && tenth > reported) {
         reported = tenth;
         char line[160];

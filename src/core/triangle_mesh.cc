@@ -1,5 +1,6 @@
 #include "fedem_terramechanics/core/triangle_mesh.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "fedem_terramechanics/core/error.h"
@@ -87,6 +88,37 @@ TriangleMesh makeRectangleMesh(double x0, double x1, double y0, double y1, doubl
     throw Error("makeRectangleMesh: need x1 > x0, y1 > y0 and at least one cell each way");
   TriangleMesh m;
   addQuadGrid(m, {x0, y0, z0}, {x1 - x0, 0, 0}, {0, y1 - y0, 0}, nx, ny);
+  return m;
+}
+
+TriangleMesh makeAnnularRingMesh(double r_in, double r_out, double depth, int grousers, double cell) {
+  if (!(r_in > 0.0 && r_out > r_in && depth > 0.0 && grousers >= 1 && cell > 0.0))
+    throw Error("makeAnnularRingMesh: need 0 < r_in < r_out, depth > 0, grousers >= 1 and cell > 0");
+  TriangleMesh m;
+  // The lid: n_r rings of n_a vertices; n_a a multiple of the grousers, so that each blade's top edge
+  // lies on a spoke of the lid.
+  const int n_r = std::max(1, int(std::ceil((r_out - r_in) / cell)));
+  const int per = std::max(1, int(std::ceil(2.0 * M_PI * r_out / cell / grousers)));
+  const int n_a = std::max(8, per * grousers);
+  auto id = [&](int i, int k) { return k * n_a + (i % n_a); };
+  for (int k = 0; k <= n_r; ++k) {
+    const double r = r_in + (r_out - r_in) * k / n_r;
+    for (int i = 0; i < n_a; ++i) {
+      const double th = 2.0 * M_PI * i / n_a;
+      m.vertices.emplace_back(r * std::cos(th), r * std::sin(th), 0.0);
+    }
+  }
+  for (int k = 0; k < n_r; ++k)
+    for (int i = 0; i < n_a; ++i) {
+      m.triangles.push_back({id(i, k), id(i + 1, k), id(i + 1, k + 1)});
+      m.triangles.push_back({id(i, k), id(i + 1, k + 1), id(i, k + 1)});
+    }
+  const int n_z = std::max(1, int(std::ceil(depth / cell)));
+  for (int g = 0; g < grousers; ++g) {
+    const double th = 2.0 * M_PI * g / grousers;
+    const Eigen::Vector3d radial(std::cos(th), std::sin(th), 0.0);
+    addQuadGrid(m, r_in * radial, (r_out - r_in) * radial, Eigen::Vector3d(0.0, 0.0, -depth), n_r, n_z);
+  }
   return m;
 }
 

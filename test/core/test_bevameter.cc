@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "fedem_terramechanics/core/bed_generation.h"
 #include "fedem_terramechanics/core/bevameter.h"
@@ -135,31 +136,42 @@ TEST(Bevameter, PlateAndShearTestsOnABedGiveASandsAnswers) {
   EXPECT_GT(last, 2.0 * second) << second << " -> " << last << " Pa";
   EXPECT_GT(last, 1e3);
 
-  std::vector<double> peaks;
-  for (double sigma : {3e3, 9e3}) {
-    auto dem = sandBin();
-    dem->setState(settled);
-    ShearTestConfig shear;
-    shear.side_m = 0.08;
-    shear.wall_depth_m = 0.015;
-    shear.normal_pressure_pa = sigma;
-    shear.settle_s = 0.05;
-    shear.shear_distance_m = 0.02;
-    shear.shear_speed_m_s = 0.1;
-    const ShearTestResult s = runShearTest(*dem, site, shear);
-    ASSERT_GT(s.curve.size(), 20u);
-    double peak = 0.0, held = 0.0;
-    for (const auto& pt : s.curve) {
-      peak = std::max(peak, pt.shear_stress_pa);
-      held += pt.normal_stress_pa / s.curve.size();
+  // Both rings: the square one dragged along x, the annular one turned about its axis.
+  for (ShearRing ring : {ShearRing::kSquare, ShearRing::kAnnular}) {
+    SCOPED_TRACE(shearRingName(ring));
+    std::vector<double> peaks;
+    for (double sigma : {3e3, 9e3}) {
+      auto dem = sandBin();
+      dem->setState(settled);
+      ShearTestConfig shear;
+      shear.ring = ring;
+      shear.side_m = 0.08;
+      shear.inner_radius_m = 0.025;
+      shear.outer_radius_m = 0.055;
+      shear.grousers = 8;
+      shear.wall_depth_m = 0.015;
+      shear.normal_pressure_pa = sigma;
+      shear.settle_s = 0.05;
+      shear.shear_distance_m = 0.02;
+      shear.shear_speed_m_s = 0.1;
+      const ShearTestResult s = runShearTest(*dem, site, shear);
+      ASSERT_GT(s.curve.size(), 20u);
+      EXPECT_NEAR(s.curve.back().displacement_m, 0.02, 0.002);
+      double peak = 0.0, held = 0.0;
+      for (const auto& pt : s.curve) {
+        peak = std::max(peak, pt.shear_stress_pa);
+        held += pt.normal_stress_pa / s.curve.size();
+      }
+      EXPECT_NEAR(held, sigma, 0.3 * sigma);  // the servo holds the pressure while the ring moves
+      std::printf("%s ring, sigma %.0f Pa: peak tau %.0f Pa, held %.0f Pa\n", shearRingName(ring), sigma,
+                  peak, held);
+      peaks.push_back(peak);
     }
-    EXPECT_NEAR(held, sigma, 0.3 * sigma);  // the servo holds the pressure while the ring moves
-    peaks.push_back(peak);
+    // Mohr-Coulomb: stronger under more pressure (square ring: 7.4 and 11.1 kPa measured; its leading
+    // wall pushes sand too, which adds a part that does not grow with the pressure).
+    EXPECT_GT(peaks[1], 1.2 * peaks[0]);
+    EXPECT_GT(peaks[0], 0.3 * 3e3);  // and with a friction angle well above zero
   }
-  // Mohr-Coulomb: stronger under more pressure (7.4 and 11.1 kPa measured: the ring's leading wall
-  // pushes sand too, which adds a part that does not grow with the pressure).
-  EXPECT_GT(peaks[1], 1.2 * peaks[0]);
-  EXPECT_GT(peaks[0], 0.3 * 3e3);  // and with a friction angle well above zero
 }
 
 TEST(Bevameter, BadTestSettingsAreRefusedWithTheirNames) {

@@ -1,6 +1,8 @@
 // Sphere-triangle contact: face, edge and vertex regions; no double counting; mesh = plane.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "fedem_terramechanics/core/closest_point.h"
 #include "fedem_terramechanics/core/error.h"
 #include "fedem_terramechanics/core/mesh_surface.h"
@@ -108,4 +110,36 @@ TEST(TriangleMesh, DegenerateTriangleIsRefused) {
   m.vertices = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
   m.triangles = {{0, 1, 2}};
   EXPECT_THROW(m.validate("flat"), Error);
+}
+
+TEST(TriangleMesh, AnnularShearRingHasItsLidAndGrousers) {
+  const double r_in = 0.03, r_out = 0.07, depth = 0.02;
+  const int grousers = 8;
+  const TriangleMesh m = makeAnnularRingMesh(r_in, r_out, depth, grousers, 0.01);
+  m.validate("ring");
+  double lid = 0.0, blades = 0.0;
+  for (const auto& t : m.triangles) {
+    const Eigen::Vector3d &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
+    const double area = 0.5 * (b - a).cross(c - a).norm();
+    (a.z() == 0.0 && b.z() == 0.0 && c.z() == 0.0 ? lid : blades) += area;
+  }
+  // The lid is a polygonal annulus (its sides are chords), the blades G rectangles (r_out - r_in) x d.
+  const int n_a = int(std::ceil(2.0 * M_PI * r_out / 0.01 / grousers)) * grousers;
+  EXPECT_NEAR(lid, 0.5 * n_a * std::sin(2.0 * M_PI / n_a) * (r_out * r_out - r_in * r_in), 1e-12);
+  EXPECT_NEAR(blades, grousers * (r_out - r_in) * depth, 1e-12);
+  EXPECT_NEAR(m.boundsMin().z(), -depth, 1e-15);
+  EXPECT_NEAR(m.boundsMax().x(), r_out, 1e-15);
+  // A sphere under the lid between two blades touches the lid only, pushed down; one beside a blade
+  // touches the blade, pushed along the turn.
+  const MeshSurface ring("ring", m, 0);
+  std::vector<SurfaceHit> hits;
+  const double mid = 0.5 * (r_in + r_out), between = M_PI / grousers;
+  ring.findContacts({mid * std::cos(between), mid * std::sin(between), -0.009}, 0.01, hits);
+  ASSERT_EQ(hits.size(), 1u);
+  EXPECT_TRUE(hits[0].normal.isApprox(-Eigen::Vector3d::UnitZ()));
+  hits.clear();
+  ring.findContacts({mid, 0.009, -0.015}, 0.01, hits);  // beside the blade along +x
+  ASSERT_EQ(hits.size(), 1u);
+  EXPECT_TRUE(hits[0].normal.isApprox(Eigen::Vector3d::UnitY()));
+  EXPECT_THROW(makeAnnularRingMesh(0.07, 0.03, depth, grousers, 0.01), Error);
 }

@@ -7,12 +7,17 @@
 //   mean of the column tops over its footprint). Bekker: p = (k_c / b + k_phi) z^n, fitted from two
 //   widths or more: one exponent n for all (pooled least squares of ln p on ln z), then k_c and k_phi
 //   from the per-plate moduli k_eq = k_c / b + k_phi.
-// - Shear: a square shear ring (side a, walls reaching d below its lid) set into the bed under a
-//   normal pressure sigma (pressed in until its lid is at the surface, then a servo on its height holds
-//   sigma), then dragged sideways at a constant
-//   rate; tau = F_x / a^2 against the displacement j. Janosi-Hanamoto: tau = tau_max (1 - exp(-j / K))
-//   fitted by least squares with one K for all tests and a tau_max per test, then Mohr-Coulomb
-//   tau_max = c + sigma tan(phi) through the tests' tau_max against the normal stress each held.
+// - Shear: a shear ring set into the bed under a normal pressure sigma (pressed in until its lid is at
+//   the surface, then a servo on its height holds sigma) and then sheared at a constant rate:
+//   * annular (the standard bevameter's, the default): a flat annulus (radii r_i < r_o) with radial
+//     grousers reaching d below it, turned about its vertical axis; tau = T_z / (2 pi (r_o^3 - r_i^3) / 3)
+//     (a uniform stress over the annulus), j = theta (r_i + r_o) / 2. The sand it shears is the sand
+//     under it: nothing is pushed ahead of it;
+//   * square (side a, walls d deep): dragged along x; tau = F_x / a^2 against the displacement j. Its
+//     leading wall also pushes the sand ahead of it, which the shear stress counts.
+//   Janosi-Hanamoto: tau = tau_max (1 - exp(-j / K)) fitted by least squares with one K for all tests
+//   and a tau_max per test, then Mohr-Coulomb tau_max = c + sigma tan(phi) through the tests' tau_max
+//   against the normal stress each held.
 #pragma once
 
 #include <functional>
@@ -50,16 +55,27 @@ struct PlateTestResult {
   std::vector<PlatePoint> curve;
 };
 
+enum class ShearRing { kAnnular, kSquare };
+/// "annular" or "square"; throws ConfigError naming `what` otherwise.
+ShearRing shearRingFromName(const std::string& name, const std::string& what);
+const char* shearRingName(ShearRing ring);
+
 struct ShearTestConfig {
-  double side_m = 0.1;         ///< a
-  double wall_depth_m = 0.03;  ///< d: how far the ring's walls reach below its lid
+  ShearRing ring = ShearRing::kAnnular;
+  double side_m = 0.1;           ///< a (the square ring)
+  double inner_radius_m = 0.03;  ///< r_i (the annular ring)
+  double outer_radius_m = 0.07;  ///< r_o (the annular ring)
+  int grousers = 8;              ///< radial blades under the annular ring
+  double wall_depth_m = 0.03;    ///< d: how far the walls or grousers reach below the ring's lid
   double normal_pressure_pa = 1e4;
-  double servo_speed_m_s = 0.05;  ///< the ring's largest vertical speed while it holds the pressure
-  double settle_s = 0.3;          ///< under load before shearing
-  double shear_speed_m_s = 0.05;
-  double shear_distance_m = 0.04;
+  double servo_speed_m_s = 0.05;   ///< the ring's largest vertical speed while it holds the pressure
+  double settle_s = 0.3;           ///< under load before shearing
+  double shear_speed_m_s = 0.05;   ///< along x (square), or at the mean radius (annular)
+  double shear_distance_m = 0.04;  ///< j at the end: along x, or the arc at the mean radius
   double sample_s = 0.002;
   void validate(const std::string& path, ValidationReport& report) const;
+  /// The area the normal pressure acts on [m^2].
+  double area() const;
 };
 
 struct ShearPoint {

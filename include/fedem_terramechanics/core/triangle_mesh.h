@@ -33,6 +33,10 @@ TriangleMesh makeRectangleMesh(double x0, double x1, double y0, double y1, doubl
 TriangleMesh makeOpenBoxMesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, int cells_per_edge,
                              double front_top_z = NAN);
 
+/// Annular shear ring about the z axis: a flat annulus (radii r_in < r_out) in the plane z = 0 and
+/// `grousers` radial blades (from r_in to r_out) hanging `depth` below it; cells of about `cell_m`.
+TriangleMesh makeAnnularRingMesh(double r_in, double r_out, double depth, int grousers, double cell_m);
+
 /// Appends `other` to `mesh`.
 void appendMesh(TriangleMesh& mesh, const TriangleMesh& other);
 
