@@ -15,16 +15,11 @@ root=$1 make_bed=$2
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 py=/usr/bin/python3
-"$py" - "$root/test/fixtures/config/trend_bin.yaml" "$dir/trend_bin.yaml" "$dir/trend_bin.fedembed" <<'PY'
-import sys, yaml
-scene = yaml.safe_load(open(sys.argv[1]))
-scene["terrain"]["dem"]["bed_file"] = sys.argv[3]
-yaml.safe_dump(scene, open(sys.argv[2], "w"))
-PY
-OMP_NUM_THREADS=2 "$make_bed" --config "$dir/trend_bin.yaml" | tail -2
-"$py" "$root/scripts/sand_sweep.py" --config "$dir/trend_bin.yaml" --urdf "$root/test/fixtures/urdf/wheel_medium.urdf" \
+config=$root/test/fixtures/config/trend_bin.yaml
+OMP_NUM_THREADS=2 "$make_bed" --config "$config" --out "$dir/trend_bin.fedembed" | tail -2
+"$py" "$root/scripts/sand_sweep.py" --config "$config" --bed "$dir/trend_bin.fedembed" --urdf "$root/test/fixtures/urdf/wheel_medium.urdf" \
   --slips 0.6,0,0.3 --jobs 2 --threads 1 --end-x 0.4 --port 11521 --out "$dir/sweep"
-"$py" - "$root/scripts" "$dir/sweep" "$dir/trend_bin.yaml" <<'PY'
+"$py" - "$root/scripts" "$dir/sweep" "$config" <<'PY'
 import csv, os, sys
 import yaml
 sys.path.insert(0, sys.argv[1])

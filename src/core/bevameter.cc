@@ -92,8 +92,7 @@ void ShearTestConfig::validate(const std::string& path, ValidationReport& r) con
   }
   r.require(normal_pressure_pa > 0.0 && normal_pressure_pa <= 1e7, path + ".normal_pressure_pa",
             normal_pressure_pa, "(0, 1e7] Pa");
-  r.require(servo_speed_m_s > 0.0 && servo_speed_m_s <= 1.0, path + ".servo_speed_m_s", servo_speed_m_s,
-            "(0, 1] m/s");
+  r.require(load_ramp_s > 0.0 && load_ramp_s <= 10.0, path + ".load_ramp_s", load_ramp_s, "(0, 10] s");
   r.require(settle_s >= 0.0 && settle_s <= 10.0, path + ".settle_s", settle_s, "[0, 10] s");
   r.require(shear_speed_m_s > 0.0 && shear_speed_m_s <= 1.0, path + ".shear_speed_m_s", shear_speed_m_s,
             "(0, 1] m/s");
@@ -166,13 +165,12 @@ ShearTestResult runShearTest(DemSystem& dem, const BevameterSite& site, const Sh
   c.validate("shear", report);
   report.throwIfAny();
   const bool annular = c.ring == ShearRing::kAnnular;
-  // The footprint over which the sand's top and surface are read.
+  // The footprint over which the sand's surface is read.
   const double ha = annular ? c.outer_radius_m : 0.5 * c.side_m;
   const double x0 = site.x_m - ha, x1 = site.x_m + ha, y0 = site.y_m - ha, y1 = site.y_m + ha;
-  const double top = highestTopOver(dem.particles(), x0, x1, y0, y1);
   const double surface =
       meanColumnTop(dem.particles(), Eigen::Vector3d(x0, y0, 0.0), Eigen::Vector3d(x1, y1, 0.0));
-  if (!std::isfinite(top) || !std::isfinite(surface)) throw Error("shear test: no sand under the ring");
+  if (!std::isfinite(surface)) throw Error("shear test: no sand under the ring");
   // The ring's lid at its body origin, its walls or grousers reaching d below it. The square ring is an
   // open box turned upside down (its floor the lid).
   std::shared_ptr<MeshSurface> ring;
@@ -191,6 +189,8 @@ ShearTestResult runShearTest(DemSystem& dem, const BevameterSite& site, const Sh
   }
   const int si = dem.addSurface(ring, site.material, site.contact);
   freezeAllBut(dem, site);
+  ShearTestResult out;
+  out.normal_pressure_pa = c.normal_pressure_pa;
   const double dt = dem.config().time_step_s, area = c.area();
   const double target = c.normal_pressure_pa * area;
   const double r_mean = 0.5 * (c.inner_radius_m + c.outer_radius_m);
@@ -198,18 +198,16 @@ ShearTestResult runShearTest(DemSystem& dem, const BevameterSite& site, const Sh
   const double torque_per_pa =
       2.0 * M_PI / 3.0 * (std::pow(c.outer_radius_m, 3) - std::pow(c.inner_radius_m, 3));
   const int per_sample = std::max(1, int(std::lround(c.sample_s / dt)));
-  Eigen::Vector3d at(site.x_m, site.y_m, top + c.wall_depth_m + 1e-3);
-  double turned = 0.0;  // the annular ring's angle about z [rad]
-  double filtered = 0.0, loaded_for = 0.0, t = 0.0;
-  const double tau_f = 0.005;
-  // The servo: down at full speed while unloaded, up when over the target, in proportion between.
-  auto servo = [&]() {
-    const double err = std::clamp((target - filtered) / target, -1.0, 1.0);
-    return -c.servo_speed_m_s * err;
-  };
-  // One step of the ring: sheared at `speed` (along x, or at the mean radius about z), vertical
-  // velocity vz; the normal force filtered.
-  auto advance = [&](double speed, double vz) {
+  Eigen::Vector3d at(site.x_m, site.y_m, surface);  // the lid's centre
+  double turned = 0.0;                              // the annular ring's angle about z [rad]
+  double vz = 0.0, t = 0.0;
+  // The ring hangs free vertically under a dead weight, the normal load with its mass (load / g, as the
+  // wheel's rig does): the sand carries it at rest, and lifts it where the sand dilates as it shears
+  // (a servo on the ring's height, tried first, could not follow the dilation: it held 1.5-4 times the
+  // pressure asked for). One step: sheared at `speed` (along x, or at the mean radius about z) under
+  // the vertical load `load`.
+  const double mass = target / 9.81;
+  auto advance = [&](double speed, double load) {
     const double omega = annular ? speed / r_mean : 0.0;
     const Eigen::Vector3d v(annular ? 0.0 : speed, 0.0, vz);
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
@@ -219,47 +217,73 @@ ShearTestResult runShearTest(DemSystem& dem, const BevameterSite& site, const Sh
     dem.surface(si).reference_point = at;
     dem.step();
     t += dt;
-    filtered += (dem.surface(si).force_n.z() - filtered) * std::min(1.0, dt / tau_f);
     at += dt * v;
     turned += dt * omega;
+    vz += (dem.surface(si).force_n.z() - load) / mass * dt;
   };
   auto displacement = [&](double x_start) { return annular ? turned * r_mean : at.x() - x_start; };
   // The sand resists the shear: a force along -x on the square ring, a torque about -z on the annulus.
   auto shearStress = [&](const Eigen::Vector3d& f, const Eigen::Vector3d& torque) {
     return annular ? -torque.z() / torque_per_pa : -f.x() / area;
   };
-  // Press the ring in until its lid is at the sand's surface (its walls reach d into the sand, as a
-  // shear ring's grousers are pushed in) or it carries three times the normal load, then hold the
-  // pressure for settle_s (from when it is first within 10 %).
-  while (at.z() > surface && filtered < 3.0 * target) advance(0.0, -c.servo_speed_m_s);
-  const double max_set_in = t + 1.0;
-  while (loaded_for < c.settle_s || loaded_for == 0.0) {
-    advance(0.0, servo());
-    if (std::abs(filtered - target) < 0.1 * target || loaded_for > 0.0) loaded_for += dt;
-    if (t > max_set_in + c.settle_s) {
+  // Set the ring in as an experimenter pushes a shear ring's grousers into the sand: its lid at the
+  // sand's mean surface, the grains its lid and its walls or grousers cut through removed (a wall is a
+  // sheet of no thickness: one layer of grains along each), and those above its lid. Pressed in from
+  // above instead, the grousers stand on the dense bed's top grains: at 3 times the normal load the lid
+  // was still 20 mm above the surface with 20 mm grousers (measured on both shipped beds).
+  {
+    const Particles& p = dem.particles();
+    std::vector<std::uint8_t> drop(p.size(), 0);
+    std::vector<SurfaceHit> hits;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translate(at);
+    pose.rotate(base);
+    ring->setMotion(pose, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Eigen::Vector3d d = p.position[i] - at;
+      const double r = p.radius[i], rho = std::hypot(d.x(), d.y());
+      const bool under = annular ? rho + r >= c.inner_radius_m && rho - r <= c.outer_radius_m
+                                 : std::abs(d.x()) - r <= ha && std::abs(d.y()) - r <= ha;
+      if (!under || d.z() < -c.wall_depth_m - r) continue;
+      if (d.z() > 0.0) {
+        drop[i] = 1;
+        continue;
+      }
+      hits.clear();
+      ring->findContacts(p.position[i], r, hits);
+      drop[i] = !hits.empty();
+    }
+    out.displaced_grains = dem.removeParticles(drop);
+  }
+  // Then the load, ramped in over load_ramp_s, and settle_s under it. A ring whose lid sinks past its
+  // walls' depth below the surface is not carried: the test stops and says so.
+  while (t < c.load_ramp_s + c.settle_s) {
+    advance(0.0, target * std::min(1.0, t / c.load_ramp_s));
+    if (surface - at.z() > c.wall_depth_m) {
       char m[200];
       std::snprintf(
           m, sizeof m,
-          "shear test: the ring did not take up %.0f Pa within %.2f s (it carries %.0f Pa): the bed is "
-          "too soft or too shallow for this pressure",
-          c.normal_pressure_pa, t, filtered / area);
+          "shear test: the bed does not carry %.0f Pa under the ring: its lid sank %.1f mm, past its "
+          "walls' depth, within %.2f s",
+          c.normal_pressure_pa, 1e3 * (surface - at.z()), t);
       throw Error(m);
     }
   }
   if (progress) {
     char line[160];
-    std::snprintf(line, sizeof line, "shear %.1f kPa (%s ring): set in, lid %.1f mm below the sand's surface",
-                  1e-3 * c.normal_pressure_pa, shearRingName(c.ring), 1e3 * (surface - at.z()));
+    std::snprintf(
+        line, sizeof line,
+        "shear %.1f kPa (%s ring): set in (%zu grains displaced), lid %.1f mm below the sand's mean "
+        "surface under load",
+        1e-3 * c.normal_pressure_pa, shearRingName(c.ring), out.displaced_grains, 1e3 * (surface - at.z()));
     progress(line);
   }
-  ShearTestResult out;
-  out.normal_pressure_pa = c.normal_pressure_pa;
   const double x_start = at.x();
   Sample s;
   Eigen::Vector3d torque_sum = Eigen::Vector3d::Zero();
   int reported = 0;
   while (displacement(x_start) < c.shear_distance_m) {
-    advance(c.shear_speed_m_s, servo());
+    advance(c.shear_speed_m_s, target);
     s.add(dem.surface(si).force_n, displacement(x_start));
     torque_sum += dem.surface(si).torque_nm;
     if (s.steps == per_sample) {

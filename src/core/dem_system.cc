@@ -728,6 +728,21 @@ void DemSystem::step() {
   if (state_.step % config_.guards.checkpoint_interval_steps == 0) checkpoint_ = state_;
 }
 
+std::size_t DemSystem::removeParticles(const std::vector<std::uint8_t>& drop) {
+  const std::size_t n = state_.particles.size();
+  if (drop.size() != n)
+    throw Error("removeParticles: " + std::to_string(drop.size()) + " flags for " + std::to_string(n) +
+                " particles");
+  if (!prepared_) prepare();  // validates the particles and sizes their surface history
+  std::vector<std::uint8_t> keep(n);
+  for (std::size_t i = 0; i < n; ++i) keep[i] = !drop[i];
+  rebuildNeighbors(&keep);
+  state_.forces_valid = false;  // the forces still hold the removed particles' contacts
+  updateActive();
+  checkpoint_ = state_;
+  return n - state_.particles.size();
+}
+
 void DemSystem::removeEscaped() {
   const Particles& p = state_.particles;
   std::vector<std::uint8_t> keep(p.size(), 1);

@@ -162,7 +162,7 @@ TEST(Bevameter, PlateAndShearTestsOnABedGiveASandsAnswers) {
         peak = std::max(peak, pt.shear_stress_pa);
         held += pt.normal_stress_pa / s.curve.size();
       }
-      EXPECT_NEAR(held, sigma, 0.3 * sigma);  // the servo holds the pressure while the ring moves
+      EXPECT_NEAR(held, sigma, 0.3 * sigma);  // the dead weight holds the pressure while the ring moves
       std::printf("%s ring, sigma %.0f Pa: peak tau %.0f Pa, held %.0f Pa\n", shearRingName(ring), sigma,
                   peak, held);
       peaks.push_back(peak);

@@ -5,7 +5,9 @@
 
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <random>
+#include <set>
 
 #include "fedem_terramechanics/core/dem_state_file.h"
 
@@ -385,4 +387,52 @@ TEST(DemEngine, AGrainPressedThroughASurfaceStopsTheRunOrIsRemovedWhenAsked) {
     for (int s = 0; s < 100; ++s) dem.step();  // the bystander carries on
     EXPECT_EQ(dem.particles().size(), 1u);
   }
+}
+
+// Removing particles on purpose (the grains a tool set into the bed displaces): they go, every other
+// pair keeps its springs exactly, the guards' removal count is not touched, and the run carries on.
+TEST(DemEngine, RemovingParticlesKeepsEveryOtherContactsHistory) {
+  auto dem = build(withRollingSprings(makeBed(6, 6, 4, 8)));
+  for (int s = 0; s < 2000; ++s) dem->step();
+  // Springs by the pair's ids, in the order (smaller id, larger id).
+  auto springs = [](const DemSystem& d) {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, Eigen::Vector3d> out;
+    const Particles& p = d.particles();
+    const NeighborList& nl = d.neighbors();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (int k = nl.begin(i); k < nl.begin(i + 1); ++k) {
+        const std::uint32_t a = p.id[i], b = p.id[std::size_t(nl.neighbor(k))];
+        const Eigen::Vector3d s = d.state().pair_rolling[std::size_t(k)];
+        if (s.squaredNorm() > 0.0) out[{std::min(a, b), std::max(a, b)}] = a < b ? s : Eigen::Vector3d(-s);
+      }
+    return out;
+  };
+  const auto before = springs(*dem);
+  const Particles& p = dem->particles();
+  std::vector<std::uint8_t> drop(p.size(), 0);
+  std::set<std::uint32_t> gone;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.position[i].x() < 0.03) {  // a slice at one wall
+      drop[i] = 1;
+      gone.insert(p.id[i]);
+    }
+  const std::size_t n = p.size();
+  ASSERT_GT(gone.size(), 10u);
+  EXPECT_EQ(dem->removeParticles(drop), gone.size());
+  EXPECT_EQ(dem->particles().size(), n - gone.size());
+  EXPECT_EQ(dem->removedCount(), 0u);
+  for (auto id : dem->particles().id) EXPECT_EQ(gone.count(id), 0u);
+  const auto after = springs(*dem);
+  int kept = 0;
+  for (const auto& [pair, s] : before) {
+    if (gone.count(pair.first) || gone.count(pair.second)) continue;
+    const auto it = after.find(pair);
+    ASSERT_NE(it, after.end()) << pair.first << "-" << pair.second;
+    EXPECT_EQ(it->second, s);
+    ++kept;
+  }
+  EXPECT_GT(kept, 20);
+  for (int s = 0; s < 500; ++s) dem->step();  // the rest slumps into the gap and carries on
+  EXPECT_EQ(dem->particles().size(), n - gone.size());
+  EXPECT_THROW(dem->removeParticles(std::vector<std::uint8_t>(3, 0)), Error);
 }

@@ -7,8 +7,9 @@
 //   mean of the column tops over its footprint). Bekker: p = (k_c / b + k_phi) z^n, fitted from two
 //   widths or more: one exponent n for all (pooled least squares of ln p on ln z), then k_c and k_phi
 //   from the per-plate moduli k_eq = k_c / b + k_phi.
-// - Shear: a shear ring set into the bed under a normal pressure sigma (pressed in until its lid is at
-//   the surface, then a servo on its height holds sigma) and then sheared at a constant rate:
+// - Shear: a shear ring set into the bed (its lid at the surface, the grains its walls or grousers cut
+//   through removed), loaded by a dead weight to the normal pressure sigma (free to move vertically),
+//   then sheared at a constant rate:
 //   * annular (the standard bevameter's, the default): a flat annulus (radii r_i < r_o) with radial
 //     grousers reaching d below it, turned about its vertical axis; tau = T_z / (2 pi (r_o^3 - r_i^3) / 3)
 //     (a uniform stress over the annulus), j = theta (r_i + r_o) / 2. The sand it shears is the sand
@@ -68,7 +69,7 @@ struct ShearTestConfig {
   int grousers = 8;              ///< radial blades under the annular ring
   double wall_depth_m = 0.03;    ///< d: how far the walls or grousers reach below the ring's lid
   double normal_pressure_pa = 1e4;
-  double servo_speed_m_s = 0.05;   ///< the ring's largest vertical speed while it holds the pressure
+  double load_ramp_s = 0.05;       ///< the normal load is ramped in over this time
   double settle_s = 0.3;           ///< under load before shearing
   double shear_speed_m_s = 0.05;   ///< along x (square), or at the mean radius (annular)
   double shear_distance_m = 0.04;  ///< j at the end: along x, or the arc at the mean radius
@@ -83,6 +84,7 @@ struct ShearPoint {
 };
 struct ShearTestResult {
   double normal_pressure_pa = 0.0;
+  std::size_t displaced_grains = 0;  ///< removed where the ring was set in
   std::vector<ShearPoint> curve;
 };
 

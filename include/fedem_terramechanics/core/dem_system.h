@@ -174,6 +174,11 @@ class DemSystem {
   /// Velocities were changed from outside (a kick, an imposed motion): the energy put in restarts from
   /// the present kinetic and elastic energy, so that the energy guard does not take it for instability.
   void resetEnergyBudget();
+  /// Removes the particles with drop[i] != 0 (the grains a tool set into the bed displaces), keeping
+  /// every other particle's contact history; they are not counted in removedCount(), and a later
+  /// restore of the last good state does not bring them back. Returns how many were removed; throws
+  /// Error when drop does not have one flag per particle.
+  std::size_t removeParticles(const std::vector<std::uint8_t>& drop);
   /// Replaces the evolving state (a restart); the next step re-validates it.
   void setState(DemState state);
   double potentialEnergy() const;
