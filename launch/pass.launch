@@ -13,6 +13,8 @@
   <arg name="csv" default=""/>
   <arg name="bag" default=""/>
   <arg name="state_file" default="$(env HOME)/fedem_pass_state.bin"/>
+  <!-- bed:=FILE replaces the scene's terrain.dem.bed_file (a bed made for the same sand and bin) -->
+  <arg name="bed" default=""/>
   <!-- region:=true moves only the sand from region_behind behind to region_ahead ahead of the wheel -->
   <arg name="region" default="false"/>
   <arg name="region_behind" default="0.2"/>
@@ -25,6 +27,7 @@
     <rosparam command="load" file="$(arg config)"/>
     <param name="node/lock_step" value="true"/>
     <param name="node/state_file" value="$(arg state_file)"/>
+    <param if="$(eval bed != '')" name="terrain/dem/bed_file" value="$(arg bed)"/>
     <param if="$(arg region)" name="terrain/dem/active_region/enabled" value="true"/>
     <param if="$(arg region)" name="terrain/dem/active_region/behind_m" value="$(arg region_behind)"/>
     <param if="$(arg region)" name="terrain/dem/active_region/ahead_m" value="$(arg region_ahead)"/>

@@ -52,6 +52,8 @@ def run_pass(job, args, port, threads, lock, results):
            "state_file:=" + os.path.join(args.out, "pass_%s_state.bin" % tag)]
     if args.urdf:
         cmd.append("urdf:=" + os.path.abspath(args.urdf))
+    if args.bed:
+        cmd.append("bed:=" + args.bed)
     if args.bags:
         cmd.append("bag:=" + os.path.join(args.out, "pass_%s.bag" % tag))
     if args.region:
@@ -88,6 +90,8 @@ def main():
     ap.add_argument("--config", default=os.path.join(here, "..", "config", "sand_bin_small.yaml"))
     ap.add_argument("--slips", default="0,0.1,0.2,0.3,0.4,0.5,0.6")
     ap.add_argument("--urdf", default="", help="the wheel's URDF (default: pass.launch's, urdf/single_wheel_rig.urdf)")
+    ap.add_argument("--bed", default="", help="a bed file to use instead of the scene's terrain.dem.bed_file "
+                    "(made by make_bed for the same sand and bin; the node refuses one made for other values)")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--threads", type=int, default=0, help="OpenMP threads per pass (default cores / jobs)")
     ap.add_argument("--end-x", type=float, default=0.35, help="the pass ends when the wheel centre reaches this x [m]")
@@ -119,6 +123,10 @@ def main():
         raise SystemExit("sand_sweep: --region-check needs --region")
     if args.jobs < 1:
         raise SystemExit("sand_sweep: --jobs must be at least 1")
+    if args.bed:
+        args.bed = os.path.abspath(args.bed)
+        if not os.path.isfile(args.bed):
+            raise SystemExit("sand_sweep: --bed %s: no such file" % args.bed)
     bin_x, model = bin_front(args.config)
     if model not in ("dem", "wong_reece"):
         raise SystemExit("sand_sweep: %s has terrain.model %r; the sweep needs soft ground ('dem' or 'wong_reece')"
