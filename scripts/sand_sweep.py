@@ -14,6 +14,7 @@ Needs the ROS environment (scripts/setup.sh).
 """
 import argparse
 import os
+import re
 import subprocess
 import sys
 import threading
@@ -187,7 +188,14 @@ def main():
           (len(jobs) - len(failed), len(jobs), time.time() - start, args.out))
     if failed:
         for j in failed:
-            print("sand_sweep: pass s=%.2f (region x%g) failed; log %s" % (j[0], j[1], results[j][2]), file=sys.stderr)
+            print("sand_sweep: pass s=%.2f (region x%g) failed; log %s, its last lines:" % (j[0], j[1], results[j][2]),
+                  file=sys.stderr)
+            try:
+                tail = open(results[j][2], errors="replace").read().splitlines()[-12:]
+            except OSError:
+                tail = []
+            for line in tail:
+                print("    " + re.sub(r"\x1b\[[0-9;]*m|\x1b\]2;[^\x07]*\x07", "", line), file=sys.stderr)
         sys.exit(1)
 
 
