@@ -203,24 +203,38 @@ int main(int argc, char** argv) {
             << q.normal_stress_pa << "\n";
       if (!f || !g) throw Error("cannot write the curves in " + a.out);
     }
-    const BekkerFit bekker = fitBekker(plates, a.min_sinkage);
-    const ShearFit shear = fitJanosiHanamoto(shears);
     std::printf("virtual bevameter on %s (%zu spheres; %zu plates, %zu shear tests; %.0f s wall)\n",
                 a.config.c_str(), spheres, plates.size(), shears.size(), seconds);
-    std::printf(
-        "  Bekker: n = %.3f, k_c = %.4g N/m^(n+1), k_phi = %.4g N/m^(n+2) (rms error of ln p %.3f over %d "
-        "points)\n",
-        bekker.n, bekker.k_c, bekker.k_phi, bekker.rms_log_error, bekker.points);
-    for (std::size_t i = 0; i < plates.size(); ++i)
-      std::printf("    plate b = %.3f m: k_c / b + k_phi = %.4g\n", plates[i].width_m, bekker.k_eq[i]);
+    // Each fit on its own: one that has no answer is said, and the other is still reported.
+    std::string unfitted;
+    BekkerFit bekker;
+    try {
+      bekker = fitBekker(plates, a.min_sinkage);
+      std::printf(
+          "  Bekker: n = %.3f, k_c = %.4g N/m^(n+1), k_phi = %.4g N/m^(n+2) (rms error of ln p %.3f over %d "
+          "points)\n",
+          bekker.n, bekker.k_c, bekker.k_phi, bekker.rms_log_error, bekker.points);
+      for (std::size_t i = 0; i < plates.size(); ++i)
+        std::printf("    plate b = %.3f m: k_c / b + k_phi = %.4g\n", plates[i].width_m, bekker.k_eq[i]);
+    } catch (const Error& e) {
+      unfitted = e.what();
+      std::printf("  Bekker: no fit: %s\n", e.what());
+    }
+    const ShearFit shear = fitJanosiHanamoto(shears);
     std::printf("  Janosi-Hanamoto: c = %.0f Pa, phi = %.1f deg, K = %.4f m (rms error of tau %.0f Pa)\n",
                 shear.cohesion_pa, shear.friction_angle_deg, shear.shear_modulus_m, shear.rms_error_pa);
     if (shear.shear_modulus_m < 1.1e-5 || shear.shear_modulus_m > 0.45)
       std::printf(
           "    (K is at the edge of the range searched, 1e-5 .. 0.5 m: the curves do not resolve it)\n");
     for (std::size_t i = 0; i < shears.size(); ++i)
-      std::printf("    sigma %.1f kPa (held %.1f): tau_max %.1f kPa\n", 1e-3 * shears[i].normal_pressure_pa,
-                  1e-3 * shear.normal_pa[i], 1e-3 * shear.peak_pa[i]);
+      std::printf("    sigma %.1f kPa (held %.1f, %zu grains displaced by the ring): tau_max %.1f kPa\n",
+                  1e-3 * shears[i].normal_pressure_pa, 1e-3 * shear.normal_pa[i], shears[i].displaced_grains,
+                  1e-3 * shear.peak_pa[i]);
+    if (!unfitted.empty()) {
+      std::fprintf(stderr, "bevameter: no Wong-Reece soil written: the plates give no Bekker fit (%s)\n",
+                   unfitted.c_str());
+      return 1;
+    }
     WongReeceSoil soil;  // c1, c2 and the rear ratio keep their defaults: a bevameter does not measure them
     soil.n = bekker.n;
     soil.k_c = bekker.k_c;
