@@ -7,6 +7,8 @@
 //             [--min-sinkage Z]
 //             [--pressures P1,P2,...] [--ring annular|square] [--ring-radii RI,RO] [--grousers N]
 //             [--ring-side A] [--ring-depth D] [--shear-distance J] [--shear-speed V] [--settle S]
+//   bevameter --config SCENE --refit DIR [--out DIR2] [--min-sinkage Z]
+//             (fits the curves a run wrote in DIR again, without running anything)
 // Writes DIR/plate_sinkage.csv (width_m,sinkage_m,pressure_pa), DIR/shear.csv
 // (normal_pressure_pa,displacement_m,shear_stress_pa,normal_stress_pa) and DIR/wong_reece_fit.yaml, and
 // prints the fit. Every test starts from the bed as consolidated. Exit codes: 0 done, 1 bad input or a
@@ -31,7 +33,7 @@ using namespace fedem_terramechanics::core;
 
 namespace {
 struct Args {
-  std::string config, bed, out = "_out/bevameter";
+  std::string config, bed, out = "_out/bevameter", refit;
   std::vector<double> plates{0.05, 0.1}, pressures{10e3, 25e3, 50e3}, at;
   PlateTestConfig plate;
   ShearTestConfig shear;
@@ -40,6 +42,7 @@ struct Args {
 
 Args parse(int argc, char** argv) {
   Args a;
+  bool out_given = false;
   a.plate.max_sinkage_m = 0.03;
   a.shear.wall_depth_m = 0.02;
   for (int i = 1; i < argc; ++i) {
@@ -56,7 +59,7 @@ Args parse(int argc, char** argv) {
     else if (k == "--bed")
       a.bed = next();
     else if (k == "--out")
-      a.out = next();
+      a.out = next(), out_given = true;
     else if (k == "--at")
       a.at = tools::parseNumberList(k, next(), "a number", tools::anyNumber);
     else if (k == "--region-half")
@@ -95,9 +98,12 @@ Args parse(int argc, char** argv) {
       a.shear.shear_speed_m_s = positive();
     else if (k == "--settle")
       a.shear.settle_s = positive();
+    else if (k == "--refit")
+      a.refit = next();
     else
       throw Error("unknown option " + k);
   }
+  if (!a.refit.empty() && !out_given) a.out = a.refit;
   if (a.config.empty()) throw Error("--config SCENE is required (a scene with terrain.model: dem)");
   if (!a.at.empty() && a.at.size() != 2) throw Error("--at needs two numbers, X,Y");
   ValidationReport r;
@@ -139,6 +145,38 @@ void requireInsideBin(const std::string& what, double hx, double hy, const Bevam
   }
 }
 
+// The curves a previous run wrote in `dir` (--refit): plates by width and shear tests by pressure, in
+// the files' order.
+void readCurves(const std::string& dir, std::vector<PlateTestResult>& plates,
+                std::vector<ShearTestResult>& shears) {
+  auto rows = [&](const std::string& name, std::size_t columns) {
+    const std::string path = dir + "/" + name;
+    std::ifstream f(path);
+    if (!f) throw Error("--refit: cannot read " + path);
+    std::vector<std::vector<double>> out;
+    std::string line;
+    std::getline(f, line);  // the header
+    for (int n = 2; std::getline(f, line); ++n) {
+      if (line.empty()) continue;
+      const std::string where = path + " line " + std::to_string(n);
+      const auto v = tools::parseNumberList(where, line, "a number", tools::anyNumber);
+      if (v.size() != columns)
+        throw Error(where + ": " + std::to_string(v.size()) + " values, not " + std::to_string(columns));
+      out.push_back(v);
+    }
+    return out;
+  };
+  for (const auto& r : rows("plate_sinkage.csv", 3)) {
+    if (plates.empty() || plates.back().width_m != r[0]) plates.emplace_back().width_m = r[0];
+    plates.back().curve.push_back({r[1], r[2]});
+  }
+  for (const auto& r : rows("shear.csv", 4)) {
+    if (shears.empty() || shears.back().normal_pressure_pa != r[0])
+      shears.emplace_back().normal_pressure_pa = r[0];
+    shears.back().curve.push_back({r[1], r[2], r[3]});
+  }
+}
+
 void say(const std::string& line) { std::fprintf(stderr, "bevameter: %s\n", line.c_str()); }
 }  // namespace
 
@@ -172,25 +210,29 @@ int main(int argc, char** argv) {
 
     std::size_t spheres = 0;
     std::vector<PlateTestResult> plates;
-    for (double b : a.plates) {
-      PlateTestConfig c = a.plate;
-      c.width_m = b;
-      auto dem = bedInSoilBin(t);
-      spheres = dem->particles().size();
-      plates.push_back(runPlateTest(*dem, site, c, &say));
-    }
     std::vector<ShearTestResult> shears;
-    for (double s : a.pressures) {
-      ShearTestConfig c = a.shear;
-      c.normal_pressure_pa = s;
-      auto dem = bedInSoilBin(t);
-      shears.push_back(runShearTest(*dem, site, c, &say));
+    if (!a.refit.empty()) {
+      readCurves(a.refit, plates, shears);  // fitted again, nothing run
+    } else {
+      for (double b : a.plates) {
+        PlateTestConfig c = a.plate;
+        c.width_m = b;
+        auto dem = bedInSoilBin(t);
+        spheres = dem->particles().size();
+        plates.push_back(runPlateTest(*dem, site, c, &say));
+      }
+      for (double s : a.pressures) {
+        ShearTestConfig c = a.shear;
+        c.normal_pressure_pa = s;
+        auto dem = bedInSoilBin(t);
+        shears.push_back(runShearTest(*dem, site, c, &say));
+      }
     }
     const double seconds = wall();
 
     const std::string mk = "mkdir -p '" + a.out + "'";
     if (std::system(mk.c_str()) != 0) throw Error("cannot create " + a.out);
-    {
+    if (a.refit.empty()) {
       std::ofstream f(a.out + "/plate_sinkage.csv");
       f << "width_m,sinkage_m,pressure_pa\n";
       for (const auto& p : plates)
@@ -227,9 +269,8 @@ int main(int argc, char** argv) {
       std::printf(
           "    (K is at the edge of the range searched, 1e-5 .. 0.5 m: the curves do not resolve it)\n");
     for (std::size_t i = 0; i < shears.size(); ++i)
-      std::printf("    sigma %.1f kPa (held %.1f, %zu grains displaced by the ring): tau_max %.1f kPa\n",
-                  1e-3 * shears[i].normal_pressure_pa, 1e-3 * shear.normal_pa[i], shears[i].displaced_grains,
-                  1e-3 * shear.peak_pa[i]);
+      std::printf("    sigma %.1f kPa (held %.1f): tau_max %.1f kPa\n", 1e-3 * shears[i].normal_pressure_pa,
+                  1e-3 * shear.normal_pa[i], 1e-3 * shear.peak_pa[i]);
     if (!unfitted.empty()) {
       std::fprintf(stderr, "bevameter: no Wong-Reece soil written: the plates give no Bekker fit (%s)\n",
                    unfitted.c_str());
