@@ -258,6 +258,11 @@ int main(int argc, char** argv) {
           bekker.n, bekker.k_c, bekker.k_phi, bekker.rms_log_error, bekker.points);
       for (std::size_t i = 0; i < plates.size(); ++i)
         std::printf("    plate b = %.3f m: k_c / b + k_phi = %.4g\n", plates[i].width_m, bekker.k_eq[i]);
+      if (bekker.k_c_unconstrained < 0.0)
+        std::printf(
+            "    (k_c held at 0: unconstrained it came out %.4g, the wider plate reading as stiff or "
+            "stiffer)\n",
+            bekker.k_c_unconstrained);
     } catch (const Error& e) {
       unfitted = e.what();
       std::printf("  Bekker: no fit: %s\n", e.what());
@@ -289,6 +294,9 @@ int main(int argc, char** argv) {
       std::ofstream y(a.out + "/wong_reece_fit.yaml");
       y << "# Fitted by tools/bevameter on " << a.config << " (bed " << t.bed_file << ").\n"
         << "# c1, c2 and rear_ratio are the model's defaults (a bevameter does not measure them).\n";
+      if (bekker.k_c_unconstrained < 0.0)
+        y << "# k_c held at 0 (unconstrained: " << bekker.k_c_unconstrained
+          << "; the wider plate read as stiff or stiffer); k_phi is the plates' mean modulus.\n";
       for (const auto& p : check.problems()) y << "# NOT USABLE AS IS: " << p << "\n";
       y << "terrain:\n  wong_reece:\n    soil: custom\n    custom:\n"
         << "      n: " << soil.n << "\n      k_c: " << soil.k_c << "\n      k_phi: " << soil.k_phi
@@ -301,7 +309,9 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "bevameter: the fit is not a valid soil: %s\n", p.c_str());
       return 1;
     }
-    std::printf("  wrote %s/{plate_sinkage.csv, shear.csv, wong_reece_fit.yaml}\n", a.out.c_str());
+    std::printf(a.refit.empty() ? "  wrote %s/{plate_sinkage.csv, shear.csv, wong_reece_fit.yaml}\n"
+                                : "  wrote %s/wong_reece_fit.yaml\n",
+                a.out.c_str());
     return 0;
   } catch (const SimulationError& e) {
     std::fprintf(stderr, "bevameter: a test diverged: %s\n", e.what());

@@ -361,6 +361,14 @@ BekkerFit fitBekker(const std::vector<PlateTestResult>& plates, double min_sinka
   const double det = s1 * sxx2 - sx * sx;
   f.k_c = (s1 * sxy2 - sx * sy) / det;
   f.k_phi = (sy - f.k_c * sx) / s1;
+  if (f.k_c < 0.0) {
+    // The wider plates read as stiff or stiffer: the least squares with k_c >= 0 puts k_c = 0 and k_phi
+    // at the moduli's mean (a cohesionless sand's k_c is about 0; a floor under a shallow bed stiffens
+    // the wider plate).
+    f.k_c_unconstrained = f.k_c;
+    f.k_c = 0.0;
+    f.k_phi = sy / s1;
+  }
   f.rms_log_error = std::sqrt(sq / f.points);
   return f;
 }

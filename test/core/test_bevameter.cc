@@ -34,6 +34,22 @@ TEST(Bevameter, TheBekkerFitRecoversTheParametersOfExactCurves) {
   EXPECT_EQ(f.points, fitted);
 }
 
+TEST(Bevameter, TheBekkerFitHoldsKcAtZeroWhenTheWiderPlateIsStiffer) {
+  const double n = 0.5;
+  std::vector<PlateTestResult> plates;
+  for (auto [b, k] : {std::pair{0.05, 4.0e6}, std::pair{0.1, 6.0e6}}) {  // stiffer when wider: k_c < 0
+    PlateTestResult p;
+    p.width_m = b;
+    for (int i = 1; i <= 20; ++i) p.curve.push_back({0.001 * i, k * std::pow(0.001 * i, n)});
+    plates.push_back(p);
+  }
+  const BekkerFit f = fitBekker(plates, 0.002);
+  EXPECT_NEAR(f.n, n, 1e-9);
+  EXPECT_EQ(f.k_c, 0.0);
+  EXPECT_NEAR(f.k_c_unconstrained, -2.0e6 / (1.0 / 0.05 - 1.0 / 0.1), 1e-3);  // the line through both
+  EXPECT_NEAR(f.k_phi, 5.0e6, 1e-3);                                          // the moduli's mean
+}
+
 TEST(Bevameter, TheBekkerFitNeedsTwoWidthsAndLoadedPoints) {
   PlateTestResult p;
   p.width_m = 0.1;

@@ -99,8 +99,11 @@ ShearTestResult runShearTest(DemSystem& dem, const BevameterSite& site, const Sh
 
 struct BekkerFit {
   double n = 0.0, k_c = 0.0, k_phi = 0.0;  ///< [-], [N/m^(n+1)], [N/m^(n+2)]
-  std::vector<double> k_eq;                ///< per plate, k_c / b + k_phi [N/m^(n+2)]
-  double rms_log_error = 0.0;              ///< of ln p over the fitted points
+  /// The unconstrained least squares' k_c when it came out negative (then k_c = 0 and k_phi is the
+  /// moduli's mean: the fit with k_c >= 0); 0 otherwise.
+  double k_c_unconstrained = 0.0;
+  std::vector<double> k_eq;    ///< per plate, k_c / b + k_phi [N/m^(n+2)]
+  double rms_log_error = 0.0;  ///< of ln p over the fitted points
   int points = 0;
 };
 /// Fits the curves' points with sinkage in [min_sinkage_m, inf) and positive pressure. Needs two
