@@ -25,6 +25,17 @@ for w in 0.03 0.05; do
 done
 [[ $(awk -F, 'NR > 1' "$dir/shear.csv" | cut -d, -f1 | sort -u | wc -l) == 2 ]] || { echo "FAIL: shear tests"; exit 1; }
 grep -q "soil: custom" "$dir/wong_reece_fit.yaml" || { echo "FAIL: no fitted section"; exit 1; }
+# --refit fits the written curves again to the same numbers, and names a corrupt line.
+set +e
+again=$("$bin" --config "$config" --refit "$dir" --min-sinkage 0.002 --out "$dir/refit" 2>&1)
+set -e
+[[ $(echo "$out" | grep "Janosi-Hanamoto") == $(echo "$again" | grep "Janosi-Hanamoto") && -n $(echo "$again" | grep "Janosi-Hanamoto") ]] ||
+  { echo "FAIL: refit: $again"; exit 1; }
+mkdir -p "$dir/bad" && cp "$dir/plate_sinkage.csv" "$dir/bad/" && { head -3 "$dir/shear.csv"; echo "6000,0.01,x,6000"; } > "$dir/bad/shear.csv"
+set +e
+err=$("$bin" --config "$config" --refit "$dir/bad" 2>&1); code=$?
+set -e
+[[ $code == 1 && $err == *"shear.csv line 4: 'x' is not a number"* ]] || { echo "FAIL: corrupt refit: $code $err"; exit 1; }
 set +e
 err=$("$bin" --config "$config" --bed "$bed" --plates 0.05,0.05 --out "$dir/one" 2>&1); code=$?
 set -e

@@ -194,15 +194,17 @@ int main(int argc, char** argv) {
     site.y_m = a.at.empty() ? 0.5 * (t.bin_lo.y() + t.bin_hi.y()) : a.at[1];
     site.region_half_m = a.region_half;
     site.contact = t.wheelContact();  // the wheel's contact with the sand (seed Table 2)
-    for (double b : a.plates) {
-      char what[80];
-      std::snprintf(what, sizeof what, "the %.3f m plate", b);
-      requireInsideBin(what, 0.5 * a.plate.length_m, 0.5 * b, site, t);
+    if (a.refit.empty()) {            // with --refit nothing runs
+      for (double b : a.plates) {
+        char what[80];
+        std::snprintf(what, sizeof what, "the %.3f m plate", b);
+        requireInsideBin(what, 0.5 * a.plate.length_m, 0.5 * b, site, t);
+      }
+      const double ring_half =
+          a.shear.ring == ShearRing::kAnnular ? a.shear.outer_radius_m : 0.5 * a.shear.side_m;
+      requireInsideBin(std::string("the ") + shearRingName(a.shear.ring) + " shear ring", ring_half,
+                       ring_half, site, t);
     }
-    const double ring_half =
-        a.shear.ring == ShearRing::kAnnular ? a.shear.outer_radius_m : 0.5 * a.shear.side_m;
-    requireInsideBin(std::string("the ") + shearRingName(a.shear.ring) + " shear ring", ring_half, ring_half,
-                     site, t);
     const auto start = std::chrono::steady_clock::now();
     auto wall = [&]() {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -234,10 +236,12 @@ int main(int argc, char** argv) {
     if (std::system(mk.c_str()) != 0) throw Error("cannot create " + a.out);
     if (a.refit.empty()) {
       std::ofstream f(a.out + "/plate_sinkage.csv");
+      f.precision(10);  // enough for --refit to fit the same numbers
       f << "width_m,sinkage_m,pressure_pa\n";
       for (const auto& p : plates)
         for (const auto& q : p.curve) f << p.width_m << "," << q.sinkage_m << "," << q.pressure_pa << "\n";
       std::ofstream g(a.out + "/shear.csv");
+      g.precision(10);
       g << "normal_pressure_pa,displacement_m,shear_stress_pa,normal_stress_pa\n";
       for (const auto& s : shears)
         for (const auto& q : s.curve)
