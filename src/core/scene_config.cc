@@ -78,8 +78,10 @@ void SceneConfig::validate() const {
   wheel.material.validate("wheel.material", r);
   r.require(wheel.contact_slices >= 1 && wheel.contact_slices <= 1000, "wheel.contact_slices",
             wheel.contact_slices, "[1, 1000]");
-  r.require(positive(wheel.mesh_probe_radius_m, 10.0), "wheel.mesh_probe_radius_m", wheel.mesh_probe_radius_m,
-            "(0, 10]");
+  r.require(wheel.mesh_probe_radius_m == 0.0 || positive(wheel.mesh_probe_radius_m, 10.0),
+            "wheel.mesh_probe_radius_m", wheel.mesh_probe_radius_m, "0 (from the mesh) or (0, 10]");
+  r.require(positive(wheel.mesh_probe_overlap_fraction, 0.25), "wheel.mesh_probe_overlap_fraction",
+            wheel.mesh_probe_overlap_fraction, "(0, 0.25]");
   wheel.terrain_contact.validate("wheel.terrain_contact", r);
 
   r.require(positive(integrator.time_step_s, 1.0), "integrator.time_step_s", integrator.time_step_s,

@@ -36,8 +36,18 @@ std::vector<std::string> terrainModelNames() {
   return names;
 }
 
-std::unique_ptr<Terrain> makeTerrain(const SceneConfig& scene, const WheelGeometry& wheel,
+double resolvedProbeRadius(const SceneConfig& scene, const WheelGeometry& wheel) {
+  if (scene.wheel.mesh_probe_radius_m > 0.0 || !wheel.from_mesh) return scene.wheel.mesh_probe_radius_m;
+  const ContactLaw law =
+      ContactLaw::make(scene.wheel.material, scene.terrain.rigid.material, scene.wheel.terrain_contact);
+  return meshProbeRadius(wheel, scene.rig.vertical_load_n, law.e_star_pa,
+                         scene.wheel.mesh_probe_overlap_fraction);
+}
+
+std::unique_ptr<Terrain> makeTerrain(const SceneConfig& given, const WheelGeometry& wheel,
                                      double vertical_mass_kg) {
+  SceneConfig scene = given;
+  scene.wheel.mesh_probe_radius_m = resolvedProbeRadius(given, wheel);
   std::string names;
   for (const auto& e : kTerrains) {
     if (scene.terrain.model == e.name) return e.make(scene, wheel, vertical_mass_kg);

@@ -1,5 +1,6 @@
 #include "fedem_terramechanics/core/wheel.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "fedem_terramechanics/core/error.h"
@@ -40,6 +41,34 @@ std::vector<ContactProbe> makeWheelProbes(const WheelGeometry& wheel, int slices
     probes.push_back({v - radial / rho * r, r});
   }
   return probes;
+}
+
+int fewestRimVerticesOnGround(const WheelGeometry& wheel, double tolerance_m, int orientations) {
+  std::vector<Eigen::Vector2d> rim;  // (x, z) of the rim vertices
+  for (const auto& v : wheel.mesh.vertices)
+    if (std::hypot(v.x(), v.z()) >= 0.7 * wheel.radius_m) rim.emplace_back(v.x(), v.z());
+  if (rim.empty()) throw Error("wheel link '" + wheel.link_name + "': no rim vertices to stand on");
+  int fewest = int(rim.size());
+  for (int k = 0; k < orientations; ++k) {
+    const double a = 2.0 * M_PI * k / orientations, c = std::cos(a), s = std::sin(a);
+    double lowest = INFINITY;
+    for (const auto& v : rim) lowest = std::min(lowest, s * v.x() + c * v.y());
+    int n = 0;
+    for (const auto& v : rim) n += s * v.x() + c * v.y() <= lowest + tolerance_m;
+    fewest = std::min(fewest, n);
+  }
+  return fewest;
+}
+
+double meshProbeRadius(const WheelGeometry& wheel, double load_n, double e_star_pa, double overlap_fraction) {
+  if (!wheel.from_mesh) throw Error("meshProbeRadius: wheel link '" + wheel.link_name + "' has no mesh");
+  if (!(load_n > 0.0 && e_star_pa > 0.0 && overlap_fraction > 0.0))
+    throw Error("meshProbeRadius: needs a positive load, modulus and overlap fraction");
+  // Within a hundredth of a millimetre counts as level (an STL's floats, a tessellated tip).
+  const int standing = fewestRimVerticesOnGround(wheel, 1e-5);
+  const double f = load_n / standing;
+  const double r = std::pow(std::pow(3.0 * f / (4.0 * e_star_pa), 2.0 / 3.0) / overlap_fraction, 0.75);
+  return std::min(r, 0.5 * wheel.radius_m);
 }
 
 }  // namespace core

@@ -167,6 +167,7 @@ void visitScene(V& v, SceneConfig& s) {
     w.section("material", [&](V& m) { visitMaterial(m, s.wheel.material); });
     w.field("contact_slices", s.wheel.contact_slices);
     w.field("mesh_probe_radius_m", s.wheel.mesh_probe_radius_m);
+    w.field("mesh_probe_overlap_fraction", s.wheel.mesh_probe_overlap_fraction);
     w.section("terrain_contact", [&](V& c) { visitContact(c, s.wheel.terrain_contact); });
   });
   v.section("integrator", [&](V& i) {

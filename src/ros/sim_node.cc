@@ -9,10 +9,12 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "fedem_terramechanics/WheelState.h"
 #include "fedem_terramechanics/core/state_file.h"
+#include "fedem_terramechanics/core/terrain_factory.h"
 #include "fedem_terramechanics/io/scene_yaml.h"
 #include "fedem_terramechanics/ros/conversions.h"
 #include "fedem_terramechanics/ros/xmlrpc_yaml.h"
@@ -49,12 +51,20 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   opt.wheel_joint = scene.node.wheel_joint;
   urdf_ = io::wheelFromUrdf(loadRobotDescription(pnh_), opt, resolve);
   sim_ = std::make_unique<core::WheelSimulation>(scene, urdf_.geometry);
+  std::string shape = "cylinder";
+  if (urdf_.geometry.from_mesh) {
+    char probes[120];
+    std::snprintf(probes, sizeof probes, "mesh, probe radius %.4f m%s",
+                  core::resolvedProbeRadius(scene, urdf_.geometry),
+                  scene.wheel.mesh_probe_radius_m > 0.0 ? "" : " (from the mesh)");
+    shape = probes;
+  }
   ROS_INFO(
       "fedem_sim: wheel '%s' r = %.4f m, b = %.4f m, %s; terrain '%s' (%zu particles); dt = %g s "
       "(stable limit %g s)",
-      urdf_.geometry.link_name.c_str(), urdf_.geometry.radius_m, urdf_.geometry.width_m,
-      urdf_.geometry.from_mesh ? "mesh" : "cylinder", sim_->terrain().modelName().c_str(),
-      sim_->terrain().particleCount(), sim_->timeStep(), sim_->stableTimeStep());
+      urdf_.geometry.link_name.c_str(), urdf_.geometry.radius_m, urdf_.geometry.width_m, shape.c_str(),
+      sim_->terrain().modelName().c_str(), sim_->terrain().particleCount(), sim_->timeStep(),
+      sim_->stableTimeStep());
   for (const std::string& w : sim_->terrain().setUpWarnings()) ROS_WARN("fedem_sim: %s", w.c_str());
   // The wheel's radius as loaded (for a mesh wheel, its largest distance from the axle), for
   // controllers that command v = (1 - s) r w: ~wheel_radius_m.

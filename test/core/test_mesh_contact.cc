@@ -6,6 +6,7 @@
 #include "fedem_terramechanics/core/closest_point.h"
 #include "fedem_terramechanics/core/error.h"
 #include "fedem_terramechanics/core/mesh_surface.h"
+#include "fedem_terramechanics/core/wheel.h"
 
 using namespace fedem_terramechanics::core;
 
@@ -142,4 +143,20 @@ TEST(TriangleMesh, AnnularShearRingHasItsLidAndGrousers) {
   ASSERT_EQ(hits.size(), 1u);
   EXPECT_TRUE(hits[0].normal.isApprox(Eigen::Vector3d::UnitY()));
   EXPECT_THROW(makeAnnularRingMesh(0.07, 0.03, depth, grousers, 0.01), Error);
+}
+
+TEST(WheelProbes, AMeshDerivedProbeRadiusCarriesTheLoadAtTheOverlapAskedFor) {
+  WheelGeometry w;
+  w.mesh = makeCylinderMesh(0.16, 0.15, 48, 3);  // 4 vertices across the width, 48 around
+  w.from_mesh = true;
+  // Upright on one column of 4; half a segment on, two columns of 4 stand level.
+  EXPECT_EQ(fewestRimVerticesOnGround(w, 1e-5), 4);
+  const double load = 1295.0, e_star = 2.2e6, f = 0.1;
+  const double r = meshProbeRadius(w, load, e_star, f);
+  // Hertz at that radius: each of the 4 probes carries load / 4 at an overlap of f r.
+  const double delta = f * r;
+  EXPECT_NEAR(4.0 / 3.0 * e_star * std::sqrt(r) * std::pow(delta, 1.5), load / 4, 1e-9 * load);
+  EXPECT_LT(meshProbeRadius(w, load, e_star, 0.2), r);  // a larger overlap allowed: a smaller probe
+  WheelGeometry cylinder;                               // a generated cylinder has no mesh probes
+  EXPECT_THROW(meshProbeRadius(cylinder, load, e_star, f), Error);
 }

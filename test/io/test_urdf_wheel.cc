@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "fedem_terramechanics/core/error.h"
+#include "fedem_terramechanics/core/terrain_factory.h"
 #include "fedem_terramechanics/io/stl_reader.h"
 #include "fedem_terramechanics/io/urdf_wheel.h"
 
@@ -79,6 +80,24 @@ TEST(UrdfWheel, ShippedGrouseredRigLoadsItsMesh) {
   }
   EXPECT_NEAR(rim, 0.15, 1e-6);
   EXPECT_EQ(tips, 12 * 2 * 7);
+}
+
+TEST(UrdfWheel, TheGrouseredWheelsProbeRadiusComesFromItsMesh) {
+  const io::UrdfWheel w = io::wheelFromUrdf(read("urdf/grousered_wheel_rig.urdf"), {}, resolver());
+  // Tilted a little off one grouser, it stands on that grouser's lower row of corners: 7 across.
+  EXPECT_EQ(core::fewestRimVerticesOnGround(w.geometry, 1e-5), 7);
+  core::SceneConfig scene;
+  scene.wheel.mesh_probe_radius_m = 0.0;  // from the mesh
+  const double r = core::resolvedProbeRadius(scene, w.geometry);
+  const core::ContactLaw law =
+      core::ContactLaw::make(scene.wheel.material, scene.terrain.rigid.material, scene.wheel.terrain_contact);
+  EXPECT_DOUBLE_EQ(r, core::meshProbeRadius(w.geometry, scene.rig.vertical_load_n, law.e_star_pa, 0.1));
+  // The seed's 2 MPa wheel under 1295 N on 7 corners: about 45 mm (the 20 mm default tripped the rig's
+  // 25 % probe guard as the grousers landed; 50 mm set by hand ran through).
+  EXPECT_GT(r, 0.03);
+  EXPECT_LT(r, 0.06);
+  scene.wheel.mesh_probe_radius_m = 0.02;  // set by hand: used as it is
+  EXPECT_EQ(core::resolvedProbeRadius(scene, w.geometry), 0.02);
 }
 
 TEST(UrdfWheel, EveryInvalidFixtureNamesLinkAndProblem) {

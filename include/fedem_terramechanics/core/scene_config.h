@@ -76,7 +76,10 @@ struct TerrainConfig {
 struct WheelContactConfig {
   Material material{2.0e6, 0.49, 1800.0};  ///< seed Table 1 wheel
   int contact_slices = 5;                  ///< cylinder wheels: probe spheres across the width
-  double mesh_probe_radius_m = 0.02;       ///< mesh wheels: probe sphere radius behind each rim vertex [m]
+  /// Mesh wheels: probe sphere radius behind each rim vertex [m]; 0: from the mesh (meshProbeRadius with
+  /// the rig's load and mesh_probe_overlap_fraction).
+  double mesh_probe_radius_m = 0.02;
+  double mesh_probe_overlap_fraction = 0.1;  ///< the static overlap a mesh-derived probe radius is sized for
   /// Wheel-hard terrain, seed Table 2: rate damping 50 / 45 1/s, friction 0.3.
   ContactPairParams terrain_contact{0.3, 0.0, DampingModel::kMassProportionalRate, 0.5, 50.0, 45.0};
 };

@@ -41,5 +41,15 @@ struct ContactProbe {
 /// vertex's radial direction so that its surface passes through the vertex.
 std::vector<ContactProbe> makeWheelProbes(const WheelGeometry& wheel, int slices, double mesh_probe_radius_m);
 
+/// A mesh wheel's rim vertices (those makeWheelProbes puts probes behind) that stand within
+/// `tolerance_m` of the lowest one on flat ground, in the orientation (of `orientations` about the axle)
+/// where they are fewest: how few probes can carry the wheel.
+int fewestRimVerticesOnGround(const WheelGeometry& wheel, double tolerance_m, int orientations = 720);
+
+/// The probe radius from the mesh: the radius R at which `load_n`, shared by the fewest rim vertices on
+/// the ground, presses each probe into flat ground by overlap_fraction * R (Hertz, effective modulus
+/// e_star_pa: delta / R = (3 F / (4 E*))^(2/3) R^(-4/3)). Throws Error for a wheel without a mesh.
+double meshProbeRadius(const WheelGeometry& wheel, double load_n, double e_star_pa, double overlap_fraction);
+
 }  // namespace core
 }  // namespace fedem_terramechanics
