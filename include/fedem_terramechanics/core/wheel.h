@@ -48,7 +48,8 @@ int fewestRimVerticesOnGround(const WheelGeometry& wheel, double tolerance_m, in
 
 /// The probe radius from the mesh: the radius R at which `load_n`, shared by the fewest rim vertices on
 /// the ground, presses each probe into flat ground by overlap_fraction * R (Hertz, effective modulus
-/// e_star_pa: delta / R = (3 F / (4 E*))^(2/3) R^(-4/3)). Throws Error for a wheel without a mesh.
+/// e_star_pa: delta / R = (3 F / (4 E*))^(2/3) R^(-4/3)), at most half the wheel's radius. Throws Error
+/// for a wheel without a mesh.
 double meshProbeRadius(const WheelGeometry& wheel, double load_n, double e_star_pa, double overlap_fraction);
 
 }  // namespace core
