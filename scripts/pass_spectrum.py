@@ -13,11 +13,12 @@ wavelength (README, "The seed's full bin").
 """
 import argparse
 import math
+import os
 import sys
 
 import numpy as np
 
-sys.path.insert(0, __import__("os").path.dirname(__import__("os").path.abspath(__file__)))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import sand_runs  # noqa: E402
 
 

@@ -30,20 +30,21 @@ void freezeAllBut(DemSystem& dem, const BevameterSite& s) {
 }
 
 void setPose(MeshSurface& m, const Eigen::Vector3d& at, const Eigen::Matrix3d& rotation,
-             const Eigen::Vector3d& v) {
+             const Eigen::Vector3d& v, const Eigen::Vector3d& w = Eigen::Vector3d::Zero()) {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.translate(at);
   pose.rotate(rotation);
-  m.setMotion(pose, v, Eigen::Vector3d::Zero());
+  m.setMotion(pose, v, w);
 }
 
 // Mean of a running sum over a sample.
 struct Sample {
-  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
   double position = 0.0;
   int steps = 0;
-  void add(const Eigen::Vector3d& f, double x) {
+  void add(const Eigen::Vector3d& f, double x, const Eigen::Vector3d& m = Eigen::Vector3d::Zero()) {
     force += f;
+    torque += m;
     position += x;
     ++steps;
   }
@@ -210,10 +211,8 @@ ShearTestResult runShearTest(DemSystem& dem, const BevameterSite& site, const Sh
   auto advance = [&](double speed, double load) {
     const double omega = annular ? speed / r_mean : 0.0;
     const Eigen::Vector3d v(annular ? 0.0 : speed, 0.0, vz);
-    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    pose.translate(at);
-    pose.rotate(Eigen::AngleAxisd(turned, Eigen::Vector3d::UnitZ()).toRotationMatrix() * base);
-    ring->setMotion(pose, v, Eigen::Vector3d(0.0, 0.0, omega));
+    setPose(*ring, at, Eigen::AngleAxisd(turned, Eigen::Vector3d::UnitZ()).toRotationMatrix() * base, v,
+            Eigen::Vector3d(0.0, 0.0, omega));
     dem.surface(si).reference_point = at;
     dem.step();
     t += dt;
@@ -235,10 +234,7 @@ ShearTestResult runShearTest(DemSystem& dem, const BevameterSite& site, const Sh
     const Particles& p = dem.particles();
     std::vector<std::uint8_t> drop(p.size(), 0);
     std::vector<SurfaceHit> hits;
-    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    pose.translate(at);
-    pose.rotate(base);
-    ring->setMotion(pose, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+    setPose(*ring, at, base, Eigen::Vector3d::Zero());
     for (std::size_t i = 0; i < p.size(); ++i) {
       const Eigen::Vector3d d = p.position[i] - at;
       const double r = p.radius[i], rho = std::hypot(d.x(), d.y());
@@ -280,17 +276,14 @@ ShearTestResult runShearTest(DemSystem& dem, const BevameterSite& site, const Sh
   }
   const double x_start = at.x();
   Sample s;
-  Eigen::Vector3d torque_sum = Eigen::Vector3d::Zero();
   int reported = 0;
   while (displacement(x_start) < c.shear_distance_m) {
     advance(c.shear_speed_m_s, target);
-    s.add(dem.surface(si).force_n, displacement(x_start));
-    torque_sum += dem.surface(si).torque_nm;
+    s.add(dem.surface(si).force_n, displacement(x_start), dem.surface(si).torque_nm);
     if (s.steps == per_sample) {
       const Eigen::Vector3d f = s.force / s.steps;
-      out.curve.push_back({s.position / s.steps, shearStress(f, torque_sum / s.steps), f.z() / area});
+      out.curve.push_back({s.position / s.steps, shearStress(f, s.torque / s.steps), f.z() / area});
       s.clear();
-      torque_sum.setZero();
       const int tenth = int(10.0 * displacement(x_start) / c.shear_distance_m);
       if (progress && tenth > reported) {
         reported = tenth;

@@ -21,6 +21,14 @@ void WheelGeometry::validate() const {
   mesh.validate("wheel link '" + link_name + "' mesh");
 }
 
+namespace {
+// A mesh wheel's rim: its vertices farther than 70 % of the radius from the axle (treads and grousers
+// included).
+bool onRim(const WheelGeometry& wheel, const Eigen::Vector3d& v) {
+  return std::hypot(v.x(), v.z()) >= 0.7 * wheel.radius_m;
+}
+}  // namespace
+
 std::vector<ContactProbe> makeWheelProbes(const WheelGeometry& wheel, int slices,
                                           double mesh_probe_radius_m) {
   std::vector<ContactProbe> probes;
@@ -32,11 +40,10 @@ std::vector<ContactProbe> makeWheelProbes(const WheelGeometry& wheel, int slices
     }
     return probes;
   }
-  // Rim vertices: farther than 70 % of the radius from the axle (treads and grousers included).
   for (const auto& v : wheel.mesh.vertices) {
+    if (!onRim(wheel, v)) continue;
     const Eigen::Vector3d radial(v.x(), 0.0, v.z());
     const double rho = radial.norm();
-    if (rho < 0.7 * wheel.radius_m) continue;
     const double r = std::min(mesh_probe_radius_m, rho);
     probes.push_back({v - radial / rho * r, r});
   }
@@ -46,7 +53,7 @@ std::vector<ContactProbe> makeWheelProbes(const WheelGeometry& wheel, int slices
 int fewestRimVerticesOnGround(const WheelGeometry& wheel, double tolerance_m, int orientations) {
   std::vector<Eigen::Vector2d> rim;  // (x, z) of the rim vertices
   for (const auto& v : wheel.mesh.vertices)
-    if (std::hypot(v.x(), v.z()) >= 0.7 * wheel.radius_m) rim.emplace_back(v.x(), v.z());
+    if (onRim(wheel, v)) rim.emplace_back(v.x(), v.z());
   if (rim.empty()) throw Error("wheel link '" + wheel.link_name + "': no rim vertices to stand on");
   int fewest = int(rim.size());
   for (int k = 0; k < orientations; ++k) {
