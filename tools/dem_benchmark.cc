@@ -10,8 +10,10 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <memory>
 #include <random>
@@ -149,6 +151,24 @@ void writeLiggghtsData(const std::string& path, const std::vector<io::SphereReco
 }
 }  // namespace
 
+// FNV-1a over the bits of every position, velocity and spin: equal digests mean bit-identical states
+// (two builds, or a change meant to leave the trajectory as it was).
+static std::uint64_t stateDigest(const core::Particles& p) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](const std::vector<Eigen::Vector3d>& a) {
+    for (const auto& v : a)
+      for (int k = 0; k < 3; ++k) {
+        std::uint64_t bits;
+        std::memcpy(&bits, &v[k], sizeof bits);
+        h = (h ^ bits) * 1099511628211ull;
+      }
+  };
+  mix(p.position);
+  mix(p.velocity);
+  mix(p.angular_velocity);
+  return h;
+}
+
 int run(const Args& a);
 
 int main(int argc, char** argv) {
@@ -210,6 +230,8 @@ int run(const Args& a) {
                   1e9 / ps, 100.0 * detect / total, 2.0 * dem.pairContacts() / double(bed.size()),
                   dem.bytesPerParticle(), 100.0 * pairs / total, 100.0 * walls / total,
                   100.0 * integrate / total);
+      std::fprintf(stderr, "dem_benchmark: %d thread(s): state digest %016llx\n", t,
+                   static_cast<unsigned long long>(stateDigest(dem.particles())));
     } catch (const core::Error& e) {
       std::fprintf(stderr, "dem_benchmark: %s\n", e.what());
       return 1;

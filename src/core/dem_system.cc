@@ -397,16 +397,19 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
     }
   }
   const NeighborList& nl = st.neighbors;
+  const int* neighbours = nl.neighbors();
+  const int* owners = nl.owners();
   const int slabs = nl.slabCount();
   // Slabs without an active sphere (the bed outside the active region, asleep): their pairs, with
   // their own and the next slab's spheres, are all between held spheres and exert nothing: skipped.
+  // Slabs of active spheres only need no flags looked at.
   std::vector<std::uint8_t> slab_active(std::size_t(std::max(slabs, 0)) + 1, 0);
+  std::vector<std::uint8_t> slab_all_active(std::size_t(std::max(slabs, 0)) + 1, 1);
   for (int s = 0; s < slabs; ++s)
-    for (int i = nl.slabBegin(s); i < nl.slabBegin(s + 1); ++i)
-      if (act[i]) {
-        slab_active[std::size_t(s)] = 1;
-        break;
-      }
+    for (int i = nl.slabBegin(s); i < nl.slabBegin(s + 1); ++i) {
+      slab_active[std::size_t(s)] |= act[i];
+      slab_all_active[std::size_t(s)] &= act[i];
+    }
   int contacts = 0;
   double max_overlap = 0.0, elastic = 0.0;
   // The first evaluation after prepare() counts the elastic energy stored in initial overlaps: it
@@ -430,7 +433,6 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
       PairScratch& scratch = pair_scratch_[std::size_t(omp_get_thread_num())];
       PairBatch& batch = scratch.batch;
       std::vector<int>& opened = scratch.opened;
-      std::size_t n_opened = 0;
       batch.clear();
       // Adds the batch's forces in list order, then empties it.
       auto flush = [&]() {
@@ -470,49 +472,24 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
         contacts += int(batch.size);
         batch.clear();
       };
-      for (int i = nl.slabBegin(s); i < nl.slabBegin(s + 1); ++i) {
-        const int k0 = nl.begin(i), k1 = nl.begin(i + 1);
-        batch.reserve(batch.size + std::size_t(k1 - k0));
-        if (opened.size() < std::size_t(k1 - k0)) opened.resize(std::size_t(k1 - k0));
-        const double* xi = p.position[i].data();
-        const double ri = p.radius[i];
-        std::size_t c = batch.size;
-        // Without branches (whether a listed pair touches is a coin toss): every pair is written to
-        // the next slot, and the slot advances only for a pair that touches; the pairs that do not
-        // touch (their contact opened: the spring goes) are noted the same way. For a frozen or
-        // sleeping sphere i only its pairs with active ones are looked at (both frozen: the contact
-        // and its spring stay as they are), the neighbours' flags read before their positions, so that
-        // a sphere among frozen ones costs a byte per neighbour: the same pairs in the same order.
-        auto gather = [&](auto frozen_i) {
-          for (int k = k0; k < k1; ++k) {
-            const int j = nl.neighbor(k);
-            if constexpr (decltype(frozen_i)::value) {
-              if (!act[j]) continue;
-            }
-            const double* xj = p.position[j].data();
-            const double dx = xj[0] - xi[0], dy = xj[1] - xi[1], dz = xj[2] - xi[2];
-            const double reach = ri + p.radius[j];
-            const int touch = dx * dx + dy * dy + dz * dz < reach * reach;
-            batch.i[c] = i;
-            batch.j[c] = j;
-            batch.entry[c] = k;
-            c += std::size_t(touch);
-            opened[n_opened] = k;
-            n_opened += std::size_t(1 - touch);
-          }
-        };
-        if (act[i])
-          gather(std::false_type{});
-        else
-          gather(std::true_type{});
-        batch.size = c;
+      // The slab's entries in chunks: gather the touching pairs, forget the opened springs, evaluate
+      // and add. Where every sphere of this slab and the next (which holds all their neighbours) is
+      // active, no pair needs its flags looked at.
+      const std::uint8_t* held =
+          slab_all_active[std::size_t(s)] && slab_all_active[std::size_t(s) + 1] ? nullptr : act;
+      const int k_end = nl.begin(std::size_t(nl.slabBegin(s + 1)));
+      constexpr int kChunk = 256;
+      batch.reserve(std::size_t(kChunk + kGatherSlack));
+      if (opened.size() < std::size_t(kChunk + kGatherSlack))
+        opened.resize(std::size_t(kChunk + kGatherSlack));
+      for (int k = nl.begin(std::size_t(nl.slabBegin(s))); k < k_end; k += kChunk) {
+        const std::size_t n_opened = gatherTouchingPairs(owners, neighbours, k, std::min(k + kChunk, k_end),
+                                                         p, held, batch, opened.data());
         for (std::size_t q = 0; q < n_opened; ++q) shear[opened[q]].setZero();
         if (rolling_spring)
           for (std::size_t q = 0; q < n_opened; ++q) rolling_spring[opened[q]].setZero();
-        n_opened = 0;
-        if (batch.size >= 256) flush();
+        flush();
       }
-      flush();
     }
   }
   for (auto& scratch : pair_scratch_) {

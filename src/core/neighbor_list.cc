@@ -113,6 +113,15 @@ void NeighborList::build(const Particles& p, const Eigen::Vector3d& lo, const Ei
 #pragma omp parallel for schedule(static) if (n > 4096)
   for (std::size_t ch = 0; ch < n_chunks; ++ch)
     std::copy(chunk_rows[ch].begin(), chunk_rows[ch].end(), neighbors_.begin() + offsets_[ch * chunk_size]);
+  fillOwners();
+}
+
+void NeighborList::fillOwners() {
+  owners_.resize(neighbors_.size());
+  const std::size_t n = offsets_.empty() ? 0 : offsets_.size() - 1;
+#pragma omp parallel for schedule(static) if (n > 4096)
+  for (std::size_t i = 0; i < n; ++i)
+    std::fill(owners_.begin() + offsets_[i], owners_.begin() + offsets_[i + 1], int(i));
 }
 
 bool NeighborList::needsRebuild(const Particles& p) const {
@@ -125,7 +134,8 @@ bool NeighborList::needsRebuild(const Particles& p) const {
 
 std::size_t NeighborList::bytes() const {
   return offsets_.capacity() * sizeof(int) + neighbors_.capacity() * sizeof(int) +
-         built_at_.capacity() * sizeof(Eigen::Vector3d) + slab_start_.capacity() * sizeof(int);
+         owners_.capacity() * sizeof(int) + built_at_.capacity() * sizeof(Eigen::Vector3d) +
+         slab_start_.capacity() * sizeof(int);
 }
 
 std::vector<std::pair<int, int>> NeighborList::pairs() const {

@@ -2,6 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+#include <immintrin.h>
+#define FEDEM_GATHER_AVX512 1
+// GCC 12 takes the gather intrinsics' unused pass-through operand for an uninitialised read.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 
 namespace fedem_terramechanics {
 namespace core {
@@ -23,7 +29,7 @@ void evaluate(const ContactLaw& law, const Particles& p, double dt, PairBatch& b
   const int* __restrict bi = b.i.data();
   const int* __restrict bj = b.j.data();
   const int* __restrict bk = b.entry.data();
-  const double* __restrict x = p.position.data()->data();
+  const double* __restrict bdx = b.dx.data(), * __restrict bdy = b.dy.data(), * __restrict bdz = b.dz.data();
   double* __restrict fx = b.fx.data(), * __restrict fy = b.fy.data(), * __restrict fz = b.fz.data();
   double* __restrict cx = b.cx.data(), * __restrict cy = b.cy.data(), * __restrict cz = b.cz.data();
   double* __restrict arm_i = b.arm_i.data(), * __restrict arm_j = b.arm_j.data();
@@ -35,8 +41,7 @@ void evaluate(const ContactLaw& law, const Particles& p, double dt, PairBatch& b
   for (int c = 0; c < n; ++c) {
     const int i = bi[c], j = bj[c], k = bk[c];
     const double ri = rad[i], rj = rad[j], reach = ri + rj;
-    const double ddx = x[3 * j] - x[3 * i], ddy = x[3 * j + 1] - x[3 * i + 1],
-                 ddz = x[3 * j + 2] - x[3 * i + 2];
+    const double ddx = bdx[c], ddy = bdy[c], ddz = bdz[c];
     const double dist = std::sqrt(ddx * ddx + ddy * ddy + ddz * ddz);
     const double inv_dist = 1.0 / dist;
     const double nx = ddx * inv_dist, ny = ddy * inv_dist, nz = ddz * inv_dist;
@@ -102,11 +107,75 @@ void evaluate(const ContactLaw& law, const Particles& p, double dt, PairBatch& b
 
 }  // namespace
 
+std::size_t gatherTouchingPairs(const int* owners, const int* neighbours, int k0, int k1, const Particles& p,
+                                const std::uint8_t* active, PairBatch& b, int* opened) {
+  const double* __restrict x = p.position.data()->data();
+  const double* __restrict rad = p.radius.data();
+  int* __restrict bi = b.i.data();
+  int* __restrict bj = b.j.data();
+  int* __restrict bk = b.entry.data();
+  double* __restrict bdx = b.dx.data(), * __restrict bdy = b.dy.data(), * __restrict bdz = b.dz.data();
+  std::size_t c = b.size, n_opened = 0;
+  int k = k0;
+#ifdef FEDEM_GATHER_AVX512
+  if (!active) {
+    // Eight entries at a time: gather, test, and compress the touching ones to the front of a
+    // register, stored whole (a compress straight to memory is slow on some cores).
+    const __m256i three = _mm256_set1_epi32(3);
+    const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    for (; k + 8 <= k1; k += 8) {
+      const __m256i i8 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(owners + k));
+      const __m256i j8 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(neighbours + k));
+      const __m256i i3 = _mm256_mullo_epi32(i8, three), j3 = _mm256_mullo_epi32(j8, three);
+      const __m512d dx = _mm512_sub_pd(_mm512_i32gather_pd(j3, x, 8), _mm512_i32gather_pd(i3, x, 8));
+      const __m512d dy = _mm512_sub_pd(_mm512_i32gather_pd(j3, x + 1, 8), _mm512_i32gather_pd(i3, x + 1, 8));
+      const __m512d dz = _mm512_sub_pd(_mm512_i32gather_pd(j3, x + 2, 8), _mm512_i32gather_pd(i3, x + 2, 8));
+      const __m512d reach = _mm512_add_pd(_mm512_i32gather_pd(i8, rad, 8), _mm512_i32gather_pd(j8, rad, 8));
+      const __m512d d2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
+      const __mmask8 touch = _mm512_cmp_pd_mask(d2, _mm512_mul_pd(reach, reach), _CMP_LT_OQ);
+      const __m256i k8 = _mm256_add_epi32(_mm256_set1_epi32(k), lane);
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(bi + c), _mm256_maskz_compress_epi32(touch, i8));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(bj + c), _mm256_maskz_compress_epi32(touch, j8));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(bk + c), _mm256_maskz_compress_epi32(touch, k8));
+      _mm512_storeu_pd(bdx + c, _mm512_maskz_compress_pd(touch, dx));
+      _mm512_storeu_pd(bdy + c, _mm512_maskz_compress_pd(touch, dy));
+      _mm512_storeu_pd(bdz + c, _mm512_maskz_compress_pd(touch, dz));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(opened + n_opened),
+                          _mm256_maskz_compress_epi32(__mmask8(~touch), k8));
+      const int kept = __builtin_popcount(unsigned(touch));
+      c += std::size_t(kept);
+      n_opened += std::size_t(8 - kept);
+    }
+  }
+#endif
+  // One entry at a time: every pair is written to the next slot, and the slot advances only for a
+  // pair that touches; the pairs that do not touch are noted the same way. The held flags are read
+  // before the positions, so that a pair of two held spheres costs two bytes.
+  for (; k < k1; ++k) {
+    const int i = owners[k], j = neighbours[k];
+    if (active && !active[i] && !active[j]) continue;
+    const double dx = x[3 * j] - x[3 * i], dy = x[3 * j + 1] - x[3 * i + 1], dz = x[3 * j + 2] - x[3 * i + 2];
+    const double reach = rad[i] + rad[j];
+    const int touch = std::fma(dz, dz, std::fma(dy, dy, dx * dx)) < reach * reach;
+    bi[c] = i;
+    bj[c] = j;
+    bk[c] = k;
+    bdx[c] = dx;
+    bdy[c] = dy;
+    bdz[c] = dz;
+    c += std::size_t(touch);
+    opened[n_opened] = k;
+    n_opened += std::size_t(1 - touch);
+  }
+  b.size = c;
+  return n_opened;
+}
+
 void PairBatch::reserve(std::size_t n) {
   if (i.size() >= n) return;
   for (auto* a : {&i, &j, &entry}) a->resize(n);
-  for (auto* a :
-       {&fx, &fy, &fz, &cx, &cy, &cz, &arm_i, &arm_j, &mx, &my, &mz, &normal_force, &r_eff, &overlap_frac})
+  for (auto* a : {&dx, &dy, &dz, &fx, &fy, &fz, &cx, &cy, &cz, &arm_i, &arm_j, &mx, &my, &mz, &normal_force,
+                  &r_eff, &overlap_frac})
     a->resize(n);
 }
 

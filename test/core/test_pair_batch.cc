@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "fedem_terramechanics/core/neighbor_list.h"
 #include "fedem_terramechanics/core/pair_batch.h"
 
 using namespace fedem_terramechanics::core;
@@ -85,6 +86,10 @@ void checkBatch(const ContactPairParams& params, std::uint32_t seed) {
     batch.i[c] = 2 * c;
     batch.j[c] = 2 * c + 1;
     batch.entry[c] = c;
+    const Eigen::Vector3d d = p.position[2 * c + 1] - p.position[2 * c];
+    batch.dx[c] = d.x();
+    batch.dy[c] = d.y();
+    batch.dz[c] = d.z();
   }
   batch.size = pairs;
   const double dt = 2e-5;
@@ -138,4 +143,116 @@ TEST(PairBatch, MatchesTheLawContactByContactWithRollingSprings) {
   c.rolling_friction = 0.3;
   c.rolling_model = RollingModel::kElasticPlastic;
   checkBatch(c, 3);
+}
+
+namespace {
+
+// A random polydisperse cloud with its neighbour list, dense enough that about half the listed pairs
+// touch, and long rows (a vector path runs whole eights of entries).
+struct Cloud {
+  Particles p;
+  NeighborList list{0.002};
+};
+
+Cloud makeCloud(std::uint32_t seed) {
+  Cloud c;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 0.08), radius(0.005, 0.007);
+  for (int k = 0; k < 1500; ++k) c.p.add(Eigen::Vector3d(u(rng), u(rng), u(rng)), radius(rng), 2600.0);
+  c.list.build(c.p);
+  return c;
+}
+
+// The pairs a gather keeps, and the entries it reports opened, over the whole list in chunks.
+struct Gathered {
+  std::vector<int> i, j, entry, opened;
+  std::vector<double> dx, dy, dz;
+};
+
+Gathered gatherAll(const Cloud& c, const std::uint8_t* active, int chunk) {
+  Gathered g;
+  PairBatch batch;
+  std::vector<int> opened(std::size_t(chunk + kGatherSlack));
+  const int entries = int(c.list.pairCount());
+  for (int k = 0; k < entries; k += chunk) {
+    batch.clear();
+    batch.reserve(std::size_t(chunk + kGatherSlack));
+    const std::size_t n_opened =
+        gatherTouchingPairs(c.list.owners(), c.list.neighbors(), k, std::min(k + chunk, entries), c.p, active,
+                            batch, opened.data());
+    for (std::size_t q = 0; q < batch.size; ++q) {
+      g.i.push_back(batch.i[q]);
+      g.j.push_back(batch.j[q]);
+      g.entry.push_back(batch.entry[q]);
+      g.dx.push_back(batch.dx[q]);
+      g.dy.push_back(batch.dy[q]);
+      g.dz.push_back(batch.dz[q]);
+    }
+    g.opened.insert(g.opened.end(), opened.begin(), opened.begin() + std::ptrdiff_t(n_opened));
+  }
+  return g;
+}
+
+}  // namespace
+
+TEST(PairBatch, GatherKeepsExactlyTheTouchingPairsInEntryOrder) {
+  const Cloud c = makeCloud(7);
+  const Gathered g = gatherAll(c, nullptr, 256);
+  // Against the list entry by entry.
+  std::vector<int> touching, open;
+  for (std::size_t i = 0; i < c.p.size(); ++i)
+    for (int k = c.list.begin(i); k < c.list.begin(i + 1); ++k) {
+      const int j = c.list.neighbor(k);
+      const Eigen::Vector3d d = c.p.position[std::size_t(j)] - c.p.position[i];
+      const double reach = c.p.radius[i] + c.p.radius[std::size_t(j)];
+      (d.squaredNorm() < reach * reach ? touching : open).push_back(k);
+      if (d.squaredNorm() < reach * reach) {
+        const std::size_t q = touching.size() - 1;
+        ASSERT_LT(q, g.i.size());
+        EXPECT_EQ(g.i[q], int(i));
+        EXPECT_EQ(g.j[q], j);
+        EXPECT_EQ(g.dx[q], d.x());
+        EXPECT_EQ(g.dy[q], d.y());
+        EXPECT_EQ(g.dz[q], d.z());
+      }
+    }
+  EXPECT_EQ(g.entry, touching);
+  EXPECT_EQ(g.opened, open);
+  EXPECT_GT(touching.size(), c.list.pairCount() / 5);  // both kinds are well represented
+  EXPECT_GT(open.size(), c.list.pairCount() / 5);
+}
+
+TEST(PairBatch, GatherIsTheSameOnTheVectorAndTheScalarPathAndForAnyChunk) {
+  // All flags set sends every entry down the one-at-a-time path; none given, down the vector path
+  // where the build has one (AVX-512). The pairs, their offsets and the opened entries must agree to
+  // the bit, whatever the chunk (chunks not a multiple of eight leave scalar tails).
+  const Cloud c = makeCloud(8);
+  const std::vector<std::uint8_t> all(c.p.size(), 1);
+  const Gathered vec = gatherAll(c, nullptr, 256), scalar = gatherAll(c, all.data(), 256),
+                 odd = gatherAll(c, nullptr, 13), eights = gatherAll(c, nullptr, 8);
+  for (const Gathered* g : {&scalar, &odd, &eights}) {
+    EXPECT_EQ(g->i, vec.i);
+    EXPECT_EQ(g->j, vec.j);
+    EXPECT_EQ(g->entry, vec.entry);
+    EXPECT_EQ(g->dx, vec.dx);
+    EXPECT_EQ(g->dy, vec.dy);
+    EXPECT_EQ(g->dz, vec.dz);
+    EXPECT_EQ(g->opened, vec.opened);
+  }
+}
+
+TEST(PairBatch, GatherLeavesOutPairsOfTwoHeldSpheres) {
+  const Cloud c = makeCloud(9);
+  std::vector<std::uint8_t> active(c.p.size());
+  for (std::size_t i = 0; i < active.size(); ++i) active[i] = std::uint8_t(i % 3 == 0);
+  const Gathered all = gatherAll(c, nullptr, 256), some = gatherAll(c, active.data(), 256);
+  std::vector<int> kept, opened;
+  for (std::size_t q = 0; q < all.entry.size(); ++q)
+    if (active[std::size_t(all.i[q])] || active[std::size_t(all.j[q])]) kept.push_back(all.entry[q]);
+  for (int k : all.opened)
+    if (active[std::size_t(c.list.owners()[k])] || active[std::size_t(c.list.neighbor(k))])
+      opened.push_back(k);
+  EXPECT_EQ(some.entry, kept);
+  EXPECT_EQ(some.opened, opened);
+  EXPECT_LT(kept.size(), all.entry.size());
 }

@@ -32,6 +32,10 @@ class NeighborList {
   /// Neighbours j > i of particle i: entries [begin(i), begin(i + 1)) of neighbor().
   int begin(std::size_t i) const { return offsets_[i]; }
   int neighbor(int k) const { return neighbors_[k]; }
+  const int* neighbors() const { return neighbors_.data(); }
+  /// The i of every entry (owners()[k] = i for k in [begin(i), begin(i + 1))): lets a loop run over a
+  /// range of entries without walking the rows.
+  const int* owners() const { return owners_.data(); }
   double skin() const { return skin_m_; }
   int builds() const { return builds_; }
   /// x-slabs of cells; with particles in cell order, slab s holds particles [slabBegin(s), slabBegin(s+1)).
@@ -50,12 +54,14 @@ class NeighborList {
     neighbors_ = std::move(neighbors);
     built_at_ = std::move(built_at);
     slab_start_ = std::move(slab_start);
+    fillOwners();
   }
 
   /// All pairs (i < j) in the list, sorted: for tests against brute force.
   std::vector<std::pair<int, int>> pairs() const;
 
  private:
+  void fillOwners();
   struct Grid {
     Eigen::Vector3d lo;
     double cell;
@@ -67,6 +73,7 @@ class NeighborList {
   double skin_m_;
   std::vector<int> offsets_;
   std::vector<int> neighbors_;
+  std::vector<int> owners_;  // the i of each entry
   std::vector<Eigen::Vector3d> built_at_;
   std::vector<int> slab_start_;
   int builds_ = 0;

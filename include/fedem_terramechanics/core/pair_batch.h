@@ -20,8 +20,10 @@ namespace core {
 
 /// A batch of touching pairs and, after evaluatePairBatch, what their contacts do.
 struct PairBatch {
-  // In: the pair (i < j) and its neighbour-list entry (for the spring).
+  // In: the pair (i < j), its neighbour-list entry (for the spring), and x_j - x_i (the gatherer has
+  // it from the touch test; evaluating reads it instead of gathering both positions again).
   std::vector<int> i, j, entry;
+  std::vector<double> dx, dy, dz;
   // Out: force on j, c = n x F (torque on i is -R_i' c, on j -R_j' c, R' = R - overlap / 2),
   // R_i', R_j', the rolling-resistance torque on i, |F_n|, R*, and overlap / min(R_i, R_j).
   std::vector<double> fx, fy, fz, cx, cy, cz, arm_i, arm_j, mx, my, mz, normal_force, r_eff, overlap_frac;
@@ -31,6 +33,19 @@ struct PairBatch {
   void reserve(std::size_t n);
   void clear() { size = 0; }
 };
+
+/// Appends to the batch the pairs (owners[k], neighbours[k]) of the neighbour-list entries k in
+/// [k0, k1) whose spheres touch, with their entries and x_j - x_i, in entry order, and writes the
+/// entries of the pairs that do not touch (their contact has opened: the spring goes) to `opened`,
+/// returning how many. With `active` given, pairs of two held spheres (frozen or asleep) are left
+/// out of both: their contact and spring stay as they are. The batch and `opened` need room for
+/// k1 - k0 + kGatherSlack more (the vector path stores whole vectors past the last pair it keeps).
+/// Branch-free (whether a listed pair touches is a coin toss for the branch predictor); the touch
+/// test is the same expression on every path (fused multiply-adds in a fixed order), so the pairs
+/// kept do not depend on the path.
+constexpr int kGatherSlack = 8;
+std::size_t gatherTouchingPairs(const int* owners, const int* neighbours, int k0, int k1, const Particles& p,
+                                const std::uint8_t* active, PairBatch& batch, int* opened);
 
 /// Evaluates the law for every pair of the batch, updating the springs `shear` (indexed by entry).
 /// Rolling resistance is added when law.rolling_friction > 0: the constant directional torque (capped
