@@ -41,7 +41,7 @@ for n in "${sizes[@]}"; do
   done
   echo "-- $n spheres, best of $REPEATS rounds (ns per particle-step; this VM varies from run to run) --"
   awk -v n="$n" '$1 == "ours" || $1 == "liggghts" { k = $1 " " $2; if (!(k in best) || $3 < best[k]) best[k] = $3 }
-    END { printf "%8s %8s %14s %14s %16s\n", "threads", "spheres", "ours ns", "LIGGGHTS ns", "ours / LIGGGHTS";
+    END { printf "%8s %8s %14s %14s %16s\n", "threads", "spheres", "ours ns", "LIGGGHTS ns", "LIGGGHTS / ours";
           for (t = 1; t <= 2; ++t) { o = best["ours " t]; l = best["liggghts " t];
             printf "%8d %8d %14.1f %14.1f %16.2f\n", t, n, o, l, (o > 0 ? l / o : 0) } }' "$rows"
 done

@@ -411,7 +411,10 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
       slab_all_active[std::size_t(s)] &= act[i];
     }
   int contacts = 0;
-  double max_overlap = 0.0, elastic = 0.0;
+  double max_overlap = 0.0;
+  // Sums that enter the state (the energy put in) are kept per slab and added in slab order, so that
+  // they, like the trajectories, do not depend on the thread count.
+  std::vector<double> elastic_by_slab(2 * std::size_t(std::max(slabs, 0)), 0.0);
   // The first evaluation after prepare() counts the elastic energy stored in initial overlaps: it
   // is energy put into the system, like the initial motion.
   const bool measure_elastic = measure_elastic_;
@@ -427,9 +430,10 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
                                  ? config_.sleep.wake_speed_m_s * config_.sleep.wake_speed_m_s
                                  : 0.0;
   for (int parity = 0; parity < 2; ++parity) {
-#pragma omp parallel for schedule(dynamic, 1) reduction(+ : contacts, elastic) reduction(max : max_overlap) if (n > 4096)
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : contacts) reduction(max : max_overlap) if (n > 4096)
     for (int s = parity; s < slabs; s += 2) {
       if (!slab_active[std::size_t(s)] && !slab_active[std::size_t(s) + 1]) continue;
+      double& elastic = elastic_by_slab[std::size_t(s)];
       PairScratch& scratch = pair_scratch_[std::size_t(omp_get_thread_num())];
       PairBatch& batch = scratch.batch;
       std::vector<int>& opened = scratch.opened;
@@ -504,9 +508,10 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
   const double surface_limit = config_.guards.max_surface_overlap_fraction;
   std::vector<SurfaceTally> tally(std::size_t(std::max(slabs, 1)) * std::max(n_surf, 1));
   if (n_surf > 0) {
-#pragma omp parallel for schedule(dynamic, 1) reduction(max : max_surface_overlap) reduction(+ : elastic) if (n > 4096)
+#pragma omp parallel for schedule(dynamic, 1) reduction(max : max_surface_overlap) if (n > 4096)
     for (int s = 0; s < slabs; ++s) {
       if (!slab_active[std::size_t(s)]) continue;  // held spheres keep their surface contacts as they are
+      double& elastic = elastic_by_slab[std::size_t(slabs + s)];
       std::vector<SurfaceHit> hits;
       std::vector<SurfaceContactState> current;
       // A cursor into each surface's list (ordered by particle), walked along with i.
@@ -612,7 +617,11 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
   too_deep_.clear();
   for (const SurfaceTally& t : tally) too_deep_.insert(too_deep_.end(), t.too_deep.begin(), t.too_deep.end());
   pair_contacts_ = contacts;
-  if (measure_elastic) state_.energy_in_j += elastic;
+  if (measure_elastic) {
+    double elastic = 0.0;
+    for (double e : elastic_by_slab) elastic += e;
+    state_.energy_in_j += elastic;
+  }
   measure_elastic_ = false;
   max_overlap_fraction_ = max_overlap;
   max_surface_overlap_fraction_ = max_surface_overlap;
@@ -635,28 +644,37 @@ void DemSystem::step() {
   updateActive();
   const std::uint8_t* act = active_.data();
   // First half kick and drift, fused with the displacement check of the neighbour list and the
-  // gravity that starts the next force sum.
-#pragma omp parallel for schedule(static) reduction(+ : gravity_work) reduction(max : max_disp2) if (n > 4096)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!act[i]) {  // frozen: held still
-      p.velocity[i].setZero();
-      p.angular_velocity[i].setZero();
+  // gravity that starts the next force sum. The work of gravity enters the state (the energy put in):
+  // it is summed in fixed blocks of particles, and the blocks in order, whatever the thread count.
+  constexpr std::size_t kBlock = 256;
+  const std::size_t blocks = (n + kBlock - 1) / kBlock;
+  std::vector<double> gravity_by_block(blocks, 0.0);
+#pragma omp parallel for schedule(static) reduction(max : max_disp2) if (n > 4096)
+  for (std::size_t b = 0; b < blocks; ++b) {
+    double work = 0.0;
+    for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
+      if (!act[i]) {  // frozen: held still
+        p.velocity[i].setZero();
+        p.angular_velocity[i].setZero();
+        p.force[i] = p.mass[i] * g;
+        p.torque[i].setZero();
+        continue;
+      }
+      p.velocity[i] += 0.5 * dt / p.mass[i] * p.force[i];
+      p.angular_velocity[i] += 0.5 * dt / p.inertia[i] * p.torque[i];
+      const Eigen::Vector3d dx = dt * p.velocity[i];
+      p.position[i] += dx;
+      work += p.mass[i] * g.dot(dx);
+      if (track) {
+        const double d2 = (p.position[i] - built_at[i]).squaredNorm();
+        max_disp2 = std::max(max_disp2, std::isfinite(d2) ? d2 : INFINITY);
+      }
       p.force[i] = p.mass[i] * g;
       p.torque[i].setZero();
-      continue;
     }
-    p.velocity[i] += 0.5 * dt / p.mass[i] * p.force[i];
-    p.angular_velocity[i] += 0.5 * dt / p.inertia[i] * p.torque[i];
-    const Eigen::Vector3d dx = dt * p.velocity[i];
-    p.position[i] += dx;
-    gravity_work += p.mass[i] * g.dot(dx);
-    if (track) {
-      const double d2 = (p.position[i] - built_at[i]).squaredNorm();
-      max_disp2 = std::max(max_disp2, std::isfinite(d2) ? d2 : INFINITY);
-    }
-    p.force[i] = p.mass[i] * g;
-    p.torque[i].setZero();
+    gravity_by_block[b] = work;
   }
+  for (double w : gravity_by_block) gravity_work += w;
   timings_.integrate_s += seconds(t0);
   computeForces(true, track ? max_disp2 : INFINITY);
   t0 = std::chrono::steady_clock::now();

@@ -5,9 +5,11 @@
 
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <random>
 #include <set>
+#include <string>
 
 #include "fedem_terramechanics/core/dem_state_file.h"
 
@@ -74,18 +76,32 @@ std::vector<Eigen::Vector3d> positionsByInput(const DemSystem& dem, const std::v
 }  // namespace
 
 namespace {
+std::string fileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
 void expectOneAndTwoThreadsBitIdentical(const Bed& b) {
   std::vector<std::vector<Eigen::Vector3d>> result;
+  std::vector<std::string> files;
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
     auto dem = build(b);
     for (int s = 0; s < 1000; ++s) dem->step();
     EXPECT_GT(dem->neighbors().builds(), 1);  // re-sorting happened along the way
     result.push_back(positionsByInput(*dem, {}));
+    // The whole state as a file: springs, lists and the wall contacts' history too, byte for byte
+    // (the file holds no uninitialised padding).
+    const std::string path = ::testing::TempDir() + "threads_" + std::to_string(threads) + ".fedemstate";
+    saveDemState(path, *dem, "test");
+    files.push_back(fileBytes(path));
+    std::remove(path.c_str());
   }
   omp_set_num_threads(2);
   ASSERT_EQ(result[0].size(), result[1].size());
   for (std::size_t i = 0; i < result[0].size(); ++i) ASSERT_EQ(result[0][i], result[1][i]) << "sphere " << i;
+  ASSERT_GT(files[0].size(), 100000u);
+  EXPECT_TRUE(files[0] == files[1]) << "the state files of the 1- and 2-thread runs differ";
 }
 
 void expectReorderingChangesNothing(const Bed& b) {

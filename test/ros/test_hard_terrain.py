@@ -113,7 +113,10 @@ class HardTerrain(unittest.TestCase):
         self.assertGreater(len(xs), 0)
         self.assertGreaterEqual(min(xs), wheel_x - 2.0 - 0.5)
         self.assertLessEqual(max(xs), wheel_x + 3.0 + 0.5)
-        self.assertGreater(max(xs) - min(xs), 3.0)
+        # (The points are the 1 m cells' centres: the window holds at least 4 of them, 3 m apart, however
+        # far the wheel has got - it starts 0.5 m from the strip's start, so the window may be cut there.
+        # Asserting more than 3 m failed on a loaded machine, where the wheel had driven less.)
+        self.assertGreaterEqual(max(xs) - min(xs), 2.99)
 
         # Services: pause holds simulated time, unpause resumes, save_state writes, reset restarts.
         rospy.wait_for_service("fedem_sim/pause", 10)

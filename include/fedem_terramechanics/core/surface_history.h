@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <vector>
 
 namespace fedem_terramechanics {
@@ -13,7 +14,12 @@ struct SurfaceContactState {
   Eigen::Vector3d shear_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d rolling_nm = Eigen::Vector3d::Zero();  ///< elastic-plastic rolling spring [N m]
   int surface = -1;
+  // Written to state files as it lies in memory: the four bytes after `surface` are named and zero,
+  // so that a file holds no uninitialised padding (two runs in the same state write the same bytes).
+  std::int32_t reserved = 0;
 };
+static_assert(sizeof(SurfaceContactState) == 3 * sizeof(Eigen::Vector3d) + 8,
+              "SurfaceContactState: state files store it as it lies in memory");
 
 class SurfaceHistory {
  public:
