@@ -402,7 +402,7 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
   const int slabs = nl.slabCount();
   // Slabs without an active sphere (the bed outside the active region, asleep): their pairs, with
   // their own and the next slab's spheres, are all between held spheres and exert nothing: skipped.
-  // Slabs of active spheres only need no flags looked at.
+  // Where a slab and the next hold active spheres only, the gather need not look at any flag.
   std::vector<std::uint8_t> slab_active(std::size_t(std::max(slabs, 0)) + 1, 0);
   std::vector<std::uint8_t> slab_all_active(std::size_t(std::max(slabs, 0)) + 1, 1);
   for (int s = 0; s < slabs; ++s)
