@@ -92,6 +92,9 @@ DemState loadDemState(const std::string& path, const std::string& fingerprint) {
     if (!s.pair_rolling.empty() && s.pair_rolling.size() != s.pair_shear.size())
       throw Error("rolling springs for " + std::to_string(s.pair_rolling.size()) + " of " +
                   std::to_string(s.pair_shear.size()) + " neighbour pairs");
+    for (std::size_t i = 0; i + 1 < offsets.size(); ++i)
+      if (offsets[i] > offsets[i + 1] || (i == 0 && offsets[0] != 0))
+        throw Error("neighbour list rows out of order at particle " + std::to_string(i));
     for (int j : neighbors)
       if (j < 0 || std::size_t(j) >= n) throw Error("neighbour index out of range");
     s.neighbors.restore(std::move(offsets), std::move(neighbors), std::move(built_at), std::move(slabs));

@@ -120,8 +120,9 @@ void NeighborList::fillOwners() {
   owners_.resize(neighbors_.size());
   const std::size_t n = offsets_.empty() ? 0 : offsets_.size() - 1;
 #pragma omp parallel for schedule(static) if (n > 4096)
-  for (std::size_t i = 0; i < n; ++i)
-    std::fill(owners_.begin() + offsets_[i], owners_.begin() + offsets_[i + 1], int(i));
+  for (std::size_t i = 0; i < n; ++i)  // (a row outside the list, from a bad restore, is left out)
+    for (int k = std::max(offsets_[i], 0); k < std::min(offsets_[i + 1], int(owners_.size())); ++k)
+      owners_[std::size_t(k)] = int(i);
 }
 
 bool NeighborList::needsRebuild(const Particles& p) const {

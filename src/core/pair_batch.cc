@@ -131,7 +131,9 @@ std::size_t gatherTouchingPairs(const int* owners, const int* neighbours, int k0
       const __m512d dy = _mm512_sub_pd(_mm512_i32gather_pd(j3, x + 1, 8), _mm512_i32gather_pd(i3, x + 1, 8));
       const __m512d dz = _mm512_sub_pd(_mm512_i32gather_pd(j3, x + 2, 8), _mm512_i32gather_pd(i3, x + 2, 8));
       const __m512d reach = _mm512_add_pd(_mm512_i32gather_pd(i8, rad, 8), _mm512_i32gather_pd(j8, rad, 8));
-      const __m512d d2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
+      // dx dx + dy dy + dz dz as GCC contracts it on a machine with FMA (test_pair_batch checks the two
+      // agree on pairs within ulps of touching).
+      const __m512d d2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dx, dx, _mm512_mul_pd(dy, dy)));
       const __mmask8 touch = _mm512_cmp_pd_mask(d2, _mm512_mul_pd(reach, reach), _CMP_LT_OQ);
       const __m256i k8 = _mm256_add_epi32(_mm256_set1_epi32(k), lane);
       _mm256_storeu_si256(reinterpret_cast<__m256i*>(bi + c), _mm256_maskz_compress_epi32(touch, i8));
@@ -156,7 +158,7 @@ std::size_t gatherTouchingPairs(const int* owners, const int* neighbours, int k0
     if (active && !active[i] && !active[j]) continue;
     const double dx = x[3 * j] - x[3 * i], dy = x[3 * j + 1] - x[3 * i + 1], dz = x[3 * j + 2] - x[3 * i + 2];
     const double reach = rad[i] + rad[j];
-    const int touch = std::fma(dz, dz, std::fma(dy, dy, dx * dx)) < reach * reach;
+    const int touch = dx * dx + dy * dy + dz * dz < reach * reach;  // (as the compiler contracts it)
     bi[c] = i;
     bj[c] = j;
     bk[c] = k;

@@ -249,6 +249,33 @@ TEST(DemEngine, RestartFromAStateFileIsBitExact) {
   }
 }
 
+TEST(DemEngine, AStateFileWhoseNeighbourRowsAreOutOfOrderIsRefused) {
+  // Rows that overlap (offsets not ascending) with the right total: the checksum is good, the lengths
+  // agree, and only the order of the offsets tells; a loop over such rows would run outside the list.
+  auto a = build(makeBed(6, 6, 5, 6));
+  for (int s = 0; s < 1500; ++s) a->step();  // (the lattice has fallen in: the list has rows)
+  DemState st = a->state();
+  std::vector<int> offsets = st.neighbors.offsets();
+  std::size_t i = 1;
+  while (i + 1 < offsets.size() && offsets[i] == offsets[i + 1]) ++i;
+  ASSERT_LT(i + 1, offsets.size());
+  std::swap(offsets[i], offsets[i + 1]);
+  st.neighbors.restore(offsets, st.neighbors.neighborArray(), st.neighbors.builtAt(),
+                       st.neighbors.slabStarts());
+  a->setState(st);
+  const std::string path = ::testing::TempDir() + "dem_state_bad_rows.bin";
+  saveDemState(path, *a, "bed-v1");
+  try {
+    loadDemState(path, "bed-v1");
+    FAIL() << "rows out of order were loaded";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("neighbour list rows out of order at particle " + std::to_string(i)),
+              std::string::npos)
+        << e.what();
+  }
+  std::remove(path.c_str());
+}
+
 TEST(DemEngine, MemoryPerParticleIsWellUnderAKilobyte) {
   const Bed b = makeBed(10, 10, 10, 7);
   auto dem = build(b);

@@ -2,6 +2,7 @@
 // and rollingResistanceTorque, the functions test_hertz_mindlin checks against theory).
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "fedem_terramechanics/core/neighbor_list.h"
@@ -255,4 +256,43 @@ TEST(PairBatch, GatherLeavesOutPairsOfTwoHeldSpheres) {
   EXPECT_EQ(some.entry, kept);
   EXPECT_EQ(some.opened, opened);
   EXPECT_LT(kept.size(), all.entry.size());
+}
+
+TEST(PairBatch, GatherDecidesPairsWithinUlpsOfTouchingAsThePlainExpressionDoes) {
+  // Pairs set at reach (1 + k eps), k = -6 ... 6, in random directions: the two orders of fused
+  // multiply-adds disagree on some of them, so a gather that rounded otherwise than the plain
+  // expression (compiled here with the package's flags) would keep other pairs and change a run.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), radius(0.005, 0.007);
+  Particles p;
+  std::vector<int> owners, neighbours;
+  for (int c = 0; c < 4000; ++c) {
+    const double ra = radius(rng), rb = radius(rng);
+    const Eigen::Vector3d dir = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+    const double eps = std::numeric_limits<double>::epsilon() * double(c % 13 - 6);
+    p.add(Eigen::Vector3d(u(rng), u(rng), u(rng)), ra, 2600.0);
+    p.add(p.position.back() + (ra + rb) * (1.0 + eps) * dir, rb, 2600.0);
+    owners.push_back(2 * c);
+    neighbours.push_back(2 * c + 1);
+  }
+  const int entries = int(owners.size());
+  PairBatch batch;
+  batch.reserve(std::size_t(entries + kGatherSlack));
+  std::vector<int> opened(std::size_t(entries + kGatherSlack));
+  gatherTouchingPairs(owners.data(), neighbours.data(), 0, entries, p, nullptr, batch, opened.data());
+  std::vector<int> expected;
+  int touching = 0;
+  for (int k = 0; k < entries; ++k) {
+    const std::size_t i = std::size_t(owners[std::size_t(k)]), j = std::size_t(neighbours[std::size_t(k)]);
+    const double dx = p.position[j].x() - p.position[i].x(), dy = p.position[j].y() - p.position[i].y(),
+                 dz = p.position[j].z() - p.position[i].z(), reach = p.radius[i] + p.radius[j];
+    if (dx * dx + dy * dy + dz * dz < reach * reach) {
+      expected.push_back(k);
+      ++touching;
+    }
+  }
+  EXPECT_EQ(std::vector<int>(batch.entry.begin(), batch.entry.begin() + std::ptrdiff_t(batch.size)),
+            expected);
+  EXPECT_GT(touching, entries / 5);  // both sides of touching are there
+  EXPECT_LT(touching, entries - entries / 5);
 }

@@ -40,9 +40,10 @@ struct PairBatch {
 /// returning how many. With `active` given, pairs of two held spheres (frozen or asleep) are left
 /// out of both: their contact and spring stay as they are. The batch and `opened` need room for
 /// k1 - k0 + kGatherSlack more (the vector path stores whole vectors past the last pair it keeps).
-/// Branch-free (whether a listed pair touches is a coin toss for the branch predictor); the touch
-/// test is the same expression on every path (fused multiply-adds in a fixed order), so the pairs
-/// kept do not depend on the path.
+/// Branch-free (whether a listed pair touches is a coin toss for the branch predictor). The touch test
+/// is dx dx + dy dy + dz dz < (r_i + r_j)^2 as the compiler contracts it; the vector path writes the
+/// same fused multiply-adds, fma(dz, dz, fma(dx, dx, dy dy)), that GCC makes of it (another order
+/// rounds differently, and a pair within an ulp of touching then changes a run; tested).
 constexpr int kGatherSlack = 8;
 std::size_t gatherTouchingPairs(const int* owners, const int* neighbours, int k0, int k1, const Particles& p,
                                 const std::uint8_t* active, PairBatch& batch, int* opened);
