@@ -5,8 +5,6 @@
 #if defined(__AVX512F__) && defined(__AVX512VL__)
 #include <immintrin.h>
 #define FEDEM_GATHER_AVX512 1
-// GCC 12 takes the gather intrinsics' unused pass-through operand for an uninitialised read.
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 
 namespace fedem_terramechanics {
@@ -107,6 +105,12 @@ void evaluate(const ContactLaw& law, const Particles& p, double dt, PairBatch& b
 
 }  // namespace
 
+#ifdef FEDEM_GATHER_AVX512
+// GCC 12 takes the gather intrinsics' unused pass-through operand for an uninitialised read: silenced
+// for this function only.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 std::size_t gatherTouchingPairs(const int* owners, const int* neighbours, int k0, int k1, const Particles& p,
                                 const std::uint8_t* active, PairBatch& b, int* opened) {
   const double* __restrict x = p.position.data()->data();
@@ -172,6 +176,9 @@ std::size_t gatherTouchingPairs(const int* owners, const int* neighbours, int k0
   b.size = c;
   return n_opened;
 }
+#ifdef FEDEM_GATHER_AVX512
+#pragma GCC diagnostic pop
+#endif
 
 void PairBatch::reserve(std::size_t n) {
   if (i.size() >= n) return;
