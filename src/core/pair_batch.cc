@@ -13,20 +13,67 @@ namespace {
 
 enum Rolling { kNoRolling, kConstantTorque, kSpring };
 
+// Every input of the law for each pair of the batch, into the batch's contiguous arrays: the law's
+// loop then reads and writes nothing by index, and vectorises on any vector unit (an indexed read
+// needs a gather, an indexed write a scatter: AVX2 has no scatter, and GCC's tuning for some cores
+// will not use their gathers, which left the loop scalar there).
 template <Rolling kRolling>
-void evaluate(const ContactLaw& law, const Particles& p, double dt, PairBatch& b, Eigen::Vector3d* shear,
-              Eigen::Vector3d* rolling) {
-  // Raw views of the particle arrays (Eigen's 3-vectors are three packed doubles).
+void pack(const Particles& p, PairBatch& b, const Eigen::Vector3d* shear, const Eigen::Vector3d* rolling) {
   const double* __restrict v = p.velocity.data()->data();
   const double* __restrict w = p.angular_velocity.data()->data();
   const double* __restrict rad = p.radius.data();
   const double* __restrict mass = p.mass.data();
   const double* __restrict inertia = p.inertia.data();
-  double* __restrict s = shear->data();
-  double* __restrict rs = kRolling == kSpring ? rolling->data() : nullptr;
+  const double* __restrict s = shear->data();
+  const double* __restrict rs = kRolling == kSpring ? rolling->data() : nullptr;
   const int* __restrict bi = b.i.data();
   const int* __restrict bj = b.j.data();
   const int* __restrict bk = b.entry.data();
+  PairBatch::Inputs& in = b.in;
+  const int n = int(b.size);
+  for (int c = 0; c < n; ++c) {
+    const int i = bi[c], j = bj[c], k = bk[c];
+    in.dvx[c] = v[3 * j] - v[3 * i];
+    in.dvy[c] = v[3 * j + 1] - v[3 * i + 1];
+    in.dvz[c] = v[3 * j + 2] - v[3 * i + 2];
+    in.wix[c] = w[3 * i];
+    in.wiy[c] = w[3 * i + 1];
+    in.wiz[c] = w[3 * i + 2];
+    in.wjx[c] = w[3 * j];
+    in.wjy[c] = w[3 * j + 1];
+    in.wjz[c] = w[3 * j + 2];
+    in.ri[c] = rad[i];
+    in.rj[c] = rad[j];
+    in.mi[c] = mass[i];
+    in.mj[c] = mass[j];
+    in.sx[c] = s[3 * k];
+    in.sy[c] = s[3 * k + 1];
+    in.sz[c] = s[3 * k + 2];
+    if (kRolling != kNoRolling) {
+      in.ii[c] = inertia[i];
+      in.ij[c] = inertia[j];
+    }
+    if (kRolling == kSpring) {
+      in.qx[c] = rs[3 * k];
+      in.qy[c] = rs[3 * k + 1];
+      in.qz[c] = rs[3 * k + 2];
+    }
+  }
+}
+
+template <Rolling kRolling>
+void evaluate(const ContactLaw& law, const Particles& p, double dt, PairBatch& b, Eigen::Vector3d* shear,
+              Eigen::Vector3d* rolling) {
+  pack<kRolling>(p, b, shear, rolling);
+  PairBatch::Inputs& in = b.in;
+  const double* __restrict dvx = in.dvx.data(), * __restrict dvy = in.dvy.data(), * __restrict dvz = in.dvz.data();
+  const double* __restrict wix = in.wix.data(), * __restrict wiy = in.wiy.data(), * __restrict wiz = in.wiz.data();
+  const double* __restrict wjx = in.wjx.data(), * __restrict wjy = in.wjy.data(), * __restrict wjz = in.wjz.data();
+  const double* __restrict rad_i = in.ri.data(), * __restrict rad_j = in.rj.data();
+  const double* __restrict mass_i = in.mi.data(), * __restrict mass_j = in.mj.data();
+  const double* __restrict inertia_i = in.ii.data(), * __restrict inertia_j = in.ij.data();
+  double* __restrict ssx = in.sx.data(), * __restrict ssy = in.sy.data(), * __restrict ssz = in.sz.data();
+  double* __restrict rqx = in.qx.data(), * __restrict rqy = in.qy.data(), * __restrict rqz = in.qz.data();
   const double* __restrict bdx = b.dx.data(), * __restrict bdy = b.dy.data(), * __restrict bdz = b.dz.data();
   double* __restrict fx = b.fx.data(), * __restrict fy = b.fy.data(), * __restrict fz = b.fz.data();
   double* __restrict cx = b.cx.data(), * __restrict cy = b.cy.data(), * __restrict cz = b.cz.data();
@@ -37,29 +84,28 @@ void evaluate(const ContactLaw& law, const Particles& p, double dt, PairBatch& b
   const int n = int(b.size);
 #pragma omp simd
   for (int c = 0; c < n; ++c) {
-    const int i = bi[c], j = bj[c], k = bk[c];
-    const double ri = rad[i], rj = rad[j], reach = ri + rj;
+    const double ri = rad_i[c], rj = rad_j[c], reach = ri + rj;
     const double ddx = bdx[c], ddy = bdy[c], ddz = bdz[c];
     const double dist = std::sqrt(ddx * ddx + ddy * ddy + ddz * ddz);
     const double inv_dist = 1.0 / dist;
     const double nx = ddx * inv_dist, ny = ddy * inv_dist, nz = ddz * inv_dist;
     const double overlap = reach - dist;
-    const double mi = mass[i], mj = mass[j];
+    const double mi = mass_i[c], mj = mass_j[c];
     const double q = 1.0 / (reach * (mi + mj));  // one division for R* and m*
     const double r_eff = ri * rj * (mi + mj) * q, m_eff = mi * mj * reach * q;
     const double ai = ri - 0.5 * overlap, aj = rj - 0.5 * overlap;
     // v_rel = v_j + w_j x r_j - v_i - w_i x r_i with r_i = a_i n, r_j = -a_j n.
-    const double ux = aj * w[3 * j] + ai * w[3 * i], uy = aj * w[3 * j + 1] + ai * w[3 * i + 1],
-                 uz = aj * w[3 * j + 2] + ai * w[3 * i + 2];
-    const double vx = v[3 * j] - v[3 * i] - (uy * nz - uz * ny);
-    const double vy = v[3 * j + 1] - v[3 * i + 1] - (uz * nx - ux * nz);
-    const double vz = v[3 * j + 2] - v[3 * i + 2] - (ux * ny - uy * nx);
-    double sx = s[3 * k], sy = s[3 * k + 1], sz = s[3 * k + 2];
+    const double ux = aj * wjx[c] + ai * wix[c], uy = aj * wjy[c] + ai * wiy[c],
+                 uz = aj * wjz[c] + ai * wiz[c];
+    const double vx = dvx[c] - (uy * nz - uz * ny);
+    const double vy = dvy[c] - (uz * nx - ux * nz);
+    const double vz = dvz[c] - (ux * ny - uy * nx);
+    double sx = ssx[c], sy = ssy[c], sz = ssz[c];
     double gx, gy, gz, f_n;
     hertzMindlinKernel(law, r_eff, m_eff, overlap, nx, ny, nz, vx, vy, vz, sx, sy, sz, dt, gx, gy, gz, f_n);
-    s[3 * k] = sx;
-    s[3 * k + 1] = sy;
-    s[3 * k + 2] = sz;
+    ssx[c] = sx;
+    ssy[c] = sy;
+    ssz[c] = sz;
     fx[c] = gx;
     fy[c] = gy;
     fz[c] = gz;
@@ -73,16 +119,16 @@ void evaluate(const ContactLaw& law, const Particles& p, double dt, PairBatch& b
     ofrac[c] = overlap / std::min(ri, rj);
     if (kRolling == kSpring) {
       const double k_n = (4.0 / 3.0) * law.e_star_pa * std::sqrt(r_eff * overlap);
-      const double i_r = rollingInertia(inertia[i], mi, ri, inertia[j], mj, rj);
-      double qx = rs[3 * k], qy = rs[3 * k + 1], qz = rs[3 * k + 2];
+      const double i_r = rollingInertia(inertia_i[c], mi, ri, inertia_j[c], mj, rj);
+      double qx = rqx[c], qy = rqy[c], qz = rqz[c];
       double tx, ty, tz;
-      const double c_max = kRollingStopShare / (dt * (1.0 / inertia[i] + 1.0 / inertia[j]));
+      const double c_max = kRollingStopShare / (dt * (1.0 / inertia_i[c] + 1.0 / inertia_j[c]));
       elasticPlasticRollingKernel(law.rolling_friction, law.rolling_damping_ratio, r_eff, k_n, f_n, i_r,
-                                  c_max, nx, ny, nz, w[3 * i] - w[3 * j], w[3 * i + 1] - w[3 * j + 1],
-                                  w[3 * i + 2] - w[3 * j + 2], qx, qy, qz, dt, tx, ty, tz);
-      rs[3 * k] = qx;
-      rs[3 * k + 1] = qy;
-      rs[3 * k + 2] = qz;
+                                  c_max, nx, ny, nz, wix[c] - wjx[c], wiy[c] - wjy[c], wiz[c] - wjz[c], qx,
+                                  qy, qz, dt, tx, ty, tz);
+      rqx[c] = qx;
+      rqy[c] = qy;
+      rqz[c] = qz;
       mx[c] = tx;
       my[c] = ty;
       mz[c] = tz;
@@ -90,15 +136,32 @@ void evaluate(const ContactLaw& law, const Particles& p, double dt, PairBatch& b
     if (kRolling == kConstantTorque) {
       // M_r = -min(mu_r R* F_n, share |w_rel| / (dt (1/I_i + 1/I_j))) w_rel / |w_rel| on i, w_rel = w_i -
       // w_j.
-      const double ex = w[3 * i] - w[3 * j], ey = w[3 * i + 1] - w[3 * j + 1],
-                   ez = w[3 * i + 2] - w[3 * j + 2];
+      const double ex = wix[c] - wjx[c], ey = wiy[c] - wjy[c], ez = wiz[c] - wjz[c];
       const double spin = std::sqrt(ex * ex + ey * ey + ez * ez);
-      const double stop = kRollingStopShare * spin / (dt * (1.0 / inertia[i] + 1.0 / inertia[j]));
+      const double stop = kRollingStopShare * spin / (dt * (1.0 / inertia_i[c] + 1.0 / inertia_j[c]));
       const double m = std::min(law.rolling_friction * r_eff * f_n, stop);
       const double scale = spin < 1e-12 ? 0.0 : -m / std::max(spin, 1e-12);
       mx[c] = scale * ex;
       my[c] = scale * ey;
       mz[c] = scale * ez;
+    }
+  }
+  // The springs back to their entries.
+  const int* __restrict bk = b.entry.data();
+  double* __restrict s = shear->data();
+  for (int c = 0; c < n; ++c) {
+    const int k = bk[c];
+    s[3 * k] = ssx[c];
+    s[3 * k + 1] = ssy[c];
+    s[3 * k + 2] = ssz[c];
+  }
+  if (kRolling == kSpring) {
+    double* __restrict rs = rolling->data();
+    for (int c = 0; c < n; ++c) {
+      const int k = bk[c];
+      rs[3 * k] = rqx[c];
+      rs[3 * k + 1] = rqy[c];
+      rs[3 * k + 2] = rqz[c];
     }
   }
 }
@@ -183,8 +246,11 @@ std::size_t gatherTouchingPairs(const int* owners, const int* neighbours, int k0
 void PairBatch::reserve(std::size_t n) {
   if (i.size() >= n) return;
   for (auto* a : {&i, &j, &entry}) a->resize(n);
-  for (auto* a : {&dx, &dy, &dz, &fx, &fy, &fz, &cx, &cy, &cz, &arm_i, &arm_j, &mx, &my, &mz, &normal_force,
-                  &r_eff, &overlap_frac})
+  for (auto* a :
+       {&dx,     &dy,     &dz,     &fx,     &fy,           &fz,     &cx,           &cy,     &cz,     &arm_i,
+        &arm_j,  &mx,     &my,     &mz,     &normal_force, &r_eff,  &overlap_frac, &in.dvx, &in.dvy, &in.dvz,
+        &in.wix, &in.wiy, &in.wiz, &in.wjx, &in.wjy,       &in.wjz, &in.ri,        &in.rj,  &in.mi,  &in.mj,
+        &in.ii,  &in.ij,  &in.sx,  &in.sy,  &in.sz,        &in.qx,  &in.qy,        &in.qz})
     a->resize(n);
 }
 

@@ -1,8 +1,10 @@
 // Sphere-sphere contacts evaluated in batches: the DEM's hot loop.
 //
 // The pair loop runs in three passes over a block of the neighbour list: (1) the pairs that touch are
-// gathered into a batch (their indices, structure of arrays), (2) the contact
-// law is evaluated for the whole batch by a branch-free loop that the compiler vectorises, and (3)
+// gathered into a batch (their indices, structure of arrays), (2) the contact law is evaluated for
+// the whole batch: its inputs (velocities, radii, masses, springs) are copied into the batch's own
+// arrays, a branch-free loop that the compiler vectorises reads and writes those alone, and the
+// springs are copied back to their entries; and (3)
 // the forces and torques are added to the particles in list order (so the sums, and so the run, do
 // not depend on the batch size or the vector width). The physics is hertzMindlinKernel's, the law
 // evaluateHertzMindlin gives for one contact; test_pair_batch checks one against the other.
@@ -27,6 +29,13 @@ struct PairBatch {
   // Out: force on j, c = n x F (torque on i is -R_i' c, on j -R_j' c, R' = R - overlap / 2),
   // R_i', R_j', the rolling-resistance torque on i, |F_n|, R*, and overlap / min(R_i, R_j).
   std::vector<double> fx, fy, fz, cx, cy, cz, arm_i, arm_j, mx, my, mz, normal_force, r_eff, overlap_frac;
+  // The law's other inputs, copied from the particles and springs by evaluatePairBatch before its
+  // vectorised loop: v_j - v_i, w_i, w_j, radii, masses, inertias (with rolling resistance), the shear
+  // spring and the rolling spring (elastic-plastic rolling only), per pair.
+  struct Inputs {
+    std::vector<double> dvx, dvy, dvz, wix, wiy, wiz, wjx, wjy, wjz, ri, rj, mi, mj, ii, ij, sx, sy, sz, qx,
+        qy, qz;
+  } in;
   std::size_t size = 0;
 
   /// Room for n pairs (keeps what it holds).
