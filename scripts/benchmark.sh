@@ -15,13 +15,14 @@ sizes=("$@")
 ((${#sizes[@]})) || sizes=(10000 93024)
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(free -g | awk '/Mem/{print $2}') GB"
 for n in "${sizes[@]}"; do
-  bed=$OUT/bench_bed_$n.xyzr data=$OUT/bench_bed_$n.data
+  bed=$OUT/bench_bed_$n.xyzr data=$OUT/bench_bed_$n.data stl=$OUT/bench_bin_$n.stl
   if [[ ! -f $bed || ! -f $data ]]; then
     "$BENCH" --particles "$n" --steps 1 --threads 2 --write-bed "$bed" --liggghts-data "$data" > /dev/null
   fi
+  if [[ ! -f $stl ]]; then "$BENCH" --bed "$bed" --steps 1 --threads 1 --bin-stl "$stl" > /dev/null; fi
   lx=$(awk '/xlo xhi/{print $2}' "$data") ly=$(awk '/ylo yhi/{print $2}' "$data")
   echo
-  echo "== $n spheres: ours (threads 1, 2) and LIGGGHTS 3.8 (1, 2 MPI processes, walls as primitive planes), interleaved, $REPEATS rounds =="
+  echo "== $n spheres: ours (threads 1, 2) and LIGGGHTS 3.8 (1, 2 MPI processes; the bin as our triangle mesh, and as primitive planes), interleaved, $REPEATS rounds =="
   rows=$OUT/bench_rows_$n.txt
   : > "$rows"
   for ((round = 1; round <= REPEATS; round++)); do
@@ -33,19 +34,26 @@ for n in "${sizes[@]}"; do
       awk '$1 ~ /^[0-9]+$/ { print "ours", $1, $4 }' <<< "$ours" >> "$rows"
     done
     for np in 1 2; do
-      log=$OUT/liggghts_${n}_np$np.log
-      (cd "$OUT" && mpirun --allow-run-as-root -np $np liggghts -in "$FEDEM_ROOT/tools/liggghts_bench.in" \
-        -var bed "$data" -var lx "$lx" -var ly "$ly" -var steps "$STEPS" -log "$log" -screen none > /dev/null 2>&1) || true
-      loop=$(grep -h "Loop time of .* for $STEPS steps" "$log" 2>/dev/null | awk '{print $4}')
-      if [[ -z $loop ]]; then echo "  LIGGGHTS run failed (np = $np), see $log"; continue; fi
-      ns=$(awk -v t="$loop" -v n="$n" -v s="$STEPS" 'BEGIN { printf "%.1f", 1e9 * t / (n * s) }')
-      echo "  LIGGGHTS, $np process(es): $ns ns per particle-step"
-      echo "liggghts $np $ns" >> "$rows"
+      for walls in mesh planes; do
+        input=$FEDEM_ROOT/tools/liggghts_bench.in
+        [[ $walls == mesh ]] && input=$FEDEM_ROOT/tools/liggghts_bench_mesh.in
+        log=$OUT/liggghts_${n}_np${np}_$walls.log
+        # (no -screen none: LIGGGHTS 3.8 reading a mesh writes to the screen and crashes without one)
+        (cd "$OUT" && mpirun --allow-run-as-root -np $np liggghts -in "$input" -var bed "$data" -var lx "$lx" \
+          -var ly "$ly" -var stl "$stl" -var steps "$STEPS" -log "$log" > /dev/null 2>&1) || true
+        loop=$(grep -h "Loop time of .* for $STEPS steps" "$log" 2>/dev/null | awk '{print $4}')
+        if [[ -z $loop ]]; then echo "  LIGGGHTS run failed (np = $np, $walls), see $log"; continue; fi
+        ns=$(awk -v t="$loop" -v n="$n" -v s="$STEPS" 'BEGIN { printf "%.1f", 1e9 * t / (n * s) }')
+        echo "  LIGGGHTS, $np process(es), bin as $walls: $ns ns per particle-step"
+        echo "liggghts_$walls $np $ns" >> "$rows"
+      done
     done
   done
   echo "-- $n spheres, best of $REPEATS rounds (ns per particle-step; this VM varies from run to run) --"
-  awk -v n="$n" '$1 == "ours" || $1 == "liggghts" { k = $1 " " $2; if (!(k in best) || $3 < best[k]) best[k] = $3 }
-    END { printf "%8s %8s %14s %14s %16s\n", "threads", "spheres", "ours ns", "LIGGGHTS ns", "LIGGGHTS / ours";
-          for (t = 1; t <= 2; ++t) { o = best["ours " t]; l = best["liggghts " t];
-            printf "%8d %8d %14.1f %14.1f %16.2f\n", t, n, o, l, (o > 0 ? l / o : 0) } }' "$rows"
+  awk '{ k = $1 " " $2; if (!(k in best) || $3 < best[k]) best[k] = $3 }
+    END { printf "%8s %8s %10s %16s %18s %14s %16s\n", "threads", "spheres", "ours ns", "LIGGGHTS mesh ns",
+                 "LIGGGHTS mesh/ours", "LIGGGHTS planes", "planes / ours";
+          for (t = 1; t <= 2; ++t) { o = best["ours " t]; m = best["liggghts_mesh " t]; p = best["liggghts_planes " t];
+            printf "%8d %8d %10.1f %16.1f %18.2f %14.1f %16.2f\n", t, n, o, m, (o > 0 ? m / o : 0), p,
+                   (o > 0 ? p / o : 0) } }' n="$n" "$rows"
 done

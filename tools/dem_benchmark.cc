@@ -6,6 +6,7 @@
 //                 [--threads 1,2] [--youngs E] [--dt DT] [--friction MU] [--restitution E]
 //                 [--rolling-friction MU_R] [--rolling-model constant_torque|elastic_plastic]
 //                 [--liggghts-data FILE]   (also write the bed as a LIGGGHTS data file)
+//                 [--bin-stl FILE]         (and the bin's triangles as a binary STL, for LIGGGHTS)
 #include <omp.h>
 
 #include <chrono>
@@ -23,13 +24,14 @@
 
 #include "fedem_terramechanics/core/dem_system.h"
 #include "fedem_terramechanics/io/particle_text.h"
+#include "fedem_terramechanics/io/stl_reader.h"
 
 using namespace fedem_terramechanics;
 
 namespace {
 struct Args {
   int particles = 10000;
-  std::string bed, write_bed, liggghts_data;
+  std::string bed, write_bed, liggghts_data, bin_stl;
   int steps = 300;
   std::vector<int> threads{1, 2};
   double youngs = 1e8, dt = 1.5e-5, friction = 0.5, restitution = 0.5, rolling_friction = 0.0;
@@ -55,6 +57,8 @@ Args parse(int argc, char** argv) {
       a.write_bed = next();
     else if (k == "--liggghts-data")
       a.liggghts_data = next();
+    else if (k == "--bin-stl")
+      a.bin_stl = next();
     else if (k == "--steps")
       a.steps = std::stoi(next());
     else if (k == "--youngs")
@@ -90,6 +94,11 @@ void binFor(int n, double& lx, double& ly) {
   lx = area / ly;
 }
 
+// The benchmark's bin: an open box 2 m tall, each face in 8 x 8 cells of two triangles.
+core::TriangleMesh binMesh(double lx, double ly) {
+  return core::makeOpenBoxMesh({0, 0, 0}, {lx, ly, 2.0}, 8);
+}
+
 // The benchmark's model in its mesh bin (the same for settling the bed and for measuring it).
 std::unique_ptr<core::DemSystem> makeSystem(const Args& a, double lx, double ly) {
   core::DemConfig c;
@@ -105,9 +114,7 @@ std::unique_ptr<core::DemSystem> makeSystem(const Args& a, double lx, double ly)
   core::ContactPairParams wall;
   wall.friction = 0.3;
   wall.restitution = a.restitution;
-  dem->addSurface(
-      std::make_shared<core::MeshSurface>("bin", core::makeOpenBoxMesh({0, 0, 0}, {lx, ly, 2.0}, 8), 0),
-      c.particle_material, wall);
+  dem->addSurface(std::make_shared<core::MeshSurface>("bin", binMesh(lx, ly), 0), c.particle_material, wall);
   return dem;
 }
 
@@ -201,14 +208,15 @@ int run(const Args& a) {
   }
   if (!a.write_bed.empty()) io::writeParticleText(a.write_bed, bed);
   if (!a.liggghts_data.empty()) writeLiggghtsData(a.liggghts_data, bed, lx, ly);
+  if (!a.bin_stl.empty()) io::writeBinaryStl(binMesh(lx, ly), a.bin_stl);
 
   std::printf(
       "bed: %zu spheres, bin %.3f x %.3f m; model: Hertz-Mindlin, E = %g Pa, nu = 0.3, mu = %g, e = %g, "
       "rolling friction %g (%s), dt = %g s, %d steps\n",
       bed.size(), lx, ly, a.youngs, a.friction, a.restitution, a.rolling_friction, a.rolling_model.c_str(),
       a.dt, a.steps);
-  std::printf("%8s %8s %16s %12s %14s %12s %10s %8s %8s %8s\n", "threads", "spheres", "particle-steps/s",
-              "ns/p-step", "contact det. %", "contacts/p", "bytes/p", "pairs %", "walls %", "integr %");
+  std::printf("%8s %8s %16s %12s %14s %12s %10s %8s %13s %8s\n", "threads", "spheres", "particle-steps/s",
+              "ns/p-step", "contact det. %", "contacts/p", "bytes/p", "pairs %", "walls+kick2 %", "kick1 %");
   for (int t : a.threads) {
     omp_set_num_threads(t);
     auto system = makeSystem(a, lx, ly);
@@ -226,7 +234,7 @@ int run(const Args& a) {
       const double detect = t1.neighbor_s - t0.neighbor_s, pairs = t1.pair_s - t0.pair_s,
                    walls = t1.surface_s - t0.surface_s, integrate = t1.integrate_s - t0.integrate_s;
       const double ps = double(bed.size()) * a.steps / wall_s;
-      std::printf("%8d %8zu %16.3e %12.1f %14.1f %12.2f %10.0f %8.1f %8.1f %8.1f\n", t, bed.size(), ps,
+      std::printf("%8d %8zu %16.3e %12.1f %14.1f %12.2f %10.0f %8.1f %13.1f %8.1f\n", t, bed.size(), ps,
                   1e9 / ps, 100.0 * detect / total, 2.0 * dem.pairContacts() / double(bed.size()),
                   dem.bytesPerParticle(), 100.0 * pairs / total, 100.0 * walls / total,
                   100.0 * integrate / total);

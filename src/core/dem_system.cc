@@ -374,7 +374,32 @@ void DemSystem::resortSurfaceLists(const std::vector<int>& order, std::size_t n_
   surf_synced_ = carried;  // the lists made afresh here hold entries made at other positions
 }
 
-void DemSystem::computeForces(bool initialised, double max_disp2) {
+void DemSystem::kickSecondHalf(std::size_t i, const std::uint8_t* act, SecondKick& sums) {
+  Particles& p = state_.particles;
+  if (!act[i]) {
+    p.velocity[i].setZero();
+    p.angular_velocity[i].setZero();
+    return;
+  }
+  const double dt = config_.time_step_s;
+  p.velocity[i] += 0.5 * dt / p.mass[i] * p.force[i];
+  p.angular_velocity[i] += 0.5 * dt / p.inertia[i] * p.torque[i];
+  const double v2 = p.velocity[i].squaredNorm(), w2 = p.angular_velocity[i].squaredNorm();
+  if (config_.sleep.enabled && rest_steps_.size() == p.size()) {
+    const double rest_speed2 = config_.sleep.speed_m_s * config_.sleep.speed_m_s;
+    const bool still = v2 < rest_speed2 && w2 * p.radius[i] * p.radius[i] < rest_speed2;
+    rest_steps_[i] = still ? std::min(rest_steps_[i] + 1, std::uint32_t(config_.sleep.rest_steps)) : 0;
+  }
+  sums.ke += 0.5 * p.mass[i] * v2 + 0.5 * p.inertia[i] * w2;
+  sums.v2max = std::max(sums.v2max, std::isfinite(v2) ? v2 : INFINITY);
+  const Eigen::Array3d x = p.position[i].array();
+  const bool outside = !(x >= config_.domain_lo.array()).all() || !(x <= config_.domain_hi.array()).all();
+  const bool remove_escaped = config_.guards.remove_escaped;
+  if (!std::isfinite(v2 + w2) || (outside && !remove_escaped)) ++sums.bad;
+  sums.escaped += outside && remove_escaped && std::isfinite(v2 + w2);
+}
+
+void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* kick) {
   DemState& st = state_;
   Particles& p = st.particles;
   const std::size_t n = p.size();
@@ -531,99 +556,124 @@ void DemSystem::computeForces(bool initialised, double max_disp2) {
   const double surface_limit = config_.guards.max_surface_overlap_fraction;
   std::vector<SurfaceTally>& tally = step_scratch_.tally;
   tally.assign(std::size_t(std::max(slabs, 1)) * std::max(n_surf, 1), SurfaceTally{});
-  if (n_surf > 0) {
-#pragma omp parallel num_threads(part.parts()) reduction(max : max_surface_overlap) if (part.parts() > 1)
-    for (int t = omp_get_thread_num(); t < part.parts(); t += omp_get_num_threads())
-      for (int s = part.slabBegin(t); s < part.slabBegin(t + 1); ++s) {
-        if (!slab_active[std::size_t(s)]) continue;  // held spheres keep their surface contacts as they are
-        double& elastic = elastic_by_slab[std::size_t(slabs + s)];
-        ThreadScratch& scratch = scratch_[std::size_t(omp_get_thread_num())];
-        std::vector<SurfaceHit>& hits = scratch.hits;
-        std::vector<SurfaceContactState>& current = scratch.current;
-        // A cursor into each surface's list (ordered by particle), walked along with i.
-        std::vector<int>& cursor = scratch.cursor;
-        cursor.resize(surf_lists_.size());
-        for (int si = 0; si < n_surf; ++si) cursor[si] = surf_lists_[si].firstEntryFrom(nl.slabBegin(s));
-        // The next particle any list names (the rest of the slab only forget contacts that have ended).
-        const auto next_listed = [&] {
-          int next = std::numeric_limits<int>::max();
-          for (int si = 0; si < n_surf; ++si)
-            if (cursor[si] < surf_lists_[si].entryCount())
-              next = std::min(next, surf_lists_[si].particle(cursor[si]));
-          return next;
-        };
-        int next = next_listed();
-        for (int i = nl.slabBegin(s); i < nl.slabBegin(s + 1); ++i) {
-          const bool active = act[i] != 0;  // frozen: its surface contacts and their history stay as they are
-          if (i < next) {
-            if (active && !st.surface_history.contacts(i).empty()) {
-              current.clear();
-              st.surface_history.store(i, current);
-            }
+  double ke = 0.0, v2max = 0.0;
+  int bad = 0, escaped = 0;
+  if (n_surf > 0 || kick) {
+#pragma omp parallel num_threads(part.parts()) reduction(max : max_surface_overlap, v2max) reduction(+ : ke, bad, escaped) if (part.parts() > 1)
+    {
+      SecondKick mine;
+      for (int t = omp_get_thread_num(); t < part.parts(); t += omp_get_num_threads())
+        for (int s = part.slabBegin(t); s < part.slabBegin(t + 1); ++s) {
+          if (!slab_active[std::size_t(s)] || n_surf == 0) {
+            // Held spheres keep their surface contacts as they are.
+            if (kick)
+              for (int i = nl.slabBegin(s); i < nl.slabBegin(s + 1); ++i)
+                kickSecondHalf(std::size_t(i), act, mine);
             continue;
           }
-          if (active) current.clear();
-          for (int si = 0; si < n_surf; ++si) {
-            const SurfaceNeighborList& list = surf_lists_[si];
-            const int e = cursor[si];
-            if (e >= list.entryCount() || list.particle(e) != i) continue;
-            ++cursor[si];
-            if (!active) continue;
-            const DemSurface& surf = surfaces_[si];
-            hits.clear();
-            surf.surface->findContactsAmong(p.position[i], p.radius[i], list.triangles(e),
-                                            list.triangleCount(e), hits);
-            for (const auto& h : hits) {
-              // Surface = body i of the law (a sphere of infinite radius), particle = body j.
-              const Eigen::Vector3d rj = h.point - p.position[i];
-              const Eigen::Vector3d v_surf = surf.surface->velocityAt(h.point);
-              const Eigen::Vector3d v_rel = p.velocity[i] + p.angular_velocity[i].cross(rj) - v_surf;
-              SurfaceContactState past = st.surface_history.recallState(i, si, h.point, 0.5 * p.radius[i]);
-              const ContactForce f = evaluateHertzMindlin(surf.law, p.radius[i], p.mass[i], h.overlap_m,
-                                                          h.normal, v_rel, past.shear_m, dt);
-              p.force[i] += f.force_on_j;
-              p.torque[i] += rj.cross(f.force_on_j);
-              if (surf.law.rolling_friction > 0.0) {
-                // The sphere's spin relative to the surface's (the surface is body i of the law).
-                const Eigen::Vector3d w_rel = surf.surface->angularVelocity() - p.angular_velocity[i];
-                if (surf.law.rollingSpring()) {
-                  const double k_n = (4.0 / 3.0) * surf.law.e_star_pa * std::sqrt(p.radius[i] * h.overlap_m);
-                  const double i_r = p.inertia[i] + p.mass[i] * p.radius[i] * p.radius[i];
-                  p.torque[i] -= elasticPlasticRollingTorque(
-                      surf.law.rolling_friction, surf.law.rolling_damping_ratio, p.radius[i], k_n,
-                      f.normal_force_n, i_r, kRollingStopShare * p.inertia[i] / dt, h.normal, w_rel,
-                      past.rolling_nm, dt);
-                } else {
-                  p.torque[i] -=
-                      rollingResistanceTorque(surf.law.rolling_friction, p.radius[i], f.normal_force_n, w_rel,
-                                              kRollingStopShare * p.inertia[i] * w_rel.norm() / dt);
-                }
+          double& elastic = elastic_by_slab[std::size_t(slabs + s)];
+          ThreadScratch& scratch = scratch_[std::size_t(omp_get_thread_num())];
+          std::vector<SurfaceHit>& hits = scratch.hits;
+          std::vector<SurfaceContactState>& current = scratch.current;
+          // A cursor into each surface's list (ordered by particle), walked along with i.
+          std::vector<int>& cursor = scratch.cursor;
+          cursor.resize(surf_lists_.size());
+          for (int si = 0; si < n_surf; ++si) cursor[si] = surf_lists_[si].firstEntryFrom(nl.slabBegin(s));
+          // The next particle any list names (the rest of the slab only forget contacts that have ended).
+          const auto next_listed = [&] {
+            int next = std::numeric_limits<int>::max();
+            for (int si = 0; si < n_surf; ++si)
+              if (cursor[si] < surf_lists_[si].entryCount())
+                next = std::min(next, surf_lists_[si].particle(cursor[si]));
+            return next;
+          };
+          int next = next_listed();
+          for (int i = nl.slabBegin(s); i < nl.slabBegin(s + 1); ++i) {
+            const bool active =
+                act[i] != 0;  // frozen: its surface contacts and their history stay as they are
+            if (i < next) {
+              if (active && !st.surface_history.contacts(i).empty()) {
+                current.clear();
+                st.surface_history.store(i, current);
               }
-              past.point = h.point;
-              past.surface = si;
-              current.push_back(past);
-              SurfaceTally& t = tally[std::size_t(s) * n_surf + si];
-              t.force -= f.force_on_j;
-              t.torque -= (h.point - surf.reference_point).cross(f.force_on_j);
-              if (-f.force_on_j.x() > 0.0)
-                t.gross -= f.force_on_j.x();
-              else
-                t.resistance -= f.force_on_j.x();
-              t.power += f.force_on_j.dot(v_surf);  // work the moving surface does on the sand
-              ++t.contacts;
-              max_surface_overlap = std::max(max_surface_overlap, h.overlap_m / p.radius[i]);
-              if (h.overlap_m > surface_limit * p.radius[i]) t.too_deep.push_back(i);
-              if (measure_elastic)
-                elastic +=
-                    8.0 / 15.0 * surf.law.e_star_pa * std::sqrt(p.radius[i]) * std::pow(h.overlap_m, 2.5);
+              if (kick) kickSecondHalf(std::size_t(i), act, mine);
+              continue;
             }
+            if (active) current.clear();
+            for (int si = 0; si < n_surf; ++si) {
+              const SurfaceNeighborList& list = surf_lists_[si];
+              const int e = cursor[si];
+              if (e >= list.entryCount() || list.particle(e) != i) continue;
+              ++cursor[si];
+              if (!active) continue;
+              const DemSurface& surf = surfaces_[si];
+              hits.clear();
+              surf.surface->findContactsAmong(p.position[i], p.radius[i], list.triangles(e),
+                                              list.triangleCount(e), hits);
+              for (const auto& h : hits) {
+                // Surface = body i of the law (a sphere of infinite radius), particle = body j.
+                const Eigen::Vector3d rj = h.point - p.position[i];
+                const Eigen::Vector3d v_surf = surf.surface->velocityAt(h.point);
+                const Eigen::Vector3d v_rel = p.velocity[i] + p.angular_velocity[i].cross(rj) - v_surf;
+                SurfaceContactState past = st.surface_history.recallState(i, si, h.point, 0.5 * p.radius[i]);
+                const ContactForce f = evaluateHertzMindlin(surf.law, p.radius[i], p.mass[i], h.overlap_m,
+                                                            h.normal, v_rel, past.shear_m, dt);
+                p.force[i] += f.force_on_j;
+                p.torque[i] += rj.cross(f.force_on_j);
+                if (surf.law.rolling_friction > 0.0) {
+                  // The sphere's spin relative to the surface's (the surface is body i of the law).
+                  const Eigen::Vector3d w_rel = surf.surface->angularVelocity() - p.angular_velocity[i];
+                  if (surf.law.rollingSpring()) {
+                    const double k_n =
+                        (4.0 / 3.0) * surf.law.e_star_pa * std::sqrt(p.radius[i] * h.overlap_m);
+                    const double i_r = p.inertia[i] + p.mass[i] * p.radius[i] * p.radius[i];
+                    p.torque[i] -= elasticPlasticRollingTorque(
+                        surf.law.rolling_friction, surf.law.rolling_damping_ratio, p.radius[i], k_n,
+                        f.normal_force_n, i_r, kRollingStopShare * p.inertia[i] / dt, h.normal, w_rel,
+                        past.rolling_nm, dt);
+                  } else {
+                    p.torque[i] -=
+                        rollingResistanceTorque(surf.law.rolling_friction, p.radius[i], f.normal_force_n,
+                                                w_rel, kRollingStopShare * p.inertia[i] * w_rel.norm() / dt);
+                  }
+                }
+                past.point = h.point;
+                past.surface = si;
+                current.push_back(past);
+                SurfaceTally& t = tally[std::size_t(s) * n_surf + si];
+                t.force -= f.force_on_j;
+                t.torque -= (h.point - surf.reference_point).cross(f.force_on_j);
+                if (-f.force_on_j.x() > 0.0)
+                  t.gross -= f.force_on_j.x();
+                else
+                  t.resistance -= f.force_on_j.x();
+                t.power += f.force_on_j.dot(v_surf);  // work the moving surface does on the sand
+                ++t.contacts;
+                max_surface_overlap = std::max(max_surface_overlap, h.overlap_m / p.radius[i]);
+                if (h.overlap_m > surface_limit * p.radius[i]) t.too_deep.push_back(i);
+                if (measure_elastic)
+                  elastic +=
+                      8.0 / 15.0 * surf.law.e_star_pa * std::sqrt(p.radius[i]) * std::pow(h.overlap_m, 2.5);
+              }
+            }
+            if (active && (!current.empty() || !st.surface_history.contacts(i).empty()))
+              st.surface_history.store(i, current);
+            next = next_listed();
+            if (kick) kickSecondHalf(std::size_t(i), act, mine);
           }
-          if (active && (!current.empty() || !st.surface_history.contacts(i).empty()))
-            st.surface_history.store(i, current);
-          next = next_listed();
         }
-      }
+      ke += mine.ke;
+      v2max = std::max(v2max, mine.v2max);
+      bad += mine.bad;
+      escaped += mine.escaped;
+    }
   }
+  if (kick && slabs <= 0) {  // (no list: no particles)
+    SecondKick mine;
+    for (std::size_t i = 0; i < n; ++i) kickSecondHalf(i, act, mine);
+    ke += mine.ke, v2max = std::max(v2max, mine.v2max), bad += mine.bad, escaped += mine.escaped;
+  }
+  if (kick) *kick = SecondKick{ke, v2max, bad, escaped};
   surface_power_w_ = 0.0;
   for (int si = 0; si < n_surf; ++si) {
     DemSurface& d = surfaces_[si];
@@ -707,40 +757,13 @@ void DemSystem::step() {
     }
   for (double w : gravity_by_block) gravity_work += w;
   timings_.integrate_s += seconds(t0);
-  computeForces(true, track ? max_disp2 : INFINITY);
+  // The forces, each particle's second half kick following as soon as its force is complete.
+  SecondKick sums;
+  computeForces(true, track ? max_disp2 : INFINITY, &sums);
   t0 = std::chrono::steady_clock::now();
-  // Second half kick, fused with the scan the guards need.
-  double ke = 0.0, v2max = 0.0;
-  int bad = 0, escaped = 0;
+  const double ke = sums.ke, v2max = sums.v2max;
+  const int bad = sums.bad, escaped = sums.escaped;
   const bool remove_escaped = config_.guards.remove_escaped;
-  const Eigen::Array3d lo = config_.domain_lo.array(), hi = config_.domain_hi.array();
-  const std::uint8_t* act2 = active_.data();  // (recomputed by computeForces)
-  std::uint32_t* rest = config_.sleep.enabled && rest_steps_.size() == n ? rest_steps_.data() : nullptr;
-  const double rest_speed2 = config_.sleep.speed_m_s * config_.sleep.speed_m_s;
-  const std::uint32_t rest_cap = std::uint32_t(config_.sleep.rest_steps);
-  // `part` is partition_, which computeForces has just balanced for these particles.
-#pragma omp parallel num_threads(part.parts()) reduction(+ : ke, bad, escaped) reduction(max : v2max) if (part.parts() > 1)
-  for (int t = omp_get_thread_num(); t < part.parts(); t += omp_get_num_threads())
-    for (std::size_t i = part.particleBegin(t); i < part.particleBegin(t + 1); ++i) {
-      if (!act2[i]) {
-        p.velocity[i].setZero();
-        p.angular_velocity[i].setZero();
-        continue;
-      }
-      p.velocity[i] += 0.5 * dt / p.mass[i] * p.force[i];
-      p.angular_velocity[i] += 0.5 * dt / p.inertia[i] * p.torque[i];
-      const double v2 = p.velocity[i].squaredNorm(), w2 = p.angular_velocity[i].squaredNorm();
-      if (rest) {
-        const bool still = v2 < rest_speed2 && w2 * p.radius[i] * p.radius[i] < rest_speed2;
-        rest[i] = still ? std::min(rest[i] + 1, rest_cap) : 0;
-      }
-      ke += 0.5 * p.mass[i] * v2 + 0.5 * p.inertia[i] * w2;
-      v2max = std::max(v2max, std::isfinite(v2) ? v2 : INFINITY);
-      const Eigen::Array3d x = p.position[i].array();
-      const bool outside = !(x >= lo).all() || !(x <= hi).all();
-      if (!std::isfinite(v2 + w2) || (outside && !remove_escaped)) ++bad;
-      escaped += outside && remove_escaped && std::isfinite(v2 + w2);
-    }
   if (remove_escaped && (escaped > 0 || !too_deep_.empty())) removeEscaped();
   state_.time_s += dt;
   ++state_.step;

@@ -131,7 +131,9 @@ struct DemState {
   bool forces_valid = false;
 };
 
-/// Time spent in the parts of a step [s, wall].
+/// Time spent in the parts of a step [s, wall]. surface_s holds the sphere-surface contacts and the
+/// second half kick (one loop: each particle is kicked as soon as its force is complete); integrate_s
+/// the first half kick and drift.
 struct DemTimings {
   double neighbor_s = 0.0, pair_s = 0.0, surface_s = 0.0, integrate_s = 0.0, guard_s = 0.0;
 };
@@ -212,9 +214,18 @@ class DemSystem {
   /// surfaces' entries carried over for the particles that have not moved.
   void resortSurfaceLists(const std::vector<int>& order, std::size_t n_old);
   void clearSurfaceLists();
+  /// The second half kick of a step, with the scan the guards need (sums over the particles).
+  struct SecondKick {
+    double ke = 0.0, v2max = 0.0;
+    int bad = 0, escaped = 0;
+  };
   /// Forces at the present positions. `initialised`: force and torque already hold gravity and zero;
   /// `max_disp2`: the largest squared displacement since the list was built (< 0: compute it here).
-  void computeForces(bool initialised, double max_disp2);
+  /// With `kick`, each particle's second half kick follows as soon as its force is complete (in the
+  /// surface loop, while its data are in cache), and the scan's sums are left in *kick.
+  void computeForces(bool initialised, double max_disp2, SecondKick* kick = nullptr);
+  /// The second half kick of particle i (and its share of the guards' scan).
+  void kickSecondHalf(std::size_t i, const std::uint8_t* active, SecondKick& sums);
   void checkGuards();
   /// Drops the particles outside the domain and those pressed into a surface past the guard
   /// (guards.remove_escaped), keeping everyone else's history.
