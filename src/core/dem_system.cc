@@ -374,29 +374,39 @@ void DemSystem::resortSurfaceLists(const std::vector<int>& order, std::size_t n_
   surf_synced_ = carried;  // the lists made afresh here hold entries made at other positions
 }
 
-void DemSystem::kickSecondHalf(std::size_t i, const std::uint8_t* act, SecondKick& sums) {
-  Particles& p = state_.particles;
+DemSystem::SecondKickContext DemSystem::secondKickContext() {
+  SecondKickContext c;
+  c.half_dt = 0.5 * config_.time_step_s;
+  c.lo = config_.domain_lo.array();
+  c.hi = config_.domain_hi.array();
+  c.remove_escaped = config_.guards.remove_escaped;
+  c.rest =
+      config_.sleep.enabled && rest_steps_.size() == state_.particles.size() ? rest_steps_.data() : nullptr;
+  c.rest_speed2 = config_.sleep.speed_m_s * config_.sleep.speed_m_s;
+  c.rest_cap = std::uint32_t(config_.sleep.rest_steps);
+  return c;
+}
+
+inline void DemSystem::kickSecondHalf(Particles& p, std::size_t i, const std::uint8_t* act,
+                                      const SecondKickContext& c, SecondKick& sums) {
   if (!act[i]) {
     p.velocity[i].setZero();
     p.angular_velocity[i].setZero();
     return;
   }
-  const double dt = config_.time_step_s;
-  p.velocity[i] += 0.5 * dt / p.mass[i] * p.force[i];
-  p.angular_velocity[i] += 0.5 * dt / p.inertia[i] * p.torque[i];
+  p.velocity[i] += c.half_dt / p.mass[i] * p.force[i];
+  p.angular_velocity[i] += c.half_dt / p.inertia[i] * p.torque[i];
   const double v2 = p.velocity[i].squaredNorm(), w2 = p.angular_velocity[i].squaredNorm();
-  if (config_.sleep.enabled && rest_steps_.size() == p.size()) {
-    const double rest_speed2 = config_.sleep.speed_m_s * config_.sleep.speed_m_s;
-    const bool still = v2 < rest_speed2 && w2 * p.radius[i] * p.radius[i] < rest_speed2;
-    rest_steps_[i] = still ? std::min(rest_steps_[i] + 1, std::uint32_t(config_.sleep.rest_steps)) : 0;
+  if (c.rest) {
+    const bool still = v2 < c.rest_speed2 && w2 * p.radius[i] * p.radius[i] < c.rest_speed2;
+    c.rest[i] = still ? std::min(c.rest[i] + 1, c.rest_cap) : 0;
   }
   sums.ke += 0.5 * p.mass[i] * v2 + 0.5 * p.inertia[i] * w2;
   sums.v2max = std::max(sums.v2max, std::isfinite(v2) ? v2 : INFINITY);
   const Eigen::Array3d x = p.position[i].array();
-  const bool outside = !(x >= config_.domain_lo.array()).all() || !(x <= config_.domain_hi.array()).all();
-  const bool remove_escaped = config_.guards.remove_escaped;
-  if (!std::isfinite(v2 + w2) || (outside && !remove_escaped)) ++sums.bad;
-  sums.escaped += outside && remove_escaped && std::isfinite(v2 + w2);
+  const bool outside = !(x >= c.lo).all() || !(x <= c.hi).all();
+  if (!std::isfinite(v2 + w2) || (outside && !c.remove_escaped)) ++sums.bad;
+  sums.escaped += outside && c.remove_escaped && std::isfinite(v2 + w2);
 }
 
 void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* kick) {
@@ -536,9 +546,13 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* ki
         for (int k = nl.begin(std::size_t(nl.slabBegin(s))); k < k_end; k += kChunk) {
           const std::size_t n_opened = gatherTouchingPairs(owners, neighbours, k, std::min(k + kChunk, k_end),
                                                            p, held, batch, opened.data());
-          for (std::size_t q = 0; q < n_opened; ++q) shear[opened[q]].setZero();
+          // (Most entries that do not touch did not touch before either: their springs are zero, and
+          // are left unwritten, so their memory stays clean.)
+          for (std::size_t q = 0; q < n_opened; ++q)
+            if (shear[opened[q]] != Eigen::Vector3d::Zero()) shear[opened[q]].setZero();
           if (rolling_spring)
-            for (std::size_t q = 0; q < n_opened; ++q) rolling_spring[opened[q]].setZero();
+            for (std::size_t q = 0; q < n_opened; ++q)
+              if (rolling_spring[opened[q]] != Eigen::Vector3d::Zero()) rolling_spring[opened[q]].setZero();
           flush();
         }
       }
@@ -558,6 +572,7 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* ki
   tally.assign(std::size_t(std::max(slabs, 1)) * std::max(n_surf, 1), SurfaceTally{});
   double ke = 0.0, v2max = 0.0;
   int bad = 0, escaped = 0;
+  const SecondKickContext kc = secondKickContext();
   if (n_surf > 0 || kick) {
 #pragma omp parallel num_threads(part.parts()) reduction(max : max_surface_overlap, v2max) reduction(+ : ke, bad, escaped) if (part.parts() > 1)
     {
@@ -568,7 +583,7 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* ki
             // Held spheres keep their surface contacts as they are.
             if (kick)
               for (int i = nl.slabBegin(s); i < nl.slabBegin(s + 1); ++i)
-                kickSecondHalf(std::size_t(i), act, mine);
+                kickSecondHalf(p, std::size_t(i), act, kc, mine);
             continue;
           }
           double& elastic = elastic_by_slab[std::size_t(slabs + s)];
@@ -596,7 +611,7 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* ki
                 current.clear();
                 st.surface_history.store(i, current);
               }
-              if (kick) kickSecondHalf(std::size_t(i), act, mine);
+              if (kick) kickSecondHalf(p, std::size_t(i), act, kc, mine);
               continue;
             }
             if (active) current.clear();
@@ -659,7 +674,7 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* ki
             if (active && (!current.empty() || !st.surface_history.contacts(i).empty()))
               st.surface_history.store(i, current);
             next = next_listed();
-            if (kick) kickSecondHalf(std::size_t(i), act, mine);
+            if (kick) kickSecondHalf(p, std::size_t(i), act, kc, mine);
           }
         }
       ke += mine.ke;
@@ -670,7 +685,7 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* ki
   }
   if (kick && slabs <= 0) {  // (no list: no particles)
     SecondKick mine;
-    for (std::size_t i = 0; i < n; ++i) kickSecondHalf(i, act, mine);
+    for (std::size_t i = 0; i < n; ++i) kickSecondHalf(p, i, act, kc, mine);
     ke += mine.ke, v2max = std::max(v2max, mine.v2max), bad += mine.bad, escaped += mine.escaped;
   }
   if (kick) *kick = SecondKick{ke, v2max, bad, escaped};

@@ -30,9 +30,15 @@ void pack(const Particles& p, PairBatch& b, const Eigen::Vector3d* shear, const 
   const int* __restrict bj = b.j.data();
   const int* __restrict bk = b.entry.data();
   PairBatch::Inputs& in = b.in;
+  const Eigen::Vector3d* force = p.force.data();
+  const Eigen::Vector3d* torque = p.torque.data();
   const int n = int(b.size);
   for (int c = 0; c < n; ++c) {
     const int i = bi[c], j = bj[c], k = bk[c];
+    // The forces and torques of j are added to once the batch is evaluated: fetched now, they are
+    // in cache by then (the pair's neighbour is a random access).
+    __builtin_prefetch(force + j, 1);
+    __builtin_prefetch(torque + j, 1);
     in.dvx[c] = v[3 * j] - v[3 * i];
     in.dvy[c] = v[3 * j + 1] - v[3 * i + 1];
     in.dvz[c] = v[3 * j + 2] - v[3 * i + 2];

@@ -224,8 +224,18 @@ class DemSystem {
   /// With `kick`, each particle's second half kick follows as soon as its force is complete (in the
   /// surface loop, while its data are in cache), and the scan's sums are left in *kick.
   void computeForces(bool initialised, double max_disp2, SecondKick* kick = nullptr);
+  /// What the second half kick needs, read from the configuration once per step.
+  struct SecondKickContext {
+    double half_dt = 0.0, rest_speed2 = 0.0;
+    Eigen::Array3d lo, hi;
+    bool remove_escaped = false;
+    std::uint32_t* rest = nullptr;  // the sleep counters, when sleeping is on
+    std::uint32_t rest_cap = 0;
+  };
+  SecondKickContext secondKickContext();
   /// The second half kick of particle i (and its share of the guards' scan).
-  void kickSecondHalf(std::size_t i, const std::uint8_t* active, SecondKick& sums);
+  static void kickSecondHalf(Particles& p, std::size_t i, const std::uint8_t* active,
+                             const SecondKickContext& c, SecondKick& sums);
   void checkGuards();
   /// Drops the particles outside the domain and those pressed into a surface past the guard
   /// (guards.remove_escaped), keeping everyone else's history.
