@@ -13,7 +13,8 @@ STEPS=${STEPS:-500}
 REPEATS=${REPEATS:-3}
 sizes=("$@")
 ((${#sizes[@]})) || sizes=(10000 93024)
-echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(free -g | awk '/Mem/{print $2}') GB"
+isa=$(grep -m1 -ow 'avx512f' /proc/cpuinfo || grep -m1 -ow 'avx2' /proc/cpuinfo || echo 'no AVX2')
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //') (family $(grep -m1 'cpu family' /proc/cpuinfo | cut -d: -f2 | tr -d ' '), $isa), $(free -g | awk '/Mem/{print $2}') GB"
 for n in "${sizes[@]}"; do
   bed=$OUT/bench_bed_$n.xyzr data=$OUT/bench_bed_$n.data stl=$OUT/bench_bin_$n.stl
   if [[ ! -f $bed || ! -f $data ]]; then
