@@ -67,6 +67,19 @@ void pack(const Particles& p, PairBatch& b, const Eigen::Vector3d* shear, const 
   }
 }
 
+// The batch's copy of a spring (per pair) back to the spring's entry.
+void unpackSprings(const PairBatch& b, const double* x, const double* y, const double* z,
+                   Eigen::Vector3d* springs) {
+  const int* __restrict bk = b.entry.data();
+  double* __restrict s = springs->data();
+  for (std::size_t c = 0; c < b.size; ++c) {
+    const int k = bk[c];
+    s[3 * k] = x[c];
+    s[3 * k + 1] = y[c];
+    s[3 * k + 2] = z[c];
+  }
+}
+
 template <Rolling kRolling>
 void evaluate(const ContactLaw& law, const Particles& p, double dt, PairBatch& b, Eigen::Vector3d* shear,
               Eigen::Vector3d* rolling) {
@@ -153,23 +166,8 @@ void evaluate(const ContactLaw& law, const Particles& p, double dt, PairBatch& b
     }
   }
   // The springs back to their entries.
-  const int* __restrict bk = b.entry.data();
-  double* __restrict s = shear->data();
-  for (int c = 0; c < n; ++c) {
-    const int k = bk[c];
-    s[3 * k] = ssx[c];
-    s[3 * k + 1] = ssy[c];
-    s[3 * k + 2] = ssz[c];
-  }
-  if (kRolling == kSpring) {
-    double* __restrict rs = rolling->data();
-    for (int c = 0; c < n; ++c) {
-      const int k = bk[c];
-      rs[3 * k] = rqx[c];
-      rs[3 * k + 1] = rqy[c];
-      rs[3 * k + 2] = rqz[c];
-    }
-  }
+  unpackSprings(b, ssx, ssy, ssz, shear);
+  if (kRolling == kSpring) unpackSprings(b, rqx, rqy, rqz, rolling);
 }
 
 }  // namespace
