@@ -509,26 +509,31 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* ki
                 scratch.wake.push_back(act[i] ? j : i);
             }
           }
-          evaluatePairBatch(law, p, dt, batch, shear, rolling_spring);
           const bool rolling = law.rolling_friction > 0.0;
-          for (std::size_t c = 0; c < batch.size; ++c) {
-            const int i = batch.i[c], j = batch.j[c];
-            const Eigen::Vector3d f(batch.fx[c], batch.fy[c], batch.fz[c]);
-            const Eigen::Vector3d nxf(batch.cx[c], batch.cy[c], batch.cz[c]);
-            p.force[j] += f;
-            p.force[i] -= f;
-            p.torque[j] -= batch.arm_j[c] * nxf;
-            p.torque[i] -= batch.arm_i[c] * nxf;
-            if (rolling) {
-              const Eigen::Vector3d m(batch.mx[c], batch.my[c], batch.mz[c]);
-              p.torque[i] += m;
-              p.torque[j] -= m;
+          PairBlock& out = scratch.block;
+          for (std::size_t first = 0; first < batch.size;) {
+            const std::size_t m =
+                evaluatePairBlock(law, p, dt, batch, first, batch.size - first, out, shear, rolling_spring);
+            for (std::size_t c = 0; c < m; ++c) {
+              const int i = batch.i[first + c], j = batch.j[first + c];
+              const Eigen::Vector3d f(out.fx[c], out.fy[c], out.fz[c]);
+              const Eigen::Vector3d nxf(out.cx[c], out.cy[c], out.cz[c]);
+              p.force[j] += f;
+              p.force[i] -= f;
+              p.torque[j] -= out.arm_j[c] * nxf;
+              p.torque[i] -= out.arm_i[c] * nxf;
+              if (rolling) {
+                const Eigen::Vector3d m_r(out.mx[c], out.my[c], out.mz[c]);
+                p.torque[i] += m_r;
+                p.torque[j] -= m_r;
+              }
+              max_overlap = std::max(max_overlap, out.overlap_frac[c]);
+              if (measure_elastic) {
+                const double overlap = out.overlap_frac[c] * std::min(p.radius[i], p.radius[j]);
+                elastic += 8.0 / 15.0 * e_star * std::sqrt(out.r_eff[c]) * std::pow(overlap, 2.5);
+              }
             }
-            max_overlap = std::max(max_overlap, batch.overlap_frac[c]);
-            if (measure_elastic) {
-              const double overlap = batch.overlap_frac[c] * std::min(p.radius[i], p.radius[j]);
-              elastic += 8.0 / 15.0 * e_star * std::sqrt(batch.r_eff[c]) * std::pow(overlap, 2.5);
-            }
+            first += m;
           }
           contacts += int(batch.size);
           batch.clear();

@@ -13,12 +13,10 @@ namespace {
 
 enum Rolling { kNoRolling, kConstantTorque, kSpring };
 
-// Every input of the law for each pair of the batch, into the batch's contiguous arrays: the law's
-// loop then reads and writes nothing by index, and vectorises on any vector unit (an indexed read
-// needs a gather, an indexed write a scatter: AVX2 has no scatter, and GCC's tuning for some cores
-// will not use their gathers, which left the loop scalar there).
+// Every input of the law for the pairs [first, first + n) of the batch, into the block's rows.
 template <Rolling kRolling>
-void pack(const Particles& p, PairBatch& b, const Eigen::Vector3d* shear, const Eigen::Vector3d* rolling) {
+void pack(const Particles& p, const PairBatch& b, std::size_t first, int n, PairBlock& in,
+          const Eigen::Vector3d* shear, const Eigen::Vector3d* rolling) {
   const double* __restrict v = p.velocity.data()->data();
   const double* __restrict w = p.angular_velocity.data()->data();
   const double* __restrict rad = p.radius.data();
@@ -26,16 +24,17 @@ void pack(const Particles& p, PairBatch& b, const Eigen::Vector3d* shear, const 
   const double* __restrict inertia = p.inertia.data();
   const double* __restrict s = shear->data();
   const double* __restrict rs = kRolling == kSpring ? rolling->data() : nullptr;
-  const int* __restrict bi = b.i.data();
-  const int* __restrict bj = b.j.data();
-  const int* __restrict bk = b.entry.data();
-  PairBatch::Inputs& in = b.in;
+  const int* __restrict bi = b.i.data() + first;
+  const int* __restrict bj = b.j.data() + first;
+  const int* __restrict bk = b.entry.data() + first;
   const Eigen::Vector3d* force = p.force.data();
   const Eigen::Vector3d* torque = p.torque.data();
-  const int n = int(b.size);
+  std::copy_n(b.dx.data() + first, n, in.dx);
+  std::copy_n(b.dy.data() + first, n, in.dy);
+  std::copy_n(b.dz.data() + first, n, in.dz);
   for (int c = 0; c < n; ++c) {
     const int i = bi[c], j = bj[c], k = bk[c];
-    // The forces and torques of j are added to once the batch is evaluated: fetched now, they are
+    // The forces and torques of j are added to once the block is evaluated: fetched now, they are
     // in cache by then (the pair's neighbour is a random access).
     __builtin_prefetch(force + j, 1);
     __builtin_prefetch(torque + j, 1);
@@ -67,13 +66,12 @@ void pack(const Particles& p, PairBatch& b, const Eigen::Vector3d* shear, const 
   }
 }
 
-// The batch's copy of a spring (per pair) back to the spring's entry.
-void unpackSprings(const PairBatch& b, const double* x, const double* y, const double* z,
+// The block's copy of a spring (per pair) back to the spring's entry.
+void unpackSprings(const int* __restrict entries, int n, const double* x, const double* y, const double* z,
                    Eigen::Vector3d* springs) {
-  const int* __restrict bk = b.entry.data();
   double* __restrict s = springs->data();
-  for (std::size_t c = 0; c < b.size; ++c) {
-    const int k = bk[c];
+  for (int c = 0; c < n; ++c) {
+    const int k = entries[c];
     s[3 * k] = x[c];
     s[3 * k + 1] = y[c];
     s[3 * k + 2] = z[c];
@@ -81,93 +79,105 @@ void unpackSprings(const PairBatch& b, const double* x, const double* y, const d
 }
 
 template <Rolling kRolling>
-void evaluate(const ContactLaw& law, const Particles& p, double dt, PairBatch& b, Eigen::Vector3d* shear,
-              Eigen::Vector3d* rolling) {
-  pack<kRolling>(p, b, shear, rolling);
-  PairBatch::Inputs& in = b.in;
-  const double* __restrict dvx = in.dvx.data(), * __restrict dvy = in.dvy.data(), * __restrict dvz = in.dvz.data();
-  const double* __restrict wix = in.wix.data(), * __restrict wiy = in.wiy.data(), * __restrict wiz = in.wiz.data();
-  const double* __restrict wjx = in.wjx.data(), * __restrict wjy = in.wjy.data(), * __restrict wjz = in.wjz.data();
-  const double* __restrict rad_i = in.ri.data(), * __restrict rad_j = in.rj.data();
-  const double* __restrict mass_i = in.mi.data(), * __restrict mass_j = in.mj.data();
-  const double* __restrict inertia_i = in.ii.data(), * __restrict inertia_j = in.ij.data();
-  double* __restrict ssx = in.sx.data(), * __restrict ssy = in.sy.data(), * __restrict ssz = in.sz.data();
-  double* __restrict rqx = in.qx.data(), * __restrict rqy = in.qy.data(), * __restrict rqz = in.qz.data();
-  const double* __restrict bdx = b.dx.data(), * __restrict bdy = b.dy.data(), * __restrict bdz = b.dz.data();
-  double* __restrict fx = b.fx.data(), * __restrict fy = b.fy.data(), * __restrict fz = b.fz.data();
-  double* __restrict cx = b.cx.data(), * __restrict cy = b.cy.data(), * __restrict cz = b.cz.data();
-  double* __restrict arm_i = b.arm_i.data(), * __restrict arm_j = b.arm_j.data();
-  double* __restrict mx = b.mx.data(), * __restrict my = b.my.data(), * __restrict mz = b.mz.data();
-  double* __restrict fnorm = b.normal_force.data(), * __restrict reff = b.r_eff.data();
-  double* __restrict ofrac = b.overlap_frac.data();
-  const int n = int(b.size);
+void evaluate(const ContactLaw& law, const Particles& p, double dt, const PairBatch& batch, std::size_t first,
+              int n, PairBlock& b, Eigen::Vector3d* shear, Eigen::Vector3d* rolling) {
+  pack<kRolling>(p, batch, first, n, b, shear, rolling);
+  // Three loops, the contact's geometry, the law's trial forces and their Coulomb cap: each a shorter
+  // chain of square roots and divisions, so that the core overlaps more pairs' chains (one loop was
+  // bound by their latency; session 12 measured the law about a quarter faster so).
 #pragma omp simd
   for (int c = 0; c < n; ++c) {
-    const double ri = rad_i[c], rj = rad_j[c], reach = ri + rj;
-    const double ddx = bdx[c], ddy = bdy[c], ddz = bdz[c];
+    const double ri = b.ri[c], rj = b.rj[c], reach = ri + rj;
+    const double ddx = b.dx[c], ddy = b.dy[c], ddz = b.dz[c];
     const double dist = std::sqrt(ddx * ddx + ddy * ddy + ddz * ddz);
     const double inv_dist = 1.0 / dist;
     const double nx = ddx * inv_dist, ny = ddy * inv_dist, nz = ddz * inv_dist;
     const double overlap = reach - dist;
-    const double mi = mass_i[c], mj = mass_j[c];
+    const double mi = b.mi[c], mj = b.mj[c];
     const double q = 1.0 / (reach * (mi + mj));  // one division for R* and m*
     const double r_eff = ri * rj * (mi + mj) * q, m_eff = mi * mj * reach * q;
     const double ai = ri - 0.5 * overlap, aj = rj - 0.5 * overlap;
     // v_rel = v_j + w_j x r_j - v_i - w_i x r_i with r_i = a_i n, r_j = -a_j n.
-    const double ux = aj * wjx[c] + ai * wix[c], uy = aj * wjy[c] + ai * wiy[c],
-                 uz = aj * wjz[c] + ai * wiz[c];
-    const double vx = dvx[c] - (uy * nz - uz * ny);
-    const double vy = dvy[c] - (uz * nx - ux * nz);
-    const double vz = dvz[c] - (ux * ny - uy * nx);
-    double sx = ssx[c], sy = ssy[c], sz = ssz[c];
-    double gx, gy, gz, f_n;
-    hertzMindlinKernel(law, r_eff, m_eff, overlap, nx, ny, nz, vx, vy, vz, sx, sy, sz, dt, gx, gy, gz, f_n);
-    ssx[c] = sx;
-    ssy[c] = sy;
-    ssz[c] = sz;
-    fx[c] = gx;
-    fy[c] = gy;
-    fz[c] = gz;
-    cx[c] = ny * gz - nz * gy;
-    cy[c] = nz * gx - nx * gz;
-    cz[c] = nx * gy - ny * gx;
-    arm_i[c] = ai;
-    arm_j[c] = aj;
-    fnorm[c] = f_n;
-    reff[c] = r_eff;
-    ofrac[c] = overlap / std::min(ri, rj);
+    const double ux = aj * b.wjx[c] + ai * b.wix[c], uy = aj * b.wjy[c] + ai * b.wiy[c],
+                 uz = aj * b.wjz[c] + ai * b.wiz[c];
+    b.dx[c] = nx;  // (the rows of x_j - x_i now hold the normal, and those of v_j - v_i v_rel)
+    b.dy[c] = ny;
+    b.dz[c] = nz;
+    b.dvx[c] = b.dvx[c] - (uy * nz - uz * ny);
+    b.dvy[c] = b.dvy[c] - (uz * nx - ux * nz);
+    b.dvz[c] = b.dvz[c] - (ux * ny - uy * nx);
+    b.overlap[c] = overlap;
+    b.m_eff[c] = m_eff;
+    b.r_eff[c] = r_eff;
+    b.arm_i[c] = ai;
+    b.arm_j[c] = aj;
+  }
+#pragma omp simd
+  for (int c = 0; c < n; ++c) {
+    double px, py, pz, gx, gy, gz, s_t, f_n;
+    hertzMindlinTrial(law, b.r_eff[c], b.m_eff[c], b.overlap[c], b.dx[c], b.dy[c], b.dz[c], b.dvx[c],
+                      b.dvy[c], b.dvz[c], b.sx[c], b.sy[c], b.sz[c], dt, px, py, pz, gx, gy, gz, s_t, f_n);
+    b.sx[c] = px;  // (the spring's rows hold the trial spring, the force's the trial force)
+    b.sy[c] = py;
+    b.sz[c] = pz;
+    b.fx[c] = gx;
+    b.fy[c] = gy;
+    b.fz[c] = gz;
+    b.s_t[c] = s_t;
+    b.f_n[c] = f_n;
+  }
+#pragma omp simd
+  for (int c = 0; c < n; ++c) {
+    const double ri = b.ri[c], rj = b.rj[c];
+    const double nx = b.dx[c], ny = b.dy[c], nz = b.dz[c];
+    const double overlap = b.overlap[c], r_eff = b.r_eff[c], f_n = b.f_n[c];
+    const double mi = b.mi[c], mj = b.mj[c];
+    double sx, sy, sz, gx, gy, gz;
+    hertzMindlinCap(law, nx, ny, nz, f_n, b.s_t[c], b.sx[c], b.sy[c], b.sz[c], b.fx[c], b.fy[c], b.fz[c], sx,
+                    sy, sz, gx, gy, gz);
+    b.sx[c] = sx;
+    b.sy[c] = sy;
+    b.sz[c] = sz;
+    b.fx[c] = gx;
+    b.fy[c] = gy;
+    b.fz[c] = gz;
+    b.cx[c] = ny * gz - nz * gy;
+    b.cy[c] = nz * gx - nx * gz;
+    b.cz[c] = nx * gy - ny * gx;
+    b.overlap_frac[c] = overlap / std::min(ri, rj);
     if (kRolling == kSpring) {
       const double k_n = (4.0 / 3.0) * law.e_star_pa * std::sqrt(r_eff * overlap);
-      const double i_r = rollingInertia(inertia_i[c], mi, ri, inertia_j[c], mj, rj);
-      double qx = rqx[c], qy = rqy[c], qz = rqz[c];
+      const double i_r = rollingInertia(b.ii[c], mi, ri, b.ij[c], mj, rj);
+      double qx = b.qx[c], qy = b.qy[c], qz = b.qz[c];
       double tx, ty, tz;
-      const double c_max = kRollingStopShare / (dt * (1.0 / inertia_i[c] + 1.0 / inertia_j[c]));
+      const double c_max = kRollingStopShare / (dt * (1.0 / b.ii[c] + 1.0 / b.ij[c]));
       elasticPlasticRollingKernel(law.rolling_friction, law.rolling_damping_ratio, r_eff, k_n, f_n, i_r,
-                                  c_max, nx, ny, nz, wix[c] - wjx[c], wiy[c] - wjy[c], wiz[c] - wjz[c], qx,
-                                  qy, qz, dt, tx, ty, tz);
-      rqx[c] = qx;
-      rqy[c] = qy;
-      rqz[c] = qz;
-      mx[c] = tx;
-      my[c] = ty;
-      mz[c] = tz;
+                                  c_max, nx, ny, nz, b.wix[c] - b.wjx[c], b.wiy[c] - b.wjy[c],
+                                  b.wiz[c] - b.wjz[c], qx, qy, qz, dt, tx, ty, tz);
+      b.qx[c] = qx;
+      b.qy[c] = qy;
+      b.qz[c] = qz;
+      b.mx[c] = tx;
+      b.my[c] = ty;
+      b.mz[c] = tz;
     }
     if (kRolling == kConstantTorque) {
       // M_r = -min(mu_r R* F_n, share |w_rel| / (dt (1/I_i + 1/I_j))) w_rel / |w_rel| on i, w_rel = w_i -
       // w_j.
-      const double ex = wix[c] - wjx[c], ey = wiy[c] - wjy[c], ez = wiz[c] - wjz[c];
+      const double ex = b.wix[c] - b.wjx[c], ey = b.wiy[c] - b.wjy[c], ez = b.wiz[c] - b.wjz[c];
       const double spin = std::sqrt(ex * ex + ey * ey + ez * ez);
-      const double stop = kRollingStopShare * spin / (dt * (1.0 / inertia_i[c] + 1.0 / inertia_j[c]));
+      const double stop = kRollingStopShare * spin / (dt * (1.0 / b.ii[c] + 1.0 / b.ij[c]));
       const double m = std::min(law.rolling_friction * r_eff * f_n, stop);
       const double scale = spin < 1e-12 ? 0.0 : -m / std::max(spin, 1e-12);
-      mx[c] = scale * ex;
-      my[c] = scale * ey;
-      mz[c] = scale * ez;
+      b.mx[c] = scale * ex;
+      b.my[c] = scale * ey;
+      b.mz[c] = scale * ez;
     }
   }
   // The springs back to their entries.
-  unpackSprings(b, ssx, ssy, ssz, shear);
-  if (kRolling == kSpring) unpackSprings(b, rqx, rqy, rqz, rolling);
+  const int* entries = batch.entry.data() + first;
+  unpackSprings(entries, n, b.sx, b.sy, b.sz, shear);
+  if (kRolling == kSpring) unpackSprings(entries, n, b.qx, b.qy, b.qz, rolling);
 }
 
 }  // namespace
@@ -250,22 +260,20 @@ std::size_t gatherTouchingPairs(const int* owners, const int* neighbours, int k0
 void PairBatch::reserve(std::size_t n) {
   if (i.size() >= n) return;
   for (auto* a : {&i, &j, &entry}) a->resize(n);
-  for (auto* a :
-       {&dx,     &dy,     &dz,     &fx,     &fy,           &fz,     &cx,           &cy,     &cz,     &arm_i,
-        &arm_j,  &mx,     &my,     &mz,     &normal_force, &r_eff,  &overlap_frac, &in.dvx, &in.dvy, &in.dvz,
-        &in.wix, &in.wiy, &in.wiz, &in.wjx, &in.wjy,       &in.wjz, &in.ri,        &in.rj,  &in.mi,  &in.mj,
-        &in.ii,  &in.ij,  &in.sx,  &in.sy,  &in.sz,        &in.qx,  &in.qy,        &in.qz})
-    a->resize(n);
+  for (auto* a : {&dx, &dy, &dz}) a->resize(n);
 }
 
-void evaluatePairBatch(const ContactLaw& law, const Particles& p, double dt_s, PairBatch& batch,
-                       Eigen::Vector3d* shear, Eigen::Vector3d* rolling) {
+std::size_t evaluatePairBlock(const ContactLaw& law, const Particles& p, double dt_s, const PairBatch& batch,
+                              std::size_t first, std::size_t count, PairBlock& block, Eigen::Vector3d* shear,
+                              Eigen::Vector3d* rolling) {
+  const int n = int(std::min(count, std::size_t(PairBlock::kCapacity)));
   if (law.rollingSpring())
-    evaluate<kSpring>(law, p, dt_s, batch, shear, rolling);
+    evaluate<kSpring>(law, p, dt_s, batch, first, n, block, shear, rolling);
   else if (law.rolling_friction > 0.0)
-    evaluate<kConstantTorque>(law, p, dt_s, batch, shear, rolling);
+    evaluate<kConstantTorque>(law, p, dt_s, batch, first, n, block, shear, rolling);
   else
-    evaluate<kNoRolling>(law, p, dt_s, batch, shear, rolling);
+    evaluate<kNoRolling>(law, p, dt_s, batch, first, n, block, shear, rolling);
+  return std::size_t(n);
 }
 
 }  // namespace core

@@ -94,25 +94,38 @@ void checkBatch(const ContactPairParams& params, std::uint32_t seed) {
   }
   batch.size = pairs;
   const double dt = 2e-5;
-  evaluatePairBatch(law, p, dt, batch, shear.data(), rolling.data());
-  for (int c = 0; c < pairs; ++c) {
-    const Expected e = reference(law, p, 2 * c, 2 * c + 1, shear_before[c], rolling_before[c], dt);
-    sliding += e.sliding;
-    const double f_scale = e.force_on_j.norm(), t_scale = f_scale * 0.007;
-    const Eigen::Vector3d f(batch.fx[c], batch.fy[c], batch.fz[c]);
-    const Eigen::Vector3d nxf(batch.cx[c], batch.cy[c], batch.cz[c]);
-    Eigen::Vector3d t_i = -batch.arm_i[c] * nxf, t_j = -batch.arm_j[c] * nxf;
-    if (law.rolling_friction > 0.0) {
-      const Eigen::Vector3d m(batch.mx[c], batch.my[c], batch.mz[c]);
-      t_i += m;
-      t_j -= m;
+  // In blocks, as the pair loop runs it; the rows of every block against the law pair by pair.
+  PairBlock block;
+  int blocks = 0;
+  for (std::size_t first = 0; first < batch.size; ++blocks) {
+    const std::size_t m =
+        evaluatePairBlock(law, p, dt, batch, first, batch.size - first, block, shear.data(), rolling.data());
+    ASSERT_GT(m, 0u);
+    ASSERT_LE(m, std::size_t(PairBlock::kCapacity));
+    for (std::size_t r = 0; r < m; ++r) {
+      const int c = int(first + r);
+      const Expected e = reference(law, p, 2 * c, 2 * c + 1, shear_before[c], rolling_before[c], dt);
+      sliding += e.sliding;
+      const double f_scale = e.force_on_j.norm(), t_scale = f_scale * 0.007;
+      const Eigen::Vector3d f(block.fx[r], block.fy[r], block.fz[r]);
+      const Eigen::Vector3d nxf(block.cx[r], block.cy[r], block.cz[r]);
+      Eigen::Vector3d t_i = -block.arm_i[r] * nxf, t_j = -block.arm_j[r] * nxf;
+      if (law.rolling_friction > 0.0) {
+        const Eigen::Vector3d m_r(block.mx[r], block.my[r], block.mz[r]);
+        t_i += m_r;
+        t_j -= m_r;
+      }
+      expectNear(f, e.force_on_j, f_scale, "force", c);
+      expectNear(t_i, e.torque_i, t_scale, "torque on i", c);
+      expectNear(t_j, e.torque_j, t_scale, "torque on j", c);
+      expectNear(shear[c], e.shear, e.shear.norm() + 1e-12, "spring", c);
+      if (law.rollingSpring())
+        expectNear(rolling[c], e.rolling, e.rolling.norm() + 1e-15, "rolling spring", c);
     }
-    expectNear(f, e.force_on_j, f_scale, "force", c);
-    expectNear(t_i, e.torque_i, t_scale, "torque on i", c);
-    expectNear(t_j, e.torque_j, t_scale, "torque on j", c);
-    expectNear(shear[c], e.shear, e.shear.norm() + 1e-12, "spring", c);
-    if (law.rollingSpring()) expectNear(rolling[c], e.rolling, e.rolling.norm() + 1e-15, "rolling spring", c);
+    first += m;
   }
+  // (301 pairs: several blocks, the last one partial.)
+  EXPECT_EQ(blocks, (pairs + PairBlock::kCapacity - 1) / PairBlock::kCapacity);
   // The set must have exercised both branches of the friction law.
   EXPECT_GT(sliding, pairs / 10);
   EXPECT_LT(sliding, pairs - pairs / 10);

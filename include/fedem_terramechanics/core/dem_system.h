@@ -265,6 +265,7 @@ class DemSystem {
   // contact opened, sleeping particles to wake) and the surface loop's (hits, contacts, list cursors).
   struct ThreadScratch {
     PairBatch batch;
+    PairBlock block;  // the law's inputs and results for a block of the batch
     std::vector<int> opened;
     std::vector<int> wake;  // sleeping particles touched by a fast awake one this step
     std::vector<SurfaceHit> hits;

@@ -70,29 +70,30 @@ struct ContactForce {
 };
 
 /// The law on plain numbers, free of branches so that a loop over a batch of contacts vectorises
-/// (DemSystem's pair loop); evaluateHertzMindlin below is the same law on Eigen vectors. n = (nx, ny,
-/// nz) is the unit normal from i to j, v = v_j - v_i at the contact point, s the tangential spring
-/// (updated in place); writes the force on j and |F_n|; returns true when the contact slides.
-__attribute__((always_inline)) inline bool hertzMindlinKernel(const ContactLaw& law, double r_eff_m,
-                                                              double m_eff_kg, double overlap_m, double nx,
-                                                              double ny, double nz, double vx, double vy,
-                                                              double vz, double& sx, double& sy, double& sz,
-                                                              double dt_s, double& fx, double& fy, double& fz,
-                                                              double& f_normal) {
+/// (DemSystem's pair loop), in two halves that such a loop may run as two passes (each a shorter chain
+/// of square roots and divisions); hertzMindlinKernel is the two in one, and evaluateHertzMindlin
+/// below the same law on Eigen vectors. n = (nx, ny, nz) is the unit normal from i to j, v = v_j - v_i
+/// at the contact point, s the tangential spring.
+///
+/// The first half: |F_n| = f_n, the tangential stiffness s_t, the trial spring p (s kept in the
+/// current contact plane and stretched by this step's slip) and the trial tangential force g on j.
+__attribute__((always_inline)) inline void hertzMindlinTrial(
+    const ContactLaw& law, double r_eff_m, double m_eff_kg, double overlap_m, double nx, double ny, double nz,
+    double vx, double vy, double vz, double sx, double sy, double sz, double dt_s, double& px, double& py,
+    double& pz, double& gx, double& gy, double& gz, double& s_t, double& f_normal) {
   const double sqrt_rd = std::sqrt(r_eff_m * overlap_m);
-  const double s_t = 8.0 * law.g_star_pa * sqrt_rd;
+  s_t = 8.0 * law.g_star_pa * sqrt_rd;
   const double k_n = (4.0 / 3.0) * law.e_star_pa * sqrt_rd;
   // gamma = a sqrt(S_n m*) + b m*: the restitution form has b = 0, the mass-proportional form a = 0.
   const double root = std::sqrt(2.0 * law.e_star_pa * sqrt_rd * m_eff_kg);
   const double gamma_n = law.root_damping_n * root + law.mass_damping_n * m_eff_kg;
   const double gamma_t = law.root_damping_t * root + law.mass_damping_t * m_eff_kg;
   const double v_n = vx * nx + vy * ny + vz * nz;
-  const double f_n = std::max(k_n * overlap_m - gamma_n * v_n, 0.0);
-  f_normal = f_n;
+  f_normal = std::max(k_n * overlap_m - gamma_n * v_n, 0.0);
   // Keep the spring in the current contact plane, preserving its length (the contact rotated).
   const double old_len2 = sx * sx + sy * sy + sz * sz;
   const double s_n = sx * nx + sy * ny + sz * nz;
-  double px = sx - s_n * nx, py = sy - s_n * ny, pz = sz - s_n * nz;
+  px = sx - s_n * nx, py = sy - s_n * ny, pz = sz - s_n * nz;
   const double new_len2 = px * px + py * py + pz * pz;
   // (new_len2 = 0 means the projected spring is zero, and any finite factor keeps it so.)
   const double keep = std::sqrt(old_len2 / std::max(new_len2, 1e-200));
@@ -100,7 +101,16 @@ __attribute__((always_inline)) inline bool hertzMindlinKernel(const ContactLaw& 
   px = px * keep + tx * dt_s;
   py = py * keep + ty * dt_s;
   pz = pz * keep + tz * dt_s;
-  double gx = -s_t * px - gamma_t * tx, gy = -s_t * py - gamma_t * ty, gz = -s_t * pz - gamma_t * tz;
+  gx = -s_t * px - gamma_t * tx, gy = -s_t * py - gamma_t * ty, gz = -s_t * pz - gamma_t * tz;
+}
+
+/// The second half: the trial force g capped at mu F_n, the spring s that remains, and the force on
+/// j, f; returns true when the contact slides.
+__attribute__((always_inline)) inline bool hertzMindlinCap(const ContactLaw& law, double nx, double ny,
+                                                           double nz, double f_n, double s_t, double px,
+                                                           double py, double pz, double gx, double gy,
+                                                           double gz, double& sx, double& sy, double& sz,
+                                                           double& fx, double& fy, double& fz) {
   const double g2 = gx * gx + gy * gy + gz * gz;
   const double f_max = law.friction * f_n;
   const bool sliding = g2 > f_max * f_max;
@@ -120,6 +130,20 @@ __attribute__((always_inline)) inline bool hertzMindlinKernel(const ContactLaw& 
   fy = f_n * ny + gy;
   fz = f_n * nz + gz;
   return sliding;
+}
+
+/// Both halves: s is updated in place; writes the force on j and |F_n|; returns true when the contact
+/// slides.
+__attribute__((always_inline)) inline bool hertzMindlinKernel(const ContactLaw& law, double r_eff_m,
+                                                              double m_eff_kg, double overlap_m, double nx,
+                                                              double ny, double nz, double vx, double vy,
+                                                              double vz, double& sx, double& sy, double& sz,
+                                                              double dt_s, double& fx, double& fy, double& fz,
+                                                              double& f_normal) {
+  double px, py, pz, gx, gy, gz, s_t;
+  hertzMindlinTrial(law, r_eff_m, m_eff_kg, overlap_m, nx, ny, nz, vx, vy, vz, sx, sy, sz, dt_s, px, py, pz,
+                    gx, gy, gz, s_t, f_normal);
+  return hertzMindlinCap(law, nx, ny, nz, f_normal, s_t, px, py, pz, gx, gy, gz, sx, sy, sz, fx, fy, fz);
 }
 
 /// Evaluates the law for one contact.

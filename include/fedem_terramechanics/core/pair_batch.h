@@ -1,12 +1,12 @@
 // Sphere-sphere contacts evaluated in batches: the DEM's hot loop.
 //
-// The pair loop runs in three passes over a block of the neighbour list: (1) the pairs that touch are
+// The pair loop runs in three passes over a chunk of the neighbour list: (1) the pairs that touch are
 // gathered into a batch (their indices, structure of arrays), (2) the contact law is evaluated for
-// the whole batch: its inputs (velocities, radii, masses, springs) are copied into the batch's own
-// arrays, a branch-free loop that the compiler vectorises reads and writes those alone, and the
-// springs are copied back to their entries; and (3)
-// the forces and torques are added to the particles in list order (so the sums, and so the run, do
-// not depend on the batch size or the vector width). The physics is hertzMindlinKernel's, the law
+// the batch a block of pairs at a time: the block's inputs (velocities, radii, masses, springs) are
+// copied into a PairBlock, a branch-free loop that the compiler vectorises reads and writes that
+// alone, and the springs are copied back to their entries; and (3) the block's forces and torques are
+// added to the particles in list order (so the sums, and so the run, do not depend on the batch or
+// block size or the vector width). The physics is hertzMindlinKernel's, the law
 // evaluateHertzMindlin gives for one contact; test_pair_batch checks one against the other.
 #pragma once
 
@@ -20,27 +20,41 @@
 namespace fedem_terramechanics {
 namespace core {
 
-/// A batch of touching pairs and, after evaluatePairBatch, what their contacts do.
+/// A batch of touching pairs, as the gatherer finds them.
 struct PairBatch {
-  // In: the pair (i < j), its neighbour-list entry (for the spring), and x_j - x_i (the gatherer has
-  // it from the touch test; evaluating reads it instead of gathering both positions again).
+  // The pair (i < j), its neighbour-list entry (for the spring), and x_j - x_i (the gatherer has it
+  // from the touch test; evaluating reads it instead of gathering both positions again).
   std::vector<int> i, j, entry;
   std::vector<double> dx, dy, dz;
-  // Out: force on j, c = n x F (torque on i is -R_i' c, on j -R_j' c, R' = R - overlap / 2),
-  // R_i', R_j', the rolling-resistance torque on i, |F_n|, R*, and overlap / min(R_i, R_j).
-  std::vector<double> fx, fy, fz, cx, cy, cz, arm_i, arm_j, mx, my, mz, normal_force, r_eff, overlap_frac;
-  // The law's other inputs, copied from the particles and springs by evaluatePairBatch before its
-  // vectorised loop: v_j - v_i, w_i, w_j, radii, masses, inertias (with rolling resistance), the shear
-  // spring and the rolling spring (elastic-plastic rolling only), per pair.
-  struct Inputs {
-    std::vector<double> dvx, dvy, dvz, wix, wiy, wiz, wjx, wjy, wjz, ri, rj, mi, mj, ii, ij, sx, sy, sz, qx,
-        qy, qz;
-  } in;
   std::size_t size = 0;
 
   /// Room for n pairs (keeps what it holds).
   void reserve(std::size_t n);
   void clear() { size = 0; }
+};
+
+/// The law's inputs and results for up to kCapacity consecutive pairs of a batch, as fixed arrays in
+/// one block: the law's loop addresses them all from one register (with an array each, it ran out of
+/// registers), and the block stays in the L1 cache between the copy in, the law, and the additions.
+struct PairBlock {
+  static constexpr int kCapacity = 64;
+  // Results: force on j, c = n x F (torque on i is -R_i' c, on j -R_j' c, R' = R - overlap / 2),
+  // R_i', R_j', the rolling-resistance torque on i, R*, and overlap / min(R_i, R_j).
+  alignas(64) double fx[kCapacity], fy[kCapacity], fz[kCapacity], cx[kCapacity], cy[kCapacity], cz[kCapacity],
+      arm_i[kCapacity], arm_j[kCapacity], mx[kCapacity], my[kCapacity], mz[kCapacity], r_eff[kCapacity],
+      overlap_frac[kCapacity];
+  // Inputs, copied from the batch, the particles and the springs before the law's vectorised loops
+  // (which then read and write nothing by index: an indexed read needs a gather, an indexed write a
+  // scatter, and AVX2 has no scatter): x_j - x_i, v_j - v_i, w_i, w_j, radii, masses, inertias (with
+  // rolling resistance), the shear spring and the rolling spring (elastic-plastic rolling only). The
+  // loops reuse some rows as they go (x_j - x_i becomes the unit normal, v_j - v_i the contact's
+  // relative velocity, the springs the trial springs and then the new ones).
+  double dx[kCapacity], dy[kCapacity], dz[kCapacity], dvx[kCapacity], dvy[kCapacity], dvz[kCapacity],
+      wix[kCapacity], wiy[kCapacity], wiz[kCapacity], wjx[kCapacity], wjy[kCapacity], wjz[kCapacity],
+      ri[kCapacity], rj[kCapacity], mi[kCapacity], mj[kCapacity], ii[kCapacity], ij[kCapacity], sx[kCapacity],
+      sy[kCapacity], sz[kCapacity], qx[kCapacity], qy[kCapacity], qz[kCapacity];
+  // Between the law's loops: the overlap, m*, the tangential stiffness and |F_n|.
+  double overlap[kCapacity], m_eff[kCapacity], s_t[kCapacity], f_n[kCapacity];
 };
 
 /// Appends to the batch the pairs (owners[k], neighbours[k]) of the neighbour-list entries k in
@@ -57,13 +71,16 @@ constexpr int kGatherSlack = 8;
 std::size_t gatherTouchingPairs(const int* owners, const int* neighbours, int k0, int k1, const Particles& p,
                                 const std::uint8_t* active, PairBatch& batch, int* opened);
 
-/// Evaluates the law for every pair of the batch, updating the springs `shear` (indexed by entry).
+/// Evaluates the law for the pairs [first, first + count) of the batch, or the first
+/// PairBlock::kCapacity of them, into `block` (pair first + c is its row c), updating the springs
+/// `shear` (indexed by entry); returns how many pairs it evaluated.
 /// Rolling resistance is added when law.rolling_friction > 0: the constant directional torque (capped
 /// at kRollingStopShare of the torque that stops the relative spin in one step), or the
 /// elastic-plastic spring, whose per-contact torques `rolling` (indexed by entry, used only then) are
 /// updated like the shear springs.
-void evaluatePairBatch(const ContactLaw& law, const Particles& p, double dt_s, PairBatch& batch,
-                       Eigen::Vector3d* shear, Eigen::Vector3d* rolling = nullptr);
+std::size_t evaluatePairBlock(const ContactLaw& law, const Particles& p, double dt_s, const PairBatch& batch,
+                              std::size_t first, std::size_t count, PairBlock& block, Eigen::Vector3d* shear,
+                              Eigen::Vector3d* rolling = nullptr);
 
 }  // namespace core
 }  // namespace fedem_terramechanics
