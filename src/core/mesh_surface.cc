@@ -132,16 +132,10 @@ void MeshSurface::findContacts(const Eigen::Vector3d& centre_world, double radiu
 void MeshSurface::findContactsAmong(const Eigen::Vector3d& centre_world, double radius, const int* triangles,
                                     int count, std::vector<SurfaceHit>& out) const {
   const Eigen::Vector3d c = inverse_pose_ * centre_world;  // body frame
-  // Hits in a small local array (a sphere touches a handful of triangles); the heap only past that.
-  constexpr int kLocal = 24;
-  SurfaceHit local[kLocal];
-  std::vector<SurfaceHit> heap;
-  SurfaceHit* hits = local;
-  if (count > kLocal) {
-    heap.resize(std::size_t(count));
-    hits = heap.data();
-  }
-  int n_hits = 0;
+  // The hits are appended to `out` in the body frame, ranked and merged there, and the kept ones moved
+  // to the world frame: `out` is the caller's buffer, kept from call to call (no allocation, and no
+  // scratch array to initialise on every call).
+  const std::size_t base = out.size();
   const double r2 = radius * radius;
   for (int q = 0; q < count; ++q) {
     const int t = triangles[q];
@@ -152,7 +146,8 @@ void MeshSurface::findContactsAmong(const Eigen::Vector3d& centre_world, double 
     const double dist2 = d.squaredNorm();
     if (dist2 >= r2) continue;
     const double dist = std::sqrt(dist2);
-    SurfaceHit& h = hits[n_hits++];
+    out.emplace_back();
+    SurfaceHit& h = out.back();
     h.point = cp.point;
     // A sphere centre exactly on the surface takes the face normal.
     h.normal = dist > 1e-12 * radius ? Eigen::Vector3d(d / dist) : face_normals_[t];
@@ -160,15 +155,15 @@ void MeshSurface::findContactsAmong(const Eigen::Vector3d& centre_world, double 
     h.triangle = t;
     h.region = cp.region;
   }
-  auto emit = [&](const SurfaceHit& h) {
-    SurfaceHit w = h;
-    w.point = pose_ * h.point;
-    w.normal = pose_.linear() * h.normal;
-    out.push_back(w);
+  SurfaceHit* hits = out.data() + base;
+  const int n_hits = int(out.size() - base);
+  auto toWorld = [&](SurfaceHit& h) {
+    h.point = pose_ * h.point;
+    h.normal = pose_.linear() * h.normal;
   };
   if (n_hits == 0) return;
   if (n_hits == 1) {  // the common case: nothing to rank or merge
-    emit(hits[0]);
+    toWorld(hits[0]);
     return;
   }
   // A hit is "planar" when the sphere centre lies straight above it along its triangle's normal (every
@@ -199,8 +194,9 @@ void MeshSurface::findContactsAmong(const Eigen::Vector3d& centre_world, double 
     }
     if (!keep) continue;
     hits[n_kept++] = h;
-    emit(h);
   }
+  out.resize(base + std::size_t(n_kept));
+  for (int k = 0; k < n_kept; ++k) toWorld(out[base + std::size_t(k)]);
 }
 
 }  // namespace core
