@@ -553,11 +553,8 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* ki
                                                            p, held, batch, opened.data());
           // (Most entries that do not touch did not touch before either: their springs are zero, and
           // are left unwritten, so their memory stays clean.)
-          for (std::size_t q = 0; q < n_opened; ++q)
-            if (shear[opened[q]] != Eigen::Vector3d::Zero()) shear[opened[q]].setZero();
-          if (rolling_spring)
-            for (std::size_t q = 0; q < n_opened; ++q)
-              if (rolling_spring[opened[q]] != Eigen::Vector3d::Zero()) rolling_spring[opened[q]].setZero();
+          forgetSprings(opened.data(), n_opened, shear);
+          if (rolling_spring) forgetSprings(opened.data(), n_opened, rolling_spring);
           flush();
         }
       }

@@ -257,6 +257,15 @@ std::size_t gatherTouchingPairs(const int* owners, const int* neighbours, int k0
 #pragma GCC diagnostic pop
 #endif
 
+void forgetSprings(const int* entries, std::size_t count, Eigen::Vector3d* springs) {
+  double* __restrict s = springs->data();
+  for (std::size_t q = 0; q < count; ++q) {
+    double* e = s + 3 * std::size_t(entries[q]);
+    // (Not zero: NaN included, as Eigen's != has it.)
+    if ((e[0] != 0.0) | (e[1] != 0.0) | (e[2] != 0.0)) e[0] = e[1] = e[2] = 0.0;
+  }
+}
+
 void PairBatch::reserve(std::size_t n) {
   if (i.size() >= n) return;
   for (auto* a : {&i, &j, &entry}) a->resize(n);

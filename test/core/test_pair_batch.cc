@@ -2,6 +2,7 @@
 // and rollingResistanceTorque, the functions test_hertz_mindlin checks against theory).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <random>
 
@@ -308,4 +309,16 @@ TEST(PairBatch, GatherDecidesPairsWithinUlpsOfTouchingAsThePlainExpressionDoes) 
             expected);
   EXPECT_GT(touching, entries / 5);  // both sides of touching are there
   EXPECT_LT(touching, entries - entries / 5);
+}
+
+TEST(PairBatch, ForgetSpringsZeroesExactlyTheListedEntries) {
+  std::vector<Eigen::Vector3d> springs = {
+      {1e-5, 0.0, 0.0}, {0.0, 0.0, -2e-6}, {0.0, 0.0, 0.0}, {std::nan(""), 0.0, 0.0}, {3e-6, 1e-6, 0.0}};
+  const std::vector<int> opened = {1, 2, 3};
+  forgetSprings(opened.data(), opened.size(), springs.data());
+  EXPECT_EQ(springs[0], Eigen::Vector3d(1e-5, 0.0, 0.0));  // not listed: kept
+  EXPECT_EQ(springs[1], Eigen::Vector3d::Zero());
+  EXPECT_EQ(springs[2], Eigen::Vector3d::Zero());
+  EXPECT_EQ(springs[3], Eigen::Vector3d::Zero());  // a NaN spring is forgotten too
+  EXPECT_EQ(springs[4], Eigen::Vector3d(3e-6, 1e-6, 0.0));
 }

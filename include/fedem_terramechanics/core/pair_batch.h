@@ -71,6 +71,11 @@ constexpr int kGatherSlack = 8;
 std::size_t gatherTouchingPairs(const int* owners, const int* neighbours, int k0, int k1, const Particles& p,
                                 const std::uint8_t* active, PairBatch& batch, int* opened);
 
+/// Zeroes the springs of the given entries (contacts that have opened), writing only those that are
+/// not zero already (most entries that do not touch did not touch before either: their memory stays
+/// clean). One test of the three components together: a branch per entry, predictable.
+void forgetSprings(const int* entries, std::size_t count, Eigen::Vector3d* springs);
+
 /// Evaluates the law for the pairs [first, first + count) of the batch, or the first
 /// PairBlock::kCapacity of them, into `block` (pair first + c is its row c), updating the springs
 /// `shear` (indexed by entry); returns how many pairs it evaluated.
