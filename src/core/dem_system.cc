@@ -156,6 +156,7 @@ void DemSystem::resetEnergyBudget() {
 
 void DemSystem::setState(DemState s) {
   state_ = std::move(s);
+  pair_live_.clear();  // made again from the springs
   const std::size_t n = state_.particles.size();
   if (state_.particles.force.size() != n || state_.particles.torque.size() != n) state_.forces_valid = false;
   clearSurfaceLists();  // they follow the particle order: rebuild them
@@ -232,6 +233,7 @@ void DemSystem::updateActive() {
 }
 
 void DemSystem::rebuildNeighbors(const std::vector<std::uint8_t>* keep) {
+  pair_live_.clear();  // the entries change: made again from the springs
   DemState& s = state_;
   Particles& p = s.particles;
   const std::size_t n = p.size();
@@ -479,6 +481,11 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* ki
   if (!law.rollingSpring()) st.pair_rolling.clear();
   Eigen::Vector3d* shear = st.pair_shear.data();
   Eigen::Vector3d* rolling_spring = law.rollingSpring() ? st.pair_rolling.data() : nullptr;
+  // Which entries may hold a spring: made from the springs whenever the list or the state is new (and
+  // on a first evaluation), kept up by the gather between.
+  if (!initialised || pair_live_.size() != st.pair_shear.size())
+    liveFlagsFromSprings(st.pair_shear, rolling_spring ? &st.pair_rolling : nullptr, pair_live_);
+  std::uint8_t* live = pair_live_.data();
   if (scratch_.size() < std::size_t(omp_get_max_threads())) scratch_.resize(omp_get_max_threads());
   const double wake_speed2 = config_.sleep.enabled && sleeping_count_ > 0
                                  ? config_.sleep.wake_speed_m_s * config_.sleep.wake_speed_m_s
@@ -550,9 +557,7 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* ki
           opened.resize(std::size_t(kChunk + kGatherSlack));
         for (int k = nl.begin(std::size_t(nl.slabBegin(s))); k < k_end; k += kChunk) {
           const std::size_t n_opened = gatherTouchingPairs(owners, neighbours, k, std::min(k + kChunk, k_end),
-                                                           p, held, batch, opened.data());
-          // (Most entries that do not touch did not touch before either: their springs are zero, and
-          // are left unwritten, so their memory stays clean.)
+                                                           p, held, batch, opened.data(), live);
           forgetSprings(opened.data(), n_opened, shear);
           if (rolling_spring) forgetSprings(opened.data(), n_opened, rolling_spring);
           flush();
@@ -891,6 +896,7 @@ void DemSystem::checkGuards() {
   if (!bad) return;
   const double t_good = checkpoint_.time_s;
   state_ = checkpoint_;
+  pair_live_.clear();
   rest_steps_.clear();
   clearSurfaceLists();  // the checkpoint may be in another particle order
   state_.forces_valid = false;
@@ -910,7 +916,7 @@ double DemSystem::bytesPerParticle() const {
   if (n == 0) return 0.0;
   const double b = double(Particles::bytesPerParticle()) * n + state_.neighbors.bytes() +
                    (state_.pair_shear.capacity() + state_.pair_rolling.capacity()) * sizeof(Eigen::Vector3d) +
-                   state_.surface_history.bytes();
+                   pair_live_.capacity() + state_.surface_history.bytes();
   double lists = 0.0;
   for (const auto& list : surf_lists_) lists += double(list.bytes());
   lists += double(surf_ref_.capacity() * sizeof(Eigen::Vector3d));

@@ -189,7 +189,7 @@ void evaluate(const ContactLaw& law, const Particles& p, double dt, const PairBa
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 std::size_t gatherTouchingPairs(const int* owners, const int* neighbours, int k0, int k1, const Particles& p,
-                                const std::uint8_t* active, PairBatch& b, int* opened) {
+                                const std::uint8_t* active, PairBatch& b, int* opened, std::uint8_t* live) {
   const double* __restrict x = p.position.data()->data();
   const double* __restrict rad = p.radius.data();
   int* __restrict bi = b.i.data();
@@ -223,16 +223,21 @@ std::size_t gatherTouchingPairs(const int* owners, const int* neighbours, int k0
       _mm512_storeu_pd(bdx + c, _mm512_maskz_compress_pd(touch, dx));
       _mm512_storeu_pd(bdy + c, _mm512_maskz_compress_pd(touch, dy));
       _mm512_storeu_pd(bdz + c, _mm512_maskz_compress_pd(touch, dz));
+      unsigned was = 0;  // the eight entries' flags, then their new values
+      for (int l = 0; l < 8; ++l) {
+        was |= unsigned(live[k + l] != 0) << l;
+        live[k + l] = std::uint8_t((unsigned(touch) >> l) & 1u);
+      }
+      const __mmask8 gone = __mmask8(~unsigned(touch) & was);
       _mm256_storeu_si256(reinterpret_cast<__m256i*>(opened + n_opened),
-                          _mm256_maskz_compress_epi32(__mmask8(~touch), k8));
-      const int kept = __builtin_popcount(unsigned(touch));
-      c += std::size_t(kept);
-      n_opened += std::size_t(8 - kept);
+                          _mm256_maskz_compress_epi32(gone, k8));
+      c += std::size_t(__builtin_popcount(unsigned(touch)));
+      n_opened += std::size_t(__builtin_popcount(unsigned(gone)));
     }
   }
 #endif
   // One entry at a time: every pair is written to the next slot, and the slot advances only for a
-  // pair that touches; the pairs that do not touch are noted the same way. The held flags are read
+  // pair that touches; the pairs that have stopped touching are noted the same way. The held flags are read
   // before the positions, so that a pair of two held spheres costs two bytes.
   for (; k < k1; ++k) {
     const int i = owners[k], j = neighbours[k];
@@ -247,8 +252,10 @@ std::size_t gatherTouchingPairs(const int* owners, const int* neighbours, int k0
     bdy[c] = dy;
     bdz[c] = dz;
     c += std::size_t(touch);
+    const int was = live[k] != 0;
+    live[k] = std::uint8_t(touch);
     opened[n_opened] = k;
-    n_opened += std::size_t(1 - touch);
+    n_opened += std::size_t((1 - touch) & was);
   }
   b.size = c;
   return n_opened;
@@ -256,6 +263,15 @@ std::size_t gatherTouchingPairs(const int* owners, const int* neighbours, int k0
 #ifdef FEDEM_GATHER_AVX512
 #pragma GCC diagnostic pop
 #endif
+
+void liveFlagsFromSprings(const std::vector<Eigen::Vector3d>& shear,
+                          const std::vector<Eigen::Vector3d>* rolling, std::vector<std::uint8_t>& live) {
+  live.resize(shear.size());
+  const bool with_rolling = rolling && rolling->size() == shear.size();
+  for (std::size_t k = 0; k < shear.size(); ++k)
+    live[k] = std::uint8_t(shear[k] != Eigen::Vector3d::Zero() ||
+                           (with_rolling && (*rolling)[k] != Eigen::Vector3d::Zero()));
+}
 
 void forgetSprings(const int* entries, std::size_t count, Eigen::Vector3d* springs) {
   double* __restrict s = springs->data();

@@ -189,12 +189,13 @@ Gathered gatherAll(const Cloud& c, const std::uint8_t* active, int chunk) {
   PairBatch batch;
   std::vector<int> opened(std::size_t(chunk + kGatherSlack));
   const int entries = int(c.list.pairCount());
+  std::vector<std::uint8_t> live(std::size_t(entries), 1);  // every entry reported when it does not touch
   for (int k = 0; k < entries; k += chunk) {
     batch.clear();
     batch.reserve(std::size_t(chunk + kGatherSlack));
     const std::size_t n_opened =
         gatherTouchingPairs(c.list.owners(), c.list.neighbors(), k, std::min(k + chunk, entries), c.p, active,
-                            batch, opened.data());
+                            batch, opened.data(), live.data());
     for (std::size_t q = 0; q < batch.size; ++q) {
       g.i.push_back(batch.i[q]);
       g.j.push_back(batch.j[q]);
@@ -293,7 +294,9 @@ TEST(PairBatch, GatherDecidesPairsWithinUlpsOfTouchingAsThePlainExpressionDoes) 
   PairBatch batch;
   batch.reserve(std::size_t(entries + kGatherSlack));
   std::vector<int> opened(std::size_t(entries + kGatherSlack));
-  gatherTouchingPairs(owners.data(), neighbours.data(), 0, entries, p, nullptr, batch, opened.data());
+  std::vector<std::uint8_t> live(std::size_t(entries), 1);
+  gatherTouchingPairs(owners.data(), neighbours.data(), 0, entries, p, nullptr, batch, opened.data(),
+                      live.data());
   std::vector<int> expected;
   int touching = 0;
   for (int k = 0; k < entries; ++k) {
@@ -321,4 +324,53 @@ TEST(PairBatch, ForgetSpringsZeroesExactlyTheListedEntries) {
   EXPECT_EQ(springs[2], Eigen::Vector3d::Zero());
   EXPECT_EQ(springs[3], Eigen::Vector3d::Zero());  // a NaN spring is forgotten too
   EXPECT_EQ(springs[4], Eigen::Vector3d(3e-6, 1e-6, 0.0));
+}
+
+TEST(PairBatch, GatherReportsOnlyTheContactsThatOpenAndKeepsTheFlags) {
+  // Flags set on every other entry: an entry that does not touch is reported only if its flag was set;
+  // afterwards each flag says whether its pair touches; held pairs keep theirs.
+  const Cloud c = makeCloud(13);
+  const int entries = int(c.list.pairCount());
+  std::vector<std::uint8_t> active(c.p.size());
+  for (std::size_t i = 0; i < active.size(); ++i) active[i] = std::uint8_t(i % 4 != 0);
+  const std::uint8_t* const held_flags[] = {nullptr, active.data()};
+  for (const std::uint8_t* held : held_flags) {
+    std::vector<std::uint8_t> live(static_cast<std::size_t>(entries));
+    for (int k = 0; k < entries; ++k) live[std::size_t(k)] = std::uint8_t(k % 2);
+    const std::vector<std::uint8_t> before = live;
+    PairBatch batch;
+    batch.reserve(std::size_t(entries + kGatherSlack));
+    std::vector<int> opened(std::size_t(entries + kGatherSlack));
+    const std::size_t n_opened = gatherTouchingPairs(c.list.owners(), c.list.neighbors(), 0, entries, c.p,
+                                                     held, batch, opened.data(), live.data());
+    std::vector<int> expected_opened;
+    int reported_before_unset = 0;
+    for (int k = 0; k < entries; ++k) {
+      const std::size_t i = std::size_t(c.list.owners()[k]), j = std::size_t(c.list.neighbor(k));
+      const bool skipped = held && !held[i] && !held[j];
+      const Eigen::Vector3d d = c.p.position[j] - c.p.position[i];
+      const double reach = c.p.radius[i] + c.p.radius[j];
+      const bool touch = d.x() * d.x() + d.y() * d.y() + d.z() * d.z() < reach * reach;
+      if (skipped) {
+        EXPECT_EQ(live[std::size_t(k)], before[std::size_t(k)]) << "held pair " << k;
+        continue;
+      }
+      EXPECT_EQ(live[std::size_t(k)], std::uint8_t(touch)) << "entry " << k;
+      if (!touch && before[std::size_t(k)]) expected_opened.push_back(k);
+      reported_before_unset += !touch && !before[std::size_t(k)];
+    }
+    EXPECT_EQ(std::vector<int>(opened.begin(), opened.begin() + std::ptrdiff_t(n_opened)), expected_opened);
+    EXPECT_GT(expected_opened.size(), 10u);
+    EXPECT_GT(reported_before_unset, 10);  // (the ones left out)
+  }
+}
+
+TEST(PairBatch, LiveFlagsAreMadeFromTheSprings) {
+  const std::vector<Eigen::Vector3d> shear = {{0, 0, 0}, {1e-6, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  const std::vector<Eigen::Vector3d> rolling = {{0, 0, 0}, {0, 0, 0}, {0, 2e-4, 0}, {0, 0, 0}};
+  std::vector<std::uint8_t> live;
+  liveFlagsFromSprings(shear, nullptr, live);
+  EXPECT_EQ(live, (std::vector<std::uint8_t>{0, 1, 0, 0}));
+  liveFlagsFromSprings(shear, &rolling, live);
+  EXPECT_EQ(live, (std::vector<std::uint8_t>{0, 1, 1, 0}));
 }

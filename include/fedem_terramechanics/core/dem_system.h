@@ -273,6 +273,9 @@ class DemSystem {
     std::vector<int> cursor;
   };
   std::vector<ThreadScratch> scratch_;
+  // Per entry of the neighbour list: 1 where its springs may be non-zero (gatherTouchingPairs keeps
+  // it); empty when it must be made again from the springs (a new list or state).
+  std::vector<std::uint8_t> pair_live_;
   // What one x-slab of particles did to one surface (summed in slab order: deterministic).
   struct SurfaceTally {
     Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();

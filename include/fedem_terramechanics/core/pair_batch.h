@@ -58,10 +58,13 @@ struct PairBlock {
 };
 
 /// Appends to the batch the pairs (owners[k], neighbours[k]) of the neighbour-list entries k in
-/// [k0, k1) whose spheres touch, with their entries and x_j - x_i, in entry order, and writes the
-/// entries of the pairs that do not touch (their contact has opened: the spring goes) to `opened`,
-/// returning how many. With `active` given, pairs of two held spheres (frozen or asleep) are left
-/// out of both: their contact and spring stay as they are. The batch and `opened` need room for
+/// [k0, k1) whose spheres touch, with their entries and x_j - x_i, in entry order, and writes to
+/// `opened` the entries of the pairs that do not touch and whose flag in `live` is set (their contact
+/// has opened: the spring goes), returning how many. `live` has a flag per entry of the list: set,
+/// the entry's springs may be non-zero; every entry looked at gets its flag set to whether its pair
+/// touches (so an entry whose pair did not touch before is not reported again, and its springs, zero,
+/// are not read). With `active` given, pairs of two held spheres (frozen or asleep) are left out of
+/// everything: their contact, spring and flag stay as they are. The batch and `opened` need room for
 /// k1 - k0 + kGatherSlack more (the vector path stores whole vectors past the last pair it keeps).
 /// Branch-free (whether a listed pair touches is a coin toss for the branch predictor). The touch test
 /// is dx dx + dy dy + dz dz < (r_i + r_j)^2 as the compiler contracts it; the vector path writes the
@@ -69,7 +72,13 @@ struct PairBlock {
 /// rounds differently, and a pair within an ulp of touching then changes a run; tested).
 constexpr int kGatherSlack = 8;
 std::size_t gatherTouchingPairs(const int* owners, const int* neighbours, int k0, int k1, const Particles& p,
-                                const std::uint8_t* active, PairBatch& batch, int* opened);
+                                const std::uint8_t* active, PairBatch& batch, int* opened,
+                                std::uint8_t* live);
+
+/// The flags gatherTouchingPairs keeps, made from the springs: set where an entry's shear spring (or
+/// rolling spring, when `rolling` is given) is not zero.
+void liveFlagsFromSprings(const std::vector<Eigen::Vector3d>& shear,
+                          const std::vector<Eigen::Vector3d>* rolling, std::vector<std::uint8_t>& live);
 
 /// Zeroes the springs of the given entries (contacts that have opened), writing only those that are
 /// not zero already (most entries that do not touch did not touch before either: their memory stays
