@@ -114,17 +114,10 @@ void evaluate(const ContactLaw& law, const Particles& p, double dt, const PairBa
   }
 #pragma omp simd
   for (int c = 0; c < n; ++c) {
-    double px, py, pz, gx, gy, gz, s_t, f_n;
+    // (The trial spring and force go to the spring's and the force's rows: inputs are taken by value.)
     hertzMindlinTrial(law, b.r_eff[c], b.m_eff[c], b.overlap[c], b.dx[c], b.dy[c], b.dz[c], b.dvx[c],
-                      b.dvy[c], b.dvz[c], b.sx[c], b.sy[c], b.sz[c], dt, px, py, pz, gx, gy, gz, s_t, f_n);
-    b.sx[c] = px;  // (the spring's rows hold the trial spring, the force's the trial force)
-    b.sy[c] = py;
-    b.sz[c] = pz;
-    b.fx[c] = gx;
-    b.fy[c] = gy;
-    b.fz[c] = gz;
-    b.s_t[c] = s_t;
-    b.f_n[c] = f_n;
+                      b.dvy[c], b.dvz[c], b.sx[c], b.sy[c], b.sz[c], dt, b.sx[c], b.sy[c], b.sz[c], b.fx[c],
+                      b.fy[c], b.fz[c], b.s_t[c], b.f_n[c]);
   }
 #pragma omp simd
   for (int c = 0; c < n; ++c) {
@@ -132,18 +125,12 @@ void evaluate(const ContactLaw& law, const Particles& p, double dt, const PairBa
     const double nx = b.dx[c], ny = b.dy[c], nz = b.dz[c];
     const double overlap = b.overlap[c], r_eff = b.r_eff[c], f_n = b.f_n[c];
     const double mi = b.mi[c], mj = b.mj[c];
-    double sx, sy, sz, gx, gy, gz;
-    hertzMindlinCap(law, nx, ny, nz, f_n, b.s_t[c], b.sx[c], b.sy[c], b.sz[c], b.fx[c], b.fy[c], b.fz[c], sx,
-                    sy, sz, gx, gy, gz);
-    b.sx[c] = sx;
-    b.sy[c] = sy;
-    b.sz[c] = sz;
-    b.fx[c] = gx;
-    b.fy[c] = gy;
-    b.fz[c] = gz;
-    b.cx[c] = ny * gz - nz * gy;
-    b.cy[c] = nz * gx - nx * gz;
-    b.cz[c] = nx * gy - ny * gx;
+    hertzMindlinCap(law, nx, ny, nz, f_n, b.s_t[c], b.sx[c], b.sy[c], b.sz[c], b.fx[c], b.fy[c], b.fz[c],
+                    b.sx[c], b.sy[c], b.sz[c], b.fx[c], b.fy[c], b.fz[c]);
+    const double fx = b.fx[c], fy = b.fy[c], fz = b.fz[c];  // the force on j
+    b.cx[c] = ny * fz - nz * fy;
+    b.cy[c] = nz * fx - nx * fz;
+    b.cz[c] = nx * fy - ny * fx;
     b.overlap_frac[c] = overlap / std::min(ri, rj);
     if (kRolling == kSpring) {
       const double k_n = (4.0 / 3.0) * law.e_star_pa * std::sqrt(r_eff * overlap);
