@@ -3,11 +3,11 @@
 // The pair loop runs in three passes over a chunk of the neighbour list: (1) the pairs that touch are
 // gathered into a batch (their indices, structure of arrays), (2) the contact law is evaluated for
 // the batch a block of pairs at a time: the block's inputs (velocities, radii, masses, springs) are
-// copied into a PairBlock, a branch-free loop that the compiler vectorises reads and writes that
-// alone, and the springs are copied back to their entries; and (3) the block's forces and torques are
-// added to the particles in list order (so the sums, and so the run, do not depend on the batch or
-// block size or the vector width). The physics is hertzMindlinKernel's, the law
-// evaluateHertzMindlin gives for one contact; test_pair_batch checks one against the other.
+// copied into a PairBlock, branch-free loops that the compiler vectorises read and write that alone,
+// and the springs are copied back to their entries; and (3) the block's forces and torques are added
+// to the particles in list order (so the sums, and so the run, do not depend on the batch or block
+// size or the vector width). The physics is hertzMindlinKernel's, the law evaluateHertzMindlin gives
+// for one contact; test_pair_batch checks one against the other.
 #pragma once
 
 #include <cstdint>
@@ -34,7 +34,7 @@ struct PairBatch {
 };
 
 /// The law's inputs and results for up to kCapacity consecutive pairs of a batch, as fixed arrays in
-/// one block: the law's loop addresses them all from one register (with an array each, it ran out of
+/// one block: the law's loops address them all from one register (with an array each, they ran out of
 /// registers), and the block stays in the L1 cache between the copy in, the law, and the additions.
 struct PairBlock {
   static constexpr int kCapacity = 64;
@@ -81,8 +81,8 @@ void liveFlagsFromSprings(const std::vector<Eigen::Vector3d>& shear,
                           const std::vector<Eigen::Vector3d>* rolling, std::vector<std::uint8_t>& live);
 
 /// Zeroes the springs of the given entries (contacts that have opened), writing only those that are
-/// not zero already (most entries that do not touch did not touch before either: their memory stays
-/// clean). One test of the three components together: a branch per entry, predictable.
+/// not zero already (memory left clean where it can be). One test of the three components together:
+/// a branch per entry.
 void forgetSprings(const int* entries, std::size_t count, Eigen::Vector3d* springs);
 
 /// Evaluates the law for the pairs [first, first + count) of the batch, or the first
