@@ -210,7 +210,7 @@ std::size_t gatherTouchingPairs(const int* owners, const int* neighbours, int k0
       _mm512_storeu_pd(bdx + c, _mm512_maskz_compress_pd(touch, dx));
       _mm512_storeu_pd(bdy + c, _mm512_maskz_compress_pd(touch, dy));
       _mm512_storeu_pd(bdz + c, _mm512_maskz_compress_pd(touch, dz));
-      unsigned was = 0;  // the eight entries' flags, then their new values
+      unsigned was = 0;  // the eight entries' flags before; their new ones are written as they are read
       for (int l = 0; l < 8; ++l) {
         was |= unsigned(live[k + l] != 0) << l;
         live[k + l] = std::uint8_t((unsigned(touch) >> l) & 1u);
