@@ -36,12 +36,11 @@ for n in "${sizes[@]}"; do
     done
     for np in 1 2; do
       for walls in mesh planes; do
-        input=$FEDEM_ROOT/tools/liggghts_bench.in
-        [[ $walls == mesh ]] && input=$FEDEM_ROOT/tools/liggghts_bench_mesh.in
         log=$OUT/liggghts_${n}_np${np}_$walls.log
         # (no -screen none: LIGGGHTS 3.8 reading a mesh writes to the screen and crashes without one)
-        (cd "$OUT" && mpirun --allow-run-as-root -np $np liggghts -in "$input" -var bed "$data" -var lx "$lx" \
-          -var ly "$ly" -var stl "$stl" -var steps "$STEPS" -log "$log" > /dev/null 2>&1) || true
+        (cd "$OUT" && mpirun --allow-run-as-root -np $np liggghts -in "$FEDEM_ROOT/tools/liggghts_bench.in" \
+          -var bed "$data" -var lx "$lx" -var ly "$ly" -var walls "$walls" -var stl "$stl" -var steps "$STEPS" \
+          -log "$log" > /dev/null 2>&1) || true
         loop=$(grep -h "Loop time of .* for $STEPS steps" "$log" 2>/dev/null | awk '{print $4}')
         if [[ -z $loop ]]; then echo "  LIGGGHTS run failed (np = $np, $walls), see $log"; continue; fi
         ns=$(awk -v t="$loop" -v n="$n" -v s="$STEPS" 'BEGIN { printf "%.1f", 1e9 * t / (n * s) }')
