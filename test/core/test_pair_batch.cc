@@ -18,6 +18,13 @@ struct Expected {
   bool sliding;
 };
 
+// Whether spheres i and j touch, by the plain expression the gather's test must agree with.
+bool touchesAsPlainExpression(const Particles& p, int i, int j) {
+  const double dx = p.position[j].x() - p.position[i].x(), dy = p.position[j].y() - p.position[i].y(),
+               dz = p.position[j].z() - p.position[i].z(), reach = p.radius[i] + p.radius[j];
+  return dx * dx + dy * dy + dz * dz < reach * reach;
+}
+
 // The pair contact as DemSystem computed it before the batch: one pair, Eigen vectors.
 Expected reference(const ContactLaw& law, const Particles& p, int i, int j, Eigen::Vector3d shear,
                    Eigen::Vector3d rolling, double dt) {
@@ -300,10 +307,7 @@ TEST(PairBatch, GatherDecidesPairsWithinUlpsOfTouchingAsThePlainExpressionDoes) 
   std::vector<int> expected;
   int touching = 0;
   for (int k = 0; k < entries; ++k) {
-    const std::size_t i = std::size_t(owners[std::size_t(k)]), j = std::size_t(neighbours[std::size_t(k)]);
-    const double dx = p.position[j].x() - p.position[i].x(), dy = p.position[j].y() - p.position[i].y(),
-                 dz = p.position[j].z() - p.position[i].z(), reach = p.radius[i] + p.radius[j];
-    if (dx * dx + dy * dy + dz * dz < reach * reach) {
+    if (touchesAsPlainExpression(p, owners[std::size_t(k)], neighbours[std::size_t(k)])) {
       expected.push_back(k);
       ++touching;
     }
@@ -344,24 +348,22 @@ TEST(PairBatch, GatherReportsOnlyTheContactsThatOpenAndKeepsTheFlags) {
     const std::size_t n_opened = gatherTouchingPairs(c.list.owners(), c.list.neighbors(), 0, entries, c.p,
                                                      held, batch, opened.data(), live.data());
     std::vector<int> expected_opened;
-    int reported_before_unset = 0;
+    int left_out = 0;  // entries that do not touch and whose flag was not set
     for (int k = 0; k < entries; ++k) {
-      const std::size_t i = std::size_t(c.list.owners()[k]), j = std::size_t(c.list.neighbor(k));
+      const int i = c.list.owners()[k], j = c.list.neighbor(k);
       const bool skipped = held && !held[i] && !held[j];
-      const Eigen::Vector3d d = c.p.position[j] - c.p.position[i];
-      const double reach = c.p.radius[i] + c.p.radius[j];
-      const bool touch = d.x() * d.x() + d.y() * d.y() + d.z() * d.z() < reach * reach;
+      const bool touch = touchesAsPlainExpression(c.p, i, j);
       if (skipped) {
         EXPECT_EQ(live[std::size_t(k)], before[std::size_t(k)]) << "held pair " << k;
         continue;
       }
       EXPECT_EQ(live[std::size_t(k)], std::uint8_t(touch)) << "entry " << k;
       if (!touch && before[std::size_t(k)]) expected_opened.push_back(k);
-      reported_before_unset += !touch && !before[std::size_t(k)];
+      left_out += !touch && !before[std::size_t(k)];
     }
     EXPECT_EQ(std::vector<int>(opened.begin(), opened.begin() + std::ptrdiff_t(n_opened)), expected_opened);
     EXPECT_GT(expected_opened.size(), 10u);
-    EXPECT_GT(reported_before_unset, 10);  // (the ones left out)
+    EXPECT_GT(left_out, 10);
   }
 }
 
