@@ -389,26 +389,47 @@ DemSystem::SecondKickContext DemSystem::secondKickContext() {
   return c;
 }
 
-inline void DemSystem::kickSecondHalf(Particles& p, std::size_t i, const std::uint8_t* act,
-                                      const SecondKickContext& c, SecondKick& sums) {
-  if (!act[i]) {
-    p.velocity[i].setZero();
-    p.angular_velocity[i].setZero();
-    return;
+void DemSystem::kickSecondHalf(Particles& p, std::size_t begin, std::size_t end, const std::uint8_t* act,
+                               const SecondKickContext& c, SecondKick& sums) {
+  // The arrays and the sums in locals (registers): through the particles' vectors and *sums, each
+  // store of a velocity (an SSE store, which may alias anything) made the compiler reload them all.
+  Eigen::Vector3d* const v = p.velocity.data();
+  Eigen::Vector3d* const w = p.angular_velocity.data();
+  const Eigen::Vector3d* const f = p.force.data();
+  const Eigen::Vector3d* const t = p.torque.data();
+  const Eigen::Vector3d* const x = p.position.data();
+  const double* const mass = p.mass.data();
+  const double* const inertia = p.inertia.data();
+  const double* const radius = p.radius.data();
+  std::uint32_t* const rest = c.rest;
+  double ke = sums.ke, v2max = sums.v2max;
+  int bad = sums.bad, escaped = sums.escaped;
+  for (std::size_t i = begin; i < end; ++i) {
+    if (!act[i]) {
+      v[i].setZero();
+      w[i].setZero();
+      continue;
+    }
+    const Eigen::Vector3d vi = v[i] + c.half_dt / mass[i] * f[i];
+    const Eigen::Vector3d wi = w[i] + c.half_dt / inertia[i] * t[i];
+    v[i] = vi;
+    w[i] = wi;
+    const double v2 = vi.squaredNorm(), w2 = wi.squaredNorm();
+    if (rest) {
+      const bool still = v2 < c.rest_speed2 && w2 * radius[i] * radius[i] < c.rest_speed2;
+      rest[i] = still ? std::min(rest[i] + 1, c.rest_cap) : 0;
+    }
+    ke += 0.5 * mass[i] * v2 + 0.5 * inertia[i] * w2;
+    v2max = std::max(v2max, std::isfinite(v2) ? v2 : INFINITY);
+    const Eigen::Array3d xi = x[i].array();
+    const bool outside = !(xi >= c.lo).all() || !(xi <= c.hi).all();
+    if (!std::isfinite(v2 + w2) || (outside && !c.remove_escaped)) ++bad;
+    escaped += outside && c.remove_escaped && std::isfinite(v2 + w2);
   }
-  p.velocity[i] += c.half_dt / p.mass[i] * p.force[i];
-  p.angular_velocity[i] += c.half_dt / p.inertia[i] * p.torque[i];
-  const double v2 = p.velocity[i].squaredNorm(), w2 = p.angular_velocity[i].squaredNorm();
-  if (c.rest) {
-    const bool still = v2 < c.rest_speed2 && w2 * p.radius[i] * p.radius[i] < c.rest_speed2;
-    c.rest[i] = still ? std::min(c.rest[i] + 1, c.rest_cap) : 0;
-  }
-  sums.ke += 0.5 * p.mass[i] * v2 + 0.5 * p.inertia[i] * w2;
-  sums.v2max = std::max(sums.v2max, std::isfinite(v2) ? v2 : INFINITY);
-  const Eigen::Array3d x = p.position[i].array();
-  const bool outside = !(x >= c.lo).all() || !(x <= c.hi).all();
-  if (!std::isfinite(v2 + w2) || (outside && !c.remove_escaped)) ++sums.bad;
-  sums.escaped += outside && c.remove_escaped && std::isfinite(v2 + w2);
+  sums.ke = ke;
+  sums.v2max = v2max;
+  sums.bad = bad;
+  sums.escaped = escaped;
 }
 
 void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* kick) {
@@ -518,23 +539,31 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* ki
           }
           const bool rolling = law.rolling_friction > 0.0;
           PairBlock& out = scratch.block;
+          // (Through local pointers and a local maximum: through the vectors and the captured
+          // reference, each force store, an SSE store that may alias anything, made the compiler
+          // reload them all.)
+          Eigen::Vector3d* const force = p.force.data();
+          Eigen::Vector3d* const torque = p.torque.data();
+          const int* const bi = batch.i.data();
+          const int* const bj = batch.j.data();
+          double overlap_max = max_overlap;
           for (std::size_t first = 0; first < batch.size;) {
             const std::size_t m =
                 evaluatePairBlock(law, p, dt, batch, first, batch.size - first, out, shear, rolling_spring);
             for (std::size_t c = 0; c < m; ++c) {
-              const int i = batch.i[first + c], j = batch.j[first + c];
+              const int i = bi[first + c], j = bj[first + c];
               const Eigen::Vector3d f(out.fx[c], out.fy[c], out.fz[c]);
               const Eigen::Vector3d nxf(out.cx[c], out.cy[c], out.cz[c]);
-              p.force[j] += f;
-              p.force[i] -= f;
-              p.torque[j] -= out.arm_j[c] * nxf;
-              p.torque[i] -= out.arm_i[c] * nxf;
+              force[j] += f;
+              force[i] -= f;
+              torque[j] -= out.arm_j[c] * nxf;
+              torque[i] -= out.arm_i[c] * nxf;
               if (rolling) {
                 const Eigen::Vector3d m_r(out.mx[c], out.my[c], out.mz[c]);
-                p.torque[i] += m_r;
-                p.torque[j] -= m_r;
+                torque[i] += m_r;
+                torque[j] -= m_r;
               }
-              max_overlap = std::max(max_overlap, out.overlap_frac[c]);
+              overlap_max = std::max(overlap_max, out.overlap_frac[c]);
               if (measure_elastic) {
                 const double overlap = out.overlap_frac[c] * std::min(p.radius[i], p.radius[j]);
                 elastic += 8.0 / 15.0 * e_star * std::sqrt(out.r_eff[c]) * std::pow(overlap, 2.5);
@@ -542,6 +571,7 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* ki
             }
             first += m;
           }
+          max_overlap = overlap_max;
           contacts += int(batch.size);
           batch.clear();
         };
@@ -589,8 +619,8 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* ki
           if (!slab_active[std::size_t(s)] || n_surf == 0) {
             // Held spheres keep their surface contacts as they are.
             if (kick)
-              for (int i = nl.slabBegin(s); i < nl.slabBegin(s + 1); ++i)
-                kickSecondHalf(p, std::size_t(i), act, kc, mine);
+              kickSecondHalf(p, std::size_t(nl.slabBegin(s)), std::size_t(nl.slabBegin(s + 1)), act, kc,
+                             mine);
             continue;
           }
           double& elastic = elastic_by_slab[std::size_t(slabs + s)];
@@ -610,17 +640,22 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* ki
             return next;
           };
           int next = next_listed();
-          for (int i = nl.slabBegin(s); i < nl.slabBegin(s + 1); ++i) {
-            const bool active =
-                act[i] != 0;  // frozen: its surface contacts and their history stay as they are
+          const int slab_end = nl.slabBegin(s + 1);
+          for (int i = nl.slabBegin(s); i < slab_end; ++i) {
             if (i < next) {
-              if (active && !st.surface_history.contacts(i).empty()) {
-                current.clear();
-                st.surface_history.store(i, current);
-              }
-              if (kick) kickSecondHalf(p, std::size_t(i), act, kc, mine);
+              // A run of particles no list names: their ended contacts forgotten, then their kicks.
+              const int stop = std::min(next, slab_end);
+              for (int k = i; k < stop; ++k)
+                if (act[k] && !st.surface_history.contacts(k).empty()) {
+                  current.clear();
+                  st.surface_history.store(k, current);
+                }
+              if (kick) kickSecondHalf(p, std::size_t(i), std::size_t(stop), act, kc, mine);
+              i = stop - 1;
               continue;
             }
+            const bool active =
+                act[i] != 0;  // frozen: its surface contacts and their history stay as they are
             if (active) current.clear();
             for (int si = 0; si < n_surf; ++si) {
               const SurfaceNeighborList& list = surf_lists_[si];
@@ -681,7 +716,7 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* ki
             if (active && (!current.empty() || !st.surface_history.contacts(i).empty()))
               st.surface_history.store(i, current);
             next = next_listed();
-            if (kick) kickSecondHalf(p, std::size_t(i), act, kc, mine);
+            if (kick) kickSecondHalf(p, std::size_t(i), std::size_t(i) + 1, act, kc, mine);
           }
         }
       ke += mine.ke;
@@ -692,7 +727,7 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* ki
   }
   if (kick && slabs <= 0) {  // (no list: no particles)
     SecondKick mine;
-    for (std::size_t i = 0; i < n; ++i) kickSecondHalf(p, i, act, kc, mine);
+    kickSecondHalf(p, 0, n, act, kc, mine);
     ke += mine.ke, v2max = std::max(v2max, mine.v2max), bad += mine.bad, escaped += mine.escaped;
   }
   if (kick) *kick = SecondKick{ke, v2max, bad, escaped};
@@ -750,32 +785,47 @@ void DemSystem::step() {
   std::vector<double>& gravity_by_block = step_scratch_.gravity_by_block;
   gravity_by_block.assign(blocks, 0.0);
   const ThreadPartition& part = partitionFor(n);
+  // (The arrays through local pointers, the particle's values in locals: through the vectors, each
+  // store, an SSE store that may alias anything, made the compiler reload every array's address.)
+  Eigen::Vector3d* const x = p.position.data();
+  Eigen::Vector3d* const v = p.velocity.data();
+  Eigen::Vector3d* const w = p.angular_velocity.data();
+  Eigen::Vector3d* const f = p.force.data();
+  Eigen::Vector3d* const t_q = p.torque.data();
+  const double* const mass = p.mass.data();
+  const double* const inertia = p.inertia.data();
+  const Eigen::Vector3d* const x0 = built_at.data();
 #pragma omp parallel num_threads(part.parts()) reduction(max : max_disp2) if (part.parts() > 1)
   for (int t = omp_get_thread_num(); t < part.parts(); t += omp_get_num_threads())
     for (std::size_t b = part.blockBegin(t, kBlock); b < std::min(blocks, part.blockBegin(t + 1, kBlock));
          ++b) {
-      double work = 0.0;
+      double work = 0.0, disp2 = max_disp2;
       for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
+        const double m = mass[i];
         if (!act[i]) {  // frozen: held still
-          p.velocity[i].setZero();
-          p.angular_velocity[i].setZero();
-          p.force[i] = p.mass[i] * g;
-          p.torque[i].setZero();
+          v[i].setZero();
+          w[i].setZero();
+          f[i] = m * g;
+          t_q[i].setZero();
           continue;
         }
-        p.velocity[i] += 0.5 * dt / p.mass[i] * p.force[i];
-        p.angular_velocity[i] += 0.5 * dt / p.inertia[i] * p.torque[i];
-        const Eigen::Vector3d dx = dt * p.velocity[i];
-        p.position[i] += dx;
-        work += p.mass[i] * g.dot(dx);
+        const Eigen::Vector3d vi = v[i] + 0.5 * dt / m * f[i];
+        const Eigen::Vector3d wi = w[i] + 0.5 * dt / inertia[i] * t_q[i];
+        const Eigen::Vector3d dx = dt * vi;
+        const Eigen::Vector3d xi = x[i] + dx;
+        v[i] = vi;
+        w[i] = wi;
+        x[i] = xi;
+        work += m * g.dot(dx);
         if (track) {
-          const double d2 = (p.position[i] - built_at[i]).squaredNorm();
-          max_disp2 = std::max(max_disp2, std::isfinite(d2) ? d2 : INFINITY);
+          const double d2 = (xi - x0[i]).squaredNorm();
+          disp2 = std::max(disp2, std::isfinite(d2) ? d2 : INFINITY);
         }
-        p.force[i] = p.mass[i] * g;
-        p.torque[i].setZero();
+        f[i] = m * g;
+        t_q[i].setZero();
       }
       gravity_by_block[b] = work;
+      max_disp2 = disp2;
     }
   for (double w : gravity_by_block) gravity_work += w;
   timings_.integrate_s += seconds(t0);

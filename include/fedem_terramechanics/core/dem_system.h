@@ -234,7 +234,7 @@ class DemSystem {
   };
   SecondKickContext secondKickContext();
   /// The second half kick of particle i (and its share of the guards' scan).
-  static void kickSecondHalf(Particles& p, std::size_t i, const std::uint8_t* active,
+  static void kickSecondHalf(Particles& p, std::size_t begin, std::size_t end, const std::uint8_t* active,
                              const SecondKickContext& c, SecondKick& sums);
   void checkGuards();
   /// Drops the particles outside the domain and those pressed into a surface past the guard
