@@ -523,7 +523,8 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* ki
   double pair_end_s = 0.0;  // when the pairs were done (the surfaces' share of the time follows)
   // One team for the pairs and the surfaces. Each thread its own slabs, the even ones, then (after all
   // threads are done) the odd ones; then (after all are done again) the surfaces of its slabs.
-#pragma omp parallel num_threads(part.parts()) reduction(+ : contacts, ke, bad, escaped) reduction(max : max_overlap, max_surface_overlap, v2max) if (part.parts() > 1)
+#pragma omp parallel num_threads(part.parts()) reduction(+ : contacts, ke, bad, escaped) \
+    reduction(max : max_overlap, max_surface_overlap, v2max) if (part.parts() > 1)
   {
     for (int parity = 0; parity < 2; ++parity) {
       for (int t = omp_get_thread_num(); t < part.parts(); t += omp_get_num_threads())

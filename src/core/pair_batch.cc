@@ -2,9 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #if defined(__AVX512F__) && defined(__AVX512VL__)
 #include <immintrin.h>
 #define FEDEM_GATHER_AVX512 1
+#elif defined(__AVX2__) && defined(__FMA__)
+#include <immintrin.h>
+#define FEDEM_GATHER_AVX2 1
 #endif
 
 namespace fedem_terramechanics {
@@ -167,6 +171,35 @@ void evaluate(const ContactLaw& law, const Particles& p, double dt, const PairBa
   if (kRolling == kSpring) unpackSprings(entries, n, b.qx, b.qy, b.qz, rolling);
 }
 
+#ifdef FEDEM_GATHER_AVX2
+// For each mask of four lanes: the 32-bit lane permutation that moves the chosen 64-bit lanes to the
+// front, in order (for _mm256_permutevar8x32_epi32), and the byte shuffle that does the same to four
+// 32-bit lanes (for _mm_shuffle_epi8). AVX2 has no compress instruction.
+struct CompressTables {
+  alignas(32) int wide[16][8];
+  alignas(16) std::uint8_t narrow[16][16];
+};
+constexpr CompressTables makeCompressTables() {
+  CompressTables t{};
+  for (int m = 0; m < 16; ++m) {
+    int n = 0;
+    for (int l = 0; l < 4; ++l)
+      if (m >> l & 1) {
+        t.wide[m][2 * n] = 2 * l;
+        t.wide[m][2 * n + 1] = 2 * l + 1;
+        for (int b = 0; b < 4; ++b) t.narrow[m][4 * n + b] = std::uint8_t(4 * l + b);
+        ++n;
+      }
+    for (; n < 4; ++n) {  // (the lanes past the chosen ones: anything; stored, then overwritten)
+      t.wide[m][2 * n] = t.wide[m][2 * n + 1] = 0;
+      for (int b = 0; b < 4; ++b) t.narrow[m][4 * n + b] = 0x80;
+    }
+  }
+  return t;
+}
+constexpr CompressTables kCompress = makeCompressTables();
+#endif
+
 }  // namespace
 
 #ifdef FEDEM_GATHER_AVX512
@@ -220,6 +253,65 @@ std::size_t gatherTouchingPairs(const int* owners, const int* neighbours, int k0
                           _mm256_maskz_compress_epi32(gone, k8));
       c += std::size_t(__builtin_popcount(unsigned(touch)));
       n_opened += std::size_t(__builtin_popcount(unsigned(gone)));
+    }
+  }
+#elif defined(FEDEM_GATHER_AVX2)
+  if (!active) {
+    // Four entries at a time: the positions loaded and transposed (AVX2's gather instructions were
+    // slower here, on Zen 3), the pairs tested, and the touching ones compressed to the front of a
+    // register (a table's permutation), stored whole.
+    const __m128i lane = _mm_setr_epi32(0, 1, 2, 3);
+    for (; k + 4 <= k1; k += 4) {
+      const __m128i i4 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(owners + k));
+      const __m128i j4 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(neighbours + k));
+      const int* oi = owners + k;
+      const int* nj = neighbours + k;
+      // Four spheres' positions into x, y and z rows: (x, y) pairs by 128-bit loads, transposed.
+      const auto rows = [&](const int* idx, __m256d& rx, __m256d& ry, __m256d& rz) {
+        const double* a = x + 3 * idx[0];
+        const double* b = x + 3 * idx[1];
+        const double* e = x + 3 * idx[2];
+        const double* d = x + 3 * idx[3];
+        const __m256d lo = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(a)), _mm_loadu_pd(e), 1);
+        const __m256d hi = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(b)), _mm_loadu_pd(d), 1);
+        rx = _mm256_unpacklo_pd(lo, hi);
+        ry = _mm256_unpackhi_pd(lo, hi);
+        rz = _mm256_setr_pd(a[2], b[2], e[2], d[2]);
+      };
+      __m256d xi, yi, zi, xj, yj, zj;
+      rows(oi, xi, yi, zi);
+      rows(nj, xj, yj, zj);
+      const __m256d dx = _mm256_sub_pd(xj, xi), dy = _mm256_sub_pd(yj, yi), dz = _mm256_sub_pd(zj, zi);
+      const __m256d reach = _mm256_add_pd(_mm256_setr_pd(rad[oi[0]], rad[oi[1]], rad[oi[2]], rad[oi[3]]),
+                                          _mm256_setr_pd(rad[nj[0]], rad[nj[1]], rad[nj[2]], rad[nj[3]]));
+      // dx dx + dy dy + dz dz as GCC contracts it (see the AVX-512 path).
+      const __m256d d2 = _mm256_fmadd_pd(dz, dz, _mm256_fmadd_pd(dx, dx, _mm256_mul_pd(dy, dy)));
+      const unsigned touch =
+          unsigned(_mm256_movemask_pd(_mm256_cmp_pd(d2, _mm256_mul_pd(reach, reach), _CMP_LT_OQ)));
+      const __m256i wide = _mm256_load_si256(reinterpret_cast<const __m256i*>(kCompress.wide[touch]));
+      const __m128i narrow = _mm_load_si128(reinterpret_cast<const __m128i*>(kCompress.narrow[touch]));
+      const __m128i k4 = _mm_add_epi32(_mm_set1_epi32(k), lane);
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(bi + c), _mm_shuffle_epi8(i4, narrow));
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(bj + c), _mm_shuffle_epi8(j4, narrow));
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(bk + c), _mm_shuffle_epi8(k4, narrow));
+      const auto squeeze = [&](__m256d v) {
+        return _mm256_castsi256_pd(_mm256_permutevar8x32_epi32(_mm256_castpd_si256(v), wide));
+      };
+      _mm256_storeu_pd(bdx + c, squeeze(dx));
+      _mm256_storeu_pd(bdy + c, squeeze(dy));
+      _mm256_storeu_pd(bdz + c, squeeze(dz));
+      // The four entries' flags (bytes, 0 or 1) before, as a mask; their new ones, written whole.
+      std::uint32_t flags;
+      std::memcpy(&flags, live + k, 4);
+      const unsigned was = (flags & 1u) | (flags >> 7 & 2u) | (flags >> 14 & 4u) | (flags >> 21 & 8u);
+      flags = (touch & 1u) | (touch & 2u) << 7 | (touch & 4u) << 14 | (touch & 8u) << 21;
+      std::memcpy(live + k, &flags, 4);
+      const unsigned gone = ~touch & was & 15u;
+      _mm_storeu_si128(
+          reinterpret_cast<__m128i*>(opened + n_opened),
+          _mm_shuffle_epi8(k4, _mm_load_si128(reinterpret_cast<const __m128i*>(kCompress.narrow[gone]))));
+      c += std::size_t(__builtin_popcount(touch));
+      n_opened += std::size_t(__builtin_popcount(gone));
     }
   }
 #endif

@@ -60,14 +60,15 @@ struct PairBlock {
 /// Appends to the batch the pairs (owners[k], neighbours[k]) of the neighbour-list entries k in
 /// [k0, k1) whose spheres touch, with their entries and x_j - x_i, in entry order, and writes to
 /// `opened` the entries of the pairs that do not touch and whose flag in `live` is set (their contact
-/// has opened: the spring goes), returning how many. `live` has a flag per entry of the list: set,
+/// has opened: the spring goes), returning how many. `live` has a flag, 0 or 1, per entry of the list: 1,
 /// the entry's springs may be non-zero; every entry looked at gets its flag set to whether its pair
 /// touches (so an entry whose pair did not touch before is not reported again, and its springs, zero,
 /// are not read). With `active` given, pairs of two held spheres (frozen or asleep) are left out of
 /// everything: their contact, spring and flag stay as they are. The batch and `opened` need room for
-/// k1 - k0 + kGatherSlack more (the vector path stores whole vectors past the last pair it keeps).
+/// k1 - k0 + kGatherSlack more (the vector paths, AVX-512 eight entries at a time and AVX2 with FMA
+/// four, store whole vectors past the last pair they keep).
 /// Branch-free (whether a listed pair touches is a coin toss for the branch predictor). The touch test
-/// is dx dx + dy dy + dz dz < (r_i + r_j)^2 as the compiler contracts it; the vector path writes the
+/// is dx dx + dy dy + dz dz < (r_i + r_j)^2 as the compiler contracts it; the vector paths write the
 /// same fused multiply-adds, fma(dz, dz, fma(dx, dx, dy dy)), that GCC makes of it (another order
 /// rounds differently, and a pair within an ulp of touching then changes a run; tested).
 constexpr int kGatherSlack = 8;
