@@ -521,13 +521,17 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* ki
   int bad = 0, escaped = 0;
   const SecondKickContext kc = secondKickContext();
   double pair_end_s = 0.0;  // when the pairs were done (the surfaces' share of the time follows)
+  // Each part's working seconds (its slabs' pairs and surfaces), from which the partition learns.
+  std::vector<double>& busy = step_scratch_.busy;
+  busy.assign(std::size_t(part.parts()), 0.0);
   // One team for the pairs and the surfaces. Each thread its own slabs, the even ones, then (after all
   // threads are done) the odd ones; then (after all are done again) the surfaces of its slabs.
 #pragma omp parallel num_threads(part.parts()) reduction(+ : contacts, ke, bad, escaped) \
     reduction(max : max_overlap, max_surface_overlap, v2max) if (part.parts() > 1)
   {
     for (int parity = 0; parity < 2; ++parity) {
-      for (int t = omp_get_thread_num(); t < part.parts(); t += omp_get_num_threads())
+      for (int t = omp_get_thread_num(); t < part.parts(); t += omp_get_num_threads()) {
+        const auto t_start = std::chrono::steady_clock::now();
         for (int s = part.slabBegin(t) + ((part.slabBegin(t) & 1) != parity); s < part.slabBegin(t + 1);
              s += 2) {
           if (!slab_active[std::size_t(s)] && !slab_active[std::size_t(s) + 1]) continue;
@@ -606,6 +610,8 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* ki
             flush();
           }
         }
+        busy[std::size_t(t)] += seconds(t_start);
+      }
 #pragma omp barrier
     }
 #pragma omp single
@@ -617,122 +623,123 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* ki
       pair_end_s = seconds(t0);
     }  // (all wait here)
     if (n_surf > 0 || kick) {
-      {
-        SecondKick mine;
-        for (int t = omp_get_thread_num(); t < part.parts(); t += omp_get_num_threads())
-          for (int s = part.slabBegin(t); s < part.slabBegin(t + 1); ++s) {
-            if (!slab_active[std::size_t(s)] || n_surf == 0) {
-              // Held spheres keep their surface contacts as they are.
-              if (kick)
-                kickSecondHalf(p, std::size_t(nl.slabBegin(s)), std::size_t(nl.slabBegin(s + 1)), act, kc,
-                               mine);
+      SecondKick mine;
+      for (int t = omp_get_thread_num(); t < part.parts(); t += omp_get_num_threads()) {
+        const auto t_start = std::chrono::steady_clock::now();
+        for (int s = part.slabBegin(t); s < part.slabBegin(t + 1); ++s) {
+          if (!slab_active[std::size_t(s)] || n_surf == 0) {
+            // Held spheres keep their surface contacts as they are.
+            if (kick)
+              kickSecondHalf(p, std::size_t(nl.slabBegin(s)), std::size_t(nl.slabBegin(s + 1)), act, kc,
+                             mine);
+            continue;
+          }
+          double& elastic = elastic_by_slab[std::size_t(slabs + s)];
+          ThreadScratch& scratch = scratch_[std::size_t(omp_get_thread_num())];
+          std::vector<SurfaceHit>& hits = scratch.hits;
+          std::vector<SurfaceContactState>& current = scratch.current;
+          // A cursor into each surface's list (ordered by particle), walked along with i.
+          std::vector<int>& cursor = scratch.cursor;
+          cursor.resize(surf_lists_.size());
+          for (int si = 0; si < n_surf; ++si) cursor[si] = surf_lists_[si].firstEntryFrom(nl.slabBegin(s));
+          // The next particle any list names (the rest of the slab only forget contacts that have ended).
+          const auto next_listed = [&] {
+            int next = std::numeric_limits<int>::max();
+            for (int si = 0; si < n_surf; ++si)
+              if (cursor[si] < surf_lists_[si].entryCount())
+                next = std::min(next, surf_lists_[si].particle(cursor[si]));
+            return next;
+          };
+          int next = next_listed();
+          const int slab_end = nl.slabBegin(s + 1);
+          for (int i = nl.slabBegin(s); i < slab_end; ++i) {
+            if (i < next) {
+              // A run of particles no list names: their ended contacts forgotten, then their kicks.
+              const int stop = std::min(next, slab_end);
+              for (int k = i; k < stop; ++k)
+                if (act[k] && !st.surface_history.contacts(k).empty()) {
+                  current.clear();
+                  st.surface_history.store(k, current);
+                }
+              if (kick) kickSecondHalf(p, std::size_t(i), std::size_t(stop), act, kc, mine);
+              i = stop - 1;
               continue;
             }
-            double& elastic = elastic_by_slab[std::size_t(slabs + s)];
-            ThreadScratch& scratch = scratch_[std::size_t(omp_get_thread_num())];
-            std::vector<SurfaceHit>& hits = scratch.hits;
-            std::vector<SurfaceContactState>& current = scratch.current;
-            // A cursor into each surface's list (ordered by particle), walked along with i.
-            std::vector<int>& cursor = scratch.cursor;
-            cursor.resize(surf_lists_.size());
-            for (int si = 0; si < n_surf; ++si) cursor[si] = surf_lists_[si].firstEntryFrom(nl.slabBegin(s));
-            // The next particle any list names (the rest of the slab only forget contacts that have ended).
-            const auto next_listed = [&] {
-              int next = std::numeric_limits<int>::max();
-              for (int si = 0; si < n_surf; ++si)
-                if (cursor[si] < surf_lists_[si].entryCount())
-                  next = std::min(next, surf_lists_[si].particle(cursor[si]));
-              return next;
-            };
-            int next = next_listed();
-            const int slab_end = nl.slabBegin(s + 1);
-            for (int i = nl.slabBegin(s); i < slab_end; ++i) {
-              if (i < next) {
-                // A run of particles no list names: their ended contacts forgotten, then their kicks.
-                const int stop = std::min(next, slab_end);
-                for (int k = i; k < stop; ++k)
-                  if (act[k] && !st.surface_history.contacts(k).empty()) {
-                    current.clear();
-                    st.surface_history.store(k, current);
+            const bool active =
+                act[i] != 0;  // frozen: its surface contacts and their history stay as they are
+            if (active) current.clear();
+            for (int si = 0; si < n_surf; ++si) {
+              const SurfaceNeighborList& list = surf_lists_[si];
+              const int e = cursor[si];
+              if (e >= list.entryCount() || list.particle(e) != i) continue;
+              ++cursor[si];
+              if (!active) continue;
+              const DemSurface& surf = surfaces_[si];
+              hits.clear();
+              surf.surface->findContactsAmong(p.position[i], p.radius[i], list.triangles(e),
+                                              list.triangleCount(e), hits);
+              for (const auto& h : hits) {
+                // Surface = body i of the law (a sphere of infinite radius), particle = body j.
+                const Eigen::Vector3d rj = h.point - p.position[i];
+                const Eigen::Vector3d v_surf = surf.surface->velocityAt(h.point);
+                const Eigen::Vector3d v_rel = p.velocity[i] + p.angular_velocity[i].cross(rj) - v_surf;
+                SurfaceContactState past = st.surface_history.recallState(i, si, h.point, 0.5 * p.radius[i]);
+                const ContactForce f = evaluateHertzMindlin(surf.law, p.radius[i], p.mass[i], h.overlap_m,
+                                                            h.normal, v_rel, past.shear_m, dt);
+                p.force[i] += f.force_on_j;
+                p.torque[i] += rj.cross(f.force_on_j);
+                if (surf.law.rolling_friction > 0.0) {
+                  // The sphere's spin relative to the surface's (the surface is body i of the law).
+                  const Eigen::Vector3d w_rel = surf.surface->angularVelocity() - p.angular_velocity[i];
+                  if (surf.law.rollingSpring()) {
+                    const double k_n =
+                        (4.0 / 3.0) * surf.law.e_star_pa * std::sqrt(p.radius[i] * h.overlap_m);
+                    const double i_r = p.inertia[i] + p.mass[i] * p.radius[i] * p.radius[i];
+                    p.torque[i] -= elasticPlasticRollingTorque(
+                        surf.law.rolling_friction, surf.law.rolling_damping_ratio, p.radius[i], k_n,
+                        f.normal_force_n, i_r, kRollingStopShare * p.inertia[i] / dt, h.normal, w_rel,
+                        past.rolling_nm, dt);
+                  } else {
+                    p.torque[i] -=
+                        rollingResistanceTorque(surf.law.rolling_friction, p.radius[i], f.normal_force_n,
+                                                w_rel, kRollingStopShare * p.inertia[i] * w_rel.norm() / dt);
                   }
-                if (kick) kickSecondHalf(p, std::size_t(i), std::size_t(stop), act, kc, mine);
-                i = stop - 1;
-                continue;
-              }
-              const bool active =
-                  act[i] != 0;  // frozen: its surface contacts and their history stay as they are
-              if (active) current.clear();
-              for (int si = 0; si < n_surf; ++si) {
-                const SurfaceNeighborList& list = surf_lists_[si];
-                const int e = cursor[si];
-                if (e >= list.entryCount() || list.particle(e) != i) continue;
-                ++cursor[si];
-                if (!active) continue;
-                const DemSurface& surf = surfaces_[si];
-                hits.clear();
-                surf.surface->findContactsAmong(p.position[i], p.radius[i], list.triangles(e),
-                                                list.triangleCount(e), hits);
-                for (const auto& h : hits) {
-                  // Surface = body i of the law (a sphere of infinite radius), particle = body j.
-                  const Eigen::Vector3d rj = h.point - p.position[i];
-                  const Eigen::Vector3d v_surf = surf.surface->velocityAt(h.point);
-                  const Eigen::Vector3d v_rel = p.velocity[i] + p.angular_velocity[i].cross(rj) - v_surf;
-                  SurfaceContactState past =
-                      st.surface_history.recallState(i, si, h.point, 0.5 * p.radius[i]);
-                  const ContactForce f = evaluateHertzMindlin(surf.law, p.radius[i], p.mass[i], h.overlap_m,
-                                                              h.normal, v_rel, past.shear_m, dt);
-                  p.force[i] += f.force_on_j;
-                  p.torque[i] += rj.cross(f.force_on_j);
-                  if (surf.law.rolling_friction > 0.0) {
-                    // The sphere's spin relative to the surface's (the surface is body i of the law).
-                    const Eigen::Vector3d w_rel = surf.surface->angularVelocity() - p.angular_velocity[i];
-                    if (surf.law.rollingSpring()) {
-                      const double k_n =
-                          (4.0 / 3.0) * surf.law.e_star_pa * std::sqrt(p.radius[i] * h.overlap_m);
-                      const double i_r = p.inertia[i] + p.mass[i] * p.radius[i] * p.radius[i];
-                      p.torque[i] -= elasticPlasticRollingTorque(
-                          surf.law.rolling_friction, surf.law.rolling_damping_ratio, p.radius[i], k_n,
-                          f.normal_force_n, i_r, kRollingStopShare * p.inertia[i] / dt, h.normal, w_rel,
-                          past.rolling_nm, dt);
-                    } else {
-                      p.torque[i] -= rollingResistanceTorque(
-                          surf.law.rolling_friction, p.radius[i], f.normal_force_n, w_rel,
-                          kRollingStopShare * p.inertia[i] * w_rel.norm() / dt);
-                    }
-                  }
-                  past.point = h.point;
-                  past.surface = si;
-                  current.push_back(past);
-                  SurfaceTally& t = tally[std::size_t(s) * n_surf + si];
-                  t.force -= f.force_on_j;
-                  t.torque -= (h.point - surf.reference_point).cross(f.force_on_j);
-                  if (-f.force_on_j.x() > 0.0)
-                    t.gross -= f.force_on_j.x();
-                  else
-                    t.resistance -= f.force_on_j.x();
-                  t.power += f.force_on_j.dot(v_surf);  // work the moving surface does on the sand
-                  ++t.contacts;
-                  max_surface_overlap = std::max(max_surface_overlap, h.overlap_m / p.radius[i]);
-                  if (h.overlap_m > surface_limit * p.radius[i]) t.too_deep.push_back(i);
-                  if (measure_elastic)
-                    elastic +=
-                        8.0 / 15.0 * surf.law.e_star_pa * std::sqrt(p.radius[i]) * std::pow(h.overlap_m, 2.5);
                 }
+                past.point = h.point;
+                past.surface = si;
+                current.push_back(past);
+                SurfaceTally& t = tally[std::size_t(s) * n_surf + si];
+                t.force -= f.force_on_j;
+                t.torque -= (h.point - surf.reference_point).cross(f.force_on_j);
+                if (-f.force_on_j.x() > 0.0)
+                  t.gross -= f.force_on_j.x();
+                else
+                  t.resistance -= f.force_on_j.x();
+                t.power += f.force_on_j.dot(v_surf);  // work the moving surface does on the sand
+                ++t.contacts;
+                max_surface_overlap = std::max(max_surface_overlap, h.overlap_m / p.radius[i]);
+                if (h.overlap_m > surface_limit * p.radius[i]) t.too_deep.push_back(i);
+                if (measure_elastic)
+                  elastic +=
+                      8.0 / 15.0 * surf.law.e_star_pa * std::sqrt(p.radius[i]) * std::pow(h.overlap_m, 2.5);
               }
-              if (active && (!current.empty() || !st.surface_history.contacts(i).empty()))
-                st.surface_history.store(i, current);
-              next = next_listed();
-              if (kick) kickSecondHalf(p, std::size_t(i), std::size_t(i) + 1, act, kc, mine);
             }
+            if (active && (!current.empty() || !st.surface_history.contacts(i).empty()))
+              st.surface_history.store(i, current);
+            next = next_listed();
+            if (kick) kickSecondHalf(p, std::size_t(i), std::size_t(i) + 1, act, kc, mine);
           }
-        ke += mine.ke;
-        v2max = std::max(v2max, mine.v2max);
-        bad += mine.bad;
-        escaped += mine.escaped;
+        }
+        busy[std::size_t(t)] += seconds(t_start);
       }
+      ke += mine.ke;
+      v2max = std::max(v2max, mine.v2max);
+      bad += mine.bad;
+      escaped += mine.escaped;
     }
   }
   timings_.pair_s += pair_end_s;
+  partition_.learn(busy);
   if (kick && slabs <= 0) {  // (no list: no particles)
     SecondKick mine;
     kickSecondHalf(p, 0, n, act, kc, mine);

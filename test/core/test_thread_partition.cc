@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numeric>
 
 #include "fedem_terramechanics/core/error.h"
@@ -102,4 +103,49 @@ TEST(ThreadPartition, BadInputIsRefused) {
   EXPECT_THROW(p.balance({1.0, 1.0}, {0, 1, 2}, 0), Error);
   EXPECT_THROW(p.balance({1.0, 1.0}, {0, 1}, 2), Error);
   EXPECT_THROW(p.even(5, 0), Error);
+}
+
+TEST(ThreadPartition, LearnsFromTheTimesThePartsTook) {
+  const std::vector<double> w(10, 1.0);
+  const auto begin = starts(std::vector<int>(10, 5));
+  ThreadPartition p;
+  p.balance(w, begin, 2);
+  ASSERT_EQ(p.slabBegin(1), 5);
+  // Part 0 took twice as long for the same weight: its cost per unit is 4/3 of the mean, part 1's
+  // 2/3, and the factors move half way: 7/6 and 5/6.
+  p.learn({2.0, 1.0});
+  EXPECT_DOUBLE_EQ(p.factor(0), 7.0 / 6.0);
+  EXPECT_DOUBLE_EQ(p.factor(9), 5.0 / 6.0);
+  p.balance(w, begin, 2);
+  expectCovering(p, 10, begin);
+  EXPECT_EQ(p.slabBegin(1), 4);  // the slow part gives a slab away
+  // Equal times for the weights they had: nothing moves.
+  // (Part 0: slabs 0-3 at 7/6; part 1: slab 4 at 7/6 and slabs 5-9 at 5/6.)
+  p.learn({4.0 * 7.0 / 6.0, 7.0 / 6.0 + 5.0 * 5.0 / 6.0});
+  EXPECT_NEAR(p.factor(0), 7.0 / 6.0, 1e-12);
+  EXPECT_NEAR(p.factor(9), 5.0 / 6.0, 1e-12);
+}
+
+TEST(ThreadPartition, LearnsNothingFromWhatItCannotUse) {
+  const std::vector<double> w(6, 1.0);
+  const auto begin = starts(std::vector<int>(6, 3));
+  ThreadPartition p;
+  p.balance(w, begin, 2);
+  p.learn({1.0});                // a count that is not the parts'
+  p.learn({1.0, 0.0});           // a part that took no time
+  p.learn({1.0, std::nan("")});  // or no number
+  for (int s = 0; s < 6; ++s) EXPECT_EQ(p.factor(s), 1.0);
+  // Far slower parts move the factors no further than 8 (and 1/8).
+  for (int k = 0; k < 50; ++k) p.learn({1e6, 1.0});
+  EXPECT_EQ(p.factor(0), 8.0);
+  EXPECT_EQ(p.factor(5), 0.125);
+  // A split by particle count has no slabs to learn for: the factors stay as they were.
+  p.even(18, 2);
+  p.learn({1.0, 2.0});
+  p.balance(w, begin, 2);
+  EXPECT_EQ(p.factor(0), 8.0);
+  EXPECT_EQ(p.factor(5), 0.125);
+  // A new slab count starts again at 1.
+  p.balance(std::vector<double>(4, 1.0), starts(std::vector<int>(4, 3)), 2);
+  for (int s = 0; s < 4; ++s) EXPECT_EQ(p.factor(s), 1.0);
 }

@@ -233,7 +233,7 @@ class DemSystem {
     std::uint32_t rest_cap = 0;
   };
   SecondKickContext secondKickContext();
-  /// The second half kick of particle i (and its share of the guards' scan).
+  /// The second half kick of particles [begin, end) (and their share of the guards' scan, added to sums).
   static void kickSecondHalf(Particles& p, std::size_t begin, std::size_t end, const std::uint8_t* active,
                              const SecondKickContext& c, SecondKick& sums);
   void checkGuards();
@@ -286,7 +286,7 @@ class DemSystem {
   // Per-step sums and flags by slab / block, kept so that a step allocates nothing.
   struct StepScratch {
     std::vector<std::uint8_t> slab_active, slab_all_active;
-    std::vector<double> slab_work, elastic_by_slab, gravity_by_block;
+    std::vector<double> slab_work, elastic_by_slab, gravity_by_block, busy;
     std::vector<SurfaceTally> tally;  // slab-major, one per surface
   };
   StepScratch step_scratch_;

@@ -5,6 +5,9 @@
 // whichever thread was free: the data moved between the two cores' caches at every loop, and on
 // this VM the second thread then gained nothing at 10,000 spheres.)
 //
+// The estimate is corrected by what the parts took (learn()): a part that took longer than its
+// weight's share had its slabs' work underestimated, and their weights grow for the next split.
+//
 // Which thread computes what never changes a result: the pair loop's slabs of one parity write
 // disjoint particles, and every sum that enters the state is kept per slab or per block and added
 // in order (dem_system.h).
@@ -19,9 +22,17 @@ namespace core {
 class ThreadPartition {
  public:
   /// Splits slabs [0, weights.size()) into `parts` contiguous runs of nearly equal total weight
-  /// (weights >= 0; an all-zero set is split by slab count). slab_begin[s] is the first particle of
-  /// slab s, slab_begin.back() the particle count (size weights.size() + 1).
+  /// (weights >= 0, each times its slab's learnt factor; an all-zero set is split by slab count).
+  /// slab_begin[s] is the first particle of slab s, slab_begin.back() the particle count (size
+  /// weights.size() + 1).
   void balance(const std::vector<double>& weights, const std::vector<int>& slab_begin, int parts);
+  /// Learns from the seconds each part of the last balance() took (one per part): the factors of a
+  /// slow part's slabs grow, a fast part's shrink, by half the part's deviation from the mean cost
+  /// per unit of weight (within [1/8, 8]). Nothing is learnt from a split by even(), a wrong count or
+  /// a part with no weight or no time; the factors start again at 1 when the slab count changes.
+  void learn(const std::vector<double>& seconds);
+  /// Slab s's learnt factor (1 until learnt).
+  double factor(int s) const { return std::size_t(s) < factors_.size() ? factors_[std::size_t(s)] : 1.0; }
   /// Splits particles [0, n) into `parts` runs of equal length (no slabs known yet).
   void even(std::size_t n, int parts);
 
@@ -37,6 +48,8 @@ class ThreadPartition {
  private:
   std::vector<int> slab_bounds_{0};
   std::vector<std::size_t> particle_bounds_{0};
+  std::vector<double> factors_;  // per slab, learnt
+  std::vector<double> used_;     // the weights the last balance() split by (empty after even())
 };
 
 }  // namespace core
