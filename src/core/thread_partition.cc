@@ -39,7 +39,8 @@ void ThreadPartition::balance(const std::vector<double>& weights, const std::vec
 void ThreadPartition::learn(const std::vector<double>& seconds) {
   const int n = parts();
   if (used_.empty() || n < 2 || seconds.size() != std::size_t(n)) return;
-  std::vector<double> weight(std::size_t(n), 0.0);
+  std::vector<double>& weight = part_weight_;
+  weight.assign(std::size_t(n), 0.0);
   double total_weight = 0.0, total_seconds = 0.0;
   for (int t = 0; t < n; ++t) {
     for (int s = slabBegin(t); s < slabBegin(t + 1); ++s) weight[std::size_t(t)] += used_[std::size_t(s)];

@@ -48,8 +48,9 @@ class ThreadPartition {
  private:
   std::vector<int> slab_bounds_{0};
   std::vector<std::size_t> particle_bounds_{0};
-  std::vector<double> factors_;  // per slab, learnt
-  std::vector<double> used_;     // the weights the last balance() split by (empty after even())
+  std::vector<double> factors_;      // per slab, learnt
+  std::vector<double> used_;         // the weights the last balance() split by (empty after even())
+  std::vector<double> part_weight_;  // learn()'s sums per part (kept: a step allocates nothing)
 };
 
 }  // namespace core
