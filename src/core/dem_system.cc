@@ -842,7 +842,7 @@ void DemSystem::step() {
       gravity_by_block[b] = work;
       max_disp2 = disp2;
     }
-  for (double w : gravity_by_block) gravity_work += w;
+  for (double block_work : gravity_by_block) gravity_work += block_work;
   timings_.integrate_s += seconds(t0);
   // The forces, each particle's second half kick following as soon as its force is complete.
   SecondKick sums;
