@@ -12,9 +12,22 @@ MeshSurface::MeshSurface(std::string name, TriangleMesh mesh, int material)
     : name_(std::move(name)), mesh_(std::move(mesh)), material_(material) {
   mesh_.validate(name_);
   face_normals_.reserve(mesh_.size());
+  face_tests_.reserve(mesh_.size());
   for (const auto& t : mesh_.triangles) {
     const auto& a = mesh_.vertices[t[0]];
-    face_normals_.push_back((mesh_.vertices[t[1]] - a).cross(mesh_.vertices[t[2]] - a).normalized());
+    const auto& b = mesh_.vertices[t[1]];
+    const auto& c = mesh_.vertices[t[2]];
+    const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
+    face_normals_.push_back(n);
+    FaceTest f;
+    f.normal = n;
+    f.offset = n.dot(a);
+    // In-plane normals of the edges, pointing into the triangle (n x edge, edges counter-clockwise
+    // about n).
+    f.edge_normal[0] = n.cross(b - a), f.edge_offset[0] = f.edge_normal[0].dot(a);
+    f.edge_normal[1] = n.cross(c - b), f.edge_offset[1] = f.edge_normal[1].dot(b);
+    f.edge_normal[2] = n.cross(a - c), f.edge_offset[2] = f.edge_normal[2].dot(c);
+    face_tests_.push_back(f);
   }
   buildGrid();
 }
@@ -78,6 +91,7 @@ void MeshSurface::setMotion(const Eigen::Isometry3d& pose, const Eigen::Vector3d
                             const Eigen::Vector3d& w) {
   pose_ = pose;
   inverse_pose_ = pose.inverse();
+  identity_pose_ = pose.matrix() == Eigen::Matrix4d::Identity();
   linear_velocity_ = v;
   angular_velocity_ = w;
 }
@@ -131,7 +145,9 @@ void MeshSurface::findContacts(const Eigen::Vector3d& centre_world, double radiu
 
 void MeshSurface::findContactsAmong(const Eigen::Vector3d& centre_world, double radius, const int* triangles,
                                     int count, std::vector<SurfaceHit>& out) const {
-  const Eigen::Vector3d c = inverse_pose_ * centre_world;  // body frame
+  // (A surface at rest at the origin, as bins and terrain strips are, needs no transform: for finite
+  // coordinates the identity gives back the same numbers.)
+  const Eigen::Vector3d c = identity_pose_ ? centre_world : inverse_pose_ * centre_world;  // body frame
   // The hits are appended to `out` in the body frame, ranked and merged there, and the kept ones moved
   // to the world frame: `out` is the caller's buffer, kept from call to call (no allocation, and no
   // scratch array to initialise on every call).
@@ -139,6 +155,26 @@ void MeshSurface::findContactsAmong(const Eigen::Vector3d& centre_world, double 
   const double r2 = radius * radius;
   for (int q = 0; q < count; ++q) {
     const int t = triangles[q];
+    // The plane first: a sphere farther from it than its radius misses the triangle (its distance to
+    // the triangle is at least that), and one whose centre lies over the triangle's interior touches
+    // the face at the centre's projection, the face normal its contact normal (no square root).
+    // Anything else (an edge or vertex region, or the boundary itself) takes the full closest-point
+    // search.
+    const FaceTest& f = face_tests_[t];
+    const double height = f.normal.dot(c) - f.offset;
+    if (std::abs(height) >= radius) continue;
+    if (f.edge_normal[0].dot(c) > f.edge_offset[0] && f.edge_normal[1].dot(c) > f.edge_offset[1] &&
+        f.edge_normal[2].dot(c) > f.edge_offset[2]) {
+      out.emplace_back();
+      SurfaceHit& h = out.back();
+      h.point = c - height * f.normal;
+      // (A centre exactly on the face takes the face normal, as below.)
+      h.normal = height >= 0.0 ? f.normal : Eigen::Vector3d(-f.normal);
+      h.overlap_m = radius - std::abs(height);
+      h.triangle = t;
+      h.region = TriangleRegion::kFace;
+      continue;
+    }
     const auto& tri = mesh_.triangles[t];
     const ClosestPoint cp =
         closestPointOnTriangle(c, mesh_.vertices[tri[0]], mesh_.vertices[tri[1]], mesh_.vertices[tri[2]]);
@@ -158,6 +194,7 @@ void MeshSurface::findContactsAmong(const Eigen::Vector3d& centre_world, double 
   SurfaceHit* hits = out.data() + base;
   const int n_hits = int(out.size() - base);
   auto toWorld = [&](SurfaceHit& h) {
+    if (identity_pose_) return;
     h.point = pose_ * h.point;
     h.normal = pose_.linear() * h.normal;
   };

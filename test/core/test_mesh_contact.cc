@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 
 #include "fedem_terramechanics/core/closest_point.h"
 #include "fedem_terramechanics/core/error.h"
@@ -94,6 +95,49 @@ TEST(MeshSurface, MovingSurfaceReportsWorldContactsAndVelocity) {
   EXPECT_NEAR(hits[0].point.z(), 0.5, 1e-12);
   EXPECT_TRUE(hits[0].normal.isApprox(-Eigen::Vector3d::UnitZ()));
   EXPECT_TRUE(s.velocityAt({0.1, 0.0, 0.5}).isApprox(Eigen::Vector3d(1, 0.2, 0)));
+}
+
+// findContacts takes a face contact from the triangle's plane and edge planes (no closest-point
+// search): on a tilted triangle in a moved pose, every sphere, over the face, near an edge or a
+// vertex, in front or behind, gets the contact the closest-point search gives, and no other.
+TEST(MeshSurface, FaceShortcutAgreesWithTheClosestPointSearch) {
+  TriangleMesh m;
+  const Eigen::Vector3d a(0.002, -0.004, 0.0006), b(0.022, 0.0, -0.002), c(0.006, 0.018, 0.004);
+  m.vertices = {a, b, c};
+  m.triangles = {{0, 1, 2}};
+  MeshSurface s("tri", m, 0);
+  const Eigen::Isometry3d pose(Eigen::Translation3d(0.2, -0.1, 0.4) *
+                               Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
+  s.setMotion(pose, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
+  std::srand(7);
+  auto uniform = [] { return double(std::rand()) / RAND_MAX; };
+  int faces = 0, edges_or_vertices = 0, misses = 0;
+  for (int k = 0; k < 4000; ++k) {
+    // Barycentric coordinates in [-0.3, 1.3]: inside and around the triangle; heights either side.
+    const double u = -0.3 + 1.6 * uniform(), v = -0.3 + 1.6 * uniform();
+    const double r = 0.005 + 0.002 * uniform(), h = (2.0 * uniform() - 1.0) * 1.2 * r;
+    const Eigen::Vector3d body = a + u * (b - a) + v * (c - a) + h * n;
+    std::vector<SurfaceHit> hits;
+    s.findContacts(pose * body, r, hits);
+    const ClosestPoint cp = closestPointOnTriangle(body, a, b, c);
+    const double dist = (body - cp.point).norm();
+    if (dist >= r) {
+      EXPECT_TRUE(hits.empty()) << k;
+      ++misses;
+      continue;
+    }
+    ASSERT_EQ(hits.size(), 1u) << k;
+    const SurfaceHit& hit = hits[0];
+    EXPECT_EQ(hit.region, cp.region) << k;
+    (cp.region == TriangleRegion::kFace ? faces : edges_or_vertices) += 1;
+    EXPECT_NEAR(hit.overlap_m, r - dist, 1e-15) << k;
+    EXPECT_LT((hit.point - pose * cp.point).norm(), 1e-15) << k;
+    EXPECT_LT((hit.normal - pose.linear() * (body - cp.point) / dist).norm(), 1e-12) << k;
+  }
+  EXPECT_GT(faces, 500);  // each kind of case is met many times
+  EXPECT_GT(edges_or_vertices, 300);
+  EXPECT_GT(misses, 300);
 }
 
 TEST(TriangleMesh, CylinderIsClosedAndOutwardFacing) {

@@ -62,9 +62,20 @@ class MeshSurface {
   int material_;
   Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d inverse_pose_ = Eigen::Isometry3d::Identity();  // world -> body
+  bool identity_pose_ = true;                                       // pose_ is exactly the identity
   Eigen::Vector3d linear_velocity_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d angular_velocity_ = Eigen::Vector3d::Zero();
   std::vector<Eigen::Vector3d> face_normals_;  // body frame
+  // Per triangle, body frame: its plane (unit normal, normal . point on it) and its edges' in-plane
+  // inward normals with their offsets: a point is over the face's interior when it is on the inner
+  // side of all three.
+  struct FaceTest {
+    Eigen::Vector3d normal;
+    double offset;
+    Eigen::Vector3d edge_normal[3];
+    double edge_offset[3];
+  };
+  std::vector<FaceTest> face_tests_;
   // Dense grid over the body-frame bounds; cell c holds the triangles whose bounds overlap it.
   Eigen::Vector3d grid_lo_;
   double cell_m_ = 1.0;
