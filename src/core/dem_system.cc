@@ -432,6 +432,115 @@ void DemSystem::kickSecondHalf(Particles& p, std::size_t begin, std::size_t end,
   sums.escaped = escaped;
 }
 
+void DemSystem::surfacesAndKickOfSlab(int s, ThreadScratch& scratch, const SecondKickContext& kc, bool kick,
+                                      SecondKick& mine, double& max_surface_overlap) {
+  DemState& st = state_;
+  Particles& p = st.particles;
+  const NeighborList& nl = st.neighbors;
+  const std::uint8_t* act = active_.data();
+  const int n_surf = int(surfaces_.size());
+  const double dt = config_.time_step_s;
+  const double surface_limit = config_.guards.max_surface_overlap_fraction;
+  const bool measure_elastic = measure_elastic_;
+  std::vector<SurfaceTally>& tally = step_scratch_.tally;
+  if (!step_scratch_.slab_active[std::size_t(s)] || n_surf == 0) {
+    // Held spheres keep their surface contacts as they are.
+    if (kick)
+      kickSecondHalf(p, std::size_t(nl.slabBegin(s)), std::size_t(nl.slabBegin(s + 1)), act, kc, mine);
+    return;
+  }
+  double& elastic = step_scratch_.elastic_by_slab[std::size_t(nl.slabCount() + s)];
+  std::vector<SurfaceHit>& hits = scratch.hits;
+  std::vector<SurfaceContactState>& current = scratch.current;
+  // A cursor into each surface's list (ordered by particle), walked along with i.
+  std::vector<int>& cursor = scratch.cursor;
+  cursor.resize(surf_lists_.size());
+  for (int si = 0; si < n_surf; ++si) cursor[si] = surf_lists_[si].firstEntryFrom(nl.slabBegin(s));
+  // The next particle any list names (the rest of the slab only forget contacts that have ended).
+  const auto next_listed = [&] {
+    int next = std::numeric_limits<int>::max();
+    for (int si = 0; si < n_surf; ++si)
+      if (cursor[si] < surf_lists_[si].entryCount())
+        next = std::min(next, surf_lists_[si].particle(cursor[si]));
+    return next;
+  };
+  int next = next_listed();
+  const int slab_end = nl.slabBegin(s + 1);
+  for (int i = nl.slabBegin(s); i < slab_end; ++i) {
+    if (i < next) {
+      // A run of particles no list names: their ended contacts forgotten, then their kicks.
+      const int stop = std::min(next, slab_end);
+      for (int k = i; k < stop; ++k)
+        if (act[k] && !st.surface_history.contacts(k).empty()) {
+          current.clear();
+          st.surface_history.store(k, current);
+        }
+      if (kick) kickSecondHalf(p, std::size_t(i), std::size_t(stop), act, kc, mine);
+      i = stop - 1;
+      continue;
+    }
+    const bool active = act[i] != 0;  // frozen: its surface contacts and their history stay as they are
+    if (active) current.clear();
+    for (int si = 0; si < n_surf; ++si) {
+      const SurfaceNeighborList& list = surf_lists_[si];
+      const int e = cursor[si];
+      if (e >= list.entryCount() || list.particle(e) != i) continue;
+      ++cursor[si];
+      if (!active) continue;
+      const DemSurface& surf = surfaces_[si];
+      hits.clear();
+      surf.surface->findContactsAmong(p.position[i], p.radius[i], list.triangles(e), list.triangleCount(e),
+                                      hits);
+      for (const auto& h : hits) {
+        // Surface = body i of the law (a sphere of infinite radius), particle = body j.
+        const Eigen::Vector3d rj = h.point - p.position[i];
+        const Eigen::Vector3d v_surf = surf.surface->velocityAt(h.point);
+        const Eigen::Vector3d v_rel = p.velocity[i] + p.angular_velocity[i].cross(rj) - v_surf;
+        SurfaceContactState past = st.surface_history.recallState(i, si, h.point, 0.5 * p.radius[i]);
+        const ContactForce f = evaluateHertzMindlin(surf.law, p.radius[i], p.mass[i], h.overlap_m, h.normal,
+                                                    v_rel, past.shear_m, dt);
+        p.force[i] += f.force_on_j;
+        p.torque[i] += rj.cross(f.force_on_j);
+        if (surf.law.rolling_friction > 0.0) {
+          // The sphere's spin relative to the surface's (the surface is body i of the law).
+          const Eigen::Vector3d w_rel = surf.surface->angularVelocity() - p.angular_velocity[i];
+          if (surf.law.rollingSpring()) {
+            const double k_n = (4.0 / 3.0) * surf.law.e_star_pa * std::sqrt(p.radius[i] * h.overlap_m);
+            const double i_r = p.inertia[i] + p.mass[i] * p.radius[i] * p.radius[i];
+            p.torque[i] -= elasticPlasticRollingTorque(
+                surf.law.rolling_friction, surf.law.rolling_damping_ratio, p.radius[i], k_n, f.normal_force_n,
+                i_r, kRollingStopShare * p.inertia[i] / dt, h.normal, w_rel, past.rolling_nm, dt);
+          } else {
+            p.torque[i] -=
+                rollingResistanceTorque(surf.law.rolling_friction, p.radius[i], f.normal_force_n, w_rel,
+                                        kRollingStopShare * p.inertia[i] * w_rel.norm() / dt);
+          }
+        }
+        past.point = h.point;
+        past.surface = si;
+        current.push_back(past);
+        SurfaceTally& t = tally[std::size_t(s) * n_surf + si];
+        t.force -= f.force_on_j;
+        t.torque -= (h.point - surf.reference_point).cross(f.force_on_j);
+        if (-f.force_on_j.x() > 0.0)
+          t.gross -= f.force_on_j.x();
+        else
+          t.resistance -= f.force_on_j.x();
+        t.power += f.force_on_j.dot(v_surf);  // work the moving surface does on the sand
+        ++t.contacts;
+        max_surface_overlap = std::max(max_surface_overlap, h.overlap_m / p.radius[i]);
+        if (h.overlap_m > surface_limit * p.radius[i]) t.too_deep.push_back(i);
+        if (measure_elastic)
+          elastic += 8.0 / 15.0 * surf.law.e_star_pa * std::sqrt(p.radius[i]) * std::pow(h.overlap_m, 2.5);
+      }
+    }
+    if (active && (!current.empty() || !st.surface_history.contacts(i).empty()))
+      st.surface_history.store(i, current);
+    next = next_listed();
+    if (kick) kickSecondHalf(p, std::size_t(i), std::size_t(i) + 1, act, kc, mine);
+  }
+}
+
 void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* kick) {
   DemState& st = state_;
   Particles& p = st.particles;
@@ -514,7 +623,6 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* ki
   // Surfaces: each particle only writes itself; the surfaces' sums are kept per slab, added in order.
   const int n_surf = int(surfaces_.size());
   double max_surface_overlap = 0.0;
-  const double surface_limit = config_.guards.max_surface_overlap_fraction;
   std::vector<SurfaceTally>& tally = step_scratch_.tally;
   tally.assign(std::size_t(std::max(slabs, 1)) * std::max(n_surf, 1), SurfaceTally{});
   double ke = 0.0, v2max = 0.0;
@@ -626,110 +734,9 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* ki
       SecondKick mine;
       for (int t = omp_get_thread_num(); t < part.parts(); t += omp_get_num_threads()) {
         const auto t_start = std::chrono::steady_clock::now();
-        for (int s = part.slabBegin(t); s < part.slabBegin(t + 1); ++s) {
-          if (!slab_active[std::size_t(s)] || n_surf == 0) {
-            // Held spheres keep their surface contacts as they are.
-            if (kick)
-              kickSecondHalf(p, std::size_t(nl.slabBegin(s)), std::size_t(nl.slabBegin(s + 1)), act, kc,
-                             mine);
-            continue;
-          }
-          double& elastic = elastic_by_slab[std::size_t(slabs + s)];
-          ThreadScratch& scratch = scratch_[std::size_t(omp_get_thread_num())];
-          std::vector<SurfaceHit>& hits = scratch.hits;
-          std::vector<SurfaceContactState>& current = scratch.current;
-          // A cursor into each surface's list (ordered by particle), walked along with i.
-          std::vector<int>& cursor = scratch.cursor;
-          cursor.resize(surf_lists_.size());
-          for (int si = 0; si < n_surf; ++si) cursor[si] = surf_lists_[si].firstEntryFrom(nl.slabBegin(s));
-          // The next particle any list names (the rest of the slab only forget contacts that have ended).
-          const auto next_listed = [&] {
-            int next = std::numeric_limits<int>::max();
-            for (int si = 0; si < n_surf; ++si)
-              if (cursor[si] < surf_lists_[si].entryCount())
-                next = std::min(next, surf_lists_[si].particle(cursor[si]));
-            return next;
-          };
-          int next = next_listed();
-          const int slab_end = nl.slabBegin(s + 1);
-          for (int i = nl.slabBegin(s); i < slab_end; ++i) {
-            if (i < next) {
-              // A run of particles no list names: their ended contacts forgotten, then their kicks.
-              const int stop = std::min(next, slab_end);
-              for (int k = i; k < stop; ++k)
-                if (act[k] && !st.surface_history.contacts(k).empty()) {
-                  current.clear();
-                  st.surface_history.store(k, current);
-                }
-              if (kick) kickSecondHalf(p, std::size_t(i), std::size_t(stop), act, kc, mine);
-              i = stop - 1;
-              continue;
-            }
-            const bool active =
-                act[i] != 0;  // frozen: its surface contacts and their history stay as they are
-            if (active) current.clear();
-            for (int si = 0; si < n_surf; ++si) {
-              const SurfaceNeighborList& list = surf_lists_[si];
-              const int e = cursor[si];
-              if (e >= list.entryCount() || list.particle(e) != i) continue;
-              ++cursor[si];
-              if (!active) continue;
-              const DemSurface& surf = surfaces_[si];
-              hits.clear();
-              surf.surface->findContactsAmong(p.position[i], p.radius[i], list.triangles(e),
-                                              list.triangleCount(e), hits);
-              for (const auto& h : hits) {
-                // Surface = body i of the law (a sphere of infinite radius), particle = body j.
-                const Eigen::Vector3d rj = h.point - p.position[i];
-                const Eigen::Vector3d v_surf = surf.surface->velocityAt(h.point);
-                const Eigen::Vector3d v_rel = p.velocity[i] + p.angular_velocity[i].cross(rj) - v_surf;
-                SurfaceContactState past = st.surface_history.recallState(i, si, h.point, 0.5 * p.radius[i]);
-                const ContactForce f = evaluateHertzMindlin(surf.law, p.radius[i], p.mass[i], h.overlap_m,
-                                                            h.normal, v_rel, past.shear_m, dt);
-                p.force[i] += f.force_on_j;
-                p.torque[i] += rj.cross(f.force_on_j);
-                if (surf.law.rolling_friction > 0.0) {
-                  // The sphere's spin relative to the surface's (the surface is body i of the law).
-                  const Eigen::Vector3d w_rel = surf.surface->angularVelocity() - p.angular_velocity[i];
-                  if (surf.law.rollingSpring()) {
-                    const double k_n =
-                        (4.0 / 3.0) * surf.law.e_star_pa * std::sqrt(p.radius[i] * h.overlap_m);
-                    const double i_r = p.inertia[i] + p.mass[i] * p.radius[i] * p.radius[i];
-                    p.torque[i] -= elasticPlasticRollingTorque(
-                        surf.law.rolling_friction, surf.law.rolling_damping_ratio, p.radius[i], k_n,
-                        f.normal_force_n, i_r, kRollingStopShare * p.inertia[i] / dt, h.normal, w_rel,
-                        past.rolling_nm, dt);
-                  } else {
-                    p.torque[i] -=
-                        rollingResistanceTorque(surf.law.rolling_friction, p.radius[i], f.normal_force_n,
-                                                w_rel, kRollingStopShare * p.inertia[i] * w_rel.norm() / dt);
-                  }
-                }
-                past.point = h.point;
-                past.surface = si;
-                current.push_back(past);
-                SurfaceTally& t = tally[std::size_t(s) * n_surf + si];
-                t.force -= f.force_on_j;
-                t.torque -= (h.point - surf.reference_point).cross(f.force_on_j);
-                if (-f.force_on_j.x() > 0.0)
-                  t.gross -= f.force_on_j.x();
-                else
-                  t.resistance -= f.force_on_j.x();
-                t.power += f.force_on_j.dot(v_surf);  // work the moving surface does on the sand
-                ++t.contacts;
-                max_surface_overlap = std::max(max_surface_overlap, h.overlap_m / p.radius[i]);
-                if (h.overlap_m > surface_limit * p.radius[i]) t.too_deep.push_back(i);
-                if (measure_elastic)
-                  elastic +=
-                      8.0 / 15.0 * surf.law.e_star_pa * std::sqrt(p.radius[i]) * std::pow(h.overlap_m, 2.5);
-              }
-            }
-            if (active && (!current.empty() || !st.surface_history.contacts(i).empty()))
-              st.surface_history.store(i, current);
-            next = next_listed();
-            if (kick) kickSecondHalf(p, std::size_t(i), std::size_t(i) + 1, act, kc, mine);
-          }
-        }
+        for (int s = part.slabBegin(t); s < part.slabBegin(t + 1); ++s)
+          surfacesAndKickOfSlab(s, scratch_[std::size_t(omp_get_thread_num())], kc, kick != nullptr, mine,
+                                max_surface_overlap);
         busy[std::size_t(t)] += seconds(t_start);
       }
       ke += mine.ke;

@@ -290,6 +290,11 @@ class DemSystem {
     std::vector<SurfaceTally> tally;  // slab-major, one per surface
   };
   StepScratch step_scratch_;
+  // The sphere-surface contacts of slab s's particles (their forces from the other spheres complete),
+  // then their second half kicks (with kick). Adds to the slab's surface tallies and elastic energy,
+  // to `mine` (the kicks' sums) and to the largest surface overlap.
+  void surfacesAndKickOfSlab(int s, ThreadScratch& scratch, const SecondKickContext& kc, bool kick,
+                             SecondKick& mine, double& max_surface_overlap);
   DemTimings timings_;
   // Active region: flags in particle order (recomputed after every re-sort), 1 = active.
   bool region_on_ = false;
