@@ -432,6 +432,96 @@ void DemSystem::kickSecondHalf(Particles& p, std::size_t begin, std::size_t end,
   sums.escaped = escaped;
 }
 
+void DemSystem::pairsOfSlab(int s, ThreadScratch& scratch, double wake_speed2, int& contacts,
+                            double& max_overlap) {
+  DemState& st = state_;
+  Particles& p = st.particles;
+  const NeighborList& nl = st.neighbors;
+  const int* neighbours = nl.neighbors();
+  const int* owners = nl.owners();
+  const std::uint8_t* act = active_.data();
+  const ContactLaw& law = particle_law_;
+  const double dt = config_.time_step_s;
+  const double e_star = law.e_star_pa;
+  const bool measure_elastic = measure_elastic_;
+  Eigen::Vector3d* shear = st.pair_shear.data();
+  Eigen::Vector3d* rolling_spring = law.rollingSpring() ? st.pair_rolling.data() : nullptr;
+  std::uint8_t* live = pair_live_.data();
+  const std::vector<std::uint8_t>& slab_all_active = step_scratch_.slab_all_active;
+  double& elastic = step_scratch_.elastic_by_slab[std::size_t(s)];
+  PairBatch& batch = scratch.batch;
+  std::vector<int>& opened = scratch.opened;
+  batch.clear();
+  // Adds the batch's forces in list order, then empties it.
+  auto flush = [&]() {
+    if (wake_speed2 > 0.0) {
+      // A sleeping particle touched by a fast awake one wakes at the next step.
+      for (std::size_t c = 0; c < batch.size; ++c) {
+        const int i = batch.i[c], j = batch.j[c];
+        if (act[i] == act[j]) continue;
+        const int a = act[i] ? i : j;
+        const double r2 = p.radius[a] * p.radius[a];
+        if (p.velocity[a].squaredNorm() > wake_speed2 ||
+            p.angular_velocity[a].squaredNorm() * r2 > wake_speed2)
+          scratch.wake.push_back(act[i] ? j : i);
+      }
+    }
+    const bool rolling = law.rolling_friction > 0.0;
+    PairBlock& out = scratch.block;
+    // (Through local pointers and a local maximum: through the vectors and the captured
+    // reference, each force store, an SSE store that may alias anything, made the compiler
+    // reload them all.)
+    Eigen::Vector3d* const force = p.force.data();
+    Eigen::Vector3d* const torque = p.torque.data();
+    const int* const bi = batch.i.data();
+    const int* const bj = batch.j.data();
+    double overlap_max = max_overlap;
+    for (std::size_t first = 0; first < batch.size;) {
+      const std::size_t m =
+          evaluatePairBlock(law, p, dt, batch, first, batch.size - first, out, shear, rolling_spring);
+      for (std::size_t c = 0; c < m; ++c) {
+        const int i = bi[first + c], j = bj[first + c];
+        const Eigen::Vector3d f(out.fx[c], out.fy[c], out.fz[c]);
+        const Eigen::Vector3d nxf(out.cx[c], out.cy[c], out.cz[c]);
+        force[j] += f;
+        force[i] -= f;
+        torque[j] -= out.arm_j[c] * nxf;
+        torque[i] -= out.arm_i[c] * nxf;
+        if (rolling) {
+          const Eigen::Vector3d m_r(out.mx[c], out.my[c], out.mz[c]);
+          torque[i] += m_r;
+          torque[j] -= m_r;
+        }
+        overlap_max = std::max(overlap_max, out.overlap_frac[c]);
+        if (measure_elastic) {
+          const double overlap = out.overlap_frac[c] * std::min(p.radius[i], p.radius[j]);
+          elastic += 8.0 / 15.0 * e_star * std::sqrt(out.r_eff[c]) * std::pow(overlap, 2.5);
+        }
+      }
+      first += m;
+    }
+    max_overlap = overlap_max;
+    contacts += int(batch.size);
+    batch.clear();
+  };
+  // The slab's entries in chunks: gather the touching pairs, forget the opened springs, evaluate
+  // and add. Where every sphere of this slab and the next (which holds all their neighbours) is
+  // active, no pair needs its flags looked at.
+  const std::uint8_t* held =
+      slab_all_active[std::size_t(s)] && slab_all_active[std::size_t(s) + 1] ? nullptr : act;
+  const int k_end = nl.begin(std::size_t(nl.slabBegin(s + 1)));
+  constexpr int kChunk = 256;
+  batch.reserve(std::size_t(kChunk + kGatherSlack));
+  if (opened.size() < std::size_t(kChunk + kGatherSlack)) opened.resize(std::size_t(kChunk + kGatherSlack));
+  for (int k = nl.begin(std::size_t(nl.slabBegin(s))); k < k_end; k += kChunk) {
+    const std::size_t n_opened = gatherTouchingPairs(owners, neighbours, k, std::min(k + kChunk, k_end), p,
+                                                     held, batch, opened.data(), live);
+    forgetSprings(opened.data(), n_opened, shear);
+    if (rolling_spring) forgetSprings(opened.data(), n_opened, rolling_spring);
+    flush();
+  }
+}
+
 void DemSystem::surfacesAndKickOfSlab(int s, ThreadScratch& scratch, const SecondKickContext& kc, bool kick,
                                       SecondKick& mine, double& max_surface_overlap) {
   DemState& st = state_;
@@ -556,10 +646,7 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* ki
   const std::uint8_t* act = active_.data();
   timings_.neighbor_s += seconds(t0);
   t0 = std::chrono::steady_clock::now();
-  const double dt = config_.time_step_s;
   const NeighborList& nl = st.neighbors;
-  const int* neighbours = nl.neighbors();
-  const int* owners = nl.owners();
   const int slabs = nl.slabCount();
   // Slabs without an active sphere (the bed outside the active region, asleep): their pairs, with
   // their own and the next slab's spheres, are all between held spheres and exert nothing: skipped.
@@ -605,17 +692,13 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* ki
   // is energy put into the system, like the initial motion.
   const bool measure_elastic = measure_elastic_;
   const ContactLaw& law = particle_law_;
-  const double e_star = law.e_star_pa;
   if (law.rollingSpring() && st.pair_rolling.size() != st.pair_shear.size())
     st.pair_rolling.assign(st.pair_shear.size(), Eigen::Vector3d::Zero());  // the law has just got them
   if (!law.rollingSpring()) st.pair_rolling.clear();
-  Eigen::Vector3d* shear = st.pair_shear.data();
-  Eigen::Vector3d* rolling_spring = law.rollingSpring() ? st.pair_rolling.data() : nullptr;
   // Which entries may hold a spring: made from the springs whenever the list or the state is new (and
   // on a first evaluation), kept up by the gather between.
   if (!initialised || pair_live_.size() != st.pair_shear.size())
-    liveFlagsFromSprings(st.pair_shear, rolling_spring ? &st.pair_rolling : nullptr, pair_live_);
-  std::uint8_t* live = pair_live_.data();
+    liveFlagsFromSprings(st.pair_shear, law.rollingSpring() ? &st.pair_rolling : nullptr, pair_live_);
   if (scratch_.size() < std::size_t(omp_get_max_threads())) scratch_.resize(omp_get_max_threads());
   const double wake_speed2 = config_.sleep.enabled && sleeping_count_ > 0
                                  ? config_.sleep.wake_speed_m_s * config_.sleep.wake_speed_m_s
@@ -643,80 +726,7 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* ki
         for (int s = part.slabBegin(t) + ((part.slabBegin(t) & 1) != parity); s < part.slabBegin(t + 1);
              s += 2) {
           if (!slab_active[std::size_t(s)] && !slab_active[std::size_t(s) + 1]) continue;
-          double& elastic = elastic_by_slab[std::size_t(s)];
-          ThreadScratch& scratch = scratch_[std::size_t(omp_get_thread_num())];
-          PairBatch& batch = scratch.batch;
-          std::vector<int>& opened = scratch.opened;
-          batch.clear();
-          // Adds the batch's forces in list order, then empties it.
-          auto flush = [&]() {
-            if (wake_speed2 > 0.0) {
-              // A sleeping particle touched by a fast awake one wakes at the next step.
-              for (std::size_t c = 0; c < batch.size; ++c) {
-                const int i = batch.i[c], j = batch.j[c];
-                if (act[i] == act[j]) continue;
-                const int a = act[i] ? i : j;
-                const double r2 = p.radius[a] * p.radius[a];
-                if (p.velocity[a].squaredNorm() > wake_speed2 ||
-                    p.angular_velocity[a].squaredNorm() * r2 > wake_speed2)
-                  scratch.wake.push_back(act[i] ? j : i);
-              }
-            }
-            const bool rolling = law.rolling_friction > 0.0;
-            PairBlock& out = scratch.block;
-            // (Through local pointers and a local maximum: through the vectors and the captured
-            // reference, each force store, an SSE store that may alias anything, made the compiler
-            // reload them all.)
-            Eigen::Vector3d* const force = p.force.data();
-            Eigen::Vector3d* const torque = p.torque.data();
-            const int* const bi = batch.i.data();
-            const int* const bj = batch.j.data();
-            double overlap_max = max_overlap;
-            for (std::size_t first = 0; first < batch.size;) {
-              const std::size_t m =
-                  evaluatePairBlock(law, p, dt, batch, first, batch.size - first, out, shear, rolling_spring);
-              for (std::size_t c = 0; c < m; ++c) {
-                const int i = bi[first + c], j = bj[first + c];
-                const Eigen::Vector3d f(out.fx[c], out.fy[c], out.fz[c]);
-                const Eigen::Vector3d nxf(out.cx[c], out.cy[c], out.cz[c]);
-                force[j] += f;
-                force[i] -= f;
-                torque[j] -= out.arm_j[c] * nxf;
-                torque[i] -= out.arm_i[c] * nxf;
-                if (rolling) {
-                  const Eigen::Vector3d m_r(out.mx[c], out.my[c], out.mz[c]);
-                  torque[i] += m_r;
-                  torque[j] -= m_r;
-                }
-                overlap_max = std::max(overlap_max, out.overlap_frac[c]);
-                if (measure_elastic) {
-                  const double overlap = out.overlap_frac[c] * std::min(p.radius[i], p.radius[j]);
-                  elastic += 8.0 / 15.0 * e_star * std::sqrt(out.r_eff[c]) * std::pow(overlap, 2.5);
-                }
-              }
-              first += m;
-            }
-            max_overlap = overlap_max;
-            contacts += int(batch.size);
-            batch.clear();
-          };
-          // The slab's entries in chunks: gather the touching pairs, forget the opened springs, evaluate
-          // and add. Where every sphere of this slab and the next (which holds all their neighbours) is
-          // active, no pair needs its flags looked at.
-          const std::uint8_t* held =
-              slab_all_active[std::size_t(s)] && slab_all_active[std::size_t(s) + 1] ? nullptr : act;
-          const int k_end = nl.begin(std::size_t(nl.slabBegin(s + 1)));
-          constexpr int kChunk = 256;
-          batch.reserve(std::size_t(kChunk + kGatherSlack));
-          if (opened.size() < std::size_t(kChunk + kGatherSlack))
-            opened.resize(std::size_t(kChunk + kGatherSlack));
-          for (int k = nl.begin(std::size_t(nl.slabBegin(s))); k < k_end; k += kChunk) {
-            const std::size_t n_opened = gatherTouchingPairs(
-                owners, neighbours, k, std::min(k + kChunk, k_end), p, held, batch, opened.data(), live);
-            forgetSprings(opened.data(), n_opened, shear);
-            if (rolling_spring) forgetSprings(opened.data(), n_opened, rolling_spring);
-            flush();
-          }
+          pairsOfSlab(s, scratch_[std::size_t(omp_get_thread_num())], wake_speed2, contacts, max_overlap);
         }
         busy[std::size_t(t)] += seconds(t_start);
       }

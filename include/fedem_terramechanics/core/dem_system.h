@@ -290,6 +290,11 @@ class DemSystem {
     std::vector<SurfaceTally> tally;  // slab-major, one per surface
   };
   StepScratch step_scratch_;
+  // The sphere-sphere contacts of slab s's list entries (its spheres with those of this slab and the
+  // next): gathered, evaluated and their forces added in list order. Adds to the count of touching
+  // pairs, the largest overlap and the slab's elastic energy; a sleeping sphere touched by a sphere
+  // faster than wake_speed2^(1/2) goes on the scratch's list to wake.
+  void pairsOfSlab(int s, ThreadScratch& scratch, double wake_speed2, int& contacts, double& max_overlap);
   // The sphere-surface contacts of slab s's particles (their forces from the other spheres complete),
   // then their second half kicks (with kick). Adds to the slab's surface tallies and elastic energy,
   // to `mine` (the kicks' sums) and to the largest surface overlap.
