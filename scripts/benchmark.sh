@@ -15,6 +15,23 @@ sizes=("$@")
 ((${#sizes[@]})) || sizes=(10000 93024)
 isa=$(grep -m1 -ow 'avx512f' /proc/cpuinfo || grep -m1 -ow 'avx2' /proc/cpuinfo || echo 'no AVX2')
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //') (family $(grep -m1 'cpu family' /proc/cpuinfo | cut -d: -f2 | tr -d ' '), $isa), $(free -g | awk '/Mem/{print $2}') GB"
+# table best|median ROWS: ours against LIGGGHTS, each program's best or median round per thread count.
+table() {
+  sort -k1,1 -k2,2n -k3,3g "$2" | awk -v stat="$1" -v n="$n" '
+    { k = $1 " " $2; c[k]++; v[k, c[k]] = $3 }
+    END {
+      for (k in c) {
+        h = c[k]
+        val[k] = (stat == "best") ? v[k, 1] : (h % 2 ? v[k, (h + 1) / 2] : 0.5 * (v[k, h / 2] + v[k, h / 2 + 1]))
+      }
+      printf "%8s %8s %10s %16s %18s %14s %16s\n", "threads", "spheres", "ours ns", "LIGGGHTS mesh ns",
+             "LIGGGHTS mesh/ours", "LIGGGHTS planes", "planes / ours"
+      for (t = 1; t <= 2; ++t) {
+        o = val["ours " t]; m = val["liggghts_mesh " t]; p = val["liggghts_planes " t]
+        printf "%8d %8d %10.1f %16.1f %18.2f %14.1f %16.2f\n", t, n, o, m, (o > 0 ? m / o : 0), p, (o > 0 ? p / o : 0)
+      }
+    }'
+}
 for n in "${sizes[@]}"; do
   bed=$OUT/bench_bed_$n.xyzr data=$OUT/bench_bed_$n.data stl=$OUT/bench_bin_$n.stl
   if [[ ! -f $bed || ! -f $data ]]; then
@@ -50,10 +67,7 @@ for n in "${sizes[@]}"; do
     done
   done
   echo "-- $n spheres, best of $REPEATS rounds (ns per particle-step; this VM varies from run to run) --"
-  awk '{ k = $1 " " $2; if (!(k in best) || $3 < best[k]) best[k] = $3 }
-    END { printf "%8s %8s %10s %16s %18s %14s %16s\n", "threads", "spheres", "ours ns", "LIGGGHTS mesh ns",
-                 "LIGGGHTS mesh/ours", "LIGGGHTS planes", "planes / ours";
-          for (t = 1; t <= 2; ++t) { o = best["ours " t]; m = best["liggghts_mesh " t]; p = best["liggghts_planes " t];
-            printf "%8d %8d %10.1f %16.1f %18.2f %14.1f %16.2f\n", t, n, o, m, (o > 0 ? m / o : 0), p,
-                   (o > 0 ? p / o : 0) } }' n="$n" "$rows"
+  table best "$rows"
+  echo "-- $n spheres, median of $REPEATS rounds (the same rounds) --"
+  table median "$rows"
 done
