@@ -11,14 +11,12 @@ namespace core {
 MeshSurface::MeshSurface(std::string name, TriangleMesh mesh, int material)
     : name_(std::move(name)), mesh_(std::move(mesh)), material_(material) {
   mesh_.validate(name_);
-  face_normals_.reserve(mesh_.size());
   face_tests_.reserve(mesh_.size());
   for (const auto& t : mesh_.triangles) {
     const auto& a = mesh_.vertices[t[0]];
     const auto& b = mesh_.vertices[t[1]];
     const auto& c = mesh_.vertices[t[2]];
     const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
-    face_normals_.push_back(n);
     FaceTest f;
     f.normal = n;
     f.offset = n.dot(a);
@@ -186,7 +184,7 @@ void MeshSurface::findContactsAmong(const Eigen::Vector3d& centre_world, double 
     SurfaceHit& h = out.back();
     h.point = cp.point;
     // A sphere centre exactly on the surface takes the face normal.
-    h.normal = dist > 1e-12 * radius ? Eigen::Vector3d(d / dist) : face_normals_[t];
+    h.normal = dist > 1e-12 * radius ? Eigen::Vector3d(d / dist) : face_tests_[t].normal;
     h.overlap_m = radius - dist;
     h.triangle = t;
     h.region = cp.region;
@@ -210,7 +208,7 @@ void MeshSurface::findContactsAmong(const Eigen::Vector3d& centre_world, double 
   // same point reported by both triangles of an edge) or lies in the plane of a kept planar hit (the
   // boundary of that flat region seen from a neighbour). Genuine corners (floor and wall) keep both.
   auto planar = [&](const SurfaceHit& h) {
-    return h.region == TriangleRegion::kFace || h.normal.dot(face_normals_[h.triangle]) > 1.0 - 1e-12;
+    return h.region == TriangleRegion::kFace || h.normal.dot(face_tests_[h.triangle].normal) > 1.0 - 1e-12;
   };
   auto before = [&](const SurfaceHit& a, const SurfaceHit& b) {
     const bool pa = planar(a), pb = planar(b);
@@ -227,7 +225,7 @@ void MeshSurface::findContactsAmong(const Eigen::Vector3d& centre_world, double 
     for (int k = 0; k < n_kept && keep; ++k) {
       const SurfaceHit& a = hits[k];
       if ((a.point - h.point).norm() < tol) keep = false;
-      if (planar(a) && std::abs(face_normals_[a.triangle].dot(h.point - a.point)) < tol) keep = false;
+      if (planar(a) && std::abs(face_tests_[a.triangle].normal.dot(h.point - a.point)) < tol) keep = false;
     }
     if (!keep) continue;
     hits[n_kept++] = h;
