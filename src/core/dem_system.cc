@@ -495,7 +495,7 @@ void DemSystem::pairsOfSlab(int s, ThreadScratch& scratch, double wake_speed2, i
         overlap_max = std::max(overlap_max, out.overlap_frac[c]);
         if (measure_elastic) {
           const double overlap = out.overlap_frac[c] * std::min(p.radius[i], p.radius[j]);
-          elastic += 8.0 / 15.0 * e_star * std::sqrt(out.r_eff[c]) * std::pow(overlap, 2.5);
+          elastic += hertzElasticEnergy(e_star, out.r_eff[c], overlap);
         }
       }
       first += m;
@@ -620,8 +620,7 @@ void DemSystem::surfacesAndKickOfSlab(int s, ThreadScratch& scratch, const Secon
         ++t.contacts;
         max_surface_overlap = std::max(max_surface_overlap, h.overlap_m / p.radius[i]);
         if (h.overlap_m > surface_limit * p.radius[i]) t.too_deep.push_back(i);
-        if (measure_elastic)
-          elastic += 8.0 / 15.0 * surf.law.e_star_pa * std::sqrt(p.radius[i]) * std::pow(h.overlap_m, 2.5);
+        if (measure_elastic) elastic += hertzElasticEnergy(surf.law.e_star_pa, p.radius[i], h.overlap_m);
       }
     }
     if (active && (!current.empty() || !st.surface_history.contacts(i).empty()))

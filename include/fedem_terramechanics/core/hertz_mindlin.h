@@ -146,6 +146,12 @@ __attribute__((always_inline)) inline bool hertzMindlinKernel(const ContactLaw& 
   return hertzMindlinCap(law, nx, ny, nz, f_normal, s_t, px, py, pz, gx, gy, gz, sx, sy, sz, fx, fy, fz);
 }
 
+/// Elastic energy stored in a Hertz contact [J]: (8/15) E* sqrt(R*) overlap^(5/2), the work its normal
+/// spring (k_n = (4/3) E* sqrt(R* overlap)) took to press it in.
+inline double hertzElasticEnergy(double e_star_pa, double r_eff_m, double overlap_m) {
+  return 8.0 / 15.0 * e_star_pa * std::sqrt(r_eff_m) * std::pow(overlap_m, 2.5);
+}
+
 /// Evaluates the law for one contact.
 /// @param overlap_m      d > 0 [m]
 /// @param normal         unit normal from i to j
