@@ -558,14 +558,13 @@ void DemSystem::surfacesAndKickOfSlab(int s, ThreadScratch& scratch, const Secon
   const int slab_end = nl.slabBegin(s + 1);
   for (int i = nl.slabBegin(s); i < slab_end; ++i) {
     if (i < next) {
-      // A run of particles no list names: their ended contacts forgotten, then their kicks.
+      // A run of particles no list names: their ended contacts forgotten.
       const int stop = std::min(next, slab_end);
       for (int k = i; k < stop; ++k)
         if (act[k] && !st.surface_history.contacts(k).empty()) {
           current.clear();
           st.surface_history.store(k, current);
         }
-      if (kick) kickSecondHalf(p, std::size_t(i), std::size_t(stop), act, kc, mine);
       i = stop - 1;
       continue;
     }
@@ -626,8 +625,11 @@ void DemSystem::surfacesAndKickOfSlab(int s, ThreadScratch& scratch, const Secon
     if (active && (!current.empty() || !st.surface_history.contacts(i).empty()))
       st.surface_history.store(i, current);
     next = next_listed();
-    if (kick) kickSecondHalf(p, std::size_t(i), std::size_t(i) + 1, act, kc, mine);
   }
+  // The slab's second kicks, in one pass: a particle's surface forces depend on nothing but itself and
+  // the surfaces, so kicking each as soon as its forces were complete (a call per listed particle and
+  // per run between them) gave the same numbers, in more pieces.
+  if (kick) kickSecondHalf(p, std::size_t(nl.slabBegin(s)), std::size_t(slab_end), act, kc, mine);
 }
 
 void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* kick) {

@@ -25,6 +25,7 @@ MeshSurface::MeshSurface(std::string name, TriangleMesh mesh, int material)
     f.edge_normal[0] = n.cross(b - a), f.edge_offset[0] = f.edge_normal[0].dot(a);
     f.edge_normal[1] = n.cross(c - b), f.edge_offset[1] = f.edge_normal[1].dot(b);
     f.edge_normal[2] = n.cross(a - c), f.edge_offset[2] = f.edge_normal[2].dot(c);
+    for (int k = 0; k < 3; ++k) f.edge_inv_len2[k] = 1.0 / f.edge_normal[k].squaredNorm();
     face_tests_.push_back(f);
   }
   buildGrid();
@@ -161,8 +162,8 @@ void MeshSurface::findContactsAmong(const Eigen::Vector3d& centre_world, double 
     const FaceTest& f = face_tests_[t];
     const double height = f.normal.dot(c) - f.offset;
     if (std::abs(height) >= radius) continue;
-    if (f.edge_normal[0].dot(c) > f.edge_offset[0] && f.edge_normal[1].dot(c) > f.edge_offset[1] &&
-        f.edge_normal[2].dot(c) > f.edge_offset[2]) {
+    const double e0 = f.edge_normal[0].dot(c), e1 = f.edge_normal[1].dot(c), e2 = f.edge_normal[2].dot(c);
+    if (e0 > f.edge_offset[0] && e1 > f.edge_offset[1] && e2 > f.edge_offset[2]) {
       out.emplace_back();
       SurfaceHit& h = out.back();
       h.point = c - height * f.normal;
@@ -173,6 +174,17 @@ void MeshSurface::findContactsAmong(const Eigen::Vector3d& centre_world, double 
       h.region = TriangleRegion::kFace;
       continue;
     }
+    // Outside an edge's plane (which holds the triangle on its inner side) by d at height h: the
+    // triangle is at least sqrt(h^2 + d^2) away. Out of reach by that bound, with a margin (a part
+    // in 1e9 of r^2) far beyond either computation's rounding, the closest-point search would miss it
+    // too and is not run (most spheres resting on a face see the neighbouring triangles of its plane
+    // so).
+    const double out_of_reach = r2 * (1.0 + 1e-9) - height * height;
+    const double d0 = f.edge_offset[0] - e0, d1 = f.edge_offset[1] - e1, d2 = f.edge_offset[2] - e2;
+    if ((d0 > 0.0 && d0 * d0 * f.edge_inv_len2[0] >= out_of_reach) ||
+        (d1 > 0.0 && d1 * d1 * f.edge_inv_len2[1] >= out_of_reach) ||
+        (d2 > 0.0 && d2 * d2 * f.edge_inv_len2[2] >= out_of_reach))
+      continue;
     const auto& tri = mesh_.triangles[t];
     const ClosestPoint cp =
         closestPointOnTriangle(c, mesh_.vertices[tri[0]], mesh_.vertices[tri[1]], mesh_.vertices[tri[2]]);

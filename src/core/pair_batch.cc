@@ -123,15 +123,31 @@ void evaluate(const ContactLaw& law, const Particles& p, double dt, const PairBa
                       b.dvy[c], b.dvz[c], b.sx[c], b.sy[c], b.sz[c], dt, b.sx[c], b.sy[c], b.sz[c], b.fx[c],
                       b.fy[c], b.fz[c], b.s_t[c], b.f_n[c]);
   }
+  // The Coulomb cap: which contacts slide, tested for all, and the cut (a square root and two
+  // divisions, the costliest part of the cap) for those alone; a sticking contact keeps its trial
+  // force, and its trial spring becomes the spring. (hertzMindlinCap, in steps.)
+#pragma omp simd
+  for (int c = 0; c < n; ++c)
+    b.slides[c] = hertzMindlinSlides(law, b.f_n[c], b.fx[c], b.fy[c], b.fz[c], b.g2[c]);
+  int n_sliding = 0;
+  for (int c = 0; c < n; ++c) {
+    b.sliding[n_sliding] = c;
+    n_sliding += b.slides[c];
+  }
+  for (int q = 0; q < n_sliding; ++q) {
+    const int c = b.sliding[q];
+    hertzMindlinSlide(law, b.f_n[c], b.s_t[c], b.g2[c], b.fx[c], b.fy[c], b.fz[c], b.sx[c], b.sy[c], b.sz[c]);
+  }
 #pragma omp simd
   for (int c = 0; c < n; ++c) {
     const double ri = b.ri[c], rj = b.rj[c];
     const double nx = b.dx[c], ny = b.dy[c], nz = b.dz[c];
     const double overlap = b.overlap[c], r_eff = b.r_eff[c], f_n = b.f_n[c];
     const double mi = b.mi[c], mj = b.mj[c];
-    hertzMindlinCap(law, nx, ny, nz, f_n, b.s_t[c], b.sx[c], b.sy[c], b.sz[c], b.fx[c], b.fy[c], b.fz[c],
-                    b.sx[c], b.sy[c], b.sz[c], b.fx[c], b.fy[c], b.fz[c]);
-    const double fx = b.fx[c], fy = b.fy[c], fz = b.fz[c];  // the force on j
+    b.fx[c] = f_n * nx + b.fx[c];  // the force on j: F_n n plus the capped tangential force
+    b.fy[c] = f_n * ny + b.fy[c];
+    b.fz[c] = f_n * nz + b.fz[c];
+    const double fx = b.fx[c], fy = b.fy[c], fz = b.fz[c];
     b.cx[c] = ny * fz - nz * fy;
     b.cy[c] = nz * fx - nx * fz;
     b.cz[c] = nx * fy - ny * fx;

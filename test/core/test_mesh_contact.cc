@@ -140,6 +140,38 @@ TEST(MeshSurface, FaceShortcutAgreesWithTheClosestPointSearch) {
   EXPECT_GT(misses, 300);
 }
 
+TEST(MeshSurface, GrazingContactsOutsideAnEdgeAreFound) {
+  // Spheres off the triangle's edges and corners (where findContacts first bounds the distance by the
+  // edge planes and skips the closest-point search when that bound is out of reach), each sized to
+  // just touch (r a part in 1e12 above the distance) or to miss (by parts in 1e12, 1e8 and 1e3): the
+  // bound must never cut a contact, nor keep a miss.
+  TriangleMesh m;
+  const Eigen::Vector3d a(0.002, -0.004, 0.0006), b(0.022, 0.0, -0.002), c(0.006, 0.018, 0.004);
+  m.vertices = {a, b, c};
+  m.triangles = {{0, 1, 2}};
+  MeshSurface s("tri", m, 0);
+  const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
+  std::srand(11);
+  auto uniform = [] { return double(std::rand()) / RAND_MAX; };
+  int touched = 0;
+  for (int k = 0; k < 4000; ++k) {
+    const double u = -0.5 + 2.0 * uniform(), v = -0.5 + 2.0 * uniform();
+    if (u >= 0.0 && v >= 0.0 && u + v <= 1.0) continue;  // over the face: not the case tested here
+    const Eigen::Vector3d centre = a + u * (b - a) + v * (c - a) + (2.0 * uniform() - 1.0) * 0.004 * n;
+    const double dist = (centre - closestPointOnTriangle(centre, a, b, c).point).norm();
+    std::vector<SurfaceHit> hits;
+    s.findContacts(centre, dist * (1.0 + 1e-12), hits);
+    EXPECT_EQ(hits.size(), 1u) << k;
+    touched += int(hits.size());
+    for (double below : {1e-12, 1e-8, 1e-3}) {  // (within the bound's margin, and past it)
+      hits.clear();
+      s.findContacts(centre, dist * (1.0 - below), hits);
+      EXPECT_TRUE(hits.empty()) << k << " " << below;
+    }
+  }
+  EXPECT_GT(touched, 2000);
+}
+
 TEST(TriangleMesh, CylinderIsClosedAndOutwardFacing) {
   const TriangleMesh m = makeCylinderMesh(0.16, 0.15, 48, 3);
   m.validate("cylinder");

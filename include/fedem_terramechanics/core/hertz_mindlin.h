@@ -104,6 +104,34 @@ __attribute__((always_inline)) inline void hertzMindlinTrial(
   gx = -s_t * px - gamma_t * tx, gy = -s_t * py - gamma_t * ty, gz = -s_t * pz - gamma_t * tz;
 }
 
+/// The second half's test: g2 = |g|^2, and whether the trial force g exceeds mu F_n (the contact
+/// slides). A loop over a batch may run this for all its contacts and hertzMindlinSlide for the sliding
+/// ones only (its square root and divisions are most of the cap's cost, and most contacts stick).
+__attribute__((always_inline)) inline bool hertzMindlinSlides(const ContactLaw& law, double f_n, double gx,
+                                                              double gy, double gz, double& g2) {
+  g2 = gx * gx + gy * gy + gz * gz;
+  const double f_max = law.friction * f_n;
+  return g2 > f_max * f_max;
+}
+
+/// A sliding contact's cap: the trial force g (|g|^2 = g2) cut to mu F_n, and the spring s that then
+/// carries the whole friction force. (Keeping the damping part out of it, as LIGGGHTS does, lets the
+/// stored spring point against the slip; when the contact then unloads, the trial force falls below
+/// mu F_n and an oblique impact loses ~14 % of its Coulomb impulse.) A sticking contact keeps g, and
+/// its trial spring p becomes s.
+__attribute__((always_inline)) inline void hertzMindlinSlide(const ContactLaw& law, double f_n, double s_t,
+                                                             double g2, double& gx, double& gy, double& gz,
+                                                             double& sx, double& sy, double& sz) {
+  const double cut = law.friction * f_n / std::sqrt(std::max(g2, 1e-300));
+  gx *= cut;
+  gy *= cut;
+  gz *= cut;
+  const double inv_st = 1.0 / std::max(s_t, 1e-300);
+  sx = -gx * inv_st;
+  sy = -gy * inv_st;
+  sz = -gz * inv_st;
+}
+
 /// The second half: the trial force g capped at mu F_n, the spring s that remains, and the force on
 /// j, f; returns true when the contact slides.
 __attribute__((always_inline)) inline bool hertzMindlinCap(const ContactLaw& law, double nx, double ny,
@@ -111,21 +139,12 @@ __attribute__((always_inline)) inline bool hertzMindlinCap(const ContactLaw& law
                                                            double py, double pz, double gx, double gy,
                                                            double gz, double& sx, double& sy, double& sz,
                                                            double& fx, double& fy, double& fz) {
-  const double g2 = gx * gx + gy * gy + gz * gz;
-  const double f_max = law.friction * f_n;
-  const bool sliding = g2 > f_max * f_max;
-  // Sliding: the force is cut to mu F_n and the spring carries the whole friction force. (Keeping
-  // the damping part out of it, as LIGGGHTS does, lets the stored spring point against the slip;
-  // when the contact then unloads, the trial force falls below mu F_n and an oblique impact loses
-  // ~14 % of its Coulomb impulse.)
-  const double cut = sliding ? f_max / std::sqrt(std::max(g2, 1e-300)) : 1.0;
-  gx *= cut;
-  gy *= cut;
-  gz *= cut;
-  const double inv_st = 1.0 / std::max(s_t, 1e-300);
-  sx = sliding ? -gx * inv_st : px;
-  sy = sliding ? -gy * inv_st : py;
-  sz = sliding ? -gz * inv_st : pz;
+  double g2;
+  const bool sliding = hertzMindlinSlides(law, f_n, gx, gy, gz, g2);
+  sx = px;
+  sy = py;
+  sz = pz;
+  if (sliding) hertzMindlinSlide(law, f_n, s_t, g2, gx, gy, gz, sx, sy, sz);
   fx = f_n * nx + gx;
   fy = f_n * ny + gy;
   fz = f_n * nz + gz;

@@ -73,6 +73,9 @@ class MeshSurface {
     double offset;
     Eigen::Vector3d edge_normal[3];
     double edge_offset[3];
+    // 1 / |edge_normal[k]|^2: a sphere centre at height h over the plane and outside edge k's plane
+    // by d (off - edge_normal . c = d |edge_normal|) is at least sqrt(h^2 + d^2) from the triangle.
+    double edge_inv_len2[3];
   };
   std::vector<FaceTest> face_tests_;
   // Dense grid over the body-frame bounds; cell c holds the triangles whose bounds overlap it.

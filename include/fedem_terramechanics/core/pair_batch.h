@@ -53,8 +53,10 @@ struct PairBlock {
       wix[kCapacity], wiy[kCapacity], wiz[kCapacity], wjx[kCapacity], wjy[kCapacity], wjz[kCapacity],
       ri[kCapacity], rj[kCapacity], mi[kCapacity], mj[kCapacity], ii[kCapacity], ij[kCapacity], sx[kCapacity],
       sy[kCapacity], sz[kCapacity], qx[kCapacity], qy[kCapacity], qz[kCapacity];
-  // Between the law's loops: the overlap, m*, the tangential stiffness and |F_n|.
-  double overlap[kCapacity], m_eff[kCapacity], s_t[kCapacity], f_n[kCapacity];
+  // Between the law's loops: the overlap, m*, the tangential stiffness, |F_n|, |g|^2 of the trial
+  // tangential force, whether the contact slides (0 or 1), and the rows of those that do.
+  double overlap[kCapacity], m_eff[kCapacity], s_t[kCapacity], f_n[kCapacity], g2[kCapacity];
+  int slides[kCapacity], sliding[kCapacity];
 };
 
 /// Appends to the batch the pairs (owners[k], neighbours[k]) of the neighbour-list entries k in
