@@ -33,9 +33,6 @@ void pack(const Particles& p, const PairBatch& b, std::size_t first, int n, Pair
   const int* __restrict bk = b.entry.data() + first;
   const Eigen::Vector3d* force = p.force.data();
   const Eigen::Vector3d* torque = p.torque.data();
-  std::copy_n(b.dx.data() + first, n, in.dx);
-  std::copy_n(b.dy.data() + first, n, in.dy);
-  std::copy_n(b.dz.data() + first, n, in.dz);
   for (int c = 0; c < n; ++c) {
     const int i = bi[c], j = bj[c], k = bk[c];
     // The forces and torques of j are added to once the block is evaluated: fetched now, they are
@@ -86,13 +83,16 @@ template <Rolling kRolling>
 void evaluate(const ContactLaw& law, const Particles& p, double dt, const PairBatch& batch, std::size_t first,
               int n, PairBlock& b, Eigen::Vector3d* shear, Eigen::Vector3d* rolling) {
   pack<kRolling>(p, batch, first, n, b, shear, rolling);
+  const double* __restrict bdx = batch.dx.data() + first;  // (x_j - x_i: read where the gather put it)
+  const double* __restrict bdy = batch.dy.data() + first;
+  const double* __restrict bdz = batch.dz.data() + first;
   // Three loops, the contact's geometry, the law's trial forces and their Coulomb cap: each a shorter
   // chain of square roots and divisions, so that the core overlaps more pairs' chains (one loop was
   // bound by their latency; session 12 measured the law about a quarter faster so).
 #pragma omp simd
   for (int c = 0; c < n; ++c) {
     const double ri = b.ri[c], rj = b.rj[c], reach = ri + rj;
-    const double ddx = b.dx[c], ddy = b.dy[c], ddz = b.dz[c];
+    const double ddx = bdx[c], ddy = bdy[c], ddz = bdz[c];
     const double dist = std::sqrt(ddx * ddx + ddy * ddy + ddz * ddz);
     const double inv_dist = 1.0 / dist;
     const double nx = ddx * inv_dist, ny = ddy * inv_dist, nz = ddz * inv_dist;
@@ -104,9 +104,9 @@ void evaluate(const ContactLaw& law, const Particles& p, double dt, const PairBa
     // v_rel = v_j + w_j x r_j - v_i - w_i x r_i with r_i = a_i n, r_j = -a_j n.
     const double ux = aj * b.wjx[c] + ai * b.wix[c], uy = aj * b.wjy[c] + ai * b.wiy[c],
                  uz = aj * b.wjz[c] + ai * b.wiz[c];
-    b.dx[c] = nx;  // (the rows of x_j - x_i now hold the normal, and those of v_j - v_i v_rel)
-    b.dy[c] = ny;
-    b.dz[c] = nz;
+    b.nx[c] = nx;  // (and the rows of v_j - v_i now hold v_rel)
+    b.ny[c] = ny;
+    b.nz[c] = nz;
     b.dvx[c] = b.dvx[c] - (uy * nz - uz * ny);
     b.dvy[c] = b.dvy[c] - (uz * nx - ux * nz);
     b.dvz[c] = b.dvz[c] - (ux * ny - uy * nx);
@@ -119,7 +119,7 @@ void evaluate(const ContactLaw& law, const Particles& p, double dt, const PairBa
 #pragma omp simd
   for (int c = 0; c < n; ++c) {
     // (The trial spring and force go to the spring's and the force's rows: inputs are taken by value.)
-    hertzMindlinTrial(law, b.r_eff[c], b.m_eff[c], b.overlap[c], b.dx[c], b.dy[c], b.dz[c], b.dvx[c],
+    hertzMindlinTrial(law, b.r_eff[c], b.m_eff[c], b.overlap[c], b.nx[c], b.ny[c], b.nz[c], b.dvx[c],
                       b.dvy[c], b.dvz[c], b.sx[c], b.sy[c], b.sz[c], dt, b.sx[c], b.sy[c], b.sz[c], b.fx[c],
                       b.fy[c], b.fz[c], b.s_t[c], b.f_n[c]);
   }
@@ -141,7 +141,7 @@ void evaluate(const ContactLaw& law, const Particles& p, double dt, const PairBa
 #pragma omp simd
   for (int c = 0; c < n; ++c) {
     const double ri = b.ri[c], rj = b.rj[c];
-    const double nx = b.dx[c], ny = b.dy[c], nz = b.dz[c];
+    const double nx = b.nx[c], ny = b.ny[c], nz = b.nz[c];
     const double overlap = b.overlap[c], r_eff = b.r_eff[c], f_n = b.f_n[c];
     const double mi = b.mi[c], mj = b.mj[c];
     b.fx[c] = f_n * nx + b.fx[c];  // the force on j: F_n n plus the capped tangential force

@@ -43,13 +43,14 @@ struct PairBlock {
   alignas(64) double fx[kCapacity], fy[kCapacity], fz[kCapacity], cx[kCapacity], cy[kCapacity], cz[kCapacity],
       arm_i[kCapacity], arm_j[kCapacity], mx[kCapacity], my[kCapacity], mz[kCapacity], r_eff[kCapacity],
       overlap_frac[kCapacity];
-  // Inputs, copied from the batch, the particles and the springs before the law's vectorised loops
-  // (which then read and write nothing by index: an indexed read needs a gather, an indexed write a
-  // scatter, and AVX2 has no scatter): x_j - x_i, v_j - v_i, w_i, w_j, radii, masses, inertias (with
-  // rolling resistance), the shear spring and the rolling spring (elastic-plastic rolling only). The
-  // loops reuse some rows as they go (x_j - x_i becomes the unit normal, v_j - v_i the contact's
-  // relative velocity, the springs the trial springs and then the new ones).
-  double dx[kCapacity], dy[kCapacity], dz[kCapacity], dvx[kCapacity], dvy[kCapacity], dvz[kCapacity],
+  // Inputs, copied from the particles and the springs before the law's vectorised loops (which then
+  // read and write nothing by index: an indexed read needs a gather, an indexed write a scatter, and
+  // AVX2 has no scatter; x_j - x_i they read from the batch's rows): v_j - v_i, w_i, w_j, radii,
+  // masses, inertias (with rolling resistance), the shear spring and the rolling spring
+  // (elastic-plastic rolling only). The loops reuse some rows as they go (v_j - v_i becomes the
+  // contact's relative velocity, the springs the trial springs and then the new ones). And the unit
+  // normal n, from i to j.
+  double nx[kCapacity], ny[kCapacity], nz[kCapacity], dvx[kCapacity], dvy[kCapacity], dvz[kCapacity],
       wix[kCapacity], wiy[kCapacity], wiz[kCapacity], wjx[kCapacity], wjy[kCapacity], wjz[kCapacity],
       ri[kCapacity], rj[kCapacity], mi[kCapacity], mj[kCapacity], ii[kCapacity], ij[kCapacity], sx[kCapacity],
       sy[kCapacity], sz[kCapacity], qx[kCapacity], qy[kCapacity], qz[kCapacity];
