@@ -34,27 +34,33 @@ void pack(const Particles& p, const PairBatch& b, std::size_t first, int n, Pair
   const Eigen::Vector3d* force = p.force.data();
   const Eigen::Vector3d* torque = p.torque.data();
   for (int c = 0; c < n; ++c) {
-    const int i = bi[c], j = bj[c], k = bk[c];
+    // (Unsigned indices, which widen for free: int ones cost a sign extension each.)
+    const std::size_t i = unsigned(bi[c]), j = unsigned(bj[c]), k = unsigned(bk[c]);
+    const double* vi = v + 3 * i;
+    const double* vj = v + 3 * j;
+    const double* wi = w + 3 * i;
+    const double* wj = w + 3 * j;
+    const double* sk = s + 3 * k;
     // The forces and torques of j are added to once the block is evaluated: fetched now, they are
     // in cache by then (the pair's neighbour is a random access).
     __builtin_prefetch(force + j, 1);
     __builtin_prefetch(torque + j, 1);
-    in.dvx[c] = v[3 * j] - v[3 * i];
-    in.dvy[c] = v[3 * j + 1] - v[3 * i + 1];
-    in.dvz[c] = v[3 * j + 2] - v[3 * i + 2];
-    in.wix[c] = w[3 * i];
-    in.wiy[c] = w[3 * i + 1];
-    in.wiz[c] = w[3 * i + 2];
-    in.wjx[c] = w[3 * j];
-    in.wjy[c] = w[3 * j + 1];
-    in.wjz[c] = w[3 * j + 2];
+    in.dvx[c] = vj[0] - vi[0];
+    in.dvy[c] = vj[1] - vi[1];
+    in.dvz[c] = vj[2] - vi[2];
+    in.wix[c] = wi[0];
+    in.wiy[c] = wi[1];
+    in.wiz[c] = wi[2];
+    in.wjx[c] = wj[0];
+    in.wjy[c] = wj[1];
+    in.wjz[c] = wj[2];
     in.ri[c] = rad[i];
     in.rj[c] = rad[j];
     in.mi[c] = mass[i];
     in.mj[c] = mass[j];
-    in.sx[c] = s[3 * k];
-    in.sy[c] = s[3 * k + 1];
-    in.sz[c] = s[3 * k + 2];
+    in.sx[c] = sk[0];
+    in.sy[c] = sk[1];
+    in.sz[c] = sk[2];
     if (kRolling != kNoRolling) {
       in.ii[c] = inertia[i];
       in.ij[c] = inertia[j];
