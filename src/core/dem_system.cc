@@ -862,7 +862,7 @@ void DemSystem::step() {
     }
   for (double block_work : gravity_by_block) gravity_work += block_work;
   timings_.integrate_s += seconds(t0);
-  // The forces, each particle's second half kick following as soon as its force is complete.
+  // The forces, each slab's second half kicks following as soon as its forces are complete.
   SecondKick sums;
   computeForces(true, track ? max_disp2 : INFINITY, &sums);
   t0 = std::chrono::steady_clock::now();

@@ -132,7 +132,7 @@ struct DemState {
 };
 
 /// Time spent in the parts of a step [s, wall]. surface_s holds the sphere-surface contacts and the
-/// second half kick (one loop: each particle is kicked as soon as its force is complete); integrate_s
+/// second half kick (one pass per slab: its particles are kicked once their forces are complete); integrate_s
 /// the first half kick and drift.
 struct DemTimings {
   double neighbor_s = 0.0, pair_s = 0.0, surface_s = 0.0, integrate_s = 0.0, guard_s = 0.0;
@@ -221,8 +221,8 @@ class DemSystem {
   };
   /// Forces at the present positions. `initialised`: force and torque already hold gravity and zero;
   /// `max_disp2`: the largest squared displacement since the list was built (< 0: compute it here).
-  /// With `kick`, each particle's second half kick follows as soon as its force is complete (in the
-  /// surface loop, while its data are in cache), and the scan's sums are left in *kick.
+  /// With `kick`, each slab's second half kicks follow its surface contacts (once its forces are
+  /// complete, while its data are in cache), and the scan's sums are left in *kick.
   void computeForces(bool initialised, double max_disp2, SecondKick* kick = nullptr);
   /// What the second half kick needs, read from the configuration once per step.
   struct SecondKickContext {
