@@ -92,9 +92,9 @@ void evaluate(const ContactLaw& law, const Particles& p, double dt, const PairBa
   const double* __restrict bdx = batch.dx.data() + first;  // (x_j - x_i: read where the gather put it)
   const double* __restrict bdy = batch.dy.data() + first;
   const double* __restrict bdz = batch.dz.data() + first;
-  // Three loops, the contact's geometry, the law's trial forces and their Coulomb cap: each a shorter
-  // chain of square roots and divisions, so that the core overlaps more pairs' chains (one loop was
-  // bound by their latency; session 12 measured the law about a quarter faster so).
+  // Separate loops for the contact's geometry, the law's trial forces and their Coulomb cap: each a
+  // shorter chain of square roots and divisions, so that the core overlaps more pairs' chains (one
+  // loop was bound by their latency; session 12 measured the law about a quarter faster so).
 #pragma omp simd
   for (int c = 0; c < n; ++c) {
     const double ri = b.ri[c], rj = b.rj[c], reach = ri + rj;

@@ -100,18 +100,30 @@ TEST(MeshSurface, MovingSurfaceReportsWorldContactsAndVelocity) {
 // findContacts takes a face contact from the triangle's plane and edge planes (no closest-point
 // search): on a tilted triangle in a moved pose, every sphere, over the face, near an edge or a
 // vertex, in front or behind, gets the contact the closest-point search gives, and no other.
+namespace {
+// One tilted triangle, alone in its mesh, and numbers in [0, 1] from a seeded std::rand.
+struct TiltedTriangle {
+  const Eigen::Vector3d a{0.002, -0.004, 0.0006}, b{0.022, 0.0, -0.002}, c{0.006, 0.018, 0.004};
+  const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
+  MeshSurface surface() const {
+    TriangleMesh m;
+    m.vertices = {a, b, c};
+    m.triangles = {{0, 1, 2}};
+    return MeshSurface("tri", m, 0);
+  }
+  explicit TiltedTriangle(unsigned seed) { std::srand(seed); }
+  static double uniform() { return double(std::rand()) / RAND_MAX; }
+};
+}  // namespace
+
 TEST(MeshSurface, FaceShortcutAgreesWithTheClosestPointSearch) {
-  TriangleMesh m;
-  const Eigen::Vector3d a(0.002, -0.004, 0.0006), b(0.022, 0.0, -0.002), c(0.006, 0.018, 0.004);
-  m.vertices = {a, b, c};
-  m.triangles = {{0, 1, 2}};
-  MeshSurface s("tri", m, 0);
+  const TiltedTriangle tri(7);
+  const Eigen::Vector3d &a = tri.a, &b = tri.b, &c = tri.c, &n = tri.n;
+  MeshSurface s = tri.surface();
+  const auto uniform = TiltedTriangle::uniform;
   const Eigen::Isometry3d pose(Eigen::Translation3d(0.2, -0.1, 0.4) *
                                Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
   s.setMotion(pose, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
-  const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
-  std::srand(7);
-  auto uniform = [] { return double(std::rand()) / RAND_MAX; };
   int faces = 0, edges_or_vertices = 0, misses = 0;
   for (int k = 0; k < 4000; ++k) {
     // Barycentric coordinates in [-0.3, 1.3]: inside and around the triangle; heights either side.
@@ -145,14 +157,10 @@ TEST(MeshSurface, GrazingContactsOutsideAnEdgeAreFound) {
   // edge planes and skips the closest-point search when that bound is out of reach), each sized to
   // just touch (r a part in 1e12 above the distance) or to miss (by parts in 1e12, 1e8 and 1e3): the
   // bound must never cut a contact, nor keep a miss.
-  TriangleMesh m;
-  const Eigen::Vector3d a(0.002, -0.004, 0.0006), b(0.022, 0.0, -0.002), c(0.006, 0.018, 0.004);
-  m.vertices = {a, b, c};
-  m.triangles = {{0, 1, 2}};
-  MeshSurface s("tri", m, 0);
-  const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
-  std::srand(11);
-  auto uniform = [] { return double(std::rand()) / RAND_MAX; };
+  const TiltedTriangle tri(11);
+  const Eigen::Vector3d &a = tri.a, &b = tri.b, &c = tri.c, &n = tri.n;
+  const MeshSurface s = tri.surface();
+  const auto uniform = TiltedTriangle::uniform;
   int touched = 0;
   for (int k = 0; k < 4000; ++k) {
     const double u = -0.5 + 2.0 * uniform(), v = -0.5 + 2.0 * uniform();

@@ -3,7 +3,8 @@
 // The pair loop runs in three passes over a chunk of the neighbour list: (1) the pairs that touch are
 // gathered into a batch (their indices, structure of arrays), (2) the contact law is evaluated for
 // the batch a block of pairs at a time: the block's inputs (velocities, radii, masses, springs) are
-// copied into a PairBlock, branch-free loops that the compiler vectorises read and write that alone,
+// copied into a PairBlock, branch-free loops that the compiler vectorises read and write that (and
+// the batch's x_j - x_i) alone, a scalar one cuts the sliding contacts' forces to the friction limit,
 // and the springs are copied back to their entries; and (3) the block's forces and torques are added
 // to the particles in list order (so the sums, and so the run, do not depend on the batch or block
 // size or the vector width). The physics is hertzMindlinKernel's, the law evaluateHertzMindlin gives
