@@ -522,8 +522,7 @@ void DemSystem::pairsOfSlab(int s, ThreadScratch& scratch, double wake_speed2, i
   }
 }
 
-void DemSystem::surfacesAndKickOfSlab(int s, ThreadScratch& scratch, const SecondKickContext& kc, bool kick,
-                                      SecondKick& mine, double& max_surface_overlap) {
+void DemSystem::surfacesOfSlab(int s, ThreadScratch& scratch, double& max_surface_overlap) {
   DemState& st = state_;
   Particles& p = st.particles;
   const NeighborList& nl = st.neighbors;
@@ -533,12 +532,6 @@ void DemSystem::surfacesAndKickOfSlab(int s, ThreadScratch& scratch, const Secon
   const double surface_limit = config_.guards.max_surface_overlap_fraction;
   const bool measure_elastic = measure_elastic_;
   std::vector<SurfaceTally>& tally = step_scratch_.tally;
-  if (!step_scratch_.slab_active[std::size_t(s)] || n_surf == 0) {
-    // Held spheres keep their surface contacts as they are.
-    if (kick)
-      kickSecondHalf(p, std::size_t(nl.slabBegin(s)), std::size_t(nl.slabBegin(s + 1)), act, kc, mine);
-    return;
-  }
   double& elastic = step_scratch_.elastic_by_slab[std::size_t(nl.slabCount() + s)];
   std::vector<SurfaceHit>& hits = scratch.hits;
   std::vector<SurfaceContactState>& current = scratch.current;
@@ -626,10 +619,6 @@ void DemSystem::surfacesAndKickOfSlab(int s, ThreadScratch& scratch, const Secon
       st.surface_history.store(i, current);
     next = next_listed();
   }
-  // The slab's second kicks, in one pass: a particle's surface forces depend on nothing but itself and
-  // the surfaces, so kicking each as soon as its forces were complete (a call per listed particle and
-  // per run between them) gave the same numbers, in more pieces.
-  if (kick) kickSecondHalf(p, std::size_t(nl.slabBegin(s)), std::size_t(slab_end), act, kc, mine);
 }
 
 void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* kick) {
@@ -745,9 +734,16 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* ki
       SecondKick mine;
       for (int t = omp_get_thread_num(); t < part.parts(); t += omp_get_num_threads()) {
         const auto t_start = std::chrono::steady_clock::now();
-        for (int s = part.slabBegin(t); s < part.slabBegin(t + 1); ++s)
-          surfacesAndKickOfSlab(s, scratch_[std::size_t(omp_get_thread_num())], kc, kick != nullptr, mine,
-                                max_surface_overlap);
+        for (int s = part.slabBegin(t); s < part.slabBegin(t + 1); ++s) {
+          // (Held spheres keep their surface contacts as they are.)
+          if (slab_active[std::size_t(s)] && n_surf > 0)
+            surfacesOfSlab(s, scratch_[std::size_t(omp_get_thread_num())], max_surface_overlap);
+          // The slab's second kicks, in one pass: a particle's surface forces depend on nothing but
+          // itself and the surfaces, so kicking each as soon as its forces were complete (a call per
+          // listed particle and per run between them) gave the same numbers, in more pieces.
+          if (kick)
+            kickSecondHalf(p, std::size_t(nl.slabBegin(s)), std::size_t(nl.slabBegin(s + 1)), act, kc, mine);
+        }
         busy[std::size_t(t)] += seconds(t_start);
       }
       ke += mine.ke;

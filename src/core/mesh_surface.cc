@@ -196,7 +196,7 @@ void MeshSurface::findContactsAmong(const Eigen::Vector3d& centre_world, double 
     SurfaceHit& h = out.back();
     h.point = cp.point;
     // A sphere centre exactly on the surface takes the face normal.
-    h.normal = dist > 1e-12 * radius ? Eigen::Vector3d(d / dist) : face_tests_[t].normal;
+    h.normal = dist > 1e-12 * radius ? Eigen::Vector3d(d / dist) : f.normal;
     h.overlap_m = radius - dist;
     h.triangle = t;
     h.region = cp.region;

@@ -295,11 +295,10 @@ class DemSystem {
   // pairs, the largest overlap and the slab's elastic energy; a sleeping sphere touched by a sphere
   // faster than wake_speed2^(1/2) goes on the scratch's list to wake.
   void pairsOfSlab(int s, ThreadScratch& scratch, double wake_speed2, int& contacts, double& max_overlap);
-  // The sphere-surface contacts of slab s's particles (their forces from the other spheres complete),
-  // then their second half kicks (with kick). Adds to the slab's surface tallies and elastic energy,
-  // to `mine` (the kicks' sums) and to the largest surface overlap.
-  void surfacesAndKickOfSlab(int s, ThreadScratch& scratch, const SecondKickContext& kc, bool kick,
-                             SecondKick& mine, double& max_surface_overlap);
+  // The sphere-surface contacts of slab s's particles (their forces from the other spheres complete;
+  // the slab has active spheres and there are surfaces). Adds to the slab's surface tallies and
+  // elastic energy and to the largest surface overlap.
+  void surfacesOfSlab(int s, ThreadScratch& scratch, double& max_surface_overlap);
   DemTimings timings_;
   // Active region: flags in particle order (recomputed after every re-sort), 1 = active.
   bool region_on_ = false;
