@@ -55,6 +55,7 @@ add_library(fedem_core
   src/core/neighbor_list.cc
   src/core/surface_neighbor_list.cc
   src/core/thread_partition.cc
+  src/core/half_kicks.cc
   src/core/dem_system.cc
   src/core/spin_mode.cc
   src/core/dem_state_file.cc
@@ -140,6 +141,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_sleep.cc
     test/core/test_bevameter.cc
     test/core/test_surface_neighbor_list.cc
+    test/core/test_half_kicks.cc
     test/core/test_thread_partition.cc)
   target_link_libraries(test_core fedem_core gtest_main)
 

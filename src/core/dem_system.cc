@@ -376,7 +376,7 @@ void DemSystem::resortSurfaceLists(const std::vector<int>& order, std::size_t n_
   surf_synced_ = carried;  // the lists made afresh here hold entries made at other positions
 }
 
-DemSystem::SecondKickContext DemSystem::secondKickContext() {
+SecondKickContext DemSystem::secondKickContext() {
   SecondKickContext c;
   c.half_dt = 0.5 * config_.time_step_s;
   c.lo = config_.domain_lo.array();
@@ -387,49 +387,6 @@ DemSystem::SecondKickContext DemSystem::secondKickContext() {
   c.rest_speed2 = config_.sleep.speed_m_s * config_.sleep.speed_m_s;
   c.rest_cap = std::uint32_t(config_.sleep.rest_steps);
   return c;
-}
-
-void DemSystem::kickSecondHalf(Particles& p, std::size_t begin, std::size_t end, const std::uint8_t* act,
-                               const SecondKickContext& c, SecondKick& sums) {
-  // The arrays and the sums in locals (registers): through the particles' vectors and *sums, each
-  // store of a velocity (an SSE store, which may alias anything) made the compiler reload them all.
-  Eigen::Vector3d* const v = p.velocity.data();
-  Eigen::Vector3d* const w = p.angular_velocity.data();
-  const Eigen::Vector3d* const f = p.force.data();
-  const Eigen::Vector3d* const t = p.torque.data();
-  const Eigen::Vector3d* const x = p.position.data();
-  const double* const mass = p.mass.data();
-  const double* const inertia = p.inertia.data();
-  const double* const radius = p.radius.data();
-  std::uint32_t* const rest = c.rest;
-  double ke = sums.ke, v2max = sums.v2max;
-  int bad = sums.bad, escaped = sums.escaped;
-  for (std::size_t i = begin; i < end; ++i) {
-    if (!act[i]) {
-      v[i].setZero();
-      w[i].setZero();
-      continue;
-    }
-    const Eigen::Vector3d vi = v[i] + c.half_dt / mass[i] * f[i];
-    const Eigen::Vector3d wi = w[i] + c.half_dt / inertia[i] * t[i];
-    v[i] = vi;
-    w[i] = wi;
-    const double v2 = vi.squaredNorm(), w2 = wi.squaredNorm();
-    if (rest) {
-      const bool still = v2 < c.rest_speed2 && w2 * radius[i] * radius[i] < c.rest_speed2;
-      rest[i] = still ? std::min(rest[i] + 1, c.rest_cap) : 0;
-    }
-    ke += 0.5 * mass[i] * v2 + 0.5 * inertia[i] * w2;
-    v2max = std::max(v2max, std::isfinite(v2) ? v2 : INFINITY);
-    const Eigen::Array3d xi = x[i].array();
-    const bool outside = !(xi >= c.lo).all() || !(xi <= c.hi).all();
-    if (!std::isfinite(v2 + w2) || (outside && !c.remove_escaped)) ++bad;
-    escaped += outside && c.remove_escaped && std::isfinite(v2 + w2);
-  }
-  sums.ke = ke;
-  sums.v2max = v2max;
-  sums.bad = bad;
-  sums.escaped = escaped;
 }
 
 void DemSystem::pairsOfSlab(int s, ThreadScratch& scratch, double wake_speed2, int& contacts,
@@ -621,7 +578,7 @@ void DemSystem::surfacesOfSlab(int s, ThreadScratch& scratch, double& max_surfac
   }
 }
 
-void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* kick) {
+void DemSystem::computeForces(bool initialised, double max_disp2, SecondKickSums* kick) {
   DemState& st = state_;
   Particles& p = st.particles;
   const std::size_t n = p.size();
@@ -731,7 +688,7 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* ki
       pair_end_s = seconds(t0);
     }  // (all wait here)
     if (n_surf > 0 || kick) {
-      SecondKick mine;
+      SecondKickSums mine;
       for (int t = omp_get_thread_num(); t < part.parts(); t += omp_get_num_threads()) {
         const auto t_start = std::chrono::steady_clock::now();
         for (int s = part.slabBegin(t); s < part.slabBegin(t + 1); ++s) {
@@ -742,7 +699,7 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* ki
           // itself and the surfaces, so kicking each as soon as its forces were complete (a call per
           // listed particle and per run between them) gave the same numbers, in more pieces.
           if (kick)
-            kickSecondHalf(p, std::size_t(nl.slabBegin(s)), std::size_t(nl.slabBegin(s + 1)), act, kc, mine);
+            secondHalfKick(p, std::size_t(nl.slabBegin(s)), std::size_t(nl.slabBegin(s + 1)), act, kc, mine);
         }
         busy[std::size_t(t)] += seconds(t_start);
       }
@@ -755,11 +712,11 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKick* ki
   timings_.pair_s += pair_end_s;
   partition_.learn(busy);
   if (kick && slabs <= 0) {  // (no list: no particles)
-    SecondKick mine;
-    kickSecondHalf(p, 0, n, act, kc, mine);
+    SecondKickSums mine;
+    secondHalfKick(p, 0, n, act, kc, mine);
     ke += mine.ke, v2max = std::max(v2max, mine.v2max), bad += mine.bad, escaped += mine.escaped;
   }
-  if (kick) *kick = SecondKick{ke, v2max, bad, escaped};
+  if (kick) *kick = SecondKickSums{ke, v2max, bad, escaped};
   surface_power_w_ = 0.0;
   for (int si = 0; si < n_surf; ++si) {
     DemSurface& d = surfaces_[si];
@@ -814,52 +771,21 @@ void DemSystem::step() {
   std::vector<double>& gravity_by_block = step_scratch_.gravity_by_block;
   gravity_by_block.assign(blocks, 0.0);
   const ThreadPartition& part = partitionFor(n);
-  // (The arrays through local pointers, the particle's values in locals: through the vectors, each
-  // store, an SSE store that may alias anything, made the compiler reload every array's address.)
-  Eigen::Vector3d* const x = p.position.data();
-  Eigen::Vector3d* const v = p.velocity.data();
-  Eigen::Vector3d* const w = p.angular_velocity.data();
-  Eigen::Vector3d* const f = p.force.data();
-  Eigen::Vector3d* const t_q = p.torque.data();
-  const double* const mass = p.mass.data();
-  const double* const inertia = p.inertia.data();
-  const Eigen::Vector3d* const x0 = built_at.data();
+  const Eigen::Vector3d* const x0 = track ? built_at.data() : nullptr;
 #pragma omp parallel num_threads(part.parts()) reduction(max : max_disp2) if (part.parts() > 1)
   for (int t = omp_get_thread_num(); t < part.parts(); t += omp_get_num_threads())
     for (std::size_t b = part.blockBegin(t, kBlock); b < std::min(blocks, part.blockBegin(t + 1, kBlock));
          ++b) {
-      double work = 0.0, disp2 = max_disp2;
-      for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
-        const double m = mass[i];
-        if (!act[i]) {  // frozen: held still
-          v[i].setZero();
-          w[i].setZero();
-          f[i] = m * g;
-          t_q[i].setZero();
-          continue;
-        }
-        const Eigen::Vector3d vi = v[i] + 0.5 * dt / m * f[i];
-        const Eigen::Vector3d wi = w[i] + 0.5 * dt / inertia[i] * t_q[i];
-        const Eigen::Vector3d dx = dt * vi;
-        const Eigen::Vector3d xi = x[i] + dx;
-        v[i] = vi;
-        w[i] = wi;
-        x[i] = xi;
-        work += m * g.dot(dx);
-        if (track) {
-          const double d2 = (xi - x0[i]).squaredNorm();
-          disp2 = std::max(disp2, std::isfinite(d2) ? d2 : INFINITY);
-        }
-        f[i] = m * g;
-        t_q[i].setZero();
-      }
-      gravity_by_block[b] = work;
-      max_disp2 = disp2;
+      FirstKickSums sums;
+      sums.max_disp2 = max_disp2;
+      firstHalfKickAndDrift(p, b * kBlock, std::min(n, (b + 1) * kBlock), act, dt, g, x0, sums);
+      gravity_by_block[b] = sums.gravity_work;
+      max_disp2 = sums.max_disp2;
     }
   for (double block_work : gravity_by_block) gravity_work += block_work;
   timings_.integrate_s += seconds(t0);
   // The forces, each slab's second half kicks following as soon as its forces are complete.
-  SecondKick sums;
+  SecondKickSums sums;
   computeForces(true, track ? max_disp2 : INFINITY, &sums);
   t0 = std::chrono::steady_clock::now();
   const double ke = sums.ke, v2max = sums.v2max;

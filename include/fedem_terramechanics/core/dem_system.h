@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "fedem_terramechanics/core/error.h"
+#include "fedem_terramechanics/core/half_kicks.h"
 #include "fedem_terramechanics/core/hertz_mindlin.h"
 #include "fedem_terramechanics/core/mesh_surface.h"
 #include "fedem_terramechanics/core/neighbor_list.h"
@@ -214,28 +215,13 @@ class DemSystem {
   /// surfaces' entries carried over for the particles that have not moved.
   void resortSurfaceLists(const std::vector<int>& order, std::size_t n_old);
   void clearSurfaceLists();
-  /// The second half kick of a step, with the scan the guards need (sums over the particles).
-  struct SecondKick {
-    double ke = 0.0, v2max = 0.0;
-    int bad = 0, escaped = 0;
-  };
   /// Forces at the present positions. `initialised`: force and torque already hold gravity and zero;
   /// `max_disp2`: the largest squared displacement since the list was built (< 0: compute it here).
-  /// With `kick`, each slab's second half kicks follow its surface contacts (once its forces are
-  /// complete, while its data are in cache), and the scan's sums are left in *kick.
-  void computeForces(bool initialised, double max_disp2, SecondKick* kick = nullptr);
+  /// With `kick`, each slab's second half kicks (half_kicks.h) follow its surface contacts (once its
+  /// forces are complete, while its data are in cache), and the guards' scan's sums are left in *kick.
+  void computeForces(bool initialised, double max_disp2, SecondKickSums* kick = nullptr);
   /// What the second half kick needs, read from the configuration once per step.
-  struct SecondKickContext {
-    double half_dt = 0.0, rest_speed2 = 0.0;
-    Eigen::Array3d lo, hi;
-    bool remove_escaped = false;
-    std::uint32_t* rest = nullptr;  // the sleep counters, when sleeping is on
-    std::uint32_t rest_cap = 0;
-  };
   SecondKickContext secondKickContext();
-  /// The second half kick of particles [begin, end) (and their share of the guards' scan, added to sums).
-  static void kickSecondHalf(Particles& p, std::size_t begin, std::size_t end, const std::uint8_t* active,
-                             const SecondKickContext& c, SecondKick& sums);
   void checkGuards();
   /// Drops the particles outside the domain and those pressed into a surface past the guard
   /// (guards.remove_escaped), keeping everyone else's history.
