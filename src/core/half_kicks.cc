@@ -122,6 +122,20 @@ inline __m256d squaredNorms(__m256d a, __m256d b, __m256d c) {
   toRows(a, b, c, x, y, z);
   return _mm256_fmadd_pd(z, z, _mm256_add_pd(_mm256_mul_pd(x, x), _mm256_mul_pd(y, y)));
 }
+// Four spheres' three registers of a Vector3d array.
+struct Three {
+  __m256d r0, r1, r2;
+};
+// u += c f for the four spheres whose values start at u and f (c: their factors), stored; the new u.
+inline Three kickFour(__m256d c, const double* f, double* u) {
+  const Three n{_mm256_fmadd_pd(spread0(c), _mm256_loadu_pd(f), _mm256_loadu_pd(u)),
+                _mm256_fmadd_pd(spread1(c), _mm256_loadu_pd(f + 4), _mm256_loadu_pd(u + 4)),
+                _mm256_fmadd_pd(spread2(c), _mm256_loadu_pd(f + 8), _mm256_loadu_pd(u + 8))};
+  _mm256_storeu_pd(u, n.r0);
+  _mm256_storeu_pd(u + 4, n.r1);
+  _mm256_storeu_pd(u + 8, n.r2);
+  return n;
+}
 // A vector's components spread as the three registers lay them out.
 struct Spread {
   explicit Spread(const Eigen::Vector3d& u)
@@ -175,17 +189,9 @@ void firstHalfKickAndDrift(Particles& p, std::size_t begin, std::size_t end, con
     const std::size_t o = 3 * i;
     const __m256d m = _mm256_loadu_pd(a.mass + i);
     const __m256d cv = _mm256_div_pd(h, m), cw = _mm256_div_pd(h, _mm256_loadu_pd(a.inertia + i));
-    const __m256d v0 = _mm256_fmadd_pd(spread0(cv), _mm256_loadu_pd(f + o), _mm256_loadu_pd(v + o));
-    const __m256d v1 = _mm256_fmadd_pd(spread1(cv), _mm256_loadu_pd(f + o + 4), _mm256_loadu_pd(v + o + 4));
-    const __m256d v2 = _mm256_fmadd_pd(spread2(cv), _mm256_loadu_pd(f + o + 8), _mm256_loadu_pd(v + o + 8));
-    _mm256_storeu_pd(w + o, _mm256_fmadd_pd(spread0(cw), _mm256_loadu_pd(t + o), _mm256_loadu_pd(w + o)));
-    _mm256_storeu_pd(w + o + 4,
-                     _mm256_fmadd_pd(spread1(cw), _mm256_loadu_pd(t + o + 4), _mm256_loadu_pd(w + o + 4)));
-    _mm256_storeu_pd(w + o + 8,
-                     _mm256_fmadd_pd(spread2(cw), _mm256_loadu_pd(t + o + 8), _mm256_loadu_pd(w + o + 8)));
-    _mm256_storeu_pd(v + o, v0);
-    _mm256_storeu_pd(v + o + 4, v1);
-    _mm256_storeu_pd(v + o + 8, v2);
+    const Three vn = kickFour(cv, f + o, v + o);
+    kickFour(cw, t + o, w + o);
+    const __m256d v0 = vn.r0, v1 = vn.r1, v2 = vn.r2;
     const __m256d d0 = _mm256_mul_pd(step, v0), d1 = _mm256_mul_pd(step, v1), d2 = _mm256_mul_pd(step, v2);
     const __m256d x0n = _mm256_add_pd(_mm256_loadu_pd(x + o), d0);
     const __m256d x1n = _mm256_add_pd(_mm256_loadu_pd(x + o + 4), d1);
@@ -244,19 +250,8 @@ void secondHalfKick(Particles& p, std::size_t begin, std::size_t end, const std:
       const std::size_t o = 3 * i;
       const __m256d m = _mm256_loadu_pd(a.mass + i), inertia = _mm256_loadu_pd(a.inertia + i);
       const __m256d cv = _mm256_div_pd(h, m), cw = _mm256_div_pd(h, inertia);
-      const __m256d v0 = _mm256_fmadd_pd(spread0(cv), _mm256_loadu_pd(f + o), _mm256_loadu_pd(v + o));
-      const __m256d v1 = _mm256_fmadd_pd(spread1(cv), _mm256_loadu_pd(f + o + 4), _mm256_loadu_pd(v + o + 4));
-      const __m256d v2 = _mm256_fmadd_pd(spread2(cv), _mm256_loadu_pd(f + o + 8), _mm256_loadu_pd(v + o + 8));
-      const __m256d w0 = _mm256_fmadd_pd(spread0(cw), _mm256_loadu_pd(t + o), _mm256_loadu_pd(w + o));
-      const __m256d w1 = _mm256_fmadd_pd(spread1(cw), _mm256_loadu_pd(t + o + 4), _mm256_loadu_pd(w + o + 4));
-      const __m256d w2 = _mm256_fmadd_pd(spread2(cw), _mm256_loadu_pd(t + o + 8), _mm256_loadu_pd(w + o + 8));
-      _mm256_storeu_pd(v + o, v0);
-      _mm256_storeu_pd(v + o + 4, v1);
-      _mm256_storeu_pd(v + o + 8, v2);
-      _mm256_storeu_pd(w + o, w0);
-      _mm256_storeu_pd(w + o + 4, w1);
-      _mm256_storeu_pd(w + o + 8, w2);
-      const __m256d vv = squaredNorms(v0, v1, v2), ww = squaredNorms(w0, w1, w2);
+      const Three vn = kickFour(cv, f + o, v + o), wn = kickFour(cw, t + o, w + o);
+      const __m256d vv = squaredNorms(vn.r0, vn.r1, vn.r2), ww = squaredNorms(wn.r0, wn.r1, wn.r2);
       ke4 = _mm256_add_pd(
           ke4, _mm256_fmadd_pd(_mm256_mul_pd(half, m), vv, _mm256_mul_pd(_mm256_mul_pd(half, inertia), ww)));
       v2max4 = _mm256_max_pd(v2max4, finiteOrInfinite(vv));
