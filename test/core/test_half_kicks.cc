@@ -79,7 +79,7 @@ TEST(HalfKicks, FirstKickMatchesThePlainFormulas) {
     }
     FirstKickSums sums;
     firstHalfKickAndDrift(c.p, begin, c.p.size(), c.active.data(), dt, g, c.built_at.data(), sums);
-    for (std::size_t i = 0; i < begin; ++i) ref.position[i] = c.p.position[i];  // (untouched)
+    // (The spheres before `begin` are left as they were, in both.)
     expectSameState(c.p, ref);
     EXPECT_NEAR(sums.gravity_work, work, 1e-12 * std::abs(work));
     EXPECT_DOUBLE_EQ(sums.max_disp2, disp2);
