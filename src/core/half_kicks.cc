@@ -144,10 +144,17 @@ struct Spread {
         r2(_mm256_setr_pd(u.z(), u.x(), u.y(), u.z())) {}
   __m256d r0, r1, r2;
 };
+// All ones in the lanes that are finite (|q| < inf: not NaN, not infinite), as std::isfinite.
+inline __m256d finiteMask(__m256d q) {
+  return _mm256_cmp_pd(_mm256_andnot_pd(_mm256_set1_pd(-0.0), q), _mm256_set1_pd(INFINITY), _CMP_LT_OQ);
+}
+// All ones in the lanes where lo <= x <= hi (not for NaN).
+inline __m256d within(__m256d x, __m256d lo, __m256d hi) {
+  return _mm256_and_pd(_mm256_cmp_pd(x, lo, _CMP_GE_OQ), _mm256_cmp_pd(x, hi, _CMP_LE_OQ));
+}
+// q where it is finite, infinity where it is not (as the scalar paths' maxima take it).
 inline __m256d finiteOrInfinite(__m256d q) {
-  const __m256d inf = _mm256_set1_pd(INFINITY);
-  const __m256d finite = _mm256_cmp_pd(_mm256_andnot_pd(_mm256_set1_pd(-0.0), q), inf, _CMP_LT_OQ);
-  return _mm256_blendv_pd(inf, q, finite);
+  return _mm256_blendv_pd(_mm256_set1_pd(INFINITY), q, finiteMask(q));
 }
 inline double laneSum(__m256d q) {
   alignas(32) double l[4];
@@ -256,17 +263,11 @@ void secondHalfKick(Particles& p, std::size_t begin, std::size_t end, const std:
           ke4, _mm256_fmadd_pd(_mm256_mul_pd(half, m), vv, _mm256_mul_pd(_mm256_mul_pd(half, inertia), ww)));
       v2max4 = _mm256_max_pd(v2max4, finiteOrInfinite(vv));
       // The scan: all finite and inside the domain (the usual case), or each sphere looked at.
-      const __m256d sum = _mm256_add_pd(vv, ww);
-      const __m256d finite =
-          _mm256_cmp_pd(_mm256_andnot_pd(_mm256_set1_pd(-0.0), sum), _mm256_set1_pd(INFINITY), _CMP_LT_OQ);
+      const __m256d finite = finiteMask(_mm256_add_pd(vv, ww));
       const __m256d x0 = _mm256_loadu_pd(x + o), x1 = _mm256_loadu_pd(x + o + 4),
                     x2 = _mm256_loadu_pd(x + o + 8);
-      const __m256d in0 =
-          _mm256_and_pd(_mm256_cmp_pd(x0, lo.r0, _CMP_GE_OQ), _mm256_cmp_pd(x0, hi.r0, _CMP_LE_OQ));
-      const __m256d in1 =
-          _mm256_and_pd(_mm256_cmp_pd(x1, lo.r1, _CMP_GE_OQ), _mm256_cmp_pd(x1, hi.r1, _CMP_LE_OQ));
-      const __m256d in2 =
-          _mm256_and_pd(_mm256_cmp_pd(x2, lo.r2, _CMP_GE_OQ), _mm256_cmp_pd(x2, hi.r2, _CMP_LE_OQ));
+      const __m256d in0 = within(x0, lo.r0, hi.r0), in1 = within(x1, lo.r1, hi.r1),
+                    in2 = within(x2, lo.r2, hi.r2);
       if (_mm256_movemask_pd(_mm256_and_pd(_mm256_and_pd(in0, in1), _mm256_and_pd(in2, finite))) != 15) {
         alignas(32) double v2s[4], w2s[4];
         _mm256_store_pd(v2s, vv);
