@@ -659,24 +659,28 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKickSums
   int bad = 0, escaped = 0;
   const SecondKickContext kc = secondKickContext();
   double pair_end_s = 0.0;  // when the pairs were done (the surfaces' share of the time follows)
-  // Each part's working seconds (its slabs' pairs and surfaces), from which the partition learns.
-  std::vector<double>& busy = step_scratch_.busy;
-  busy.assign(std::size_t(part.parts()), 0.0);
-  // One team for the pairs and the surfaces. Each thread its own slabs, the even ones, then (after all
-  // threads are done) the odd ones; then (after all are done again) the surfaces of its slabs.
+  // Each slab's working seconds (its pairs, its surfaces and kicks), whoever worked on it, from which
+  // the partition learns what each part's slabs took.
+  std::vector<double>& pair_seconds = step_scratch_.pair_seconds;
+  std::vector<double>& surface_seconds = step_scratch_.surface_seconds;
+  pair_seconds.assign(std::size_t(std::max(slabs, 0)), 0.0);
+  surface_seconds.assign(std::size_t(std::max(slabs, 0)), 0.0);
+  slab_claims_.resize(slabs);
+  const std::uint64_t even_token = slab_claims_.newPhase(), odd_token = slab_claims_.newPhase(),
+                      surface_token = slab_claims_.newPhase();
+  // One team for the pairs and the surfaces. The even slabs, then (after all threads are done) the odd
+  // ones; then (after all are done again) the surfaces and kicks of every slab; each thread its own
+  // slabs first (slab_claims.h).
 #pragma omp parallel num_threads(part.parts()) reduction(+ : contacts, ke, bad, escaped) \
     reduction(max : max_overlap, max_surface_overlap, v2max) if (part.parts() > 1)
   {
+    ThreadScratch& scratch = scratch_[std::size_t(omp_get_thread_num())];
     for (int parity = 0; parity < 2; ++parity) {
-      for (int t = omp_get_thread_num(); t < part.parts(); t += omp_get_num_threads()) {
-        const auto t_start = std::chrono::steady_clock::now();
-        for (int s = part.slabBegin(t) + ((part.slabBegin(t) & 1) != parity); s < part.slabBegin(t + 1);
-             s += 2) {
-          if (!slab_active[std::size_t(s)] && !slab_active[std::size_t(s) + 1]) continue;
-          pairsOfSlab(s, scratch_[std::size_t(omp_get_thread_num())], wake_speed2, contacts, max_overlap);
-        }
-        busy[std::size_t(t)] += seconds(t_start);
-      }
+      forEachClaimedSlab(part, parity, slab_claims_, parity == 0 ? even_token : odd_token, pair_seconds,
+                         [&](int s) {
+                           if (slab_active[std::size_t(s)] || slab_active[std::size_t(s) + 1])
+                             pairsOfSlab(s, scratch, wake_speed2, contacts, max_overlap);
+                         });
 #pragma omp barrier
     }
 #pragma omp single
@@ -689,20 +693,15 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKickSums
     }  // (all wait here)
     if (n_surf > 0 || kick) {
       SecondKickSums mine;
-      for (int t = omp_get_thread_num(); t < part.parts(); t += omp_get_num_threads()) {
-        const auto t_start = std::chrono::steady_clock::now();
-        for (int s = part.slabBegin(t); s < part.slabBegin(t + 1); ++s) {
-          // (Held spheres keep their surface contacts as they are.)
-          if (slab_active[std::size_t(s)] && n_surf > 0)
-            surfacesOfSlab(s, scratch_[std::size_t(omp_get_thread_num())], max_surface_overlap);
-          // The slab's second kicks, in one pass: a particle's surface forces depend on nothing but
-          // itself and the surfaces, so kicking each as soon as its forces were complete (a call per
-          // listed particle and per run between them) gave the same numbers, in more pieces.
-          if (kick)
-            secondHalfKick(p, std::size_t(nl.slabBegin(s)), std::size_t(nl.slabBegin(s + 1)), act, kc, mine);
-        }
-        busy[std::size_t(t)] += seconds(t_start);
-      }
+      forEachClaimedSlab(part, -1, slab_claims_, surface_token, surface_seconds, [&](int s) {
+        // (Held spheres keep their surface contacts as they are.)
+        if (slab_active[std::size_t(s)] && n_surf > 0) surfacesOfSlab(s, scratch, max_surface_overlap);
+        // The slab's second kicks, in one pass: a particle's surface forces depend on nothing but
+        // itself and the surfaces, so kicking each as soon as its forces were complete (a call per
+        // listed particle and per run between them) gave the same numbers, in more pieces.
+        if (kick)
+          secondHalfKick(p, std::size_t(nl.slabBegin(s)), std::size_t(nl.slabBegin(s + 1)), act, kc, mine);
+      });
       ke += mine.ke;
       v2max = std::max(v2max, mine.v2max);
       bad += mine.bad;
@@ -710,6 +709,11 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKickSums
     }
   }
   timings_.pair_s += pair_end_s;
+  std::vector<double>& busy = step_scratch_.busy;
+  busy.assign(std::size_t(part.parts()), 0.0);
+  for (int t = 0; t < part.parts(); ++t)
+    for (int s = part.slabBegin(t); s < part.slabBegin(t + 1); ++s)
+      busy[std::size_t(t)] += pair_seconds[std::size_t(s)] + surface_seconds[std::size_t(s)];
   partition_.learn(busy);
   if (kick && slabs <= 0) {  // (no list: no particles)
     SecondKickSums mine;

@@ -32,6 +32,7 @@
 #include "fedem_terramechanics/core/neighbor_list.h"
 #include "fedem_terramechanics/core/pair_batch.h"
 #include "fedem_terramechanics/core/particles.h"
+#include "fedem_terramechanics/core/slab_claims.h"
 #include "fedem_terramechanics/core/surface_history.h"
 #include "fedem_terramechanics/core/surface_neighbor_list.h"
 #include "fedem_terramechanics/core/thread_partition.h"
@@ -272,7 +273,7 @@ class DemSystem {
   // Per-step sums and flags by slab / block, kept so that a step allocates nothing.
   struct StepScratch {
     std::vector<std::uint8_t> slab_active, slab_all_active;
-    std::vector<double> slab_work, elastic_by_slab, gravity_by_block, busy;
+    std::vector<double> slab_work, elastic_by_slab, gravity_by_block, busy, pair_seconds, surface_seconds;
     std::vector<SurfaceTally> tally;  // slab-major, one per surface
   };
   StepScratch step_scratch_;
@@ -299,6 +300,7 @@ class DemSystem {
   // The threads' shares of the particles (thread_partition.h): balanced by slab work at every force
   // evaluation; partitionFor() splits evenly when the particles or the thread count have changed since.
   ThreadPartition partition_;
+  SlabClaims slab_claims_;  // who works on which slab, phase by phase
   static int teamSize(std::size_t n);
   const ThreadPartition& partitionFor(std::size_t n);
 };

@@ -3,7 +3,9 @@
 // thread the same share, so a particle's data stays in the cache of the core that works on it from
 // one loop to the next and from step to step. (A dynamic schedule, slab by slab, sent each slab to
 // whichever thread was free: the data moved between the two cores' caches at every loop, and on
-// this VM the second thread then gained nothing at 10,000 spheres.)
+// this VM the second thread then gained nothing at 10,000 spheres.) A thread done with its share
+// takes over what is left of another's from its far end (slab_claims.h): what the split got wrong,
+// or a core the VM paused, costs a few slabs moved rather than a wait at the barrier.
 //
 // The estimate is corrected by what the parts took (learn()): a part that took longer than its
 // weight's share had its slabs' work underestimated, and their weights grow for the next split.
