@@ -307,6 +307,7 @@ void DemSystem::rebuildNeighbors(const std::vector<std::uint8_t>* keep) {
 }
 
 void DemSystem::clearSurfaceLists() {
+  ++surf_generation_;
   for (auto& list : surf_lists_) list.clear();
   surf_synced_.assign(surf_synced_.size(), 0);
   surf_ref_.clear();
@@ -327,6 +328,7 @@ void DemSystem::rebuildSurfaceLists() {
   const std::vector<Eigen::Vector3d>& built_at = state_.neighbors.builtAt();
   for (std::size_t si : todo)
     surf_lists_[si].build(*surfaces_[si].surface, p, config_.skin_m, nullptr, &built_at);
+  if (!todo.empty()) ++surf_generation_;
   if (!todo.empty() && todo.size() == surfaces_.size()) {
     surf_ref_ = p.position;  // every list made here and now
     surf_synced_.assign(surfaces_.size(), 1);
@@ -336,6 +338,7 @@ void DemSystem::rebuildSurfaceLists() {
 }
 
 void DemSystem::resortSurfaceLists(const std::vector<int>& order, std::size_t n_old) {
+  ++surf_generation_;
   const Particles& p = state_.particles;
   const std::size_t n = p.size();
   surf_lists_.resize(surfaces_.size());
@@ -508,9 +511,10 @@ void DemSystem::surfacesOfSlab(int s, ThreadScratch& scratch, double& max_surfac
   const int slab_end = nl.slabBegin(s + 1);
   for (int i = nl.slabBegin(s); i < slab_end; ++i) {
     if (i < next) {
-      // A run of particles no list names: their ended contacts forgotten.
+      // A run of particles no list names: their ended contacts forgotten (none to forget since
+      // the lists were last looked through).
       const int stop = std::min(next, slab_end);
-      for (int k = i; k < stop; ++k)
+      for (int k = i; k < stop && forget_unlisted_; ++k)
         if (act[k] && !st.surface_history.contacts(k).empty()) {
           current.clear();
           st.surface_history.store(k, current);
@@ -658,6 +662,9 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKickSums
   double ke = 0.0, v2max = 0.0;
   int bad = 0, escaped = 0;
   const SecondKickContext kc = secondKickContext();
+  // A particle no surface list names has no surface contacts to forget once they have been looked
+  // through for the present lists and active set (frozen particles keep theirs, and may thaw).
+  forget_unlisted_ = region_on_ || config_.sleep.enabled || forgotten_generation_ != surf_generation_;
   double pair_end_s = 0.0;  // when the pairs were done (the surfaces' share of the time follows)
   // Each slab's working seconds (its pairs, its surfaces and kicks), whoever worked on it, from which
   // the partition learns what each part's slabs took.
@@ -709,6 +716,7 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKickSums
     }
   }
   timings_.pair_s += pair_end_s;
+  if (n_surf > 0) forgotten_generation_ = surf_generation_;
   std::vector<double>& busy = step_scratch_.busy;
   busy.assign(std::size_t(part.parts()), 0.0);
   for (int t = 0; t < part.parts(); ++t)

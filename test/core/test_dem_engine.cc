@@ -230,6 +230,37 @@ TEST(DemEngine, SpeedDomainNaNAndEnergyGuardsTrip) {
   }
 }
 
+TEST(DemEngine, ASphereTakenAwayFromTheWallsForgetsItsWallContactsAndTheOthersKeepTheirs) {
+  auto dem = build(makeBed(6, 6, 4, 3));
+  for (int s = 0; s < 1500; ++s) dem->step();
+  const auto contactsOf = [&](unsigned id) {
+    const Particles& p = dem->particles();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.id[i] == id) return dem->state().surface_history.contacts(i).size();
+    return std::size_t(1000);
+  };
+  // Two spheres on the floor; the first is lifted far above the sand, away from every wall.
+  std::vector<unsigned> on_walls;
+  for (std::size_t i = 0; i < dem->particles().size() && on_walls.size() < 2; ++i)
+    if (!dem->state().surface_history.contacts(i).empty()) on_walls.push_back(dem->particles().id[i]);
+  ASSERT_EQ(on_walls.size(), 2u);
+  for (std::size_t i = 0; i < dem->particles().size(); ++i)
+    if (dem->particles().id[i] == on_walls[0]) {
+      dem->particles().position[i] = Eigen::Vector3d(0.045, 0.045, 0.6);
+      dem->particles().velocity[i].setZero();
+    }
+  dem->resetEnergyBudget();
+  const int builds = dem->neighbors().builds();
+  dem->step();
+  ASSERT_GT(dem->neighbors().builds(), builds);  // it moved past half the skin: lists made again
+  EXPECT_EQ(contactsOf(on_walls[0]), 0u);        // no list names it: its wall contact has ended
+  EXPECT_GE(contactsOf(on_walls[1]), 1u);        // still on the floor
+  // And steps later (the lists not made again), still nothing.
+  for (int s = 0; s < 20; ++s) dem->step();
+  EXPECT_EQ(contactsOf(on_walls[0]), 0u);
+  EXPECT_GE(contactsOf(on_walls[1]), 1u);
+}
+
 TEST(DemEngine, RestartFromAStateFileIsBitExact) {
   const Bed b = withRollingSprings(makeBed(6, 6, 5, 6));  // all the history a contact has
   auto a = build(b);
