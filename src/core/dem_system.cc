@@ -610,10 +610,11 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKickSums
   // kicks), and a little for each held one (its kicks only).
   std::vector<double>& slab_work = step_scratch_.slab_work;
   slab_work.assign(std::size_t(std::max(slabs, 0)), 0.0);
+  const bool all_active = active_count_ == n;  // (updateActive's count: no flag to look at)
   for (int s = 0; s < slabs; ++s) {
-    int active = 0;
-    for (int i = nl.slabBegin(s); i < nl.slabBegin(s + 1); ++i) active += act[i];
     const int count = nl.slabBegin(s + 1) - nl.slabBegin(s);
+    int active = all_active ? count : 0;
+    for (int i = nl.slabBegin(s); i < nl.slabBegin(s + 1) && !all_active; ++i) active += act[i];
     slab_active[std::size_t(s)] = active > 0;
     slab_all_active[std::size_t(s)] = active == count;
     const int entries = nl.begin(std::size_t(nl.slabBegin(s + 1))) - nl.begin(std::size_t(nl.slabBegin(s)));
@@ -666,12 +667,10 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKickSums
   // through for the present lists and active set (frozen particles keep theirs, and may thaw).
   forget_unlisted_ = region_on_ || config_.sleep.enabled || forgotten_generation_ != surf_generation_;
   double pair_end_s = 0.0;  // when the pairs were done (the surfaces' share of the time follows)
-  // Each slab's working seconds (its pairs, its surfaces and kicks), whoever worked on it, from which
-  // the partition learns what each part's slabs took.
-  std::vector<double>& pair_seconds = step_scratch_.pair_seconds;
-  std::vector<double>& surface_seconds = step_scratch_.surface_seconds;
-  pair_seconds.assign(std::size_t(std::max(slabs, 0)), 0.0);
-  surface_seconds.assign(std::size_t(std::max(slabs, 0)), 0.0);
+  // What each part's slabs took (their pairs, surfaces and kicks), whoever worked on them, by worker
+  // (slab_claims.h): from it the partition learns.
+  std::vector<double>& part_seconds = step_scratch_.part_seconds;
+  part_seconds.assign(std::size_t(part.parts()) * std::size_t(part.parts()), 0.0);
   slab_claims_.resize(slabs);
   const std::uint64_t even_token = slab_claims_.newPhase(), odd_token = slab_claims_.newPhase(),
                       surface_token = slab_claims_.newPhase();
@@ -683,7 +682,7 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKickSums
   {
     ThreadScratch& scratch = scratch_[std::size_t(omp_get_thread_num())];
     for (int parity = 0; parity < 2; ++parity) {
-      forEachClaimedSlab(part, parity, slab_claims_, parity == 0 ? even_token : odd_token, pair_seconds,
+      forEachClaimedSlab(part, parity, slab_claims_, parity == 0 ? even_token : odd_token, part_seconds,
                          [&](int s) {
                            if (slab_active[std::size_t(s)] || slab_active[std::size_t(s) + 1])
                              pairsOfSlab(s, scratch, wake_speed2, contacts, max_overlap);
@@ -700,7 +699,7 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKickSums
     }  // (all wait here)
     if (n_surf > 0 || kick) {
       SecondKickSums mine;
-      forEachClaimedSlab(part, -1, slab_claims_, surface_token, surface_seconds, [&](int s) {
+      forEachClaimedSlab(part, -1, slab_claims_, surface_token, part_seconds, [&](int s) {
         // (Held spheres keep their surface contacts as they are.)
         if (slab_active[std::size_t(s)] && n_surf > 0) surfacesOfSlab(s, scratch, max_surface_overlap);
         // The slab's second kicks, in one pass: a particle's surface forces depend on nothing but
@@ -719,9 +718,8 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKickSums
   if (n_surf > 0) forgotten_generation_ = surf_generation_;
   std::vector<double>& busy = step_scratch_.busy;
   busy.assign(std::size_t(part.parts()), 0.0);
-  for (int t = 0; t < part.parts(); ++t)
-    for (int s = part.slabBegin(t); s < part.slabBegin(t + 1); ++s)
-      busy[std::size_t(t)] += pair_seconds[std::size_t(s)] + surface_seconds[std::size_t(s)];
+  for (std::size_t w = 0; w < busy.size(); ++w)
+    for (std::size_t t = 0; t < busy.size(); ++t) busy[t] += part_seconds[w * busy.size() + t];
   partition_.learn(busy);
   if (kick && slabs <= 0) {  // (no list: no particles)
     SecondKickSums mine;

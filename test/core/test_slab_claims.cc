@@ -27,7 +27,7 @@ TEST(SlabClaims, ATeamOfOneWorksEverySlabOfTheParityOnceInOrder) {
   const ThreadPartition part = partition(std::vector<double>(9, 1.0), 3);
   SlabClaims claims;
   claims.resize(9);
-  std::vector<double> seconds(9, -1.0);
+  std::vector<double> seconds(3 * 3, 0.0);  // a row per worker, a column per part
   for (int parity : {0, 1, -1}) {
     std::vector<int> seen;
     forEachClaimedSlab(part, parity, claims, claims.newPhase(), seconds, [&](int s) { seen.push_back(s); });
@@ -36,12 +36,15 @@ TEST(SlabClaims, ATeamOfOneWorksEverySlabOfTheParityOnceInOrder) {
       if (parity < 0 || s % 2 == parity) expected.push_back(s);
     EXPECT_EQ(seen, expected) << "parity " << parity;
   }
-  for (double t : seconds) EXPECT_GE(t, 0.0);  // every slab timed
+  // The one worker's row holds each part's time; the others' rows are untouched.
+  for (int t = 0; t < 3; ++t) EXPECT_GT(seconds[std::size_t(t)], 0.0) << t;
+  for (std::size_t k = 3; k < seconds.size(); ++k) EXPECT_EQ(seconds[k], 0.0) << k;
 }
 
 TEST(SlabClaims, EverySlabOnceWhateverTheThreadsDoAndWithoutResetting) {
-  // Part 0 has nearly all slabs and its thread is slowed: the other thread takes over what is left
-  // of them, from the back. Over many phases (the flags are never reset) each slab is worked once.
+  // Part 0 has nearly all slabs (each takes 0.2 ms, whoever works it): the other thread, done with
+  // its own, takes over what is left of them, from the back. Over many phases (the flags are never
+  // reset) each slab is worked once.
   const int slabs = 24;
   std::vector<double> w(slabs, 1.0);
   w[slabs - 1] = 100.0;  // part 1: the last slab alone
@@ -49,7 +52,7 @@ TEST(SlabClaims, EverySlabOnceWhateverTheThreadsDoAndWithoutResetting) {
   ASSERT_EQ(part.slabBegin(1), slabs - 1);
   SlabClaims claims;
   claims.resize(slabs);
-  std::vector<double> seconds(slabs, 0.0);
+  std::vector<double> seconds(2 * 2, 0.0);
   int stolen = 0, team = 1;
   for (int phase = 0; phase < 20; ++phase) {
     std::vector<std::atomic<int>> count(slabs);
@@ -61,7 +64,7 @@ TEST(SlabClaims, EverySlabOnceWhateverTheThreadsDoAndWithoutResetting) {
       count[std::size_t(s)].fetch_add(1);
       by[std::size_t(s)] = omp_get_thread_num();
       if (omp_get_thread_num() == 1) team = 2;
-      if (omp_get_thread_num() == 0) std::this_thread::sleep_for(std::chrono::microseconds(300));
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
     });
     for (int s = 0; s < slabs; ++s) {
       const bool wanted = parity < 0 || s % 2 == parity;
@@ -69,10 +72,14 @@ TEST(SlabClaims, EverySlabOnceWhateverTheThreadsDoAndWithoutResetting) {
       if (wanted && s < part.slabBegin(1) && by[std::size_t(s)] != 0) ++stolen;
     }
   }
-  // (Only where the runtime gave the team two threads can anything be taken over.)
+  // (Only where the runtime gave the team two threads can anything be taken over.) What the second
+  // thread took over of part 0 counts as part 0's time: 311 of its slabs against 13 of part 1's.
   if (team > 1) {
     EXPECT_GT(stolen, 0);
+    EXPECT_GT(seconds[2 * 1 + 0], 0.0);
   }
+  EXPECT_GT(seconds[0] + seconds[2], 150 * 200e-6);
+  EXPECT_LT(seconds[1] + seconds[3], 0.2 * (seconds[0] + seconds[2]));
 }
 
 TEST(SlabClaims, GrowsBetweenPhasesAndNeverReusesAToken) {

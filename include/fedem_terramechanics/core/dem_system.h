@@ -278,7 +278,7 @@ class DemSystem {
   // Per-step sums and flags by slab / block, kept so that a step allocates nothing.
   struct StepScratch {
     std::vector<std::uint8_t> slab_active, slab_all_active;
-    std::vector<double> slab_work, elastic_by_slab, gravity_by_block, busy, pair_seconds, surface_seconds;
+    std::vector<double> slab_work, elastic_by_slab, gravity_by_block, busy, part_seconds;
     std::vector<SurfaceTally> tally;  // slab-major, one per surface
   };
   StepScratch step_scratch_;

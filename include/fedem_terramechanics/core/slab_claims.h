@@ -46,28 +46,36 @@ class SlabClaims {
 
 /// Inside a parallel region (or outside one, as a team of one): work(s) for every slab s of
 /// `parity` (0 or 1; -1: every slab), each once: this thread's shares of `part` front to back, then
-/// what is left of the others' back to front. Each slab's seconds go to seconds_of[s] (sized to
-/// the slab count by the caller).
+/// what is left of the others' back to front. The seconds each part's slabs took, whoever worked
+/// them, are added to seconds[w * parts + t] (t the part, w this thread: a row per thread, sized by
+/// the caller); the clock is read once per share and once per slab taken over (each read costs some
+/// 20 ns, a slab some microseconds).
 template <class Work>
 void forEachClaimedSlab(const ThreadPartition& part, int parity, SlabClaims& claims, std::uint64_t token,
-                        std::vector<double>& seconds_of, Work&& work) {
+                        std::vector<double>& seconds, Work&& work) {
+  using Clock = std::chrono::steady_clock;
   const int me = omp_get_thread_num(), team = omp_get_num_threads(), parts = part.parts();
+  double* const row = seconds.data() + std::size_t(me) * std::size_t(parts);
   const auto mine = [&](int s) { return parity < 0 || (s & 1) == parity; };
-  const auto run = [&](int s) {
-    if (!claims.claim(s, token)) return false;
-    const auto t0 = std::chrono::steady_clock::now();
-    work(s);
-    seconds_of[std::size_t(s)] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return true;
+  const auto since = [](Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
   };
-  for (int t = me; t < parts; t += team)
+  for (int t = me; t < parts; t += team) {
+    const auto t0 = Clock::now();
     for (int s = part.slabBegin(t); s < part.slabBegin(t + 1); ++s)
-      if (mine(s)) run(s);
+      if (mine(s) && claims.claim(s, token)) work(s);
+    row[t] += since(t0);
+  }
   // (A slab already taken means its owner, working forward, got this far: the rest is taken too.)
   for (int k = 1; k < parts; ++k) {
     const int t = (me + k) % parts;
-    for (int s = part.slabBegin(t + 1) - 1; s >= part.slabBegin(t); --s)
-      if (mine(s) && !run(s)) break;
+    for (int s = part.slabBegin(t + 1) - 1; s >= part.slabBegin(t); --s) {
+      if (!mine(s)) continue;
+      if (!claims.claim(s, token)) break;
+      const auto t0 = Clock::now();
+      work(s);
+      row[t] += since(t0);
+    }
   }
 }
 
