@@ -215,8 +215,9 @@ int run(const Args& a) {
       "rolling friction %g (%s), dt = %g s, %d steps\n",
       bed.size(), lx, ly, a.youngs, a.friction, a.restitution, a.rolling_friction, a.rolling_model.c_str(),
       a.dt, a.steps);
-  std::printf("%8s %8s %16s %12s %14s %12s %10s %8s %13s %8s\n", "threads", "spheres", "particle-steps/s",
-              "ns/p-step", "contact det. %", "contacts/p", "bytes/p", "pairs %", "walls+kick2 %", "kick1 %");
+  std::printf("%8s %8s %16s %12s %14s %12s %10s %8s %13s %8s %9s\n", "threads", "spheres", "particle-steps/s",
+              "ns/p-step", "contact det. %", "contacts/p", "bytes/p", "pairs %", "walls+kick2 %", "kick1 %",
+              "listed/p");
   for (int t : a.threads) {
     omp_set_num_threads(t);
     auto system = makeSystem(a, lx, ly);
@@ -234,10 +235,12 @@ int run(const Args& a) {
       const double detect = t1.neighbor_s - t0.neighbor_s, pairs = t1.pair_s - t0.pair_s,
                    walls = t1.surface_s - t0.surface_s, integrate = t1.integrate_s - t0.integrate_s;
       const double ps = double(bed.size()) * a.steps / wall_s;
-      std::printf("%8d %8zu %16.3e %12.1f %14.1f %12.2f %10.0f %8.1f %13.1f %8.1f\n", t, bed.size(), ps,
+      // (listed/p: the pairs the neighbour list holds, counted as contacts/p counts the touching ones.)
+      const double listed = double(dem.neighbors().begin(dem.particles().size()));
+      std::printf("%8d %8zu %16.3e %12.1f %14.1f %12.2f %10.0f %8.1f %13.1f %8.1f %9.2f\n", t, bed.size(), ps,
                   1e9 / ps, 100.0 * detect / total, 2.0 * dem.pairContacts() / double(bed.size()),
                   dem.bytesPerParticle(), 100.0 * pairs / total, 100.0 * walls / total,
-                  100.0 * integrate / total);
+                  100.0 * integrate / total, 2.0 * listed / double(bed.size()));
       std::fprintf(stderr, "dem_benchmark: %d thread(s): state digest %016llx\n", t,
                    static_cast<unsigned long long>(stateDigest(dem.particles())));
     } catch (const core::Error& e) {
