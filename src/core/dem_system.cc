@@ -664,8 +664,9 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKickSums
   int bad = 0, escaped = 0;
   const SecondKickContext kc = secondKickContext();
   // A particle no surface list names has no surface contacts to forget once they have been looked
-  // through for the present lists and active set (frozen particles keep theirs, and may thaw).
-  forget_unlisted_ = region_on_ || config_.sleep.enabled || forgotten_generation_ != surf_generation_;
+  // through for the present lists, unless it was frozen then (a frozen particle keeps its contacts,
+  // and may have thawed since: a region moved or cleared, a sleeper woken).
+  forget_unlisted_ = forgotten_generation_ != surf_generation_ || frozen_when_forgotten_;
   double pair_end_s = 0.0;  // when the pairs were done (the surfaces' share of the time follows)
   // What each part's slabs took (their pairs, surfaces and kicks), whoever worked on them, by worker
   // (slab_claims.h): from it the partition learns.
@@ -715,7 +716,10 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKickSums
     }
   }
   timings_.pair_s += pair_end_s;
-  if (n_surf > 0) forgotten_generation_ = surf_generation_;
+  if (n_surf > 0) {
+    forgotten_generation_ = surf_generation_;
+    frozen_when_forgotten_ = active_count_ < n;
+  }
   std::vector<double>& busy = step_scratch_.busy;
   busy.assign(std::size_t(part.parts()), 0.0);
   for (std::size_t w = 0; w < busy.size(); ++w)

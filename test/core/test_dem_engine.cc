@@ -261,6 +261,34 @@ TEST(DemEngine, ASphereTakenAwayFromTheWallsForgetsItsWallContactsAndTheOthersKe
   EXPECT_GE(contactsOf(on_walls[1]), 1u);
 }
 
+TEST(DemEngine, ASphereThawedAwayFromTheWallsForgetsTheContactsItKeptWhileFrozen) {
+  // The bin moves away from spheres frozen by the region: they keep their wall contacts while frozen,
+  // and forget them once the region is gone, as the active spheres did when the bin left.
+  auto dem = build(makeBed(6, 6, 4, 4));
+  for (int s = 0; s < 1500; ++s) dem->step();
+  dem->setActiveRegion(Eigen::AlignedBox3d(Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(0.045, 1, 1)));
+  dem->step();
+  const auto withContacts = [&](bool active) {
+    int count = 0;
+    for (std::size_t i = 0; i < dem->particles().size(); ++i)
+      if ((dem->particles().position[i].x() < 0.045) == active)
+        count += !dem->state().surface_history.contacts(i).empty();
+    return count;
+  };
+  ASSERT_GT(withContacts(false), 2);
+  MeshSurface& bin = *dem->surface(0).surface;
+  Eigen::Isometry3d away = Eigen::Isometry3d::Identity();
+  away.translation() = Eigen::Vector3d(0, 0, -1);
+  bin.setMotion(away, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  dem->step();
+  EXPECT_EQ(withContacts(true), 0);   // the bin is gone: no list names them
+  EXPECT_GT(withContacts(false), 2);  // frozen: kept
+  dem->clearActiveRegion();
+  dem->resetEnergyBudget();
+  dem->step();
+  EXPECT_EQ(withContacts(true) + withContacts(false), 0);
+}
+
 TEST(DemEngine, RestartFromAStateFileIsBitExact) {
   const Bed b = withRollingSprings(makeBed(6, 6, 5, 6));  // all the history a contact has
   auto a = build(b);

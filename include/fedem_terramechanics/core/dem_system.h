@@ -249,10 +249,10 @@ class DemSystem {
   std::vector<Eigen::Vector3d> surf_ref_;
   std::vector<std::uint8_t> surf_synced_;
   // Counts the changes to the surface lists; the surface loop forgets the ended contacts of the
-  // particles no list names only when the lists (or, with a region or sleeping, the active set) may
-  // have changed since it last did (forgotten_generation_).
+  // particles no list names only when the lists have changed since it last did
+  // (forgotten_generation_) or some particle was frozen then (and kept its contacts).
   std::uint64_t surf_generation_ = 0, forgotten_generation_ = ~std::uint64_t(0);
-  bool forget_unlisted_ = true;
+  bool frozen_when_forgotten_ = false, forget_unlisted_ = true;
   // Each thread's scratch, kept from step to step: the pair loop's (touching pairs, list entries whose
   // contact opened, sleeping particles to wake) and the surface loop's (hits, contacts, list cursors).
   struct ThreadScratch {
