@@ -175,6 +175,10 @@ if(CATKIN_ENABLE_TESTING)
   add_test(NAME make_bed_end_to_end
     COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_make_bed.sh $<TARGET_FILE:make_bed>)
 
+  # The controllers' lock-step answer rule, without ROS.
+  add_test(NAME lock_step_gate_unit
+    COMMAND python3 ${PROJECT_SOURCE_DIR}/test/scripts/test_lock_step_gate.py)
+
   find_package(rostest REQUIRED)
   add_rostest(test/ros/hard_terrain.test DEPENDENCIES sim_node)
   add_rostest(test/ros/lock_step.test DEPENDENCIES sim_node)

@@ -66,7 +66,7 @@ class Pass:
         self.result = None  # 0 done, 1 stuck
         self.last_state_wall = time.time()
         self.pub = rospy.Publisher("cmd", WheelCommand, queue_size=10)
-        self.gate = StateGate(self.pub)
+        self.gate = StateGate(self.pub, warn=rospy.logwarn)
         self.sub = rospy.Subscriber("wheel_state", WheelState, self.on_state, queue_size=100)
         self.removed = 0  # particles the simulator's guards removed, from /diagnostics
         self.diag_sub = rospy.Subscriber("/diagnostics", DiagnosticArray, self.on_diagnostics, queue_size=10)

@@ -38,7 +38,7 @@ class SlipSweep:
         self.done = False
         self.pub = rospy.Publisher("cmd", WheelCommand, queue_size=10)
         self.sub = rospy.Subscriber("wheel_state", WheelState, self.on_state, queue_size=100)
-        self.gate = StateGate(self.pub)
+        self.gate = StateGate(self.pub, warn=rospy.logwarn)
 
     def _wheel_radius(self):
         r = rospy.get_param("~wheel_radius", 0.0)

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """launch/record.launch runs a short sweep headless and its rosbag reads back."""
 import os
-import subprocess
+import sys
 import tempfile
 import unittest
 
@@ -9,16 +9,17 @@ import rosbag
 import rospy
 import rostest
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from ros_test_util import run_launch  # noqa: E402
+
 
 class RecordBag(unittest.TestCase):
     def test_bag_reads_back(self):
         d = tempfile.mkdtemp()
         bag_path = os.path.join(d, "run.bag")
         csv_path = os.path.join(d, "sweep.csv")
-        p = subprocess.run(["roslaunch", "fedem_terramechanics", "record.launch", "bag:=" + bag_path,
-                            "csv:=" + csv_path, "slips:=[0.0, 0.3]", "segment_time:=0.4"],
-                           capture_output=True, text=True, timeout=150)
-        out = p.stdout + p.stderr
+        _, out = run_launch(["fedem_terramechanics", "record.launch", "bag:=" + bag_path, "csv:=" + csv_path,
+                             "slips:=[0.0, 0.3]", "segment_time:=0.4"], timeout=150)
         self.assertTrue(os.path.exists(bag_path), out[-3000:])
         states, clocks = [], []
         with rosbag.Bag(bag_path) as bag:
