@@ -11,7 +11,9 @@ then waited for ever on a stamp already answered.)
 Should an answer still be lost, the simulator's repeats of the answered stamp go unanswered for
 `resend_after_s` of wall time; then the stamp is answered again, with a warning: a lock-step run
 never hangs on a lost message (at worst, were the first answer only late, the simulator would run one
-period ahead of the controller from there on).
+period ahead of the controller from there on). And should the states come through a node that does
+not take the commands (a relay), a state left unanswered for `resend_after_s` while the publisher has
+other connections makes the gate answer on any connection from then on, with a warning.
 """
 import time
 
@@ -40,13 +42,26 @@ class StateGate:
         self.warn = warn
         self.last_stamp = None  # the last state answered
         self.answered_at = None  # when (clock), for the resend
+        self.waiting_since = None  # when a state was first left unanswered for want of a connection
+        self.any_connection = False
 
     def _sender_connected(self, state):
         sender = sender_of(state)
         subscribers = connected_subscribers(self.publisher)
-        if sender is None or subscribers is None:  # (nothing to go by: any connection)
+        if self.any_connection or sender is None or subscribers is None:  # (nothing else to go by)
             return self.publisher.get_num_connections() > 0
-        return sender in subscribers
+        if sender in subscribers:
+            return True
+        now = self.clock()
+        if self.waiting_since is None:
+            self.waiting_since = now
+        if subscribers and now - self.waiting_since >= self.resend_after_s:
+            self.any_connection = True
+            if self.warn:
+                self.warn("lock-step: the states come from %s, which has not subscribed to the commands in %.1f s; "
+                          "answering on any connection from now on" % (sender, now - self.waiting_since))
+            return True
+        return False
 
     def admit(self, state):
         """True when `state` is to be answered (and is then counted as answered)."""
@@ -58,6 +73,7 @@ class StateGate:
                           % (self.clock() - self.answered_at, state.header.stamp.to_sec()))
         if not self._sender_connected(state):
             return False
+        self.waiting_since = None
         self.last_stamp = state.header.stamp
         self.answered_at = self.clock()
         return True

@@ -93,6 +93,17 @@ class StateGateTest(unittest.TestCase):
         self.assertTrue(self.gate.admit(State(0.02)))
         self.assertTrue(self.gate.admit(State(0.0)))  # an earlier stamp (a reset): answered
 
+    def test_states_through_a_relay_are_answered_on_any_connection_after_a_wait(self):
+        self.pub.connect("/fedem_sim")  # the simulator takes the commands; a relay sends its states
+        for _ in range(4):  # 1.5 s of repeats: waiting for the sender to subscribe
+            self.assertFalse(self.gate.admit(State(0.0, sender="/relay")))
+            self.clock.now += 0.5
+        self.assertTrue(self.gate.admit(State(0.0, sender="/relay")))  # 2 s: any connection from now on
+        self.assertEqual(len(self.warnings), 1)
+        self.assertIn("/relay", self.warnings[0])
+        self.assertTrue(self.gate.admit(State(0.01, sender="/relay")))  # at once
+        self.assertEqual(len(self.warnings), 1)
+
     def test_without_connection_details_any_connection_will_do(self):
         class Bare:
             n = 0
