@@ -65,14 +65,14 @@ class StateGate:
 
     def admit(self, state):
         """True when `state` is to be answered (and is then counted as answered)."""
-        if self.last_stamp is not None and state.header.stamp == self.last_stamp:
-            if self.clock() - self.answered_at < self.resend_after_s:
-                return False
-            if self.warn:
-                self.warn("lock-step: no new state %.1f s after answering t = %.6f s; answering it again"
-                          % (self.clock() - self.answered_at, state.header.stamp.to_sec()))
+        repeat = self.last_stamp is not None and state.header.stamp == self.last_stamp
+        if repeat and self.clock() - self.answered_at < self.resend_after_s:
+            return False
         if not self._sender_connected(state):
             return False
+        if repeat and self.warn:
+            self.warn("lock-step: no new state %.1f s after answering t = %.6f s; answering it again"
+                      % (self.clock() - self.answered_at, state.header.stamp.to_sec()))
         self.waiting_since = None
         self.last_stamp = state.header.stamp
         self.answered_at = self.clock()
