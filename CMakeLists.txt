@@ -177,7 +177,7 @@ if(CATKIN_ENABLE_TESTING)
 
   # The controllers' lock-step answer rule, without ROS.
   add_test(NAME lock_step_gate_unit
-    COMMAND python3 ${PROJECT_SOURCE_DIR}/test/scripts/test_lock_step_gate.py)
+    COMMAND ${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/test/scripts/test_lock_step_gate.py)
 
   find_package(rostest REQUIRED)
   add_rostest(test/ros/hard_terrain.test DEPENDENCIES sim_node)
