@@ -143,7 +143,8 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_surface_neighbor_list.cc
     test/core/test_half_kicks.cc
     test/core/test_thread_partition.cc
-    test/core/test_slab_claims.cc)
+    test/core/test_slab_claims.cc
+    test/core/test_surface_history.cc)
   target_link_libraries(test_core fedem_core gtest_main)
 
   catkin_add_gtest(test_io

@@ -524,6 +524,12 @@ void DemSystem::surfacesOfSlab(int s, ThreadScratch& scratch, double& max_surfac
     }
     const bool active = act[i] != 0;  // frozen: its surface contacts and their history stay as they are
     if (active) current.clear();
+    // One list naming the particle, one hit, one stored contact (a grain resting on a wall, the usual
+    // case): that contact is updated in place.
+    int naming = 0;
+    for (int si = 0; si < n_surf; ++si)
+      naming += cursor[si] < surf_lists_[si].entryCount() && surf_lists_[si].particle(cursor[si]) == i;
+    bool updated_in_place = false;
     for (int si = 0; si < n_surf; ++si) {
       const SurfaceNeighborList& list = surf_lists_[si];
       const int e = cursor[si];
@@ -534,12 +540,19 @@ void DemSystem::surfacesOfSlab(int s, ThreadScratch& scratch, double& max_surfac
       hits.clear();
       surf.surface->findContactsAmong(p.position[i], p.radius[i], list.triangles(e), list.triangleCount(e),
                                       hits);
+      SurfaceContactState* const sole =
+          naming == 1 && hits.size() == 1 ? st.surface_history.sole(i) : nullptr;
+      SurfaceContactState recalled;
       for (const auto& h : hits) {
         // Surface = body i of the law (a sphere of infinite radius), particle = body j.
         const Eigen::Vector3d rj = h.point - p.position[i];
         const Eigen::Vector3d v_surf = surf.surface->velocityAt(h.point);
         const Eigen::Vector3d v_rel = p.velocity[i] + p.angular_velocity[i].cross(rj) - v_surf;
-        SurfaceContactState past = st.surface_history.recallState(i, si, h.point, 0.5 * p.radius[i]);
+        if (sole)
+          SurfaceHistory::recallSole(*sole, si, h.point, 0.5 * p.radius[i]);
+        else
+          recalled = st.surface_history.recallState(i, si, h.point, 0.5 * p.radius[i]);
+        SurfaceContactState& past = sole ? *sole : recalled;
         const ContactForce f = evaluateHertzMindlin(surf.law, p.radius[i], p.mass[i], h.overlap_m, h.normal,
                                                     v_rel, past.shear_m, dt);
         p.force[i] += f.force_on_j;
@@ -561,7 +574,10 @@ void DemSystem::surfacesOfSlab(int s, ThreadScratch& scratch, double& max_surfac
         }
         past.point = h.point;
         past.surface = si;
-        current.push_back(past);
+        if (sole)
+          updated_in_place = true;
+        else
+          current.push_back(past);
         SurfaceTally& t = tally[std::size_t(s) * n_surf + si];
         t.force -= f.force_on_j;
         t.torque -= (h.point - surf.reference_point).cross(f.force_on_j);
@@ -576,7 +592,7 @@ void DemSystem::surfacesOfSlab(int s, ThreadScratch& scratch, double& max_surfac
         if (measure_elastic) elastic += hertzElasticEnergy(surf.law.e_star_pa, p.radius[i], h.overlap_m);
       }
     }
-    if (active && (!current.empty() || !st.surface_history.contacts(i).empty()))
+    if (active && !updated_in_place && (!current.empty() || !st.surface_history.contacts(i).empty()))
       st.surface_history.store(i, current);
     next = next_listed();
   }

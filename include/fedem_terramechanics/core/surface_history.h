@@ -48,6 +48,20 @@ class SurfaceHistory {
     }
     return found;
   }
+  /// The one contact `owner` has stored, when it has exactly one (else null), for a caller whose
+  /// owner has one contact this step too: recallSole and an update in place then give what recallState,
+  /// the update and store would, without the copies.
+  SurfaceContactState* sole(std::size_t owner) {
+    std::vector<SurfaceContactState>& v = previous_[owner];
+    return v.size() == 1 ? v.data() : nullptr;
+  }
+  /// Makes the sole stored contact what recallState(owner, surface, point, match_m) would return:
+  /// kept when it matches (the same surface, its point within match_m), else a new contact.
+  static void recallSole(SurfaceContactState& sole, int surface, const Eigen::Vector3d& point,
+                         double match_m) {
+    if (!(sole.surface == surface && (sole.point - point).squaredNorm() < match_m * match_m))
+      sole = SurfaceContactState{};
+  }
   /// Replaces the contacts of `owner` by those of this step (contacts not listed have opened). A copy
   /// into the owner's own buffer, which keeps its capacity: after the first steps nothing is allocated
   /// (swapping buffers instead passed them from owner to owner, and with threads from the memory one
