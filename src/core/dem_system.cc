@@ -706,14 +706,17 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKickSums
                          });
 #pragma omp barrier
     }
+    // The sleepers touched by fast spheres wake (their counters reset before the kicks read them: all
+    // wait here); without sleepers there are none, and the barrier above is enough.
+    if (wake_speed2 > 0.0) {
 #pragma omp single
-    {
       for (auto& scratch : scratch_) {
         for (int b : scratch.wake) rest_steps_[std::size_t(b)] = 0;
         scratch.wake.clear();
       }
-      pair_end_s = seconds(t0);
-    }  // (all wait here)
+    }
+#pragma omp master
+    pair_end_s = seconds(t0);
     if (n_surf > 0 || kick) {
       SecondKickSums mine;
       forEachClaimedSlab(part, -1, slab_claims_, surface_token, part_seconds, [&](int s) {
