@@ -32,6 +32,22 @@ table() {
       }
     }'
 }
+# ratios ROWS: LIGGGHTS (bin as mesh) over ours in the same round, per thread count: the rounds' lowest,
+# median and highest (a slow minute slows both programs of a round alike, so these move less).
+ratios() {
+  awk '{ v[$1, $2, $4] = $3; if ($4 > rounds) rounds = $4 }
+    END {
+      printf "%8s %8s %8s %8s %8s\n", "threads", "rounds", "lowest", "median", "highest"
+      for (t = 1; t <= 2; ++t) {
+        h = 0
+        for (r = 1; r <= rounds; ++r)
+          if (((("ours", t, r) in v) && (("liggghts_mesh", t, r) in v)) && v["ours", t, r] > 0) q[++h] = v["liggghts_mesh", t, r] / v["ours", t, r]
+        for (a = 1; a <= h; ++a) for (b = a + 1; b <= h; ++b) if (q[b] < q[a]) { x = q[a]; q[a] = q[b]; q[b] = x }
+        med = h == 0 ? 0 : (h % 2 ? q[(h + 1) / 2] : 0.5 * (q[h / 2] + q[h / 2 + 1]))
+        printf "%8d %8d %8.2f %8.2f %8.2f\n", t, h, (h ? q[1] : 0), med, (h ? q[h] : 0)
+      }
+    }' "$1"
+}
 for n in "${sizes[@]}"; do
   bed=$OUT/bench_bed_$n.xyzr data=$OUT/bench_bed_$n.data stl=$OUT/bench_bin_$n.stl
   if [[ ! -f $bed || ! -f $data ]]; then
@@ -49,7 +65,7 @@ for n in "${sizes[@]}"; do
     for t in 1 2; do
       ours=$("$BENCH" --bed "$bed" --steps "$STEPS" --threads $t)
       echo "$ours"
-      awk '$1 ~ /^[0-9]+$/ { print "ours", $1, $4 }' <<< "$ours" >> "$rows"
+      awk -v r="$round" '$1 ~ /^[0-9]+$/ { print "ours", $1, $4, r }' <<< "$ours" >> "$rows"
     done
     for np in 1 2; do
       for walls in mesh planes; do
@@ -62,7 +78,7 @@ for n in "${sizes[@]}"; do
         if [[ -z $loop ]]; then echo "  LIGGGHTS run failed (np = $np, $walls), see $log"; continue; fi
         ns=$(awk -v t="$loop" -v n="$n" -v s="$STEPS" 'BEGIN { printf "%.1f", 1e9 * t / (n * s) }')
         echo "  LIGGGHTS, $np process(es), bin as $walls: $ns ns per particle-step"
-        echo "liggghts_$walls $np $ns" >> "$rows"
+        echo "liggghts_$walls $np $ns $round" >> "$rows"
       done
     done
   done
@@ -70,4 +86,6 @@ for n in "${sizes[@]}"; do
   table best "$rows"
   echo "-- $n spheres, median of $REPEATS rounds (the same rounds) --"
   table median "$rows"
+  echo "-- $n spheres, LIGGGHTS mesh / ours within each round (the two measured within a minute of each other) --"
+  ratios "$rows"
 done
