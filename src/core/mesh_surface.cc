@@ -28,6 +28,7 @@ MeshSurface::MeshSurface(std::string name, TriangleMesh mesh, int material)
     for (int k = 0; k < 3; ++k) f.edge_inv_len2[k] = 1.0 / f.edge_normal[k].squaredNorm();
     face_tests_.push_back(f);
   }
+  for (const auto& v : mesh_.vertices) vertex_reach_m_ = std::max(vertex_reach_m_, v.norm());
   buildGrid();
 }
 
@@ -128,10 +129,11 @@ Eigen::AlignedBox3d MeshSurface::worldBounds() const {
 double MeshSurface::displacementSince(const Eigen::Isometry3d& pose) const {
   // Every vertex v moves by |(R1 - R0) v + (t1 - t0)| <= ||R1 - R0||_2 |v| + |t1 - t0|, and the
   // spectral norm of R1 - R0 = R0 (R0^T R1 - I) is 2 sin(phi / 2), phi the angle of R0^T R1.
-  double r_max = 0.0;
-  for (const auto& v : mesh_.vertices) r_max = std::max(r_max, v.norm());
+  // (The farthest vertex is found once, with the mesh; a surface that has not moved, a bin, has moved
+  // by zero.)
+  if (pose.matrix() == pose_.matrix()) return 0.0;
   const double phi = Eigen::AngleAxisd(pose.linear().transpose() * pose_.linear()).angle();
-  return 2.0 * std::sin(0.5 * phi) * r_max + (pose_.translation() - pose.translation()).norm();
+  return 2.0 * std::sin(0.5 * phi) * vertex_reach_m_ + (pose_.translation() - pose.translation()).norm();
 }
 
 void MeshSurface::findContacts(const Eigen::Vector3d& centre_world, double radius,

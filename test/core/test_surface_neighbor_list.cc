@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <cmath>
 #include <random>
 #include <set>
 #include <utility>
@@ -154,6 +155,11 @@ TEST(SurfaceNeighborList, DisplacementBoundOfATurnIsTheChord) {
   shifted.pretranslate(Eigen::Vector3d(0.003, 0.0, -0.004));
   wheel.setMotion(shifted, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
   EXPECT_NEAR(wheel.displacementSince(start), 2.0 * r_max * std::sin(0.005) + 0.005, 1e-12);
+  // Not moved since: zero (a turned pose too); moved by the least step there is: more than zero.
+  EXPECT_EQ(wheel.displacementSince(shifted), 0.0);
+  Eigen::Isometry3d nudged = shifted;
+  nudged.translation().x() = std::nextafter(nudged.translation().x(), 1.0);
+  EXPECT_GT(wheel.displacementSince(nudged), 0.0);
 }
 
 }  // namespace

@@ -65,6 +65,7 @@ class MeshSurface {
   bool identity_pose_ = true;                                       // pose_ is exactly the identity
   Eigen::Vector3d linear_velocity_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d angular_velocity_ = Eigen::Vector3d::Zero();
+  double vertex_reach_m_ = 0.0;  // the largest |v| of a vertex in the body frame
   // Per triangle, body frame: its plane (unit normal, normal . point on it) and its edges' in-plane
   // inward normals with their offsets: a point is over the face's interior when it is on the inner
   // side of all three.
