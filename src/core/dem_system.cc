@@ -499,6 +499,11 @@ void DemSystem::surfacesOfSlab(int s, ThreadScratch& scratch, double& max_surfac
   std::vector<int>& cursor = scratch.cursor;
   cursor.resize(surf_lists_.size());
   for (int si = 0; si < n_surf; ++si) cursor[si] = surf_lists_[si].firstEntryFrom(nl.slabBegin(s));
+  // Whether surface si's list names particle i at its cursor.
+  const auto names = [&](int si, int i) {
+    return cursor[si] < surf_lists_[si].entryCount() && surf_lists_[si].particle(cursor[si]) == i;
+  };
+  SurfaceContactState recalled;  // a contact's history, recalled (unless it is updated in place)
   // The next particle any list names (the rest of the slab only forget contacts that have ended).
   const auto next_listed = [&] {
     int next = std::numeric_limits<int>::max();
@@ -527,14 +532,12 @@ void DemSystem::surfacesOfSlab(int s, ThreadScratch& scratch, double& max_surfac
     // One list naming the particle, one hit, one stored contact (a grain resting on a wall, the usual
     // case): that contact is updated in place.
     int naming = 0;
-    for (int si = 0; si < n_surf; ++si)
-      naming += cursor[si] < surf_lists_[si].entryCount() && surf_lists_[si].particle(cursor[si]) == i;
+    for (int si = 0; si < n_surf; ++si) naming += names(si, i);
     bool updated_in_place = false;
     for (int si = 0; si < n_surf; ++si) {
+      if (!names(si, i)) continue;
       const SurfaceNeighborList& list = surf_lists_[si];
-      const int e = cursor[si];
-      if (e >= list.entryCount() || list.particle(e) != i) continue;
-      ++cursor[si];
+      const int e = cursor[si]++;
       if (!active) continue;
       const DemSurface& surf = surfaces_[si];
       hits.clear();
@@ -542,7 +545,6 @@ void DemSystem::surfacesOfSlab(int s, ThreadScratch& scratch, double& max_surfac
                                       hits);
       SurfaceContactState* const sole =
           naming == 1 && hits.size() == 1 ? st.surface_history.sole(i) : nullptr;
-      SurfaceContactState recalled;
       for (const auto& h : hits) {
         // Surface = body i of the law (a sphere of infinite radius), particle = body j.
         const Eigen::Vector3d rj = h.point - p.position[i];
