@@ -12,24 +12,35 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <buildtool_depend>python3-setuptools</buildtool_depend>
 
   <build_depend>message_generation</build_depend>
-  <build_depend>eigen</build_depend>
-  <build_depend>yaml-cpp</build_depend>
+  <build_depend>cli11</build_depend>
+  <build_export_depend>message_runtime</build_export_depend>
+  <!-- the installed headers include Eigen and yaml-cpp -->
+  <depend>eigen</depend>
+  <depend>yaml-cpp</depend>
+  <depend>urdfdom</depend>
+  <depend>libconsole-bridge-dev</depend>
   <depend>roscpp</depend>
   <depend>roslib</depend>
+  <depend>xmlrpcpp</depend>
   <depend>std_msgs</depend>
   <depend>std_srvs</depend>
   <depend>geometry_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>diagnostic_msgs</depend>
+  <depend>diagnostic_updater</depend>
   <depend>rosgraph_msgs</depend>
   <depend>tf2_ros</depend>
-  <depend>urdf</depend>
   <exec_depend>message_runtime</exec_depend>
-  <exec_depend>rosbag</exec_depend>
   <exec_depend>rospy</exec_depend>
+  <exec_depend>rosbag</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
 
   <test_depend>rostest</test_depend>
+  <test_depend>rospkg</test_depend>
   <test_depend>gtest</test_depend>
 </package>

@@ -4,6 +4,10 @@
 node:
   wheel_link: wheel
   wheel_joint: wheel_joint
+  world_frame: world
+  frame_prefix: ""               # before the rig's frames: "a/" for a second simulator
+  hub_frame: wheel_hub           # wheel centre, world axes (x along travel, z up)
+  wrench_frame: hub              # wheel_wrench in: hub | wheel (the spinning link)
   publish_rate_hz: 100.0
   cloud_rate_hz: 5.0
   cloud_stride: 1
@@ -16,7 +20,7 @@ node:
   max_angular_velocity_rad_s: 50.0
   max_linear_velocity_m_s: 5.0
   end_time_s: 0.0                # 0: run until shut down
-  state_file: fedem_state.bin
+  state_file: fedem_state.bin    # relative: under $ROS_HOME/fedem_terramechanics
   exit_on_divergence: true
 rig:
   mode: slip                     # slip | free

@@ -1,6 +1,6 @@
 # Small default sand bin: the hard strip (x -0.6 .. 0) leading into a bin of sand 0.8 m long, 0.3 m
 # wide and 0.1 m deep (about 14,000 spheres of 5-7 mm). Make its bed once with
-#   _build/devel/lib/fedem_terramechanics/make_bed --config config/sand_bin_small.yaml
+#   rosrun fedem_terramechanics make_bed --config config/sand_bin_small.yaml
 # (minutes on 2 cores; reused afterwards). The sand is the package's stable default: E = 100 MPa
 # instead of the seed's 75 GPa (see README, "The DEM engine"). Sand-sand friction 0.8 and rolling
 # friction 0.8 with the elastic-plastic rolling spring (angle of repose 31.6 deg, the mean of three
@@ -16,7 +16,7 @@ terrain:
   model: dem
   rigid: {x_start_m: -0.6, length_m: 0.6, width_m: 0.3, cells_x: 12, cells_y: 2}
   dem:
-    bed_file: package://fedem_terramechanics/_out/beds/sand_bin_small.fedembed
+    bed_file: beds/sand_bin_small.fedembed
     bin_lo_m: [0.0, -0.15, -0.1]
     bin_hi_m: [0.8, 0.15, 0.0]
     sand:

@@ -3,7 +3,7 @@
 # past the explicit stability limit - the step is about twice the Rayleigh time of a 5 mm grain (a
 # LIGGGHTS run of exactly this pair lost its bed when the wheel drove in, physics.md) - so the time-step
 # check refuses it, naming the Rayleigh and Hertz times and the largest allowed step:
-#   _build/devel/lib/fedem_terramechanics/make_bed --config config/seed_parameters.yaml
+#   rosrun fedem_terramechanics make_bed --config config/seed_parameters.yaml
 # (test/check_make_bed.sh asserts the refusal). To run it anyway, for a study that must go past the
 # limit, add allow_unstable_time_step: true under terrain.dem (and under integrator, should the rig's
 # own check refuse the step too). The stable default is config/seed_sand_bin.yaml; the stability map (README "The
@@ -16,7 +16,7 @@ terrain:
   model: dem
   rigid: {x_start_m: -0.8, length_m: 0.8, width_m: 0.48, cells_x: 16, cells_y: 4}
   dem:
-    bed_file: package://fedem_terramechanics/_out/beds/seed_parameters.fedembed
+    bed_file: beds/seed_parameters.fedembed
     bin_lo_m: [0.0, -0.24, -0.28]
     bin_hi_m: [1.5, 0.24, 0.0]
     sand:

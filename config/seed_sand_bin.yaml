@@ -2,7 +2,7 @@
 # hard-terrain strip, with the seed's Table 2 contacts (the defaults of terrain.dem). Make its bed once
 # (93,024 spheres fill it 0.19 m deep, so the sand's top is about 85 mm below the bin's rim, and the
 # strip is levelled with it; minutes on 2 cores, README "The seed's full bin"):
-#   _build/devel/lib/fedem_terramechanics/make_bed --config config/seed_sand_bin.yaml
+#   rosrun fedem_terramechanics make_bed --config config/seed_sand_bin.yaml
 # then scripts/run_demo.sh config/seed_sand_bin.yaml. The sand is the small bin's calibrated one
 # (config/sand_bin_small.yaml: friction 0.8, elastic-plastic rolling friction 0.8, as settled) with
 # the package's stable modulus (100 MPa). The seed's own pair, E = 75 GPa with dt = 1e-5 s, is twice the
@@ -16,7 +16,7 @@ terrain:
   model: dem
   rigid: {x_start_m: -0.8, length_m: 0.8, width_m: 0.48, cells_x: 16, cells_y: 4}
   dem:
-    bed_file: package://fedem_terramechanics/_out/beds/seed_sand_bin.fedembed
+    bed_file: beds/seed_sand_bin.fedembed
     bin_lo_m: [0.0, -0.24, -0.28]
     bin_hi_m: [1.5, 0.24, 0.0]
     sand:

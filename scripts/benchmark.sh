@@ -2,13 +2,13 @@
 # DEM throughput benchmark, ours beside LIGGGHTS 3.8 (Debian's liggghts) on the same settled beds,
 # contact model (Hertz with tangential history, E, nu, e, mu), time step and thread/process count.
 # Usage: scripts/benchmark.sh [N ...]   (default: 10000 93024 spheres). Beds are made once and cached
-# in _out/bench_bed_N.xyzr (settling the 93k bed takes a few minutes). Measures; asserts nothing.
+# in $FEDEM_OUT (default: the data directory, $ROS_HOME/fedem_terramechanics)/bench_bed_N.xyzr (settling the 93k bed takes a few minutes). Measures; asserts nothing.
 set -eo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 FEDEM_APT_SECTION=benchmark source "$(dirname "${BASH_SOURCE[0]}")/setup.sh" > /dev/null
-OUT=$FEDEM_ROOT/_out
+OUT=${FEDEM_OUT:-$FEDEM_DATA}
 mkdir -p "$OUT"
-BENCH=$FEDEM_BUILD/devel/lib/fedem_terramechanics/dem_benchmark
+BENCH=$FEDEM_WS/devel/lib/fedem_terramechanics/dem_benchmark
 STEPS=${STEPS:-500}
 REPEATS=${REPEATS:-3}
 sizes=("$@")

@@ -9,7 +9,7 @@ its own bed (make_bed, reused when it is up to date) and one pass per slip throu
 full bin (0.19 m deep, 0.48 m wide) is the shipped config/seed_sand_bin.yaml, swept on its own.
 
   scripts/bin_study.py [--slips 0.3] [--variants shallow,shallow_rough,deep,deep_rough] [--jobs 1]
-                       [--threads 1] [--out _out/bin_study]
+                       [--threads 1] [--out DIR, default <data dir>/bin_study]
 
 A shallow pass takes 2-4 minutes on one core, a deep one 3-7 (26,000 spheres); the deep bed takes
 about 5 minutes to make once. Measures; asserts nothing.
@@ -21,9 +21,9 @@ import subprocess
 import sys
 
 import yaml
+from fedem_terramechanics import paths
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-BUILD = os.environ.get("FEDEM_BUILD", os.path.join(ROOT, "_build"))
 BASE = os.path.join(ROOT, "config", "sand_bin_small.yaml")
 
 # name: (sand depth [m], bin friction, what it changes)
@@ -42,7 +42,7 @@ def write_variant(name, out_dir):
     dem = scene["terrain"]["dem"]
     dem["bin_lo_m"][2] = -depth
     if depth != 0.10:  # another bed: another file (the bin's friction does not enter the bed's hash)
-        dem["bed_file"] = "package://fedem_terramechanics/_out/beds/sand_bin_small_deep%02d.fedembed" % round(
+        dem["bed_file"] = "beds/sand_bin_small_deep%02d.fedembed" % round(
             depth * 100)
     if friction is not None:
         dem.setdefault("bin_contact", {})["friction"] = friction
@@ -61,7 +61,7 @@ def main():
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--end-x", type=float, default=0.35)
     ap.add_argument("--port", type=int, default=11951)
-    ap.add_argument("--out", default=os.path.join(ROOT, "_out", "bin_study"))
+    ap.add_argument("--out", default=os.path.join(paths.data_dir(), "bin_study"))
     a = ap.parse_args()
     names = [v for v in a.variants.split(",") if v]
     unknown = [v for v in names if v not in VARIANTS]
@@ -72,7 +72,7 @@ def main():
     for k, name in enumerate(names):
         config = write_variant(name, a.out)
         env = dict(os.environ, OMP_NUM_THREADS=str(a.threads))
-        subprocess.run([os.path.join(BUILD, "devel", "lib", "fedem_terramechanics", "make_bed"), "--config", config],
+        subprocess.run([paths.executable("make_bed"), "--config", config],
                        check=True, env=env)
         sweep_dir = os.path.join(a.out, name)
         subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "sand_sweep.py"), "--config", config,

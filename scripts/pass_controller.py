@@ -25,9 +25,8 @@ from fedem_terramechanics.msg import WheelCommand, WheelState
 from diagnostic_msgs.msg import DiagnosticArray
 from sensor_msgs.msg import PointCloud2
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import rig_params  # noqa: E402
-from lock_step_gate import StateGate  # noqa: E402
+from fedem_terramechanics import rig_params  # noqa: E402
+from fedem_terramechanics.lock_step_gate import StateGate  # noqa: E402
 
 COLUMNS = ("time_s,x_m,z_m,phase,slip,angular_velocity_rad_s,linear_velocity_m_s,normal_force_n,"
            "drawbar_pull_n,gross_traction_n,resistance_n,driving_torque_nm,sinkage_m,contacts")
@@ -76,7 +75,7 @@ class Pass:
 
     def on_diagnostics(self, msg):
         for status in msg.status:
-            if status.name.startswith("fedem_sim"):
+            if "fedem_sim: " in status.name:
                 for kv in status.values:
                     if kv.key == "removed_particles":
                         self.removed = max(self.removed, int(kv.value))

@@ -13,13 +13,10 @@ wavelength (README, "The seed's full bin").
 """
 import argparse
 import math
-import os
-import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import sand_runs  # noqa: E402
+from fedem_terramechanics import sand_runs  # noqa: E402
 
 
 def peak(t, v, freqs):

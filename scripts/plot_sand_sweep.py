@@ -27,8 +27,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import sand_runs  # noqa: E402
+from fedem_terramechanics import sand_runs  # noqa: E402
 
 
 def pass_csvs(directory):

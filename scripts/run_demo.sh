@@ -3,12 +3,14 @@
 #   scripts/run_demo.sh [SCENE.yaml]     (default config/sand_bin_small.yaml)
 # A sand-bin scene (terrain.model dem): makes its bed if it is missing or out of date (make_bed), then
 # runs the seed's experiment - one pass per slip 0, 0.1 ... 0.6 from the hard strip into the sand, each
-# recorded to a rosbag - prints the table and draws the charts. Outputs in _out/sand_sweep/.
+# recorded to a rosbag - prints the table and draws the charts. Outputs in OUT/sand_sweep/.
 # Any other scene: the example controller sweeps slip 0 ... 0.6 on one run, recorded to a rosbag, with a
-# summary table. Outputs in _out/: demo.bag, sweep.csv, bag_summary.csv.
+# summary table. Outputs in OUT/: demo.bag, sweep.csv, bag_summary.csv.
+# OUT is $FEDEM_OUT, by default the data directory's demo/ ($ROS_HOME/fedem_terramechanics/demo; ROS_HOME
+# is ~/.ros unless set). The bed goes where the scene says (relative: under the data directory).
 set -eo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
-OUT=$FEDEM_ROOT/_out
+OUT=${FEDEM_OUT:-$FEDEM_DATA/demo}
 mkdir -p "$OUT"
 SCENE=$(realpath "${1:-$FEDEM_ROOT/config/sand_bin_small.yaml}")
 read -r MODEL BIN_X < <(/usr/bin/python3 -c '
@@ -19,7 +21,7 @@ print(t.get("model", "rigid"), ((t.get("dem") or {}).get("bin_lo_m") or [0])[0])
 SECONDS=0
 if [[ $MODEL == dem ]]; then
   echo "run_demo: the seed's experiment on $(basename "$SCENE"): bed, then one pass per slip ..."
-  "$FEDEM_BUILD/devel/lib/fedem_terramechanics/make_bed" --config "$SCENE"
+  "$(catkin_find --first-only --libexec fedem_terramechanics make_bed)" --config "$SCENE"
   status=0
   /usr/bin/python3 "$FEDEM_ROOT/scripts/sand_sweep.py" --config "$SCENE" --out "$OUT/sand_sweep" --bags || status=$?
   /usr/bin/python3 "$FEDEM_ROOT/scripts/plot_sand_sweep.py" "$OUT/sand_sweep" --bin-x "$BIN_X" || status=1

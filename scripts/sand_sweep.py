@@ -3,12 +3,12 @@
 
   sand_sweep.py [--config SCENE.yaml] [--slips 0,0.1,...] [--jobs J] [--end-x X] [--out DIR] [--bags]
 
-Each pass is its own roslaunch of launch/pass.launch (its own ROS master on its own port, so passes
+Each pass is its own roslaunch of launch/sand_bin.launch (its own ROS master on its own port, so passes
 run one after another or J at a time side by side, the slowest (highest slip) first; each gets
 cores / J OpenMP threads). Each loads
 the consolidated bed named by the scene, settles the wheel on the hard strip under its load, drives at
 w and v = (1 - s) r w into the sand until the centre reaches --end-x, and writes DIR/pass_s<slip>.csv
-(and a rosbag with --bags). Then the passes are summarised (scripts/sand_runs.py): a table here and
+(and a rosbag with --bags). Then the passes are summarised (fedem_terramechanics.sand_runs): a table here and
 DIR/sweep.csv. Exit 0 when every pass finished, 1 otherwise (naming the failed passes and their logs).
 Needs the ROS environment (scripts/setup.sh).
 """
@@ -20,10 +20,10 @@ import sys
 import threading
 import time
 
+import rospkg
 import yaml
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import sand_runs  # noqa: E402
+from fedem_terramechanics import paths, sand_runs  # noqa: E402
 
 
 def bin_front(config):
@@ -48,7 +48,7 @@ def run_pass(job, args, port, threads, lock, results):
     for stale in (csv, csv + ".cloud_start.csv", csv + ".cloud_end.csv"):
         if os.path.exists(stale):
             os.remove(stale)
-    cmd = ["roslaunch", "-p", str(port), "fedem_terramechanics", "pass.launch", "config:=" + args.config,
+    cmd = ["roslaunch", "-p", str(port), "fedem_terramechanics", "sand_bin.launch", "config:=" + args.config,
            "slip:=%r" % slip, "end_x:=%r" % args.end_x, "max_time:=%r" % args.max_time, "csv:=" + csv,
            "state_file:=" + os.path.join(args.out, "pass_%s_state.bin" % tag)]
     if args.urdf:
@@ -86,18 +86,18 @@ def _finished(csv, end_x):
 
 
 def main():
-    here = os.path.dirname(os.path.abspath(__file__))
+    share = rospkg.RosPack().get_path("fedem_terramechanics")
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--config", default=os.path.join(here, "..", "config", "sand_bin_small.yaml"))
+    ap.add_argument("--config", default=os.path.join(share, "config", "sand_bin_small.yaml"))
     ap.add_argument("--slips", default="0,0.1,0.2,0.3,0.4,0.5,0.6")
-    ap.add_argument("--urdf", default="", help="the wheel's URDF (default: pass.launch's, urdf/single_wheel_rig.urdf)")
+    ap.add_argument("--urdf", default="", help="the wheel's URDF (default: sand_bin.launch's, urdf/single_wheel_rig.urdf)")
     ap.add_argument("--bed", default="", help="a bed file to use instead of the scene's terrain.dem.bed_file "
                     "(made by make_bed for the same sand and bin; the node refuses one made for other values)")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--threads", type=int, default=0, help="OpenMP threads per pass (default cores / jobs)")
     ap.add_argument("--end-x", type=float, default=0.35, help="the pass ends when the wheel centre reaches this x [m]")
     ap.add_argument("--max-time", type=float, default=30.0, help="simulated driving time before a pass counts as stuck [s]")
-    ap.add_argument("--out", default=os.path.join(here, "..", "_out", "sand_sweep"))
+    ap.add_argument("--out", default=os.path.join(paths.data_dir(), "sand_sweep"))
     ap.add_argument("--port", type=int, default=11411, help="first ROS master port; pass k uses port + k")
     ap.add_argument("--bags", action="store_true", help="record a rosbag of every pass")
     ap.add_argument("--region", default="", help="BEHIND,AHEAD: only the sand this far behind and ahead of the "

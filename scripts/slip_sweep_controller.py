@@ -8,16 +8,14 @@ it as CSV. It answers every WheelState with a WheelCommand, so it drives a lock-
 control period at a time and a free-running one at its publish rate. It exits when the sweep is done.
 """
 import math
-import os
 import sys
 import time
 
 import rospy
 from fedem_terramechanics.msg import WheelCommand, WheelState
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import rig_params  # noqa: E402
-from lock_step_gate import StateGate  # noqa: E402
+from fedem_terramechanics import rig_params  # noqa: E402
+from fedem_terramechanics.lock_step_gate import StateGate  # noqa: E402
 
 
 class SlipSweep:

@@ -30,6 +30,7 @@ import subprocess
 import sys
 
 import yaml
+from fedem_terramechanics import paths
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, ".."))
@@ -158,7 +159,7 @@ def main():
                     "for the wong_reece_fitted variant")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--end-x", type=float, default=0.35)
-    ap.add_argument("--out", default=os.path.join(ROOT, "_out", "speed_accuracy"))
+    ap.add_argument("--out", default=os.path.join(paths.data_dir(), "speed_accuracy"))
     ap.add_argument("--reuse", action="store_true")
     ap.add_argument("--bed", default="", help="the base scene's bed file (default: the scene's)")
     ap.add_argument("--urdf", default="", help="the wheel's URDF (default: sand_sweep.py's)")
@@ -186,7 +187,7 @@ def main():
         raise SystemExit("speed_accuracy: the base scene %s must be a 'dem' sand bin" % args.config)
     if args.bed:
         dem(base)["bed_file"] = os.path.abspath(args.bed)
-    make_bed = os.path.join(ROOT, "_build", "devel", "lib", "fedem_terramechanics", "make_bed")
+    make_bed = paths.executable("make_bed")
     failed = []
     for name in names:
         scene, path = derive(base, name, out)

@@ -19,12 +19,11 @@ config=$root/test/fixtures/config/trend_bin.yaml
 OMP_NUM_THREADS=2 "$make_bed" --config "$config" --out "$dir/trend_bin.fedembed" | tail -2
 "$py" "$root/scripts/sand_sweep.py" --config "$config" --bed "$dir/trend_bin.fedembed" --urdf "$root/test/fixtures/urdf/wheel_medium.urdf" \
   --slips 0.6,0,0.3 --jobs 2 --threads 1 --end-x 0.4 --port 11521 --out "$dir/sweep"
-"$py" - "$root/scripts" "$dir/sweep" "$config" <<'PY'
+"$py" - "$dir/sweep" "$config" <<'PY'
 import csv, os, sys
 import yaml
-sys.path.insert(0, sys.argv[1])
-import sand_runs
-d, load = sys.argv[2], float(yaml.safe_load(open(sys.argv[3]))["rig"]["vertical_load_n"])
+from fedem_terramechanics import sand_runs
+d, load = sys.argv[1], float(yaml.safe_load(open(sys.argv[2]))["rig"]["vertical_load_n"])
 rows = {round(float(r["slip_cmd"]), 2): {k: float(v) for k, v in r.items()}
         for r in csv.DictReader(open(os.path.join(d, "sweep.csv")))}
 assert sorted(rows) == [0.0, 0.3, 0.6], rows.keys()

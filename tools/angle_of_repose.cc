@@ -22,6 +22,7 @@
 #include "fedem_terramechanics/core/bed_generation.h"
 #include "fedem_terramechanics/core/consolidation.h"
 #include "fedem_terramechanics/core/dem_system.h"
+#include "tool_args.h"
 
 using namespace fedem_terramechanics::core;
 
@@ -54,43 +55,25 @@ int main(int argc, char** argv) {
   unsigned seed = 1;
   std::string csv;
   ContactPairParams rolling;  // the model and its damping
+  CLI::App app{"The lifted-gate angle of repose of the DEM sand.", "angle_of_repose"};
+  app.add_option("--friction", mu, "sand-sand friction")->check(fedem_terramechanics::tools::number());
+  app.add_option("--rolling-friction", mu_r, "sand-sand rolling friction")->check(fedem_terramechanics::tools::number());
+  std::string rolling_model = rollingModelName(rolling.rolling_model);
+  app.add_option("--rolling-model", rolling_model, "constant_torque | elastic_plastic");
+  app.add_option("--rolling-damping", rolling.rolling_damping_ratio, "rolling damping ratio")->check(fedem_terramechanics::tools::number());
+  app.add_option("--youngs", youngs, "Young's modulus [Pa]")->check(fedem_terramechanics::tools::number());
+  app.add_option("--restitution", restitution, "restitution")->check(fedem_terramechanics::tools::number());
+  std::vector<double> column;
+  app.add_option("--column", column, "column width and height W H [m]")->expected(2);
+  app.add_option("--depth", depth, "channel depth [m]")->check(fedem_terramechanics::tools::number());
+  app.add_option("--dt", dt, "time step [s]")->check(fedem_terramechanics::tools::number());
+  app.add_option("--max-time", max_time, "longest run [s]")->check(fedem_terramechanics::tools::number());
+  app.add_option("--seed", seed, "random seed")->check(fedem_terramechanics::tools::number());
+  app.add_option("--csv", csv, "append a result row to this CSV");
+  FEDEM_PARSE_ARGS(app, argc, argv);
+  if (column.size() == 2) width = column[0], height = column[1];
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string k = argv[i];
-      auto val = [&]() {
-        if (i + 1 >= argc) throw Error(k + " needs a value");
-        return std::stod(argv[++i]);
-      };
-      if (k == "--friction")
-        mu = val();
-      else if (k == "--rolling-friction")
-        mu_r = val();
-      else if (k == "--rolling-model") {
-        if (i + 1 >= argc) throw Error("--rolling-model needs a value");
-        rolling.rolling_model = rollingModelFromName(argv[++i]);
-      } else if (k == "--rolling-damping")
-        rolling.rolling_damping_ratio = val();
-      else if (k == "--youngs")
-        youngs = val();
-      else if (k == "--restitution")
-        restitution = val();
-      else if (k == "--column") {
-        width = val();
-        height = val();
-      } else if (k == "--depth")
-        depth = val();
-      else if (k == "--dt")
-        dt = val();
-      else if (k == "--max-time")
-        max_time = val();
-      else if (k == "--seed")
-        seed = unsigned(val());
-      else if (k == "--csv") {
-        if (i + 1 >= argc) throw Error("--csv needs a value");
-        csv = argv[++i];
-      } else
-        throw Error("unknown option " + k);
-    }
+    rolling.rolling_model = rollingModelFromName(rolling_model);
     if (!(width > 0 && height > 0 && depth > 0 && max_time > 0))
       throw Error("--column, --depth and --max-time must be positive");
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "tool_args.h"
 #include "fedem_terramechanics/core/bed_generation.h"
 #include "fedem_terramechanics/core/dem_system.h"
 
@@ -96,24 +97,13 @@ int main(int argc, char** argv) {
   std::vector<int> counts{2000, 5000, 10000, 17000, 30000, 50000};
   int pour_max = 17000;
   unsigned seed = 1;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string k = argv[i], v = argv[i + 1];
-    if (k == "--out") {
-      out = v;
-    } else if (k == "--counts") {
-      counts.clear();
-      std::stringstream s(v);
-      std::string t;
-      while (std::getline(s, t, ',')) counts.push_back(std::stoi(t));
-    } else if (k == "--pour-max") {
-      pour_max = std::stoi(v);
-    } else if (k == "--seed") {
-      seed = unsigned(std::stoul(v));
-    } else {
-      std::fprintf(stderr, "bed_study: unknown option %s\n", k.c_str());
-      return 2;
-    }
-  }
+  CLI::App app{"The bed generators' cost and packing against the sphere count (the seed's Fig. 6).",
+               "bed_study"};
+  app.add_option("--out", out, "CSV to write");
+  app.add_option("--counts", counts, "sphere counts, comma-separated")->delimiter(',');
+  app.add_option("--pour-max", pour_max, "largest count also poured (the slow reference)");
+  app.add_option("--seed", seed, "random seed");
+  FEDEM_PARSE_ARGS(app, argc, argv);
   std::vector<Row> rows;
   auto run = [&](const char* box, const Eigen::Vector3d& hi, int n) {
     BedGenerationConfig c;

@@ -24,6 +24,7 @@
 
 #include "fedem_terramechanics/core/dem_terrain.h"
 #include "fedem_terramechanics/core/wong_reece.h"
+#include "fedem_terramechanics/io/data_paths.h"
 #include "fedem_terramechanics/io/scene_yaml.h"
 #include "fedem_terramechanics/io/urdf_wheel.h"
 #include "tool_args.h"
@@ -33,75 +34,50 @@ using namespace fedem_terramechanics::core;
 
 namespace {
 struct Args {
-  std::string config, bed, out = "_out/bevameter", refit;
+  std::string config, bed, out, refit;  // out: default <data directory>/bevameter
   std::vector<double> plates{0.05, 0.1}, pressures{10e3, 25e3, 50e3}, at;
   PlateTestConfig plate;
   ShearTestConfig shear;
   double region_half = 0.2, min_sinkage = 0.003;
 };
 
-Args parse(int argc, char** argv) {
-  Args a;
-  bool out_given = false;
+// The options into `a`; the checks that need several of them follow in finish().
+void addOptions(CLI::App& app, Args& a, std::string& ring, std::vector<double>& radii) {
   a.plate.max_sinkage_m = 0.03;
   a.shear.wall_depth_m = 0.02;
-  for (int i = 1; i < argc; ++i) {
-    const std::string k = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) throw Error(k + " needs a value");
-      return argv[++i];
-    };
-    auto positive = [&]() {
-      return tools::parseNumber(k, next(), "a positive number", tools::positiveNumber);
-    };
-    if (k == "--config")
-      a.config = next();
-    else if (k == "--bed")
-      a.bed = next();
-    else if (k == "--out")
-      a.out = next(), out_given = true;
-    else if (k == "--at")
-      a.at = tools::parseNumberList(k, next(), "a number", tools::anyNumber);
-    else if (k == "--region-half")
-      a.region_half = positive();
-    else if (k == "--plates")
-      a.plates = tools::parseNumberList(k, next(), "a positive width", tools::positiveNumber);
-    else if (k == "--plate-length")
-      a.plate.length_m = positive();
-    else if (k == "--plate-speed")
-      a.plate.speed_m_s = positive();
-    else if (k == "--max-sinkage")
-      a.plate.max_sinkage_m = positive();
-    else if (k == "--max-pressure")
-      a.plate.max_pressure_pa = positive();
-    else if (k == "--min-sinkage")
-      a.min_sinkage = positive();
-    else if (k == "--pressures")
-      a.pressures = tools::parseNumberList(k, next(), "a positive pressure", tools::positiveNumber);
-    else if (k == "--ring")
-      a.shear.ring = shearRingFromName(next(), k);
-    else if (k == "--ring-side")
-      a.shear.side_m = positive();
-    else if (k == "--ring-radii") {
-      const auto r = tools::parseNumberList(k, next(), "a positive radius", tools::positiveNumber);
-      if (r.size() != 2) throw Error("--ring-radii needs two radii, RI,RO");
-      a.shear.inner_radius_m = r[0];
-      a.shear.outer_radius_m = r[1];
-    } else if (k == "--grousers")
-      a.shear.grousers =
-          int(tools::parseNumber(k, next(), "a whole number of blades", tools::positiveWholeNumber));
-    else if (k == "--ring-depth")
-      a.shear.wall_depth_m = positive();
-    else if (k == "--shear-distance")
-      a.shear.shear_distance_m = positive();
-    else if (k == "--shear-speed")
-      a.shear.shear_speed_m_s = positive();
-    else if (k == "--settle")
-      a.shear.settle_s = positive();
-    else if (k == "--refit")
-      a.refit = next();
-    else
-      throw Error("unknown option " + k);
+  const CLI::Validator pos = fedem_terramechanics::tools::positive();
+  app.add_option("--config", a.config, "scene with terrain.model: dem (required)");
+  app.add_option("--bed", a.bed, "bed file instead of the scene's terrain.dem.bed_file");
+  app.add_option("--out", a.out, "output folder");
+  app.add_option("--at", a.at, "test site X,Y [m]")->delimiter(',');
+  app.add_option("--region-half", a.region_half, "half-width of the moving sand around a test [m]")->check(pos);
+  app.add_option("--plates", a.plates, "plate widths, comma-separated [m]")->delimiter(',')->check(pos);
+  app.add_option("--plate-length", a.plate.length_m, "plate length [m]")->check(pos);
+  app.add_option("--plate-speed", a.plate.speed_m_s, "plate sinking speed [m/s]")->check(pos);
+  app.add_option("--max-sinkage", a.plate.max_sinkage_m, "deepest plate sinkage [m]")->check(pos);
+  app.add_option("--max-pressure", a.plate.max_pressure_pa, "highest plate pressure [Pa]")->check(pos);
+  app.add_option("--min-sinkage", a.min_sinkage, "shallowest sinkage fitted [m]")->check(pos);
+  app.add_option("--pressures", a.pressures, "shear normal pressures, comma-separated [Pa]")
+      ->delimiter(',')
+      ->check(pos);
+  app.add_option("--ring", ring, "shear ring shape (annulus | square)");
+  app.add_option("--ring-side", a.shear.side_m, "square ring side [m]")->check(pos);
+  app.add_option("--ring-radii", radii, "annulus radii RI,RO [m]")->delimiter(',')->check(pos);
+  app.add_option("--grousers", a.shear.grousers, "shear ring blades")->check(fedem_terramechanics::tools::wholePositive());
+  app.add_option("--ring-depth", a.shear.wall_depth_m, "blade depth [m]")->check(pos);
+  app.add_option("--shear-distance", a.shear.shear_distance_m, "shear travel [m]")->check(pos);
+  app.add_option("--shear-speed", a.shear.shear_speed_m_s, "shear speed [m/s]")->check(pos);
+  app.add_option("--settle", a.shear.settle_s, "settling before shearing [s]")->check(pos);
+  app.add_option("--refit", a.refit, "refit the curves of this folder (no simulation)");
+}
+
+void finish(const CLI::App& app, Args& a, const std::string& ring, const std::vector<double>& radii) {
+  const bool out_given = app.count("--out") > 0;
+  if (!ring.empty()) a.shear.ring = shearRingFromName(ring, "--ring");
+  if (!radii.empty()) {
+    if (radii.size() != 2) throw Error("--ring-radii needs two radii, RI,RO");
+    a.shear.inner_radius_m = radii[0];
+    a.shear.outer_radius_m = radii[1];
   }
   if (!a.refit.empty() && !out_given) a.out = a.refit;
   if (a.config.empty()) throw Error("--config SCENE is required (a scene with terrain.model: dem)");
@@ -126,7 +102,6 @@ Args parse(int argc, char** argv) {
   if (distinct(a.plates) < 2) throw Error("--plates: the Bekker fit needs plates of two widths or more");
   if (distinct(a.pressures) < 2)
     throw Error("--pressures: the Mohr-Coulomb fit needs shear tests at two normal pressures or more");
-  return a;
 }
 
 // A test whose footprint (half sizes hx, hy about the site) reaches past the bin's walls is refused.
@@ -181,8 +156,17 @@ void say(const std::string& line) { std::fprintf(stderr, "bevameter: %s\n", line
 }  // namespace
 
 int main(int argc, char** argv) {
+  CLI::App app{"The virtual bevameter: plate-sinkage and shear tests in a DEM bed, and their fits.",
+               "bevameter"};
+  Args args;
+  std::string ring;
+  std::vector<double> radii;
+  addOptions(app, args, ring, radii);
+  FEDEM_PARSE_ARGS(app, argc, argv);
   try {
-    const Args a = parse(argc, argv);
+    if (args.out.empty()) args.out = io::dataDirectory() + "/bevameter";
+    finish(app, args, ring, radii);
+    const Args& a = args;
     SceneConfig scene = io::loadSceneFile(a.config);
     if (scene.terrain.model != "dem")
       throw ConfigError(

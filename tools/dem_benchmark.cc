@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "tool_args.h"
 #include "fedem_terramechanics/core/dem_system.h"
 #include "fedem_terramechanics/io/particle_text.h"
 #include "fedem_terramechanics/io/stl_reader.h"
@@ -38,52 +39,21 @@ struct Args {
   std::string rolling_model = "constant_torque";
 };
 
-Args parse(int argc, char** argv) {
-  Args a;
-  for (int i = 1; i < argc; ++i) {
-    const std::string k = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "dem_benchmark: %s needs a value\n", k.c_str());
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (k == "--particles")
-      a.particles = std::stoi(next());
-    else if (k == "--bed")
-      a.bed = next();
-    else if (k == "--write-bed")
-      a.write_bed = next();
-    else if (k == "--liggghts-data")
-      a.liggghts_data = next();
-    else if (k == "--bin-stl")
-      a.bin_stl = next();
-    else if (k == "--steps")
-      a.steps = std::stoi(next());
-    else if (k == "--youngs")
-      a.youngs = std::stod(next());
-    else if (k == "--dt")
-      a.dt = std::stod(next());
-    else if (k == "--friction")
-      a.friction = std::stod(next());
-    else if (k == "--rolling-friction")
-      a.rolling_friction = std::stod(next());
-    else if (k == "--rolling-model")
-      a.rolling_model = next();
-    else if (k == "--restitution")
-      a.restitution = std::stod(next());
-    else if (k == "--threads") {
-      a.threads.clear();
-      std::stringstream s(next());
-      std::string t;
-      while (std::getline(s, t, ',')) a.threads.push_back(std::stoi(t));
-    } else {
-      std::fprintf(stderr, "dem_benchmark: unknown option %s\n", k.c_str());
-      std::exit(2);
-    }
-  }
-  return a;
+void addOptions(CLI::App& app, Args& a) {
+  const CLI::Validator pos = fedem_terramechanics::tools::positive();
+  app.add_option("--particles", a.particles, "spheres in the bed (without --bed)")->check(pos);
+  app.add_option("--bed", a.bed, "x y z r text file of the bed");
+  app.add_option("--write-bed", a.write_bed, "write the settled bed as x y z r text");
+  app.add_option("--liggghts-data", a.liggghts_data, "write the bed as a LIGGGHTS data file");
+  app.add_option("--bin-stl", a.bin_stl, "write the bin as STL (LIGGGHTS's mesh)");
+  app.add_option("--steps", a.steps, "steps timed")->check(pos);
+  app.add_option("--youngs", a.youngs, "Young's modulus [Pa]")->check(pos);
+  app.add_option("--dt", a.dt, "time step [s]")->check(pos);
+  app.add_option("--friction", a.friction, "friction");
+  app.add_option("--rolling-friction", a.rolling_friction, "rolling friction");
+  app.add_option("--rolling-model", a.rolling_model, "constant_torque | elastic_plastic");
+  app.add_option("--restitution", a.restitution, "restitution");
+  app.add_option("--threads", a.threads, "thread counts, comma-separated")->delimiter(',')->check(pos);
 }
 
 // Bin footprint for n spheres of 5-7 mm about 0.1 m deep, the seed's bin aspect (1500 x 480).
@@ -179,8 +149,12 @@ static std::uint64_t stateDigest(const core::Particles& p) {
 int run(const Args& a);
 
 int main(int argc, char** argv) {
+  CLI::App app{"Times the DEM engine on a settled bed in a bin (ns per particle-step).", "dem_benchmark"};
+  Args args;
+  addOptions(app, args);
+  FEDEM_PARSE_ARGS(app, argc, argv);
   try {
-    return run(parse(argc, argv));
+    return run(args);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dem_benchmark: %s\n", e.what());
     return 1;

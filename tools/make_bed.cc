@@ -2,8 +2,8 @@
 //
 //   make_bed --config SCENE.yaml [--out BED.fedembed] [--force] [--energy-csv F] [--vtk DIR] [--xyzr F]
 //            (the scene's terrain.dem: its bin, sand, generation and consolidation; writes its bed_file,
-//             package:// resolved through ROS_PACKAGE_PATH; an existing bed made with the same values is
-//             reused unless --force)
+//             a relative one under the data directory, $ROS_HOME/fedem_terramechanics by default; an
+//             existing bed made with the same values is reused unless --force)
 //   make_bed --out BED.fedembed [--box LX LY LZ] [--method hierarchical|han_feng_owen|random]
 //            [--count N] [--seed S] [--youngs PA] [--friction MU] [--rolling-friction MU_R]
 //            [--restitution E] [--dt S] [--max-time S] [--packing-friction MU] [--energy-csv F] [--vtk DIR]
@@ -23,6 +23,7 @@
 #include "fedem_terramechanics/io/particle_text.h"
 #include "fedem_terramechanics/io/scene_yaml.h"
 #include "fedem_terramechanics/io/vtk_series.h"
+#include "tool_args.h"
 
 using namespace fedem_terramechanics;
 
@@ -40,63 +41,29 @@ int main(int argc, char** argv) {
   bool force = false;
   job.bin_contact.friction = 0.3;
   job.bin_contact.restitution = 0.3;
-  for (int i = 1; i < argc; ++i) {
-    const std::string k = argv[i];
-    auto val = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "make_bed: %s needs a value\n", k.c_str());
-        std::exit(1);
-      }
-      return argv[++i];
-    };
-    try {
-      if (k == "--box") {
-        gen.box_hi.x() = std::stod(val());
-        gen.box_hi.y() = std::stod(val());
-        gen.box_hi.z() = std::stod(val());
-      } else if (k == "--method")
-        method = val();
-      else if (k == "--count")
-        gen.target_count = std::stoi(val());
-      else if (k == "--seed")
-        gen.seed = unsigned(std::stoul(val()));
-      else if (k == "--youngs")
-        dem.particle_material.youngs_modulus_pa = std::stod(val());
-      else if (k == "--friction")
-        dem.particle_contact.friction = std::stod(val());
-      else if (k == "--rolling-friction")
-        dem.particle_contact.rolling_friction = std::stod(val());
-      else if (k == "--restitution")
-        dem.particle_contact.restitution = std::stod(val());
-      else if (k == "--dt")
-        dem.time_step_s = std::stod(val());
-      else if (k == "--max-time")
-        cons.max_time_s = std::stod(val());
-      else if (k == "--packing-friction")
-        cons.packing_friction = std::stod(val());
-      else if (k == "--out")
-        out = val();
-      else if (k == "--energy-csv")
-        csv = val();
-      else if (k == "--vtk")
-        vtk = val();
-      else if (k == "--xyzr")
-        xyzr = val();
-      else if (k == "--cache")
-        cache = val();
-      else if (k == "--config")
-        config = val();
-      else if (k == "--force")
-        force = true;
-      else {
-        std::fprintf(stderr, "make_bed: unknown option %s\n", k.c_str());
-        return 1;
-      }
-    } catch (const std::exception&) {
-      std::fprintf(stderr, "make_bed: %s: not a number\n", k.c_str());
-      return 1;
-    }
-  }
+  CLI::App app{"Generates a sand bed and consolidates it under gravity, writing a reusable bed file.",
+               "make_bed"};
+  app.add_option("--config", config, "scene YAML: its terrain.dem says everything; writes its bed_file");
+  app.add_option("--out", out, "bed file to write (with --config: instead of the scene's bed_file)");
+  app.add_flag("--force", force, "make it again even when an up-to-date bed is there");
+  std::vector<double> box;
+  app.add_option("--box", box, "bin size LX LY LZ [m] (without --config)")->expected(3);
+  app.add_option("--method", method, "hierarchical | han_feng_owen | random");
+  app.add_option("--count", gen.target_count, "number of spheres")->check(tools::number());
+  app.add_option("--seed", gen.seed, "random seed")->check(tools::number());
+  app.add_option("--youngs", dem.particle_material.youngs_modulus_pa, "sand Young's modulus [Pa]")->check(tools::number());
+  app.add_option("--friction", dem.particle_contact.friction, "sand-sand friction")->check(tools::number());
+  app.add_option("--rolling-friction", dem.particle_contact.rolling_friction, "sand-sand rolling friction")->check(tools::number());
+  app.add_option("--restitution", dem.particle_contact.restitution, "sand-sand restitution")->check(tools::number());
+  app.add_option("--dt", dem.time_step_s, "time step [s]")->check(tools::number());
+  app.add_option("--max-time", cons.max_time_s, "longest consolidation [s]")->check(tools::number());
+  app.add_option("--packing-friction", cons.packing_friction, "friction while packing (-1: the sand's)")->check(tools::number());
+  app.add_option("--energy-csv", csv, "write the consolidation's energy history");
+  app.add_option("--vtk", vtk, "write VTK frames before and after consolidation into this folder");
+  app.add_option("--xyzr", xyzr, "write the consolidated spheres as x y z r text");
+  app.add_option("--cache", cache, "reuse DIR/bed_<hash>.fedembed when it exists; write it otherwise");
+  FEDEM_PARSE_ARGS(app, argc, argv);
+  if (box.size() == 3) gen.box_hi = Eigen::Vector3d(box[0], box[1], box[2]);
   if (!config.empty()) {
     try {
       const std::string saved_out = out;
@@ -176,12 +143,12 @@ int main(int argc, char** argv) {
     }
     std::printf("make_bed: wrote %s (hash %s)%s\n", made.path.c_str(), made.hash.c_str(),
                 r.steady ? "" : " - NOT steady, see above");
-    return 0;
+    return tools::kExitDone;
   } catch (const core::SimulationError& e) {
     std::fprintf(stderr, "make_bed: %s\n", e.what());
-    return 2;
+    return tools::kExitDiverged;
   } catch (const core::Error& e) {
     std::fprintf(stderr, "make_bed: %s\n", e.what());
-    return 1;
+    return tools::kExitBadInput;
   }
 }

@@ -26,11 +26,6 @@
 using namespace fedem_terramechanics::core;
 
 namespace {
-std::vector<double> parseList(const std::string& option, const std::string& text) {
-  return fedem_terramechanics::tools::parseNumberList(option, text, "a positive number",
-                                                      fedem_terramechanics::tools::positiveNumber);
-}
-
 // Which guard tripped, from its message.
 std::string outcomeOf(const std::string& message) {
   if (message.find("overlap") != std::string::npos) return "overlap";
@@ -136,28 +131,18 @@ int main(int argc, char** argv) {
       radii{0.005};
   Settings set;
   std::string csv;
+  CLI::App app{"The DEM stability map: which (Young's modulus, time step) pairs stay stable.",
+               "stability_map"};
+  const CLI::Validator pos = fedem_terramechanics::tools::positive();
+  app.add_option("--youngs", youngs, "Young's moduli, comma-separated [Pa]")->delimiter(',')->check(pos);
+  app.add_option("--dt", dts, "time steps, comma-separated [s]")->delimiter(',')->check(pos);
+  app.add_option("--radius", radii, "sphere radii, comma-separated [m]")->delimiter(',')->check(pos);
+  app.add_option("--time", set.time_s, "simulated time per cell [s]")->check(pos);
+  app.add_option("--speed", set.speed_m_s, "impact speed [m/s]")->check(pos);
+  app.add_option("--layers", set.layers, "sphere layers")->check(pos);
+  app.add_option("--csv", csv, "write the map as CSV");
+  FEDEM_PARSE_ARGS(app, argc, argv);
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string k = argv[i];
-      if (i + 1 >= argc) throw Error(k + " needs a value");
-      const std::string v = argv[++i];
-      if (k == "--youngs")
-        youngs = parseList(k, v);
-      else if (k == "--dt")
-        dts = parseList(k, v);
-      else if (k == "--radius")
-        radii = parseList(k, v);
-      else if (k == "--time")
-        set.time_s = parseList(k, v).at(0);
-      else if (k == "--speed")
-        set.speed_m_s = parseList(k, v).at(0);
-      else if (k == "--layers")
-        set.layers = int(parseList(k, v).at(0));
-      else if (k == "--csv")
-        csv = v;
-      else
-        throw Error("unknown option " + k);
-    }
     if (set.layers < 1 || set.layers > 50) throw Error("--layers: must be 1..50");
     if (set.time_s > 10.0) throw Error("--time: at most 10 s");
   } catch (const std::exception& e) {

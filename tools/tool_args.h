@@ -1,7 +1,8 @@
-// Numbers on the tools' command lines: one value, or a comma-separated list, each item checked, with an
-// error naming the option and the item (core::Error, which the tools report and exit 1 on).
+// What every command-line tool shares: CLI11 for the arguments, one convention of exit codes
+// (0 done, 1 bad input, 2 the run diverged), and checked numbers in comma-separated lists.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -11,6 +12,15 @@
 
 namespace fedem_terramechanics {
 namespace tools {
+
+constexpr int kExitDone = 0;
+constexpr int kExitBadInput = 1;
+constexpr int kExitDiverged = 2;
+
+/// CLI11's answer to a parse error: help (`--help`) prints and is done; anything else is bad input.
+inline int exitForParseError(const CLI::App& app, const CLI::ParseError& e) {
+  return app.exit(e) == 0 ? kExitDone : kExitBadInput;
+}
 
 inline std::vector<std::string> splitList(const std::string& text) {
   std::vector<std::string> out;
@@ -49,5 +59,34 @@ inline bool anyNumber(double) { return true; }
 inline bool positiveNumber(double v) { return v > 0.0; }
 inline bool positiveWholeNumber(double v) { return v >= 1.0 && v <= 1e9 && v == std::floor(v); }
 
+/// A CLI11 check that each value is a finite number for which accept(v) holds; the message names the
+/// value ("'abc' is not a positive number"), and CLI11 prefixes the option.
+template <class Accept>
+CLI::Validator numberCheck(const char* what, Accept accept) {
+  return CLI::Validator(
+      [what, accept](std::string& text) -> std::string {
+        try {
+          parseNumber("", text, what, accept);
+        } catch (const core::Error&) {
+          return "'" + text + "' is not " + what;
+        }
+        return std::string();
+      },
+      what);
+}
+inline CLI::Validator positive() { return numberCheck("a positive number", positiveNumber); }
+inline CLI::Validator number() { return numberCheck("a number", anyNumber); }
+inline CLI::Validator wholePositive() { return numberCheck("a positive whole number", positiveWholeNumber); }
+
 }  // namespace tools
 }  // namespace fedem_terramechanics
+
+/// Parses the command line into `app`'s options; returns from main with 0 (help) or 1 (bad input).
+#define FEDEM_PARSE_ARGS(app, argc, argv)                                     \
+  do {                                                                        \
+    try {                                                                     \
+      (app).parse((argc), (argv));                                            \
+    } catch (const CLI::ParseError& e) {                                      \
+      return ::fedem_terramechanics::tools::exitForParseError((app), e);      \
+    }                                                                         \
+  } while (0)

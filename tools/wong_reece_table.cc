@@ -8,7 +8,7 @@
 // S: dry_sand, lete_sand, lunar_simulant. The CSV has one row per soil, load and slip:
 // "soil,load_n,slip,sinkage_m,sinkage_fraction,drawbar_pull_n,torque_nm,gross_traction_n,resistance_n,
 // answer" (answer: yes, or no with the numbers NaN). Exit codes: 0 every cell has an answer, 1 bad
-// input, 3 some cell has none.
+// input, 2 some cell has none (the model found no equilibrium: the run failed).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -20,43 +20,23 @@
 
 using namespace fedem_terramechanics::core;
 
-namespace {
-using fedem_terramechanics::tools::anyNumber;
-double number(const std::string& option, const std::string& text) {
-  return fedem_terramechanics::tools::parseNumber(option, text, "a number", anyNumber);
-}
-std::vector<double> numbers(const std::string& option, const std::string& text) {
-  return fedem_terramechanics::tools::parseNumberList(option, text, "a number", anyNumber);
-}
-}  // namespace
-
 int main(int argc, char** argv) {
   std::vector<std::string> soils{"dry_sand"};
   std::string csv;
   double r = 0.16, b = 0.15, max_fraction = 0.5;
   std::vector<double> loads{1295.0}, slips{0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6};
+  CLI::App app{"The Wong-Reece model's drawbar pull, torque and sinkage against slip.", "wong_reece_table"};
+  app.add_option("--soil", soils, "soil presets, comma-separated")->delimiter(',');
+  using fedem_terramechanics::tools::number;
+  using fedem_terramechanics::tools::positive;
+  app.add_option("--radius", r, "wheel radius [m]")->check(positive());
+  app.add_option("--width", b, "wheel width [m]")->check(positive());
+  app.add_option("--load", loads, "vertical loads, comma-separated [N]")->delimiter(',')->check(positive());
+  app.add_option("--max-fraction", max_fraction, "largest sinkage as a fraction of the radius")->check(positive());
+  app.add_option("--csv", csv, "write the table as CSV");
+  app.add_option("--slips", slips, "slips, comma-separated")->delimiter(',')->check(number());
+  FEDEM_PARSE_ARGS(app, argc, argv);
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string k = argv[i];
-      if (i + 1 >= argc) throw Error(k + " needs a value");
-      const std::string v = argv[++i];
-      if (k == "--soil")
-        soils = fedem_terramechanics::tools::splitList(v);
-      else if (k == "--radius")
-        r = number(k, v);
-      else if (k == "--width")
-        b = number(k, v);
-      else if (k == "--load")
-        loads = numbers(k, v);
-      else if (k == "--max-fraction")
-        max_fraction = number(k, v);
-      else if (k == "--csv")
-        csv = v;
-      else if (k == "--slips")
-        slips = numbers(k, v);
-      else
-        throw Error("unknown option " + k);
-    }
     if (!(r > 0 && b > 0 && max_fraction > 0 && max_fraction <= 1))
       throw Error("radius and width must be positive and max-fraction in (0, 1]");
     for (double w : loads)
@@ -92,7 +72,8 @@ int main(int argc, char** argv) {
         }
       }
     if (out) std::fclose(out);
-    return missing ? 3 : 0;
+    // A slip the model has no equilibrium for is a run that failed: exit 2, as a diverged run.
+    return missing ? fedem_terramechanics::tools::kExitDiverged : fedem_terramechanics::tools::kExitDone;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wong_reece_table: %s\n", e.what());
     return 1;

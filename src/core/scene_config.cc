@@ -20,8 +20,17 @@ bool positive(double v, double hi) { return std::isfinite(v) && v > 0.0 && v <= 
 
 void SceneConfig::validate() const {
   ValidationReport r;
+  validate(r);
+  r.throwIfAny();
+}
+
+void SceneConfig::validate(ValidationReport& r) const {
   r.require(!node.wheel_link.empty(), "node.wheel_link", "''", "non-empty link names");
   r.require(!node.wheel_joint.empty(), "node.wheel_joint", "''", "non-empty joint names");
+  r.require(!node.world_frame.empty(), "node.world_frame", "''", "non-empty frame names");
+  r.require(!node.hub_frame.empty(), "node.hub_frame", "''", "non-empty frame names");
+  r.require(node.wrench_frame == "hub" || node.wrench_frame == "wheel", "node.wrench_frame",
+            "'" + node.wrench_frame + "'", "{hub, wheel}");
   r.require(positive(node.publish_rate_hz, 1e5), "node.publish_rate_hz", node.publish_rate_hz, "(0, 1e5]");
   r.require(positive(node.cloud_rate_hz, 1e3), "node.cloud_rate_hz", node.cloud_rate_hz, "(0, 1e3]");
   r.require(node.cloud_stride >= 1 && node.cloud_stride <= 1000000, "node.cloud_stride", node.cloud_stride,
@@ -91,7 +100,6 @@ void SceneConfig::validate() const {
   r.require(positive(guards.max_speed_m_s, 1e6), "guards.max_speed_m_s", guards.max_speed_m_s, "(0, 1e6]");
   r.require(positive(guards.max_overlap_fraction, 1.0), "guards.max_overlap_fraction",
             guards.max_overlap_fraction, "(0, 1]");
-  r.throwIfAny();
 }
 
 }  // namespace core

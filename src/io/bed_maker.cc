@@ -5,7 +5,7 @@
 #include <fstream>
 #include <memory>
 
-#include "fedem_terramechanics/io/urdf_wheel.h"
+#include "fedem_terramechanics/io/data_paths.h"
 
 namespace fedem_terramechanics {
 namespace io {
@@ -34,7 +34,7 @@ BedJob bedJobFromScene(const core::SceneConfig& scene, const std::string& where)
   job.method = t.generation_method;
   job.bin_material = t.bin_material;
   job.bin_contact = t.binContact();
-  job.out = resolveMeshPath(t.bed_file, &packagePathFromEnvironment);
+  job.out = t.bed_file.empty() ? std::string() : dataPath(t.bed_file, &packagePathFromEnvironment);
   return job;
 }
 

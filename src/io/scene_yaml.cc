@@ -2,6 +2,8 @@
 
 #include <fstream>
 #include <memory>
+#include <sstream>
+#include <utility>
 
 #include "fedem_terramechanics/io/yaml_reader.h"
 
@@ -35,6 +37,10 @@ void visitScene(V& v, SceneConfig& s) {
   v.section("node", [&](V& n) {
     n.field("wheel_link", s.node.wheel_link);
     n.field("wheel_joint", s.node.wheel_joint);
+    n.field("world_frame", s.node.world_frame);
+    n.field("frame_prefix", s.node.frame_prefix);
+    n.field("hub_frame", s.node.hub_frame);
+    n.field("wrench_frame", s.node.wrench_frame);
     n.field("publish_rate_hz", s.node.publish_rate_hz);
     n.field("cloud_rate_hz", s.node.cloud_rate_hz);
     n.field("cloud_stride", s.node.cloud_stride);
@@ -232,6 +238,68 @@ class Writer {
   YAML::Node node_;
 };
 
+// Lists every key with its type and default (the scene's defaults as the schema writes them).
+class Documenter {
+ public:
+  Documenter(std::string path, std::vector<SceneKey>& out) : path_(std::move(path)), out_(out) {}
+  template <typename T>
+  void field(const char* key, T& value) {
+    add(key, typeName(value), value);
+  }
+  void field(const char* key, Eigen::Vector3d& value) {
+    YAML::Node seq(YAML::NodeType::Sequence);
+    for (int k = 0; k < 3; ++k) seq.push_back(value[k]);
+    seq.SetStyle(YAML::EmitterStyle::Flow);
+    add(key, "3 numbers", seq);
+  }
+  template <typename E>
+  void enumField(const char* key, E& value, E (*parse)(const std::string&), const char* (*name)(E)) {
+    std::string valid;
+    try {
+      parse("");
+    } catch (const Error& e) {  // the parser's own message lists the valid names
+      const std::string m = e.what();
+      const auto at = m.find("valid: ");
+      if (at != std::string::npos) valid = "{" + m.substr(at + 7, m.find(')', at) - at - 7) + "}";
+    }
+    add(key, "name", std::string(name(value)), valid);
+  }
+  template <typename F>
+  void section(const char* key, F&& f) {
+    Documenter child(path_.empty() ? key : path_ + "." + key, out_);
+    f(child);
+  }
+
+ private:
+  static const char* typeName(double) { return "number"; }
+  static const char* typeName(int) { return "integer"; }
+  static const char* typeName(unsigned) { return "integer"; }
+  static const char* typeName(bool) { return "bool"; }
+  static const char* typeName(const std::string&) { return "string"; }
+  static std::string text(double v) {
+    std::ostringstream s;
+    s.precision(10);
+    s << v;
+    return s.str();
+  }
+  static std::string text(const YAML::Node& v) {
+    std::string out = "[";
+    for (std::size_t k = 0; k < v.size(); ++k) out += (k ? ", " : "") + text(v[k].as<double>());
+    return out + "]";
+  }
+  static std::string text(const std::string& v) { return v.empty() ? "\"\"" : v; }
+  static std::string text(bool v) { return v ? "true" : "false"; }
+  static std::string text(int v) { return std::to_string(v); }
+  static std::string text(unsigned v) { return std::to_string(v); }
+  template <typename T>
+  void add(const char* key, const char* type, const T& value, const std::string& range = "") {
+    out_.push_back({path_.empty() ? key : path_ + "." + key, type, text(value), range});
+  }
+
+  std::string path_;
+  std::vector<SceneKey>& out_;
+};
+
 }  // namespace
 
 SceneConfig sceneFromYaml(const YAML::Node& root, const std::string& source) {
@@ -263,6 +331,14 @@ SceneConfig loadSceneFile(const std::string& path) {
     throw ConfigError({path + ": not valid YAML: " + e.what()});
   }
   return sceneFromYaml(root, path);
+}
+
+std::vector<SceneKey> sceneKeys() {
+  SceneConfig defaults;
+  std::vector<SceneKey> keys;
+  Documenter d("", keys);
+  visitScene(d, defaults);
+  return keys;
 }
 
 YAML::Node sceneToYaml(const SceneConfig& scene) {

@@ -15,6 +15,7 @@
 #include "fedem_terramechanics/WheelState.h"
 #include "fedem_terramechanics/core/state_file.h"
 #include "fedem_terramechanics/core/terrain_factory.h"
+#include "fedem_terramechanics/io/data_paths.h"
 #include "fedem_terramechanics/io/scene_yaml.h"
 #include "fedem_terramechanics/ros/conversions.h"
 #include "fedem_terramechanics/ros/xmlrpc_yaml.h"
@@ -24,28 +25,43 @@ namespace {
 
 // Lock-step: how long the node waits for a command before it publishes its last state again [s].
 constexpr double kLockStepRepeatS = 0.5;
+// Lock-step: how long the node waits for a command before it says so [s, wall].
+constexpr double kLockStepSilenceS = 5.0;
+// A command stamped further than this from the simulated time was likely stamped with another clock
+// (wall time: a controller without use_sim_time) [s].
+constexpr double kStampToleranceS = 1.0;
+
+// Keys under ~ that are not the scene: what the node writes there itself (~loaded/...), and
+// diagnostic_updater's own ~diagnostic_period. A respawned node finds them and must not refuse them.
+const char* const kNotScene[] = {"loaded", "diagnostic_period"};
 
 core::SceneConfig loadScene(ros::NodeHandle& pnh) {
   XmlRpc::XmlRpcValue params;
   YAML::Node root(YAML::NodeType::Map);
   if (pnh.getParam(pnh.getNamespace(), params)) root = ros_conv::toYaml(params);
+  for (const char* key : kNotScene)
+    if (root.IsMap()) root.remove(key);
   return io::sceneFromYaml(root, "parameters " + pnh.getNamespace());
+}
+
+io::PackageResolver packageResolver() {
+  return [](const std::string& pkg) { return ros::package::getPath(pkg); };
 }
 
 std::string loadRobotDescription(ros::NodeHandle& pnh) {
   std::string key, xml;
   if (!pnh.searchParam("robot_description", key) || !pnh.getParam(key, xml))
-    throw core::Error("no robot_description parameter: load the wheel URDF (see launch/sand_bin.launch)");
+    throw core::Error("no robot_description parameter: load the wheel URDF (see launch/sim.launch)");
   return xml;
 }
 
 }  // namespace
 
-SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
+SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), diagnostics_(nh, pnh) {
   core::SceneConfig scene = loadScene(pnh_);
-  const io::PackageResolver resolve = [](const std::string& pkg) { return ros::package::getPath(pkg); };
+  const io::PackageResolver resolve = packageResolver();
   if (scene.terrain.model == "dem")
-    scene.terrain.dem.bed_file = io::resolveMeshPath(scene.terrain.dem.bed_file, resolve);
+    scene.terrain.dem.bed_file = io::dataPath(scene.terrain.dem.bed_file, resolve);
   io::UrdfWheelOptions opt;
   opt.wheel_link = scene.node.wheel_link;
   opt.wheel_joint = scene.node.wheel_joint;
@@ -66,16 +82,24 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
       sim_->stableTimeStep());
   for (const std::string& w : sim_->terrain().setUpWarnings()) ROS_WARN("fedem_sim: %s", w.c_str());
   // The wheel's radius as loaded (for a mesh wheel, its largest distance from the axle), for
-  // controllers that command v = (1 - s) r w: ~wheel_radius_m.
-  pnh_.setParam("wheel_radius_m", urdf_.geometry.radius_m);
+  // controllers that command v = (1 - s) r w; and the frames, for tools that look them up.
+  pnh_.setParam("loaded/wheel_radius_m", urdf_.geometry.radius_m);
+  pnh_.setParam("loaded/hub_frame", frame(scene.node.hub_frame));
+  pnh_.setParam("loaded/wheel_frame", frame(urdf_.geometry.link_name));
 
-  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  // The simulation's clock is relative: a launch file remaps it to /clock for the nodes on sim time,
+  // or leaves it in the namespace when several simulators run at once.
+  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("clock", 10);
   state_pub_ = nh_.advertise<fedem_terramechanics::WheelState>("wheel_state", 100);
   wrench_pub_ = nh_.advertise<geometry_msgs::WrenchStamped>("wheel_wrench", 100);
-  sinkage_pub_ = nh_.advertise<std_msgs::Float64>("sinkage", 100);
   cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("terrain_cloud", 2);
   joint_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 100);
-  diag_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
+  diagnostics_.setHardwareID(sim_->terrain().modelName() + " terrain");
+  diagnostics_.add("simulation", this, &SimNode::diagnose);
+  if (scene.node.lock_step)
+    ROS_INFO("fedem_sim: lock-step: each %s (fedem_terramechanics/WheelCommand) advances %g s; Float64 "
+             "commands are refused in this mode",
+             nh_.resolveName("cmd").c_str(), scene.node.control_period_s);
   ang_sub_ = nh_.subscribe("cmd_angular_velocity", 10, &SimNode::onAngular, this);
   lin_sub_ = nh_.subscribe("cmd_linear_velocity", 10, &SimNode::onLinear, this);
   cmd_sub_ = nh_.subscribe("cmd", 100, &SimNode::onCommand, this);
@@ -109,22 +133,47 @@ bool SimNode::applyCommand(const core::RigCommand& c, const char* source) {
   }
 }
 
+bool SimNode::refusedInLockStep(const char* topic) {
+  if (!sim_->scene().node.lock_step) return false;
+  ++rejected_commands_;
+  ROS_ERROR_THROTTLE(5.0,
+                     "fedem_sim: refused a Float64 on %s: in lock-step (node.lock_step) only a "
+                     "fedem_terramechanics/WheelCommand on %s advances the simulation; send that, or run "
+                     "with node.lock_step false",
+                     nh_.resolveName(topic).c_str(), nh_.resolveName("cmd").c_str());
+  return true;
+}
+
+void SimNode::checkStamp(const ros::Time& stamp) {
+  if (stamp.isZero()) return;  // unstamped
+  const double off = stamp.toSec() - sim_->state().time_s;
+  if (std::abs(off) > kStampToleranceS)
+    ROS_WARN_THROTTLE(5.0,
+                      "fedem_sim: a command stamped %.3f s %s the simulated time (t = %.3f s) is applied on "
+                      "arrival all the same; is the controller on /use_sim_time?",
+                      std::abs(off), off > 0 ? "after" : "before", sim_->state().time_s);
+}
+
 void SimNode::onAngular(const std_msgs::Float64::ConstPtr& msg) {
+  if (refusedInLockStep("cmd_angular_velocity")) return;
   core::RigCommand c = command_;
   c.angular_velocity_rad_s = msg->data;
   applyCommand(c, "cmd_angular_velocity");
 }
 
 void SimNode::onLinear(const std_msgs::Float64::ConstPtr& msg) {
+  if (refusedInLockStep("cmd_linear_velocity")) return;
   core::RigCommand c = command_;
   c.linear_velocity_m_s = msg->data;
   applyCommand(c, "cmd_linear_velocity");
 }
 
 void SimNode::onCommand(const fedem_terramechanics::WheelCommand::ConstPtr& msg) {
+  checkStamp(msg->header.stamp);
   applyCommand(ros_conv::fromCommandMsg(*msg), "cmd");
   // In lock-step every command, accepted or not, advances one period: the controller is never stalled.
   if (sim_->scene().node.lock_step) ++pending_periods_;
+  waiting_ = false;
 }
 
 bool SimNode::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
@@ -150,8 +199,9 @@ bool SimNode::onUnpause(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
 }
 
 bool SimNode::onSaveState(SaveState::Request& req, SaveState::Response& res) {
-  const std::string path = req.path.empty() ? sim_->scene().node.state_file : req.path;
   try {
+    const std::string path = io::dataPathForWriting(
+        req.path.empty() ? sim_->scene().node.state_file : req.path, packageResolver());
     core::saveSimulationState(path, *sim_, fingerprint());
     res.success = true;
     res.message = "saved t = " + std::to_string(sim_->state().time_s) + " s to " + path;
@@ -171,23 +221,28 @@ void SimNode::publishClock() {
 void SimNode::publishWheelState() {
   last_state_wall_ = ros::WallTime::now();
   state_pub_.publish(
-      ros_conv::toWheelStateMsg(sim_->report(), sim_->terrain().modelName(), sim_->state().step, "world"));
+      ros_conv::toWheelStateMsg(sim_->report(), sim_->terrain().modelName(), sim_->state().step,
+                                sim_->scene().node.world_frame));
 }
 
 void SimNode::publishState() {
   const core::WheelReport& r = sim_->report();
+  const core::NodeConfig& nc = sim_->scene().node;
   const ros::Time stamp = ros_conv::toRosTime(r.time_s);
-  const std::string& link = urdf_.geometry.link_name;
+  const std::string link = frame(urdf_.geometry.link_name), carriage_frame = frame(urdf_.parent_link);
+  const std::string hub = frame(nc.hub_frame);
   publishWheelState();
   // Wheel link orientation in the world: the joint origin turned by the joint angle about its axis.
   const double joint_angle = urdf_.geometry.joint_axis_sign * sim_->state().spin_angle_rad;
   const Eigen::Quaterniond joint_rot(urdf_.joint_origin.linear());
   const Eigen::Quaterniond link_rot =
       joint_rot * Eigen::Quaterniond(Eigen::AngleAxisd(joint_angle, urdf_.joint_axis));
-  wrench_pub_.publish(ros_conv::toWrenchMsg(r, link_rot.toRotationMatrix(), link));
-  std_msgs::Float64 sink;
-  sink.data = r.sinkage_m;
-  sinkage_pub_.publish(sink);
+  // The hub's axes are the world's (the carriage does not turn): in it, force.x is the drawbar pull
+  // and force.z the vertical reaction.
+  if (nc.wrench_frame == "wheel")
+    wrench_pub_.publish(ros_conv::toWrenchMsg(r, link_rot.toRotationMatrix(), link));
+  else
+    wrench_pub_.publish(ros_conv::toWrenchMsg(r, Eigen::Matrix3d::Identity(), hub));
 
   sensor_msgs::JointState js;
   js.header.stamp = stamp;
@@ -197,18 +252,20 @@ void SimNode::publishState() {
   js.effort.push_back(urdf_.geometry.joint_axis_sign * r.driving_torque_nm);
   joint_pub_.publish(js);
 
-  // world -> carriage (the wheel centre's track, minus the joint offset), carriage -> wheel.
-  geometry_msgs::TransformStamped carriage, wheel;
-  carriage.header.stamp = wheel.header.stamp = stamp;
-  carriage.header.frame_id = "world";
-  carriage.child_frame_id = urdf_.parent_link;
+  // world -> carriage (the wheel centre's track, minus the joint offset), carriage -> wheel, and
+  // carriage -> hub (the wheel centre, not turning).
+  geometry_msgs::TransformStamped carriage, wheel, hub_tf;
+  carriage.header.stamp = wheel.header.stamp = hub_tf.header.stamp = stamp;
+  carriage.header.frame_id = nc.world_frame;
+  carriage.child_frame_id = carriage_frame;
   const Eigen::Vector3d base = r.position_m - urdf_.joint_origin.translation();
   carriage.transform.translation.x = base.x();
   carriage.transform.translation.y = base.y();
   carriage.transform.translation.z = base.z();
   carriage.transform.rotation.w = 1.0;
-  wheel.header.frame_id = urdf_.parent_link;
+  wheel.header.frame_id = hub_tf.header.frame_id = carriage_frame;
   wheel.child_frame_id = link;
+  hub_tf.child_frame_id = hub;
   wheel.transform.translation.x = urdf_.joint_origin.translation().x();
   wheel.transform.translation.y = urdf_.joint_origin.translation().y();
   wheel.transform.translation.z = urdf_.joint_origin.translation().z();
@@ -216,7 +273,9 @@ void SimNode::publishState() {
   wheel.transform.rotation.x = link_rot.x();
   wheel.transform.rotation.y = link_rot.y();
   wheel.transform.rotation.z = link_rot.z();
-  tf_.sendTransform(std::vector<geometry_msgs::TransformStamped>{carriage, wheel});
+  hub_tf.transform.translation = wheel.transform.translation;
+  hub_tf.transform.rotation.w = 1.0;
+  tf_.sendTransform(std::vector<geometry_msgs::TransformStamped>{carriage, wheel, hub_tf});
 }
 
 void SimNode::publishCloud() {
@@ -229,7 +288,7 @@ void SimNode::publishCloud() {
   const double x = sim_->state().x_m;
   if (nc.cloud_behind_m > 0.0) lo.x() = float(x - nc.cloud_behind_m);
   if (nc.cloud_ahead_m > 0.0) hi.x() = float(x + nc.cloud_ahead_m);
-  sensor_msgs::PointCloud2 cloud = ros_conv::toPointCloud(points, "world", stride, lo, hi);
+  sensor_msgs::PointCloud2 cloud = ros_conv::toPointCloud(points, nc.world_frame, stride, lo, hi);
   cloud.header.stamp = ros_conv::toRosTime(sim_->state().time_s);
   cloud_pub_.publish(cloud);
 }
@@ -253,40 +312,45 @@ void SimNode::publishDiagnostics(bool force) {
         removed, sim_->state().time_s, removed - reported_removed_);
     reported_removed_ = removed;
   }
+  // On the node's own wall-time rate (diagnostic_updater's period runs on ros::Time, which is the
+  // simulation's here).
+  diagnostics_.force_update();
+}
 
-  diagnostic_msgs::DiagnosticArray arr;
-  arr.header.stamp = ros_conv::toRosTime(sim_->state().time_s);
-  diagnostic_msgs::DiagnosticStatus st;
-  st.name = "fedem_sim: simulation";
-  st.hardware_id = sim_->terrain().modelName();
-  if (!error_.empty()) {
-    st.level = diagnostic_msgs::DiagnosticStatus::ERROR;
-    st.message = "diverged: " + error_;
-  } else if (rejected_commands_ > 0) {
-    st.level = diagnostic_msgs::DiagnosticStatus::WARN;
-    st.message = std::to_string(rejected_commands_) + " commands rejected";
-  } else {
-    st.level = diagnostic_msgs::DiagnosticStatus::OK;
-    st.message = paused_ ? "paused" : core::rigPhaseName(sim_->state().phase);
+void SimNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& st) {
+  using diagnostic_msgs::DiagnosticStatus;
+  if (!error_.empty())
+    st.summary(DiagnosticStatus::ERROR, "diverged: " + error_);
+  else if (rejected_commands_ > 0)
+    st.summary(DiagnosticStatus::WARN, std::to_string(rejected_commands_) + " commands rejected");
+  else
+    st.summary(DiagnosticStatus::OK, paused_ ? "paused" : core::rigPhaseName(sim_->state().phase));
+  st.add("sim_time_s", sim_->state().time_s);
+  st.add("steps_per_second", steps_per_second_);
+  st.add("real_time_factor", real_time_factor_);
+  st.add("kinetic_energy_j", sim_->kineticEnergy());
+  st.add("phase", core::rigPhaseName(sim_->state().phase));
+  st.add("rejected_commands", rejected_commands_);
+  st.add("removed_particles", sim_->removedParticles());
+  st.add("particles", sim_->terrain().particleCount());
+  st.add("moving_particles", sim_->terrain().movingParticles());
+  st.add("sleeping_particles", sim_->terrain().sleepingParticles());
+}
+
+void SimNode::warnWhileWaiting() {
+  const ros::WallTime now = ros::WallTime::now();
+  if (!waiting_) {
+    waiting_ = true;
+    waiting_since_ = now;
+    return;
   }
-  auto kv = [&](const std::string& k, const std::string& v) {
-    diagnostic_msgs::KeyValue p;
-    p.key = k;
-    p.value = v;
-    st.values.push_back(p);
-  };
-  kv("sim_time_s", std::to_string(sim_->state().time_s));
-  kv("steps_per_second", std::to_string(steps_per_second_));
-  kv("real_time_factor", std::to_string(real_time_factor_));
-  kv("kinetic_energy_j", std::to_string(sim_->kineticEnergy()));
-  kv("phase", core::rigPhaseName(sim_->state().phase));
-  kv("rejected_commands", std::to_string(rejected_commands_));
-  kv("removed_particles", std::to_string(sim_->removedParticles()));
-  kv("particles", std::to_string(sim_->terrain().particleCount()));
-  kv("moving_particles", std::to_string(sim_->terrain().movingParticles()));
-  kv("sleeping_particles", std::to_string(sim_->terrain().sleepingParticles()));
-  arr.status.push_back(st);
-  diag_pub_.publish(arr);
+  if ((now - waiting_since_).toSec() < kLockStepSilenceS) return;
+  ROS_WARN_THROTTLE(kLockStepSilenceS,
+                    "fedem_sim: lock-step: no fedem_terramechanics/WheelCommand on %s for %.0f s; the "
+                    "simulation waits at t = %.4f s (each command advances node.control_period_s; answer "
+                    "each %s)",
+                    nh_.resolveName("cmd").c_str(), (now - waiting_since_).toSec(), sim_->state().time_s,
+                    nh_.resolveName("wheel_state").c_str());
 }
 
 void SimNode::advance(double until_s, bool publish) {
@@ -329,8 +393,9 @@ int SimNode::run() {
     if (!error_.empty()) {
       if (cfg.exit_on_divergence) {
         try {
-          core::saveSimulationState(cfg.state_file, *sim_, fingerprint());
-          ROS_ERROR("fedem_sim: last good state saved to %s", cfg.state_file.c_str());
+          const std::string path = io::dataPathForWriting(cfg.state_file, packageResolver());
+          core::saveSimulationState(path, *sim_, fingerprint());
+          ROS_ERROR("fedem_sim: last good state saved to %s", path.c_str());
         } catch (const core::Error& e) {
           ROS_ERROR("fedem_sim: could not save the last good state: %s", e.what());
         }
@@ -352,6 +417,7 @@ int SimNode::run() {
       // period). Only wheel_state: tf listeners warn about a repeated stamp.
       if (!paused_ && (ros::WallTime::now() - last_state_wall_).toSec() >= kLockStepRepeatS)
         publishWheelState();
+      if (!paused_) warnWhileWaiting();
       ros::WallDuration(0.0005).sleep();
       continue;
     }

@@ -3,23 +3,19 @@
 exits 2 and saves its last good state."""
 import os
 import subprocess
-import sys
 import unittest
 
 import rospkg
 import rospy
 import rostest
 import yaml
+from fedem_terramechanics import paths
 
 PKG = rospkg.RosPack().get_path("fedem_terramechanics")
-BUILD_NODE = None
 
 
 def node_binary():
-    for root, _, files in os.walk(PKG):
-        if "sim_node" in files and "devel" in root:
-            return os.path.join(root, "sim_node")
-    raise AssertionError("sim_node not found under " + PKG)
+    return paths.executable("sim_node")
 
 
 def read(rel):

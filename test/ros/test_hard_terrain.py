@@ -24,6 +24,7 @@ from ros_test_util import wait_for  # noqa: E402
 
 LOAD = 1295.0
 R = 0.16
+MU = 0.3  # wheel-hard terrain friction, config/hard_terrain.yaml
 
 
 class HardTerrain(unittest.TestCase):
@@ -33,12 +34,21 @@ class HardTerrain(unittest.TestCase):
         self.last = {}
         rospy.Subscriber("/clock", Clock, lambda m: self.clocks.append(m.clock.to_sec()))
         rospy.Subscriber("wheel_state", WheelState, self.on_state)
-        rospy.Subscriber("wheel_wrench", WrenchStamped, lambda m: self.last.__setitem__("wrench", m))
-        rospy.Subscriber("sinkage", Float64, lambda m: self.last.__setitem__("sinkage", m))
+        self.wrenches = []
+        rospy.Subscriber("wheel_wrench", WrenchStamped, self.on_wrench)
         rospy.Subscriber("joint_states", JointState, lambda m: self.last.__setitem__("joint", m))
         rospy.Subscriber("/diagnostics", DiagnosticArray, lambda m: self.diags.append(m))
         self.w_pub = rospy.Publisher("cmd_angular_velocity", Float64, queue_size=1)
         self.v_pub = rospy.Publisher("cmd_linear_velocity", Float64, queue_size=1)
+
+    def on_wrench(self, m):
+        with self.lock:
+            self.wrenches.append(m)
+            self.last["wrench"] = m
+
+    def wrenches_after(self, t0):
+        with self.lock:
+            return [w for w in self.wrenches if w.header.stamp.to_sec() >= t0]
 
     def on_state(self, m):
         with self.lock:
@@ -70,8 +80,8 @@ class HardTerrain(unittest.TestCase):
         rest = [s.normal_force for s in self.states_after(t0)]
         p = sum(rest) / len(rest)
         self.assertLess(abs(p - LOAD), 0.01 * LOAD, "at rest P = %.1f N, load %.1f N" % (p, LOAD))
-        self.assertGreater(self.last["sinkage"].data, 0.0)
-        self.assertEqual(self.last["wrench"].header.frame_id, "wheel")
+        self.assertGreater(self.latest().sinkage, 0.0)
+        self.assertEqual(self.last["wrench"].header.frame_id, "wheel_hub")
         self.assertEqual(self.last["joint"].name, ["wheel_joint"])
 
         # Drive at 30 % slip: the drawbar pull is positive (friction-limited on hard ground).
@@ -87,6 +97,16 @@ class HardTerrain(unittest.TestCase):
         dp = sum(x.drawbar_pull for x in driven) / len(driven)
         self.assertGreater(dp, 0.0)
         self.assertLess(abs(dp - 0.3 * LOAD), 0.05 * 0.3 * LOAD, "N = %.1f N, mu P = %.1f N" % (dp, 0.3 * LOAD))
+        # The wrench in the hub frame (x along travel, z up, not turning with the wheel), averaged over
+        # the same stretch: force.z is the load, force.x / force.z the friction coefficient (Coulomb
+        # limit at 30 % slip on hard ground), force.x the drawbar pull of wheel_state.
+        ws = self.wrenches_after(t1)
+        self.assertGreater(len(ws), 10)
+        fx = sum(w.wrench.force.x for w in ws) / len(ws)
+        fz = sum(w.wrench.force.z for w in ws) / len(ws)
+        self.assertLess(abs(fz - LOAD), 0.01 * LOAD, "hub force.z %.1f N, load %.1f N" % (fz, LOAD))
+        self.assertLess(abs(fx / fz - MU), 0.02 * MU, "hub force.x / force.z %.4f, mu %.2f" % (fx / fz, MU))
+        self.assertLess(abs(fx - dp), 0.02 * abs(dp), "hub force.x %.1f N, drawbar pull %.1f N" % (fx, dp))
 
         # A NaN command is rejected; the last good one holds and /diagnostics counts it.
         self.w_pub.publish(Float64(float("nan")))
@@ -130,7 +150,8 @@ class HardTerrain(unittest.TestCase):
         self.assertLessEqual(len(self.clocks) - n, 1)
         res = rospy.ServiceProxy("fedem_sim/save_state", SaveState)("")
         self.assertTrue(res.success, res.message)
-        self.assertTrue(os.path.exists(os.path.join(os.environ["ROS_HOME"], "hard_terrain_state.bin")))
+        self.assertTrue(os.path.exists(os.path.join(os.environ["ROS_HOME"], "fedem_terramechanics",
+                                                    "hard_terrain_state.bin")))
         bad = rospy.ServiceProxy("fedem_sim/save_state", SaveState)("/nonexistent_dir/x.bin")
         self.assertFalse(bad.success)
         self.assertIn("cannot write", bad.message)

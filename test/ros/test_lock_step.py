@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Lock-step: two simulators fed the same commands publish bit-identical states; one that waits for a
-command repeats its last state and does not advance."""
+command repeats its last state and does not advance; a Float64 command, which cannot advance it, is
+refused with a message that says what to send instead."""
 import os
 import sys
 import threading
@@ -10,6 +11,8 @@ import unittest
 import rospy
 import rostest
 from fedem_terramechanics.msg import WheelCommand, WheelState
+from rosgraph_msgs.msg import Log
+from std_msgs.msg import Float64
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from ros_test_util import wait_for  # noqa: E402
@@ -33,6 +36,8 @@ class LockStep(unittest.TestCase):
                         got[ns].append(m)
             return f
 
+        logs = []
+        rospy.Subscriber("/rosout", Log, lambda m: logs.append(m) if m.name == "/a/fedem_sim" else None)
         subs = {ns: rospy.Subscriber("/%s/wheel_state" % ns, WheelState, cb(ns)) for ns in "ab"}
         pubs = {ns: rospy.Publisher("/%s/cmd" % ns, WheelCommand, queue_size=10) for ns in "ab"}
         wait_for(lambda: all(p.get_num_connections() > 0 for p in pubs.values()) and
@@ -67,6 +72,18 @@ class LockStep(unittest.TestCase):
             for ns in "ab":
                 self.assertGreaterEqual(repeats[ns] - before[ns], 2, ns)
                 self.assertEqual(len(got[ns]), periods, ns)
+        # A Float64 command does not advance a lock-step simulator: refused, saying what to send.
+        w = rospy.Publisher("/a/cmd_angular_velocity", Float64, queue_size=1)
+        wait_for(lambda: w.get_num_connections() > 0, 10, "the Float64 subscriber")
+        w.publish(Float64(3.0))
+
+        def refused():
+            return any("refused a Float64 on /a/cmd_angular_velocity" in m.msg and "WheelCommand on /a/cmd" in m.msg
+                       for m in list(logs))
+        wait_for(refused, 10, "the refusal in /rosout")
+        with lock:
+            self.assertEqual(len(got["a"]), periods)
+            self.assertEqual(got["a"][-1].angular_velocity, 5.0)
 
 
 if __name__ == "__main__":

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""launch/record.launch runs a short sweep headless and its rosbag reads back."""
+"""launch/record.launch runs a short sweep headless, in a namespace of its own, and its rosbag reads
+back with the topics of that namespace."""
 import os
 import sys
 import tempfile
@@ -19,15 +20,15 @@ class RecordBag(unittest.TestCase):
         bag_path = os.path.join(d, "run.bag")
         csv_path = os.path.join(d, "sweep.csv")
         _, out = run_launch(["fedem_terramechanics", "record.launch", "bag:=" + bag_path, "csv:=" + csv_path,
-                             "slips:=[0.0, 0.3]", "segment_time:=0.4"], timeout=150)
+                             "slips:=[0.0, 0.3]", "segment_time:=0.4", "ns:=rover"], timeout=150)
         self.assertTrue(os.path.exists(bag_path), out[-3000:])
         states, clocks = [], []
         with rosbag.Bag(bag_path) as bag:
             topics = bag.get_type_and_topic_info().topics
-            for t in ["/wheel_state", "/wheel_wrench", "/sinkage", "/clock", "/joint_states", "/tf", "/cmd"]:
+            for t in ["/rover/wheel_state", "/rover/wheel_wrench", "/clock", "/rover/joint_states", "/tf", "/rover/cmd"]:
                 self.assertIn(t, topics, "topic %s missing from the bag" % t)
-            for topic, m, _ in bag.read_messages(topics=["/wheel_state", "/clock"]):
-                (states if topic == "/wheel_state" else clocks).append(m)
+            for topic, m, _ in bag.read_messages(topics=["/rover/wheel_state", "/clock"]):
+                (states if topic == "/rover/wheel_state" else clocks).append(m)
         self.assertGreater(len(states), 50)
         t = [c.clock.to_sec() for c in clocks]
         self.assertTrue(all(b >= a for a, b in zip(t, t[1:])))

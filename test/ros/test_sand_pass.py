@@ -17,7 +17,7 @@ import rostest
 
 sys.path.insert(0, os.path.join(rospkg.RosPack().get_path("fedem_terramechanics"), "scripts"))
 import pass_controller  # noqa: E402
-import sand_runs  # noqa: E402
+from fedem_terramechanics import sand_runs  # noqa: E402
 
 LOAD_N = 30.0
 MU_HARD = 0.3

@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
-"""scripts/lock_step_gate.py without ROS: which states a lock-step controller answers."""
+"""fedem_terramechanics.lock_step_gate without ROS: which states a lock-step controller answers."""
 import os
 import sys
 import unittest
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
-from lock_step_gate import StateGate  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "src"))
+from fedem_terramechanics.lock_step_gate import StateGate  # noqa: E402
 
 
 class Stamp:

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fedem_terramechanics {
@@ -37,6 +38,7 @@ class ValidationReport {
   /// Records "path = value not in range" when `ok` is false.
   template <typename T>
   void require(bool ok, const std::string& path, const T& value, const std::string& range) {
+    if (record_ranges_) ranges_.emplace_back(path, range);
     if (ok) return;
     std::ostringstream s;
     s.precision(10);
@@ -48,9 +50,15 @@ class ValidationReport {
   const std::vector<std::string>& problems() const { return problems_; }
   /// Throws ConfigError listing every problem, if any were recorded.
   void throwIfAny() const;
+  /// From now on, every require() also records its path and range (for the configuration reference).
+  void recordRanges() { record_ranges_ = true; }
+  /// (path, range) of every require() since recordRanges(), in order.
+  const std::vector<std::pair<std::string, std::string>>& ranges() const { return ranges_; }
 
  private:
   std::vector<std::string> problems_;
+  bool record_ranges_ = false;
+  std::vector<std::pair<std::string, std::string>> ranges_;
 };
 
 }  // namespace core

@@ -25,6 +25,12 @@ const char* rigModeName(RigMode mode);
 struct NodeConfig {
   std::string wheel_link = "wheel";         ///< URDF link of the wheel
   std::string wheel_joint = "wheel_joint";  ///< URDF joint driving it (continuous or revolute)
+  std::string world_frame = "world";        ///< fixed frame of tf, wheel_state and terrain_cloud
+  /// Put before the rig's frames (the URDF's carriage and wheel links, the hub): "a/" for a second
+  /// simulator beside the first.
+  std::string frame_prefix;
+  std::string hub_frame = "wheel_hub";  ///< at the wheel centre, axes of the world: x along travel, z up
+  std::string wrench_frame = "hub";     ///< wheel_wrench expressed in: hub | wheel (the spinning link)
   double publish_rate_hz = 100.0;           ///< state, wrench, sinkage, joint states, tf [Hz, sim time]
   double cloud_rate_hz = 5.0;               ///< terrain PointCloud2, built only when subscribed [Hz]
   int cloud_stride = 1;                     ///< keep every n-th terrain point in the cloud
@@ -38,7 +44,9 @@ struct NodeConfig {
   double max_angular_velocity_rad_s = 50.0;  ///< commands beyond are rejected
   double max_linear_velocity_m_s = 5.0;
   double end_time_s = 0.0;  ///< 0: run until shut down; else stop (exit 0) at this sim time
-  std::string state_file = "fedem_state.bin";  ///< where save_state (and a diverged run) writes
+  /// Where save_state (and a diverged run) writes; a relative path is under the data directory
+  /// ($ROS_HOME/fedem_terramechanics by default, io/data_paths.h).
+  std::string state_file = "fedem_state.bin";
   bool exit_on_divergence = true;              ///< diverged: save the last good state and exit non-zero
 };
 
@@ -106,6 +114,8 @@ struct SceneConfig {
 
   /// Checks every value; all problems are reported at once (throws ConfigError).
   void validate() const;
+  /// The same checks, into `report` (nothing thrown).
+  void validate(ValidationReport& report) const;
 };
 
 /// Names accepted by terrain.model.

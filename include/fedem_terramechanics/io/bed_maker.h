@@ -28,8 +28,9 @@ struct BedJob {
   core::BedDescription description() const;
 };
 
-/// The job of a scene whose terrain is a DEM bed; the bed file is its terrain.dem.bed_file, package://
-/// resolved through ROS_PACKAGE_PATH. Throws ConfigError for any other terrain.
+/// The job of a scene whose terrain is a DEM bed; the bed file is its terrain.dem.bed_file as
+/// dataPath() resolves it (package:// through ROS_PACKAGE_PATH, relative paths under the data
+/// directory). Throws ConfigError for any other terrain.
 BedJob bedJobFromScene(const core::SceneConfig& scene, const std::string& where);
 
 /// True when `path` holds a readable bed with exactly `description`.

@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <string>
+#include <vector>
 
 #include "fedem_terramechanics/core/scene_config.h"
 
@@ -15,6 +16,16 @@ namespace io {
 core::SceneConfig sceneFromYaml(const YAML::Node& root, const std::string& source);
 /// Reads and validates a scene file; an unreadable or unparsable file is a ConfigError naming it.
 core::SceneConfig loadSceneFile(const std::string& path);
+/// One key of the scene's schema.
+struct SceneKey {
+  std::string path;           ///< e.g. "rig.vertical_load_n"
+  std::string type;           ///< number, integer, bool, string, name, 3 numbers
+  std::string default_value;  ///< the struct default, as YAML
+  std::string valid;          ///< for a name: the valid names; else empty
+};
+/// Every key the scene reader accepts, in the schema's order, with its default.
+std::vector<SceneKey> sceneKeys();
+
 /// The scene written back as YAML (every key, for records and for the defaults test).
 YAML::Node sceneToYaml(const core::SceneConfig& scene);
 

@@ -1,13 +1,15 @@
 // The simulator node: a thin adapter. init -> load and validate -> build the core -> loop.
 //
+// Every name is relative to the node's namespace or private (docs/node.md), so that several
+// simulators run side by side in their own namespaces; the ROS-wide topics are tf and /diagnostics.
 // Parameters: robot_description (searched upwards), the scene under ~ (node, rig, terrain, wheel,
-// integrator, guards: see config/hard_terrain.yaml; unknown keys are errors).
-// Subscribes: cmd_angular_velocity, cmd_linear_velocity (std_msgs/Float64), cmd (WheelCommand).
-// Publishes: /clock, wheel_state, wheel_wrench, sinkage, terrain_cloud, joint_states, tf, /diagnostics.
-// Services: reset, pause, unpause (std_srvs/Empty), save_state (SaveState).
+// integrator, guards: docs/configuration.md; unknown keys are errors). Written: ~loaded/*.
+// Subscribes: cmd (WheelCommand), cmd_angular_velocity, cmd_linear_velocity (std_msgs/Float64).
+// Publishes: clock, wheel_state, wheel_wrench, terrain_cloud, joint_states, tf, /diagnostics.
+// Services: ~reset, ~pause, ~unpause (std_srvs/Empty), ~save_state (SaveState).
 #pragma once
 
-#include <diagnostic_msgs/DiagnosticArray.h>
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <ros/ros.h>
 #include <std_msgs/Float64.h>
 #include <std_srvs/Empty.h>
@@ -35,6 +37,9 @@ class SimNode {
   void onLinear(const std_msgs::Float64::ConstPtr& msg);
   void onCommand(const fedem_terramechanics::WheelCommand::ConstPtr& msg);
   bool applyCommand(const core::RigCommand& c, const char* source);
+  /// Float64 commands do not advance a lock-step run: refused there, with what to send instead.
+  bool refusedInLockStep(const char* topic);
+  void checkStamp(const ros::Time& stamp);
   bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   bool onPause(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   bool onUnpause(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
@@ -45,8 +50,11 @@ class SimNode {
   void publishWheelState();  // wheel_state alone (what a lock-step controller answers)
   void publishCloud();
   void publishDiagnostics(bool force);
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
   void publishClock();
+  void warnWhileWaiting();
   std::string fingerprint() const;
+  std::string frame(const std::string& name) const { return sim_->scene().node.frame_prefix + name; }
 
   ros::NodeHandle nh_, pnh_;
   io::UrdfWheel urdf_;
@@ -55,6 +63,8 @@ class SimNode {
   bool paused_ = false;
   int pending_periods_ = 0;        // lock-step
   ros::WallTime last_state_wall_;  // when wheel_state was last published (the lock-step repeat)
+  ros::WallTime waiting_since_;    // lock-step: since when no command has come
+  bool waiting_ = false;
   std::string error_;              // set when the run diverged
   long rejected_commands_ = 0;
   std::size_t reported_removed_ = 0;  // removed particles already logged
@@ -66,10 +76,11 @@ class SimNode {
   ros::WallTime rtf_wall_start_;  // reference of the real-time-factor cap
   double rtf_sim_start_ = 0.0;
 
-  ros::Publisher clock_pub_, state_pub_, wrench_pub_, sinkage_pub_, cloud_pub_, joint_pub_, diag_pub_;
+  ros::Publisher clock_pub_, state_pub_, wrench_pub_, cloud_pub_, joint_pub_;
   ros::Subscriber ang_sub_, lin_sub_, cmd_sub_;
   ros::ServiceServer reset_srv_, pause_srv_, unpause_srv_, save_srv_;
   tf2_ros::TransformBroadcaster tf_;
+  diagnostic_updater::Updater diagnostics_;
 };
 
 }  // namespace fedem_terramechanics

@@ -1,0 +1,107 @@
+# The package's tests, each registered with catkin so that `catkin_make run_tests`,
+# `catkin_test_results` and ctest all run and report the same set.
+
+# fedem_add_check(NAME COMMAND ... [DEPENDENCIES targets]): a command that passes by exiting 0.
+function(fedem_add_check name)
+  cmake_parse_arguments(_check "" "" "COMMAND;DEPENDENCIES" ${ARGN})
+  set(result ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/check-${name}.xml)
+  set(cmd ${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/test/run_check.py ${result} ${name} ${_check_COMMAND})
+  string(REPLACE ";" " " cmd "${cmd}")
+  catkin_run_tests_target(check ${name} check-${name}.xml COMMAND "${cmd}"
+                          DEPENDENCIES ${_check_DEPENDENCIES})
+endfunction()
+
+# fedem_add_gtest(NAME SOURCES ... LIBRARY lib): a gtest executable ${PROJECT_NAME}_NAME.
+function(fedem_add_gtest name)
+  cmake_parse_arguments(_gt "" "LIBRARY" "SOURCES" ${ARGN})
+  catkin_add_gtest(${PROJECT_NAME}_${name} ${_gt_SOURCES} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${PROJECT_NAME}_${name} PRIVATE FEDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(${PROJECT_NAME}_${name} ${_gt_LIBRARY} gtest_main)
+endfunction()
+
+fedem_add_gtest(test_core LIBRARY ${CORE} SOURCES
+  test/core/test_hertz_mindlin.cc
+  test/core/test_mesh_contact.cc
+  test/core/test_wheel_simulation.cc
+  test/core/test_state_file.cc
+  test/core/test_dem.cc
+  test/core/test_dem_physics.cc
+  test/core/test_dem_engine.cc
+  test/core/test_bed_generation.cc
+  test/core/test_consolidation.cc
+  test/core/test_dem_terrain.cc
+  test/core/test_wong_reece.cc
+  test/core/test_pair_batch.cc
+  test/core/test_rolling_resistance.cc
+  test/core/test_spin_mode.cc
+  test/core/test_sleep.cc
+  test/core/test_bevameter.cc
+  test/core/test_surface_neighbor_list.cc
+  test/core/test_half_kicks.cc
+  test/core/test_thread_partition.cc
+  test/core/test_slab_claims.cc
+  test/core/test_surface_history.cc)
+
+fedem_add_gtest(test_io LIBRARY ${IO} SOURCES
+  test/io/test_scene_yaml.cc
+  test/io/test_urdf_wheel.cc
+  test/io/test_stl.cc
+  test/io/test_particle_io.cc
+  test/io/test_bed_maker.cc
+  test/io/test_data_paths.cc)
+
+fedem_add_gtest(test_conversions LIBRARY ${ROSLAYER} SOURCES test/ros/test_conversions.cc)
+
+set(T ${PROJECT_NAME})
+fedem_add_check(core_has_no_ros_headers DEPENDENCIES ${CORE}
+  COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_core_no_ros.sh ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}
+          $<TARGET_FILE:${CORE}>)
+fedem_add_check(angle_of_repose_end_to_end DEPENDENCIES ${T}_angle_of_repose
+  COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_angle_of_repose.sh $<TARGET_FILE:${T}_angle_of_repose>)
+fedem_add_check(stability_map_end_to_end DEPENDENCIES ${T}_stability_map
+  COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_stability_map.sh $<TARGET_FILE:${T}_stability_map>)
+fedem_add_check(wong_reece_table_end_to_end DEPENDENCIES ${T}_wong_reece_table
+  COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_wong_reece_table.sh $<TARGET_FILE:${T}_wong_reece_table>)
+fedem_add_check(make_bed_end_to_end DEPENDENCIES ${T}_make_bed
+  COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_make_bed.sh $<TARGET_FILE:${T}_make_bed>)
+# Every executable's exit codes: 0 done, 1 bad input (2 is a diverged run, tested with the node).
+fedem_add_check(tool_exit_codes DEPENDENCIES ${FEDEM_EXECUTABLES}
+  COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_tool_exit_codes.sh ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
+# docs/configuration.md is what config_reference prints from the scene's schema.
+fedem_add_check(configuration_reference_up_to_date DEPENDENCIES ${T}_config_reference
+  COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_config_reference.sh $<TARGET_FILE:${T}_config_reference>
+          ${PROJECT_SOURCE_DIR}/docs/configuration.md)
+# The controllers' lock-step answer rule, without ROS.
+fedem_add_check(lock_step_gate_unit
+  COMMAND ${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/test/scripts/test_lock_step_gate.py)
+
+find_package(rostest REQUIRED)
+set(SIM ${T}_sim_node)
+add_rostest(test/ros/hard_terrain.test DEPENDENCIES ${SIM})
+add_rostest(test/ros/lock_step.test DEPENDENCIES ${SIM})
+add_rostest(test/ros/bad_input.test DEPENDENCIES ${SIM})
+add_rostest(test/ros/record_bag.test DEPENDENCIES ${SIM})
+add_rostest(test/ros/two_namespaces.test DEPENDENCIES ${SIM})
+add_rostest(test/ros/relaunch.test DEPENDENCIES ${SIM})
+add_rostest(test/ros/bed_maker.test DEPENDENCIES ${T}_bed_maker)
+# The sand-pass rostest's bed: made (or found up to date) by make_bed when the tests are built.
+set(PASS_BED ${CMAKE_CURRENT_BINARY_DIR}/test_beds/pass_bin.fedembed)
+add_custom_target(${T}_test_pass_bed
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/test_beds
+  COMMAND $<TARGET_FILE:${T}_make_bed> --config ${PROJECT_SOURCE_DIR}/test/fixtures/config/pass_bin.yaml
+          --out ${PASS_BED}
+  DEPENDS ${T}_make_bed VERBATIM)
+add_dependencies(tests ${T}_test_pass_bed)
+add_rostest(test/ros/sand_pass.test ARGS bed:=${PASS_BED} DEPENDENCIES ${SIM} ${T}_test_pass_bed)
+fedem_add_check(speed_accuracy_end_to_end DEPENDENCIES ${SIM} ${T}_test_pass_bed
+  COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_speed_accuracy.sh ${PROJECT_SOURCE_DIR} ${PASS_BED})
+fedem_add_check(sand_trends_end_to_end DEPENDENCIES ${SIM} ${T}_make_bed
+  COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_sand_trends.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:${T}_make_bed>)
+fedem_add_check(bevameter_end_to_end DEPENDENCIES ${T}_bevameter ${T}_test_pass_bed
+  COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_bevameter.sh $<TARGET_FILE:${T}_bevameter>
+          ${PROJECT_SOURCE_DIR}/test/fixtures/config/pass_bin.yaml ${PASS_BED})
+# The installed package (catkin_make install): its launch files, nodes and Python helpers, in an
+# environment that has only the install space. Skipped (with a message) until it is installed.
+fedem_add_check(install_space_launch DEPENDENCIES ${T}_test_pass_bed
+  COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_install_space.sh ${CMAKE_INSTALL_PREFIX}
+          ${PROJECT_SOURCE_DIR} ${PASS_BED})

@@ -1,0 +1,40 @@
+<?xml version="1.0"?>
+<!-- The simulator alone, free-running: the plain entry point for your own controller.
+       roslaunch fedem_terramechanics sim.launch [config:=SCENE.yaml] [urdf:=WHEEL.urdf] [ns:=fedem]
+     Drive it with fedem_terramechanics/WheelCommand on /<ns>/cmd, or std_msgs/Float64 on
+     /<ns>/cmd_angular_velocity and /<ns>/cmd_linear_velocity; read /<ns>/wheel_state and
+     /<ns>/wheel_wrench (docs/node.md). The other launch files include this one. -->
+<launch>
+  <!-- the namespace of every topic, service and parameter of the simulator -->
+  <arg name="ns" default="fedem"/>
+  <!-- before the rig's tf frames (carriage, wheel, hub); world stays shared -->
+  <arg name="frame_prefix" default="$(eval ns + '/' if ns else '')"/>
+  <arg name="config" default="$(find fedem_terramechanics)/config/hard_terrain.yaml"/>
+  <arg name="urdf" default="$(find fedem_terramechanics)/urdf/single_wheel_rig.urdf"/>
+  <arg name="lock_step" default="false"/>
+  <!-- where the simulation's clock goes: /clock for the nodes on /use_sim_time; a relative name
+       ("clock") keeps it in the namespace, for several simulators at once -->
+  <arg name="clock" default="/clock"/>
+  <arg name="use_sim_time" default="true"/>
+  <!-- a bed file instead of the scene's terrain.dem.bed_file (a bed made for the same sand and bin) -->
+  <arg name="bed" default=""/>
+  <!-- where save_state and a diverged run write (relative: under $ROS_HOME/fedem_terramechanics) -->
+  <arg name="state_file" default=""/>
+  <arg name="respawn" default="false"/>
+  <arg name="required" default="false"/>
+
+  <param name="/use_sim_time" value="$(arg use_sim_time)"/>
+  <group ns="$(arg ns)">
+    <remap from="clock" to="$(arg clock)"/>
+    <remap from="/clock" to="$(arg clock)"/>
+    <param name="robot_description" textfile="$(arg urdf)"/>
+    <node name="fedem_sim" pkg="fedem_terramechanics" type="sim_node" output="screen" clear_params="true"
+          respawn="$(arg respawn)" required="$(arg required)">
+      <rosparam command="load" file="$(arg config)"/>
+      <param name="node/lock_step" value="$(arg lock_step)"/>
+      <param name="node/frame_prefix" value="$(arg frame_prefix)"/>
+      <param if="$(eval bed != '')" name="terrain/dem/bed_file" value="$(arg bed)"/>
+      <param if="$(eval state_file != '')" name="node/state_file" value="$(arg state_file)"/>
+    </node>
+  </group>
+</launch>

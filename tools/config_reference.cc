@@ -1,0 +1,26 @@
+// config_reference: prints the configuration reference (docs/configuration.md) generated from the
+// scene's schema. Exit codes: 0 done, 1 bad input.
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "fedem_terramechanics/io/config_reference.h"
+#include "tool_args.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Prints the scene's configuration reference (Markdown) from its schema.", "config_reference"};
+  std::string out;
+  app.add_option("--out", out, "write it to this file instead of standard output");
+  FEDEM_PARSE_ARGS(app, argc, argv);
+  const std::string text = fedem_terramechanics::io::configurationReference();
+  if (out.empty()) {
+    std::cout << text;
+    return 0;
+  }
+  std::ofstream f(out);
+  if (!(f << text)) {
+    std::fprintf(stderr, "config_reference: cannot write '%s'\n", out.c_str());
+    return 1;
+  }
+  return 0;
+}
