@@ -2,12 +2,11 @@
 # wide and 0.1 m deep (about 14,000 spheres of 5-7 mm). Make its bed once with
 #   rosrun fedem_terramechanics make_bed --config config/sand_bin_small.yaml
 # (minutes on 2 cores; reused afterwards). The sand is the package's stable default: E = 100 MPa
-# instead of the seed's 75 GPa (see README, "The DEM engine"). Sand-sand friction 0.8 and rolling
+# instead of the seed's 75 GPa (docs/model.md, "Stability"). Sand-sand friction 0.8 and rolling
 # friction 0.8 with the elastic-plastic rolling spring (angle of repose 31.6 deg, the mean of three
 # angle_of_repose columns: 33.1, 29.4, 32.3), consolidated under gravity with its own friction as
-# the seed does (as settled: packing fraction 0.55). The first sand 0.5 / 0.1 (15.5 deg) let the wheel
-# sink to the floor; packed dense first, this sand carried the wheel like hard ground (README, "The
-# sand-bin experiment"). The main job (scripts/run_demo.sh) runs its slip sweep.
+# the seed does (as settled: packing fraction 0.55). The main job (scripts/run_demo.sh) runs its slip
+# sweep.
 rig:
   initial_x_m: -0.2
   load_ramp_time_s: 0.15
@@ -46,8 +45,8 @@ terrain:
     # grains pass 50 % in the 2 MPa wheel and come out again (removing them, measured on the seed bin,
     # took 695 grains from under the wheel and let it sink 38 mm).
     guards: {max_overlap_fraction: 0.35, max_surface_overlap_fraction: 0.95, remove_escaped: true}
-    # Only the sand from 0.3 m behind to 0.5 m ahead of the wheel centre moves (README: the region
-    # doubled moves the answer by the amount stated there).
+    # Only the sand from 0.3 m behind to 0.5 m ahead of the wheel centre moves (docs/validation.md:
+    # what the region costs against the whole bed moving).
     active_region: {enabled: true, behind_m: 0.3, ahead_m: 0.5}
 integrator:
   time_step_s: 1.6e-5

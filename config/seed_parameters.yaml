@@ -1,13 +1,12 @@
 # The seed's own parameters: config/seed_sand_bin.yaml with the sand's Young's modulus of the seed's
 # Table 1 (75 GPa, against the package's stable 100 MPa) and the seed's time step, 1e-5 s. The pair is
-# past the explicit stability limit - the step is about twice the Rayleigh time of a 5 mm grain (a
-# LIGGGHTS run of exactly this pair lost its bed when the wheel drove in, physics.md) - so the time-step
+# past the explicit stability limit - the step is about twice the Rayleigh time of a 5 mm grain - so the time-step
 # check refuses it, naming the Rayleigh and Hertz times and the largest allowed step:
 #   rosrun fedem_terramechanics make_bed --config config/seed_parameters.yaml
 # (test/check_make_bed.sh asserts the refusal). To run it anyway, for a study that must go past the
 # limit, add allow_unstable_time_step: true under terrain.dem (and under integrator, should the rig's
-# own check refuse the step too). The stable default is config/seed_sand_bin.yaml; the stability map (README "The
-# DEM stability map") shows why its results do not hinge on the softer modulus.
+# own check refuse the step too). The stable default is config/seed_sand_bin.yaml; the stability map
+# (docs/validation.md) shows why its results do not hinge on the softer modulus.
 rig:
   initial_x_m: -0.3
   load_ramp_time_s: 0.15

@@ -1,7 +1,7 @@
 # The seed's soil bin (Fig. 10): 1500 x 480 x 280 mm of sand, about 93,000 spheres of 5-7 mm, after a
 # hard-terrain strip, with the seed's Table 2 contacts (the defaults of terrain.dem). Make its bed once
 # (93,024 spheres fill it 0.19 m deep, so the sand's top is about 85 mm below the bin's rim, and the
-# strip is levelled with it; minutes on 2 cores, README "The seed's full bin"):
+# strip is levelled with it; minutes on 2 cores, docs/validation.md):
 #   rosrun fedem_terramechanics make_bed --config config/seed_sand_bin.yaml
 # then scripts/run_demo.sh config/seed_sand_bin.yaml. The sand is the small bin's calibrated one
 # (config/sand_bin_small.yaml: friction 0.8, elastic-plastic rolling friction 0.8, as settled) with

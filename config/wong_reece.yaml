@@ -1,5 +1,5 @@
 # The semi-empirical terrain: the hard strip (x -0.6 .. 0) leading into Wong-Reece soil from x = 0
-# (LETE sand, physics.md section 4; dry sand does not carry the seed's 1295 N on this 0.32 x 0.15 m wheel
+# (LETE sand, after Wong, Theory of Ground Vehicles; dry sand does not carry the seed's 1295 N on this 0.32 x 0.15 m wheel
 # within half its radius, and the run is refused at set-up saying so). Runs far faster than real time:
 #   scripts/run_demo.sh config/wong_reece.yaml
 rig:

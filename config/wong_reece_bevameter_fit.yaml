@@ -1,5 +1,5 @@
 # The Wong-Reece soil fitted by the virtual bevameter (tools/bevameter) on the small bin's bed
-# (config/sand_bin_small.yaml, session 8, 2026-12-15; README, "The virtual bevameter"): plates of 0.05 and
+# (config/sand_bin_small.yaml; docs/model.md, "The bevameter"): plates of 0.05 and
 # 0.10 m pressed to 400 kPa and the annular shear ring (r 0.03-0.07 m, 8 grousers 12 mm deep) at 10, 25
 # and 50 kPa, written by
 #   bevameter --config config/sand_bin_small.yaml --ring-depth 0.012 --max-pressure 4e5 --min-sinkage 0.0005

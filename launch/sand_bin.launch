@@ -32,6 +32,7 @@
     <arg name="urdf" value="$(arg urdf)"/>
     <arg name="lock_step" value="true"/>
     <arg name="clock" value="$(arg clock)"/>
+    <arg name="real_time_factor" value="0.0"/>
     <arg name="bed" value="$(arg bed)"/>
     <arg name="state_file" value="$(arg state_file)"/>
     <arg name="required" value="true"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- The simulator alone, free-running: the plain entry point for your own controller.
+<!-- The simulator alone, free-running in real time: the plain entry point for your own controller.
        roslaunch fedem_terramechanics sim.launch [config:=SCENE.yaml] [urdf:=WHEEL.urdf] [ns:=fedem]
      Drive it with fedem_terramechanics/WheelCommand on /<ns>/cmd, or std_msgs/Float64 on
      /<ns>/cmd_angular_velocity and /<ns>/cmd_linear_velocity; read /<ns>/wheel_state and
@@ -12,6 +12,9 @@
   <arg name="config" default="$(find fedem_terramechanics)/config/hard_terrain.yaml"/>
   <arg name="urdf" default="$(find fedem_terramechanics)/urdf/single_wheel_rig.urdf"/>
   <arg name="lock_step" default="false"/>
+  <!-- free-running: simulated over wall time at most this (1: real time, for driving by hand;
+       0: as fast as the machine allows); lock-step runs are paced by their commands -->
+  <arg name="real_time_factor" default="1.0"/>
   <!-- where the simulation's clock goes: /clock for the nodes on /use_sim_time; a relative name
        ("clock") keeps it in the namespace, for several simulators at once -->
   <arg name="clock" default="/clock"/>
@@ -32,6 +35,7 @@
           respawn="$(arg respawn)" required="$(arg required)">
       <rosparam command="load" file="$(arg config)"/>
       <param name="node/lock_step" value="$(arg lock_step)"/>
+      <param name="node/real_time_factor_cap" value="$(arg real_time_factor)"/>
       <param name="node/frame_prefix" value="$(arg frame_prefix)"/>
       <param if="$(eval bed != '')" name="terrain/dem/bed_file" value="$(arg bed)"/>
       <param if="$(eval state_file != '')" name="node/state_file" value="$(arg state_file)"/>

@@ -19,6 +19,7 @@
     <arg name="urdf" value="$(arg urdf)"/>
     <arg name="lock_step" value="$(arg lock_step)"/>
     <arg name="clock" value="$(arg clock)"/>
+    <arg name="real_time_factor" value="0.0"/>
     <arg name="required" value="true"/>
   </include>
   <group ns="$(arg ns)">

@@ -1,5 +1,5 @@
 # State of the wheel on the terrain, stamped with simulated time. Forces are those of the terrain
-# on the wheel in the world frame (x forward, z up); see the README's conventions table.
+# on the wheel in the world frame (x forward, z up); see docs/node.md, Conventions.
 Header header
 string phase               # lowering | loading | driving
 string terrain_model       # rigid | ...

@@ -61,7 +61,7 @@ for n in "${sizes[@]}"; do
   : > "$rows"
   for ((round = 1; round <= REPEATS; round++)); do
     # One process per thread count, as a run has (a 2-thread run after a 1-thread run in one process
-    # once read 10 ns slower, session 10: README "Benchmark").
+    # reads slower: the first run's thread pool and memory layout stay).
     for t in 1 2; do
       ours=$("$BENCH" --bed "$bed" --steps "$STEPS" --threads $t)
       echo "$ours"

@@ -9,7 +9,7 @@ the frequency of the largest peak of each (a periodogram from 1 to 40 Hz in 0.1 
 own resolution is 1 / its duration, printed too) with the wavelength it makes at the pass's mean speed,
 and the correlation of z with P. A rig's vertical mode (the suspended mass on the sand's stiffness)
 moves with the rig's mass (rig.vertical_mass_kg) as 1 / sqrt(m); a feature of the bed keeps its
-wavelength (README, "The seed's full bin").
+wavelength (docs/validation.md).
 """
 import argparse
 import math

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The DEM stability map (issue 6): time step against Young's modulus at three particle sizes, each cell
+# The DEM stability map : time step against Young's modulus at three particle sizes, each cell
 # run until a fixed time or until a guard trips, with the Rayleigh and Hertz limits and the seed's point.
 #   scripts/stability_map.sh      -> <data dir>/stability_map.csv, .png (about 2 minutes)
 # Extra arguments go to the tool (e.g. --youngs 1e7,1e8 --dt 1e-6,1e-5).

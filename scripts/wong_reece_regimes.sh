@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The Wong-Reece regime map (issue 6): the seed's wheel (r 0.16 m, b 0.15 m) on the three soil presets,
+# The Wong-Reece regime map : the seed's wheel (r 0.16 m, b 0.15 m) on the three soil presets,
 # loads 100 N ... 5.5 kN against slips 0 ... 0.95, sinkage allowed to the whole radius so that the map
 # shows where the soil carries the load at all; the chart marks the node's max_sinkage_fraction (0.5).
 #   scripts/wong_reece_regimes.sh   -> <data dir>/wong_reece_regimes.csv, .png (seconds)

@@ -5,7 +5,7 @@
 # (test/fixtures/config/trend_bin.yaml, the bed made here). Checked: on the strip P = load within 1 %;
 # on the sand the mean P is the load within 5 %, the drawbar pull is below the strip's at s = 0.3 and
 # 0.6 (not at s = 0, where the strip's reads -0.3 P: the compliant rim rolls on a smaller radius than
-# the nominal one, so s = 0 brakes there, see the README's hard-terrain notes), it rises steeply from
+# the nominal one, so s = 0 brakes there, see docs/model.md, Surfaces), it rises steeply from
 # s = 0 to 0.3 and less from 0.3 to 0.6, the wheel sinks deeper at 0.6 than at 0 and 0.3, and at 0.3 and
 # 0.6 it sinks further in the second half of its way over the sand than in the first. Not checked: 0
 # against 0.3 in sinkage, which this bin does not separate (the same passes started 10 mm earlier or

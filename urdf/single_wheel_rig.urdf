@@ -1,7 +1,6 @@
 <?xml version="1.0"?>
 <!-- Single-wheel test rig: a carriage that carries the wheel along x; the wheel spins about y.
-     Rigid wheel of radius 0.16 m and width 0.15 m (the size used for the LIGGGHTS cross-check in
-     physics.md, which fits the seed's 480 mm bin with 165 mm either side); 10 kg rim. The vertical
+     Rigid wheel of radius 0.16 m and width 0.15 m (the size of the LIGGGHTS cross-check, which fits the seed's 480 mm bin with 165 mm either side); 10 kg rim. The vertical
      load (1295 N in the seed) is a scene parameter (rig.vertical_load_n), not the URDF mass. -->
 <robot name="single_wheel_rig">
   <link name="carriage">

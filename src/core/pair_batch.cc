@@ -94,7 +94,7 @@ void evaluate(const ContactLaw& law, const Particles& p, double dt, const PairBa
   const double* __restrict bdz = batch.dz.data() + first;
   // Separate loops for the contact's geometry, the law's trial forces and their Coulomb cap: each a
   // shorter chain of square roots and divisions, so that the core overlaps more pairs' chains (one
-  // loop was bound by their latency; session 12 measured the law about a quarter faster so).
+  // loop was bound by their latency, and is measurably slower).
 #pragma omp simd
   for (int c = 0; c < n; ++c) {
     const double ri = b.ri[c], rj = b.rj[c], reach = ri + rj;

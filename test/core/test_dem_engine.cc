@@ -161,7 +161,7 @@ TEST(DemEngine, TimeStepAboveTheStabilityLimitIsRefusedWithBothFigures) {
   double r_min = 1;
   for (double r : dem->particles().radius) r_min = std::min(r_min, r);
   EXPECT_NEAR(t.rayleigh_s, M_PI * r_min * std::sqrt(2400 / (7.5e10 / 2.6)) / (0.1631 * 0.3 + 0.8766), 1e-12);
-  EXPECT_LT(t.rayleigh_s, 0.6e-5);  // physics.md: 4.9e-6 s at 5 mm; the seed's 1e-5 s is twice that
+  EXPECT_LT(t.rayleigh_s, 0.6e-5);  // 4.9e-6 s at 5 mm; the seed's 1e-5 s is twice that
   try {
     dem->step();
     FAIL() << "accepted the seed's step";

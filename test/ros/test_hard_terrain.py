@@ -135,7 +135,7 @@ class HardTerrain(unittest.TestCase):
         self.assertLessEqual(max(xs), wheel_x + 3.0 + 0.5)
         # (The points are the 1 m cells' centres: the window holds at least 4 of them, 3 m apart, however
         # far the wheel has got - it starts 0.5 m from the strip's start, so the window may be cut there.
-        # Asserting more than 3 m failed on a loaded machine, where the wheel had driven less.)
+        # More than 3 m is not asserted: on a loaded machine the wheel may not have driven that far.)
         self.assertGreaterEqual(max(xs) - min(xs), 2.99)
 
         # Services: pause holds simulated time, unpause resumes, save_state writes, reset restarts.

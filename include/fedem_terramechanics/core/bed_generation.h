@@ -1,4 +1,4 @@
-// Initial generation of a sand bed (seed section 3.1; physics.md section 5): spheres placed without
+// Initial generation of a sand bed (seed section 3.1; docs/model.md): spheres placed without
 // overlap in a box, then compressed geometrically (no dynamics) so that consolidation under gravity
 // starts from a dense bed.
 //

@@ -1,5 +1,5 @@
 // The virtual bevameter: plate-sinkage and shear tests on a DEM bed, and the fits that turn them into
-// the Bekker and Janosi-Hanamoto parameters of the Wong-Reece terrain (physics.md section 4), so that
+// the Bekker and Janosi-Hanamoto parameters of the Wong-Reece terrain, so that
 // the semi-empirical model can be calibrated to the same sand the DEM models.
 //
 // - Plate sinkage: a rigid rectangular plate (width b, the smaller side) pressed into the bed at a

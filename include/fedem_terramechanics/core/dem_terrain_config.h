@@ -12,7 +12,7 @@ namespace core {
 
 /// A reduction: only the sand within [x - behind_m, x + ahead_m] of the wheel centre moves; the rest
 /// is frozen (DemSystem::setActiveRegion). Its error is measured by running the pass again with the
-/// region doubled (README, "The sand-bin experiment").
+/// region doubled (docs/validation.md).
 struct ActiveRegionConfig {
   bool enabled = false;
   double behind_m = 0.2;  ///< [m]

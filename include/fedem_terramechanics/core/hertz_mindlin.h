@@ -2,7 +2,7 @@
 //
 // The one contact law of the package, used for sphere-sphere and sphere-surface contacts alike
 // (a finite-element surface is a sphere of infinite radius: R* = R_sphere, m* = m_sphere).
-// Equations (physics.md section 1, the LIGGGHTS / Chrono DEM-Engine form):
+// Equations (the LIGGGHTS / Chrono DEM-Engine form):
 //   S_n = 2 E* sqrt(R* d),  S_t = 8 G* sqrt(R* d),  k_n = (4/3) E* sqrt(R* d)
 //   F_n = max(0, k_n d - gamma_n v_n)                     [N], v_n > 0 when separating
 //   xi_t += v_t dt (kept in the contact plane), F_t = -S_t xi_t - gamma_t v_t,

@@ -1,5 +1,5 @@
 // Rolling resistance: the torque a contact puts against the relative rolling of its two bodies, in
-// one of two forms (physics.md section 1; Ai, Chen, Rotter & Ooi 2011, "Assessment of rolling
+// one of two forms (Ai, Chen, Rotter & Ooi 2011, "Assessment of rolling
 // resistance models in discrete element simulations", their models A and C):
 //
 // - constant directional torque (kConstantTorque): M_r = -mu_r R* F_n w_rel / |w_rel| while the

@@ -1,4 +1,4 @@
-// Wheel performance measures (seed section 2.2; physics.md section 3).
+// Wheel performance measures (seed section 2.2).
 #pragma once
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // The semi-empirical rigid-wheel model: Bekker pressure-sinkage, Janosi-Hanamoto shear and the
-// Wong-Reece stress distribution (physics.md section 4). Pure functions of the soil, the wheel, the
+// Wong-Reece stress distribution (Wong, Theory of Ground Vehicles). Pure functions of the soil, the wheel, the
 // sinkage and the slip; the terrain (wong_reece_terrain.h) wraps them for the rig.
 //
 //   sigma_1(theta) = (k_c / b + k_phi) r^n (cos theta - cos theta_1)^n        theta_m <= theta <= theta_1
@@ -32,7 +32,7 @@ struct WongReeceSoil {
   void validate(const std::string& path, ValidationReport& report) const;
 };
 
-/// Named soil sets (physics.md section 4 table; sources in the README): dry_sand, lete_sand,
+/// Named soil sets (sources in src/core/wong_reece.cc): dry_sand, lete_sand,
 /// lunar_simulant. Throws Error listing the names for any other.
 WongReeceSoil wongReeceSoilPreset(const std::string& name);
 std::vector<std::string> wongReeceSoilPresetNames();
