@@ -12,18 +12,6 @@ namespace fedem_terramechanics {
 namespace io {
 namespace {
 
-// The checks name a few structs by their C++ member, not by the YAML section that fills them.
-const std::pair<const char*, const char*> kCheckToKey[] = {
-    {"terrain.dem.particle_material.", "terrain.dem.sand.material."},
-    {"terrain.dem.particle_contact.", "terrain.dem.sand.contact."},
-};
-
-std::string keyOfCheck(std::string path) {
-  for (const auto& [from, to] : kCheckToKey)
-    if (path.rfind(from, 0) == 0) path = to + path.substr(std::string(from).size());
-  return path;
-}
-
 // The other damping model, so that the checks of the one the defaults do not use are seen too.
 void flipDamping(core::ContactPairParams& c) {
   using core::DampingModel;
@@ -49,7 +37,7 @@ std::map<std::string, std::string> rangesByKey() {
       core::ValidationReport report;
       report.recordRanges();
       scene.validate(report);
-      for (const auto& [path, range] : report.ranges()) ranges.emplace(keyOfCheck(path), range);
+      for (const auto& [path, range] : report.ranges()) ranges.emplace(schemaPathOf(path), range);
     }
   std::string models;
   for (const std::string& m : core::terrainModelNames()) models += (models.empty() ? "" : ", ") + m;

@@ -302,6 +302,18 @@ class Documenter {
 
 }  // namespace
 
+std::string schemaPathOf(const std::string& check_path) {
+  static const std::pair<const char*, const char*> kCheckToKey[] = {
+      {"terrain.dem.particle_material.", "terrain.dem.sand.material."},
+      {"terrain.dem.particle_contact.", "terrain.dem.sand.contact."},
+  };
+  for (const auto& [from, to] : kCheckToKey) {
+    const std::string prefix = from;
+    if (check_path.compare(0, prefix.size(), prefix) == 0) return to + check_path.substr(prefix.size());
+  }
+  return check_path;
+}
+
 SceneConfig sceneFromYaml(const YAML::Node& root, const std::string& source) {
   SceneConfig scene;
   ValidationReport report;
@@ -315,7 +327,7 @@ SceneConfig sceneFromYaml(const YAML::Node& root, const std::string& source) {
   try {
     scene.validate();
   } catch (const ConfigError& e) {
-    for (const auto& s : e.problems()) problems.push_back(source + ": " + s);
+    for (const auto& s : e.problems()) problems.push_back(source + ": " + schemaPathOf(s));
   }
   if (!problems.empty()) throw ConfigError(problems);
   return scene;

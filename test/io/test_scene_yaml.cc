@@ -59,6 +59,21 @@ TEST(SceneYaml, AllProblemsAreReportedAtOnceWithPathValueAndRange) {
   }
 }
 
+TEST(SceneYaml, AProblemOfTheSandIsNamedByItsYamlKey) {
+  YAML::Node n = YAML::Load(
+      "terrain:\n  model: dem\n  dem:\n    bed_file: x.fedembed\n"
+      "    sand: {material: {youngs_modulus_pa: -1.0}, contact: {friction: 20.0}}");
+  try {
+    io::sceneFromYaml(n, "inline");
+    FAIL();
+  } catch (const core::ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("inline: terrain.dem.sand.material.youngs_modulus_pa = -1"), std::string::npos) << m;
+    EXPECT_NE(m.find("inline: terrain.dem.sand.contact.friction = 20"), std::string::npos) << m;
+    EXPECT_EQ(m.find("particle_"), std::string::npos) << m;
+  }
+}
+
 TEST(SceneYaml, WrongTypesAndNaNAreNamed) {
   try {
     io::sceneFromYaml(YAML::Load("rig: {vertical_load_n: heavy}\nintegrator: {time_step_s: .nan}\nnode: 3"),

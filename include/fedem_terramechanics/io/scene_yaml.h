@@ -26,6 +26,10 @@ struct SceneKey {
 /// Every key the scene reader accepts, in the schema's order, with its default.
 std::vector<SceneKey> sceneKeys();
 
+/// A path as the core's checks name it, as the scene's YAML names it: the checks name a few structs
+/// by their C++ member (terrain.dem.particle_material.* is terrain.dem.sand.material.*).
+std::string schemaPathOf(const std::string& check_path);
+
 /// The scene written back as YAML (every key, for records and for the defaults test).
 YAML::Node sceneToYaml(const core::SceneConfig& scene);
 
