@@ -57,10 +57,12 @@ int main(int argc, char** argv) {
   ContactPairParams rolling;  // the model and its damping
   CLI::App app{"The lifted-gate angle of repose of the DEM sand.", "angle_of_repose"};
   app.add_option("--friction", mu, "sand-sand friction")->check(fedem_terramechanics::tools::number());
-  app.add_option("--rolling-friction", mu_r, "sand-sand rolling friction")->check(fedem_terramechanics::tools::number());
+  app.add_option("--rolling-friction", mu_r, "sand-sand rolling friction")
+      ->check(fedem_terramechanics::tools::number());
   std::string rolling_model = rollingModelName(rolling.rolling_model);
   app.add_option("--rolling-model", rolling_model, "constant_torque | elastic_plastic");
-  app.add_option("--rolling-damping", rolling.rolling_damping_ratio, "rolling damping ratio")->check(fedem_terramechanics::tools::number());
+  app.add_option("--rolling-damping", rolling.rolling_damping_ratio, "rolling damping ratio")
+      ->check(fedem_terramechanics::tools::number());
   app.add_option("--youngs", youngs, "Young's modulus [Pa]")->check(fedem_terramechanics::tools::number());
   app.add_option("--restitution", restitution, "restitution")->check(fedem_terramechanics::tools::number());
   std::vector<double> column;

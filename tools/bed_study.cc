@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "tool_args.h"
 #include "fedem_terramechanics/core/bed_generation.h"
 #include "fedem_terramechanics/core/dem_system.h"
+#include "tool_args.h"
 
 using namespace fedem_terramechanics::core;
 

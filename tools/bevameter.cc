@@ -50,7 +50,8 @@ void addOptions(CLI::App& app, Args& a, std::string& ring, std::vector<double>& 
   app.add_option("--bed", a.bed, "bed file instead of the scene's terrain.dem.bed_file");
   app.add_option("--out", a.out, "output folder");
   app.add_option("--at", a.at, "test site X,Y [m]")->delimiter(',');
-  app.add_option("--region-half", a.region_half, "half-width of the moving sand around a test [m]")->check(pos);
+  app.add_option("--region-half", a.region_half, "half-width of the moving sand around a test [m]")
+      ->check(pos);
   app.add_option("--plates", a.plates, "plate widths, comma-separated [m]")->delimiter(',')->check(pos);
   app.add_option("--plate-length", a.plate.length_m, "plate length [m]")->check(pos);
   app.add_option("--plate-speed", a.plate.speed_m_s, "plate sinking speed [m/s]")->check(pos);
@@ -63,7 +64,8 @@ void addOptions(CLI::App& app, Args& a, std::string& ring, std::vector<double>& 
   app.add_option("--ring", ring, "shear ring shape (annulus | square)");
   app.add_option("--ring-side", a.shear.side_m, "square ring side [m]")->check(pos);
   app.add_option("--ring-radii", radii, "annulus radii RI,RO [m]")->delimiter(',')->check(pos);
-  app.add_option("--grousers", a.shear.grousers, "shear ring blades")->check(fedem_terramechanics::tools::wholePositive());
+  app.add_option("--grousers", a.shear.grousers, "shear ring blades")
+      ->check(fedem_terramechanics::tools::wholePositive());
   app.add_option("--ring-depth", a.shear.wall_depth_m, "blade depth [m]")->check(pos);
   app.add_option("--shear-distance", a.shear.shear_distance_m, "shear travel [m]")->check(pos);
   app.add_option("--shear-speed", a.shear.shear_speed_m_s, "shear speed [m/s]")->check(pos);

@@ -1,10 +1,11 @@
 // config_reference: prints the configuration reference (docs/configuration.md) generated from the
 // scene's schema. Exit codes: 0 done, 1 bad input.
+#include "fedem_terramechanics/io/config_reference.h"
+
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 
-#include "fedem_terramechanics/io/config_reference.h"
 #include "tool_args.h"
 
 int main(int argc, char** argv) {

@@ -22,10 +22,10 @@
 #include <string>
 #include <vector>
 
-#include "tool_args.h"
 #include "fedem_terramechanics/core/dem_system.h"
 #include "fedem_terramechanics/io/particle_text.h"
 #include "fedem_terramechanics/io/stl_reader.h"
+#include "tool_args.h"
 
 using namespace fedem_terramechanics;
 

@@ -51,13 +51,17 @@ int main(int argc, char** argv) {
   app.add_option("--method", method, "hierarchical | han_feng_owen | random");
   app.add_option("--count", gen.target_count, "number of spheres")->check(tools::number());
   app.add_option("--seed", gen.seed, "random seed")->check(tools::number());
-  app.add_option("--youngs", dem.particle_material.youngs_modulus_pa, "sand Young's modulus [Pa]")->check(tools::number());
+  app.add_option("--youngs", dem.particle_material.youngs_modulus_pa, "sand Young's modulus [Pa]")
+      ->check(tools::number());
   app.add_option("--friction", dem.particle_contact.friction, "sand-sand friction")->check(tools::number());
-  app.add_option("--rolling-friction", dem.particle_contact.rolling_friction, "sand-sand rolling friction")->check(tools::number());
-  app.add_option("--restitution", dem.particle_contact.restitution, "sand-sand restitution")->check(tools::number());
+  app.add_option("--rolling-friction", dem.particle_contact.rolling_friction, "sand-sand rolling friction")
+      ->check(tools::number());
+  app.add_option("--restitution", dem.particle_contact.restitution, "sand-sand restitution")
+      ->check(tools::number());
   app.add_option("--dt", dem.time_step_s, "time step [s]")->check(tools::number());
   app.add_option("--max-time", cons.max_time_s, "longest consolidation [s]")->check(tools::number());
-  app.add_option("--packing-friction", cons.packing_friction, "friction while packing (-1: the sand's)")->check(tools::number());
+  app.add_option("--packing-friction", cons.packing_friction, "friction while packing (-1: the sand's)")
+      ->check(tools::number());
   app.add_option("--energy-csv", csv, "write the consolidation's energy history");
   app.add_option("--vtk", vtk, "write VTK frames before and after consolidation into this folder");
   app.add_option("--xyzr", xyzr, "write the consolidated spheres as x y z r text");

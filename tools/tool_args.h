@@ -82,11 +82,11 @@ inline CLI::Validator wholePositive() { return numberCheck("a positive whole num
 }  // namespace fedem_terramechanics
 
 /// Parses the command line into `app`'s options; returns from main with 0 (help) or 1 (bad input).
-#define FEDEM_PARSE_ARGS(app, argc, argv)                                     \
-  do {                                                                        \
-    try {                                                                     \
-      (app).parse((argc), (argv));                                            \
-    } catch (const CLI::ParseError& e) {                                      \
-      return ::fedem_terramechanics::tools::exitForParseError((app), e);      \
-    }                                                                         \
+#define FEDEM_PARSE_ARGS(app, argc, argv)                                \
+  do {                                                                   \
+    try {                                                                \
+      (app).parse((argc), (argv));                                       \
+    } catch (const CLI::ParseError& e) {                                 \
+      return ::fedem_terramechanics::tools::exitForParseError((app), e); \
+    }                                                                    \
   } while (0)

@@ -32,7 +32,8 @@ int main(int argc, char** argv) {
   app.add_option("--radius", r, "wheel radius [m]")->check(positive());
   app.add_option("--width", b, "wheel width [m]")->check(positive());
   app.add_option("--load", loads, "vertical loads, comma-separated [N]")->delimiter(',')->check(positive());
-  app.add_option("--max-fraction", max_fraction, "largest sinkage as a fraction of the radius")->check(positive());
+  app.add_option("--max-fraction", max_fraction, "largest sinkage as a fraction of the radius")
+      ->check(positive());
   app.add_option("--csv", csv, "write the table as CSV");
   app.add_option("--slips", slips, "slips, comma-separated")->delimiter(',')->check(number());
   FEDEM_PARSE_ARGS(app, argc, argv);

@@ -26,8 +26,9 @@ struct Preset {
   const char* name;
   WongReeceSoil soil;
 };
-// Sources: Wong, Theory of Ground Vehicles (dry and LETE sand); Ishigami (the lunar simulant). K and c1/c2 where the source gives none: K = 0.025 m and 0.43/0.32 (compact
-// sand); LETE sand's K = 0.012 m is Chrono SCM's; the lunar simulant's c1/c2 are Ishigami's.
+// Sources: Wong, Theory of Ground Vehicles (dry and LETE sand); Ishigami (the lunar simulant). K and c1/c2
+// where the source gives none: K = 0.025 m and 0.43/0.32 (compact sand); LETE sand's K = 0.012 m is Chrono
+// SCM's; the lunar simulant's c1/c2 are Ishigami's.
 const Preset kPresets[] = {
     {"dry_sand", {1.1, 0.99e3, 1528.43e3, 1040.0, 28.0, 0.025, 0.43, 0.32, 0.0}},
     {"lete_sand", {0.79, 102e3, 5301e3, 1300.0, 31.1, 0.012, 0.43, 0.32, 0.0}},

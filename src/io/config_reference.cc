@@ -16,7 +16,7 @@ namespace {
 void flipDamping(core::ContactPairParams& c) {
   using core::DampingModel;
   c.damping_model = c.damping_model == DampingModel::kRestitution ? DampingModel::kMassProportionalRate
-                                                                   : DampingModel::kRestitution;
+                                                                  : DampingModel::kRestitution;
 }
 
 // Every range the checks state, by key: for each terrain model, with the defaults and with their

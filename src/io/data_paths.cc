@@ -40,7 +40,8 @@ std::string dataPathForWriting(const std::string& path, const PackageResolver& r
     const std::filesystem::path parent = std::filesystem::path(resolved).parent_path();
     std::error_code ec;
     std::filesystem::create_directories(parent, ec);
-    if (ec) throw core::Error("cannot make the folder " + parent.string() + " for '" + path + "': " + ec.message());
+    if (ec)
+      throw core::Error("cannot make the folder " + parent.string() + " for '" + path + "': " + ec.message());
   }
   return resolved;
 }

@@ -97,9 +97,10 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), 
   diagnostics_.setHardwareID(sim_->terrain().modelName() + " terrain");
   diagnostics_.add("simulation", this, &SimNode::diagnose);
   if (scene.node.lock_step)
-    ROS_INFO("fedem_sim: lock-step: each %s (fedem_terramechanics/WheelCommand) advances %g s; Float64 "
-             "commands are refused in this mode",
-             nh_.resolveName("cmd").c_str(), scene.node.control_period_s);
+    ROS_INFO(
+        "fedem_sim: lock-step: each %s (fedem_terramechanics/WheelCommand) advances %g s; Float64 "
+        "commands are refused in this mode",
+        nh_.resolveName("cmd").c_str(), scene.node.control_period_s);
   ang_sub_ = nh_.subscribe("cmd_angular_velocity", 10, &SimNode::onAngular, this);
   lin_sub_ = nh_.subscribe("cmd_linear_velocity", 10, &SimNode::onLinear, this);
   cmd_sub_ = nh_.subscribe("cmd", 100, &SimNode::onCommand, this);
@@ -220,9 +221,8 @@ void SimNode::publishClock() {
 
 void SimNode::publishWheelState() {
   last_state_wall_ = ros::WallTime::now();
-  state_pub_.publish(
-      ros_conv::toWheelStateMsg(sim_->report(), sim_->terrain().modelName(), sim_->state().step,
-                                sim_->scene().node.world_frame));
+  state_pub_.publish(ros_conv::toWheelStateMsg(sim_->report(), sim_->terrain().modelName(),
+                                               sim_->state().step, sim_->scene().node.world_frame));
 }
 
 void SimNode::publishState() {

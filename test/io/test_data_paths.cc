@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
-#include <fstream>
+#include <filesystem>
 #include <string>
 
 #include "fedem_terramechanics/core/error.h"
@@ -75,7 +75,9 @@ TEST(DataPaths, WritingARelativePathMakesItsFoldersUnderTheDataDirectory) {
   ScopedEnv own("FEDEM_DATA_DIR", dir.c_str());
   const std::string path = fi::dataPathForWriting("states/run1/state.bin", noPackage);
   EXPECT_EQ(path, dir + "/states/run1/state.bin");
-  EXPECT_TRUE(std::ifstream(dir + "/states/run1/.").good() || std::system(("test -d " + dir + "/states/run1").c_str()) == 0);
-  EXPECT_EQ(fi::dataPathForWriting("/nonexistent_fedem_dir/x.bin", noPackage), "/nonexistent_fedem_dir/x.bin");
-  EXPECT_NE(std::system("test -d /nonexistent_fedem_dir"), 0);
+  EXPECT_TRUE(std::filesystem::is_directory(dir + "/states/run1"));
+  // An absolute path is the caller's: its folders are not made.
+  EXPECT_EQ(fi::dataPathForWriting("/nonexistent_fedem_dir/x.bin", noPackage),
+            "/nonexistent_fedem_dir/x.bin");
+  EXPECT_FALSE(std::filesystem::exists("/nonexistent_fedem_dir"));
 }

@@ -31,9 +31,9 @@ struct NodeConfig {
   std::string frame_prefix;
   std::string hub_frame = "wheel_hub";  ///< at the wheel centre, axes of the world: x along travel, z up
   std::string wrench_frame = "hub";     ///< wheel_wrench expressed in: hub | wheel (the spinning link)
-  double publish_rate_hz = 100.0;           ///< state, wrench, sinkage, joint states, tf [Hz, sim time]
-  double cloud_rate_hz = 5.0;               ///< terrain PointCloud2, built only when subscribed [Hz]
-  int cloud_stride = 1;                     ///< keep every n-th terrain point in the cloud
+  double publish_rate_hz = 100.0;       ///< state, wrench, joint states, tf [Hz, sim time]
+  double cloud_rate_hz = 5.0;           ///< terrain PointCloud2, built only when subscribed [Hz]
+  int cloud_stride = 1;                 ///< keep every n-th terrain point in the cloud
   /// The cloud holds only the terrain within this distance behind / ahead of the wheel centre along x
   /// (the particles that matter; 0: no limit) [m].
   double cloud_behind_m = 0.0, cloud_ahead_m = 0.0;
@@ -47,7 +47,7 @@ struct NodeConfig {
   /// Where save_state (and a diverged run) writes; a relative path is under the data directory
   /// ($ROS_HOME/fedem_terramechanics by default, io/data_paths.h).
   std::string state_file = "fedem_state.bin";
-  bool exit_on_divergence = true;              ///< diverged: save the last good state and exit non-zero
+  bool exit_on_divergence = true;  ///< diverged: save the last good state and exit non-zero
 };
 
 struct RigConfig {

@@ -1,6 +1,6 @@
 // The semi-empirical rigid-wheel model: Bekker pressure-sinkage, Janosi-Hanamoto shear and the
-// Wong-Reece stress distribution (Wong, Theory of Ground Vehicles). Pure functions of the soil, the wheel, the
-// sinkage and the slip; the terrain (wong_reece_terrain.h) wraps them for the rig.
+// Wong-Reece stress distribution (Wong, Theory of Ground Vehicles). Pure functions of the soil, the wheel,
+// the sinkage and the slip; the terrain (wong_reece_terrain.h) wraps them for the rig.
 //
 //   sigma_1(theta) = (k_c / b + k_phi) r^n (cos theta - cos theta_1)^n        theta_m <= theta <= theta_1
 //   sigma_2(theta) = sigma_1(theta_1 - (theta - theta_2) / (theta_m - theta_2) (theta_1 - theta_m))

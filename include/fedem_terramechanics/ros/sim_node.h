@@ -65,7 +65,7 @@ class SimNode {
   ros::WallTime last_state_wall_;  // when wheel_state was last published (the lock-step repeat)
   ros::WallTime waiting_since_;    // lock-step: since when no command has come
   bool waiting_ = false;
-  std::string error_;              // set when the run diverged
+  std::string error_;  // set when the run diverged
   long rejected_commands_ = 0;
   std::size_t reported_removed_ = 0;  // removed particles already logged
   double next_publish_s_ = 0.0, next_cloud_s_ = 0.0;
