@@ -246,12 +246,7 @@ class Documenter {
   void field(const char* key, T& value) {
     add(key, typeName(value), value);
   }
-  void field(const char* key, Eigen::Vector3d& value) {
-    YAML::Node seq(YAML::NodeType::Sequence);
-    for (int k = 0; k < 3; ++k) seq.push_back(value[k]);
-    seq.SetStyle(YAML::EmitterStyle::Flow);
-    add(key, "3 numbers", seq);
-  }
+  void field(const char* key, Eigen::Vector3d& value) { add(key, "3 numbers", value); }
   template <typename E>
   void enumField(const char* key, E& value, E (*parse)(const std::string&), const char* (*name)(E)) {
     std::string valid;
@@ -282,10 +277,8 @@ class Documenter {
     s << v;
     return s.str();
   }
-  static std::string text(const YAML::Node& v) {
-    std::string out = "[";
-    for (std::size_t k = 0; k < v.size(); ++k) out += (k ? ", " : "") + text(v[k].as<double>());
-    return out + "]";
+  static std::string text(const Eigen::Vector3d& v) {
+    return "[" + text(v.x()) + ", " + text(v.y()) + ", " + text(v.z()) + "]";
   }
   static std::string text(const std::string& v) { return v.empty() ? "\"\"" : v; }
   static std::string text(bool v) { return v ? "true" : "false"; }
