@@ -84,7 +84,9 @@ class Relaunch(unittest.TestCase):
 
         third = self.launch("respawn:=true")
         self.wrench_after("the respawnable simulator's wrench", third)
-        wait_for(lambda: self.latest_stamp() > 0.5, 60, "0.5 s of simulated time")
+        # Far enough on that the respawned simulator (real time, from t = 0) cannot pass this stamp
+        # before the test's subscriber has reconnected to it: its stamps are seen to go back.
+        wait_for(lambda: self.latest_stamp() > 2.0, 60, "2 s of simulated time")
         with self.lock:
             self.restarts = 0
         killed, failed = rosnode.kill_nodes(["/fedem/fedem_sim"])
