@@ -68,11 +68,9 @@ void SceneConfig::validate(ValidationReport& r) const {
 
   bool known = false;
   for (const auto& n : terrainModelNames()) known = known || n == terrain.model;
-  if (!known) {
-    std::string names;
-    for (const auto& n : terrainModelNames()) names += (names.empty() ? "" : ", ") + n;
-    r.add("terrain.model = '" + terrain.model + "' is not a terrain model (valid: " + names + ")");
-  }
+  if (!known)
+    r.add("terrain.model = '" + terrain.model + "' is not a terrain model (valid: " + terrainModelList() +
+          ")");
   const auto& g = terrain.rigid;
   r.require(in(g.x_start_m, -1e4, 1e4), "terrain.rigid.x_start_m", g.x_start_m, "[-1e4, 1e4]");
   r.require(positive(g.length_m, 1e4), "terrain.rigid.length_m", g.length_m, "(0, 1e4]");

@@ -36,6 +36,12 @@ std::vector<std::string> terrainModelNames() {
   return names;
 }
 
+std::string terrainModelList() {
+  std::string names;
+  for (const auto& n : terrainModelNames()) names += (names.empty() ? "" : ", ") + n;
+  return names;
+}
+
 double resolvedProbeRadius(const SceneConfig& scene, const WheelGeometry& wheel) {
   if (scene.wheel.mesh_probe_radius_m > 0.0 || !wheel.from_mesh) return scene.wheel.mesh_probe_radius_m;
   const ContactLaw law =
@@ -48,12 +54,10 @@ std::unique_ptr<Terrain> makeTerrain(const SceneConfig& given, const WheelGeomet
                                      double vertical_mass_kg) {
   SceneConfig scene = given;
   scene.wheel.mesh_probe_radius_m = resolvedProbeRadius(given, wheel);
-  std::string names;
-  for (const auto& e : kTerrains) {
+  for (const auto& e : kTerrains)
     if (scene.terrain.model == e.name) return e.make(scene, wheel, vertical_mass_kg);
-    names += (names.empty() ? "" : ", ") + std::string(e.name);
-  }
-  throw Error("terrain.model = '" + scene.terrain.model + "' is not a terrain model (valid: " + names + ")");
+  throw Error("terrain.model = '" + scene.terrain.model +
+              "' is not a terrain model (valid: " + terrainModelList() + ")");
 }
 
 }  // namespace core

@@ -39,9 +39,7 @@ std::map<std::string, std::string> rangesByKey() {
       scene.validate(report);
       for (const auto& [path, range] : report.ranges()) ranges.emplace(schemaPathOf(path), range);
     }
-  std::string models;
-  for (const std::string& m : core::terrainModelNames()) models += (models.empty() ? "" : ", ") + m;
-  ranges.emplace("terrain.model", "{" + models + "}");
+  ranges.emplace("terrain.model", "{" + core::terrainModelList() + "}");
   return ranges;
 }
 

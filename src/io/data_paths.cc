@@ -15,6 +15,11 @@ std::string environment(const char* name) {
   return v ? std::string(v) : std::string();
 }
 
+// A path that dataPath() puts under the data directory: not a URI, not absolute.
+bool inDataDirectory(const std::string& path) {
+  return !path.empty() && path.find("://") == std::string::npos && path[0] != '/';
+}
+
 }  // namespace
 
 std::string dataDirectory() {
@@ -36,7 +41,7 @@ std::string dataPath(const std::string& path, const PackageResolver& resolve_pac
 
 std::string dataPathForWriting(const std::string& path, const PackageResolver& resolve_package) {
   const std::string resolved = dataPath(path, resolve_package);
-  if (path.find("://") == std::string::npos && !path.empty() && path[0] != '/') {
+  if (inDataDirectory(path)) {
     const std::filesystem::path parent = std::filesystem::path(resolved).parent_path();
     std::error_code ec;
     std::filesystem::create_directories(parent, ec);

@@ -120,6 +120,8 @@ struct SceneConfig {
 
 /// Names accepted by terrain.model.
 std::vector<std::string> terrainModelNames();
+/// The same names joined by ", ", for messages and documentation.
+std::string terrainModelList();
 
 }  // namespace core
 }  // namespace fedem_terramechanics
