@@ -41,6 +41,7 @@ fi
 # devel space's Python path must be in it, or rostests cannot import this package's messages.
 export PYTHONPATH=$FEDEM_WS/devel/lib/python3/dist-packages${PYTHONPATH:+:$PYTHONPATH}
 log=$FEDEM_WS/build.log
+rm -f "$log".*  # this run's targets only (a failure's tail is the failed target's)
 targets=(all tests)
 [[ ${FEDEM_INSTALL:-0} == 1 ]] && targets+=(install)
 build_status=0
