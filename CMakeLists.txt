@@ -7,18 +7,17 @@ endif()
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
-# The DEM pair loop is written to vectorise (core/pair_batch.h): sqrt must not set errno, and the
+# The DEM pair loop is written to vectorise (core/dem/pair_batch.h): sqrt must not set errno, and the
 # contact law's selects must be free to compute both sides. Neither changes a result.
 add_compile_options(-fno-math-errno -fno-trapping-math)
-# Gathers (AVX2, AVX-512) are what lets it vectorise, so the package is built for the CPU it is
-# built on (it is built from source where it runs). Every target gets the same flag: Eigen's
-# alignment, and so its objects' layout, follows the instruction set.
-option(FEDEM_NATIVE_ARCH "Build for this machine's CPU (-march=native)" ON)
-include(CheckCXXCompilerFlag)
-check_cxx_compiler_flag(-march=native FEDEM_HAS_MARCH_NATIVE)
-if(FEDEM_NATIVE_ARCH AND FEDEM_HAS_MARCH_NATIVE)
-  add_compile_options(-march=native)
-endif()
+# The package builds for every x86-64 CPU: everything but the engine for the baseline instruction
+# set, the engine (the core library) once per x86-64 level, the loader choosing at run time (below).
+# One Eigen alignment for every target and every level (Eigen would align its 4-double types to the
+# widest vector the compiler is told of), so that objects have one layout whatever the instruction
+# set; downstream packages get the same through cmake/fedem_terramechanics-extras.cmake.in.
+set(FEDEM_BASELINE_ARCH x86-64)
+add_compile_options(-march=${FEDEM_BASELINE_ARCH})
+add_compile_definitions(EIGEN_MAX_STATIC_ALIGN_BYTES=16)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp roslib std_msgs std_srvs geometry_msgs sensor_msgs diagnostic_msgs diagnostic_updater
@@ -50,38 +49,73 @@ catkin_package(
   LIBRARIES ${CORE} ${IO} ${ROSLAYER}
   CATKIN_DEPENDS message_runtime roscpp std_msgs std_srvs geometry_msgs sensor_msgs diagnostic_msgs
                  diagnostic_updater rosgraph_msgs tf2_ros
-  DEPENDS EIGEN3 YAML_CPP)
+  DEPENDS EIGEN3 YAML_CPP
+  CFG_EXTRAS fedem_terramechanics-extras.cmake)
 
 # ---- physics core: Eigen and the standard library only (test/check_core_no_ros.sh enforces it) ----
-add_library(${CORE}
-  src/core/error.cc
-  src/core/material.cc
-  src/core/triangle_mesh.cc
-  src/core/mesh_surface.cc
-  src/core/wheel.cc
-  src/core/rigid_terrain.cc
-  src/core/scene_config.cc
-  src/core/terrain_factory.cc
-  src/core/wheel_simulation.cc
-  src/core/pair_batch.cc
-  src/core/state_file.cc
-  src/core/particles.cc
-  src/core/neighbor_list.cc
-  src/core/surface_neighbor_list.cc
-  src/core/thread_partition.cc
-  src/core/half_kicks.cc
-  src/core/dem_system.cc
-  src/core/spin_mode.cc
-  src/core/dem_state_file.cc
-  src/core/bed_generation.cc
-  src/core/consolidation.cc
-  src/core/bed_file.cc
-  src/core/dem_terrain.cc
-  src/core/wong_reece.cc
-  src/core/wong_reece_terrain.cc
-  src/core/bevameter.cc)
-target_include_directories(${CORE} PUBLIC include)
-target_link_libraries(${CORE} PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+# One list per folder of src/core: the folders are the engine's parts.
+set(FEDEM_CORE_CONTACT
+  src/core/contact/material.cc
+  src/core/contact/spin_mode.cc)
+set(FEDEM_CORE_GEOMETRY
+  src/core/geometry/triangle_mesh.cc
+  src/core/geometry/mesh_surface.cc)
+set(FEDEM_CORE_DEM
+  src/core/dem/particles.cc
+  src/core/dem/neighbor_list.cc
+  src/core/dem/surface_neighbor_list.cc
+  src/core/dem/dem_system.cc
+  src/core/dem/thread_partition.cc
+  src/core/dem/half_kicks.cc
+  src/core/dem/pair_batch.cc
+  src/core/dem/dem_state_file.cc)
+set(FEDEM_CORE_BED
+  src/core/bed/bed_generation.cc
+  src/core/bed/consolidation.cc
+  src/core/bed/bed_file.cc)
+set(FEDEM_CORE_TERRAIN
+  src/core/terrain/terrain_factory.cc
+  src/core/terrain/rigid_terrain.cc
+  src/core/terrain/wong_reece.cc
+  src/core/terrain/wong_reece_terrain.cc
+  src/core/terrain/dem_terrain.cc)
+set(FEDEM_CORE_RIG
+  src/core/rig/wheel.cc
+  src/core/rig/wheel_simulation.cc
+  src/core/rig/scene_config.cc
+  src/core/rig/state_file.cc)
+set(FEDEM_CORE_LAB
+  src/core/lab/bevameter.cc)
+set(FEDEM_CORE_SOURCES src/core/error.cc src/core/engine_build.cc ${FEDEM_CORE_CONTACT} ${FEDEM_CORE_GEOMETRY} ${FEDEM_CORE_DEM} ${FEDEM_CORE_BED} ${FEDEM_CORE_TERRAIN} ${FEDEM_CORE_RIG} ${FEDEM_CORE_LAB})
+
+# The engine is built at three x86-64 levels, each a whole copy of the core library with the same
+# name and soname, so that its vector paths (the pair gather, the contact law, the kicks) and every
+# formula around them are compiled for one instruction set:
+#   x86-64     lib/                                the scalar path; runs on any x86-64 CPU
+#   x86-64-v3  lib/glibc-hwcaps/x86-64-v3/         AVX2 and FMA: taken on every CPU that has them
+#   x86-64-v4  lib/fedem_terramechanics_x86-64-v4/ AVX-512: taken only when asked for
+# Every program links the baseline copy; glibc's dynamic loader (2.33 and later) loads instead the
+# copy in the highest glibc-hwcaps folder beside it that the CPU runs. The AVX-512 copy is not in such
+# a folder because the AVX2 copy is the faster one on the AVX-512 CPUs it has been measured on
+# (docs/benchmark.md, which says how to choose a copy); core::enginePath() names the one
+# a process runs.
+function(fedem_core_library target level output_dir)
+  add_library(${target} ${FEDEM_CORE_SOURCES})
+  target_compile_options(${target} PRIVATE -march=${level})
+  target_compile_definitions(${target} PRIVATE FEDEM_ENGINE_LEVEL="${level}")
+  target_include_directories(${target} PUBLIC include)
+  target_link_libraries(${target} PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+  set_target_properties(${target} PROPERTIES OUTPUT_NAME ${CORE})
+  if(output_dir)
+    set_target_properties(${target} PROPERTIES LIBRARY_OUTPUT_DIRECTORY
+                          ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_LIB_DESTINATION}/${output_dir})
+  endif()
+endfunction()
+fedem_core_library(${CORE} ${FEDEM_BASELINE_ARCH} "")
+fedem_core_library(${CORE}_v3 x86-64-v3 glibc-hwcaps/x86-64-v3)
+fedem_core_library(${CORE}_v4 x86-64-v4 ${PROJECT_NAME}_x86-64-v4)
+# (Built whenever the baseline copy is, so that no program loads a stale level copy.)
+add_dependencies(${CORE} ${CORE}_v3 ${CORE}_v4)
 
 # ---- loaders: URDF (urdfdom), STL, YAML -> core structs ----
 add_library(${IO}
@@ -130,6 +164,8 @@ install(TARGETS ${CORE} ${IO} ${ROSLAYER} ${FEDEM_EXECUTABLES}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS ${CORE}_v3 LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}/glibc-hwcaps/x86-64-v3)
+install(TARGETS ${CORE}_v4 LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}/${PROJECT_NAME}_x86-64-v4)
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 catkin_install_python(PROGRAMS

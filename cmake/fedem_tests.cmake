@@ -20,27 +20,27 @@ function(fedem_add_gtest name)
 endfunction()
 
 fedem_add_gtest(test_core LIBRARY ${CORE} SOURCES
-  test/core/test_hertz_mindlin.cc
-  test/core/test_mesh_contact.cc
-  test/core/test_wheel_simulation.cc
-  test/core/test_state_file.cc
-  test/core/test_dem.cc
-  test/core/test_dem_physics.cc
-  test/core/test_dem_engine.cc
-  test/core/test_bed_generation.cc
-  test/core/test_consolidation.cc
-  test/core/test_dem_terrain.cc
-  test/core/test_wong_reece.cc
-  test/core/test_pair_batch.cc
-  test/core/test_rolling_resistance.cc
-  test/core/test_spin_mode.cc
-  test/core/test_sleep.cc
-  test/core/test_bevameter.cc
-  test/core/test_surface_neighbor_list.cc
-  test/core/test_half_kicks.cc
-  test/core/test_thread_partition.cc
-  test/core/test_slab_claims.cc
-  test/core/test_surface_history.cc)
+  test/core/contact/test_hertz_mindlin.cc
+  test/core/geometry/test_mesh_contact.cc
+  test/core/rig/test_wheel_simulation.cc
+  test/core/rig/test_state_file.cc
+  test/core/dem/test_dem.cc
+  test/core/dem/test_dem_physics.cc
+  test/core/dem/test_dem_engine.cc
+  test/core/bed/test_bed_generation.cc
+  test/core/bed/test_consolidation.cc
+  test/core/terrain/test_dem_terrain.cc
+  test/core/terrain/test_wong_reece.cc
+  test/core/dem/test_pair_batch.cc
+  test/core/contact/test_rolling_resistance.cc
+  test/core/contact/test_spin_mode.cc
+  test/core/dem/test_sleep.cc
+  test/core/lab/test_bevameter.cc
+  test/core/dem/test_surface_neighbor_list.cc
+  test/core/dem/test_half_kicks.cc
+  test/core/dem/test_thread_partition.cc
+  test/core/dem/test_slab_claims.cc
+  test/core/dem/test_surface_history.cc)
 
 fedem_add_gtest(test_io LIBRARY ${IO} SOURCES
   test/io/test_scene_yaml.cc
@@ -64,6 +64,11 @@ fedem_add_check(wong_reece_table_end_to_end DEPENDENCIES ${T}_wong_reece_table
   COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_wong_reece_table.sh $<TARGET_FILE:${T}_wong_reece_table>)
 fedem_add_check(make_bed_end_to_end DEPENDENCIES ${T}_make_bed
   COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_make_bed.sh $<TARGET_FILE:${T}_make_bed>)
+# Each build of the engine (x86-64 level) the CPU runs: chosen as asked, its kernels' tests, and its
+# results against the scalar build's.
+fedem_add_check(engine_levels DEPENDENCIES ${T}_dem_benchmark ${T}_test_core
+  COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_engine_levels.sh ${CATKIN_DEVEL_PREFIX}/lib
+          $<TARGET_FILE:${T}_dem_benchmark> $<TARGET_FILE:${T}_test_core> ${CMAKE_CURRENT_BINARY_DIR}/engine_levels)
 # Every executable's exit codes: 0 done, 1 bad input (2 is a diverged run, tested with the node).
 fedem_add_check(tool_exit_codes DEPENDENCIES ${FEDEM_EXECUTABLES}
   COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_tool_exit_codes.sh ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})

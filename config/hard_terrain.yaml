@@ -1,5 +1,5 @@
 # Default scene: the single-wheel rig on the hard-terrain strip (seed Tables 1-2 materials).
-# Every key equals the default in include/fedem_terramechanics/core/scene_config.h (a test checks it).
+# Every key equals the default in include/fedem_terramechanics/core/rig/scene_config.h (a test checks it).
 # Units are in the key names; see docs/node.md for the conventions (frames, slip, sinkage datum).
 node:
   wheel_link: wheel

@@ -24,7 +24,7 @@ terrain:
                 damping_model: restitution, restitution: 0.3}
     # 12 % of the Rayleigh time of the smallest sphere. Not 2e-5 (15 %): the spin of a grain held by a
     # dozen neighbours at 10-40 % overlap (a force chain under the wheel) grows at 2e-5 with these
-    # contacts and decays at 1.6e-5 (test_spin_mode measures both; core/spin_mode.h predicts the limit).
+    # contacts and decays at 1.6e-5 (test_spin_mode measures both; core/contact/spin_mode.h predicts the limit).
     time_step_s: 1.6e-5
     # The Hertz-time limit is taken at the fastest speed in the scene, the wheel's rim speed r w = 0.8 m/s.
     impact_speed_m_s: 0.8

@@ -5,8 +5,8 @@
 set -euo pipefail
 cxx=$1 src=$2 lib=$3
 bad=0
-for f in "$src"/src/core/*.cc; do
-  deps=$("$cxx" -std=c++17 -MM -I"$src/include" -I/usr/include/eigen3 "$f")
+for f in $(find "$src/src/core" -name "*.cc" | sort); do
+  deps=$("$cxx" -std=c++17 -MM -DFEDEM_ENGINE_LEVEL=\"x86-64\" -I"$src/include" -I/usr/include/eigen3 "$f")
   if grep -qE '/(ros|roscpp|tf2|tf2_ros|std_msgs|geometry_msgs|sensor_msgs|urdf|xmlrpcpp|rosconsole)/' <<<"$deps"; then
     echo "FAIL: $f includes ROS headers:"; grep -oE '[^ ]*/(ros|roscpp|tf2|std_msgs|geometry_msgs|sensor_msgs|urdf)/[^ ]*' <<<"$deps"
     bad=1
@@ -16,6 +16,6 @@ if ldd "$lib" | grep -qiE 'libros|roscpp|librosconsole|libtf2|liburdf|libxmlrpcp
   echo "FAIL: $lib links ROS libraries:"; ldd "$lib" | grep -iE 'ros|tf2|urdf|xmlrpc'
   bad=1
 fi
-n=$(ls "$src"/src/core/*.cc | wc -l)
+n=$(find "$src/src/core" -name "*.cc" | wc -l)
 [[ $bad == 0 ]] && echo "OK: $n core sources and $(basename "$lib") are free of ROS"
 exit $bad

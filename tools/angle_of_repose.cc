@@ -19,9 +19,9 @@
 #include <string>
 #include <vector>
 
-#include "fedem_terramechanics/core/bed_generation.h"
-#include "fedem_terramechanics/core/consolidation.h"
-#include "fedem_terramechanics/core/dem_system.h"
+#include "fedem_terramechanics/core/bed/bed_generation.h"
+#include "fedem_terramechanics/core/bed/consolidation.h"
+#include "fedem_terramechanics/core/dem/dem_system.h"
 #include "tool_args.h"
 
 using namespace fedem_terramechanics::core;

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "fedem_terramechanics/core/bed_generation.h"
-#include "fedem_terramechanics/core/dem_system.h"
+#include "fedem_terramechanics/core/bed/bed_generation.h"
+#include "fedem_terramechanics/core/dem/dem_system.h"
 #include "tool_args.h"
 
 using namespace fedem_terramechanics::core;

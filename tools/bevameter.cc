@@ -1,5 +1,5 @@
 // The virtual bevameter: plate-sinkage and shear-ring tests on a scene's consolidated DEM bed, and the
-// Bekker and Janosi-Hanamoto parameters fitted to them (core/bevameter.h), written as the
+// Bekker and Janosi-Hanamoto parameters fitted to them (core/lab/bevameter.h), written as the
 // terrain.wong_reece section that calibrates the semi-empirical model to this sand.
 //
 //   bevameter --config SCENE [--bed FILE] [--out DIR] [--at X,Y] [--region-half M]
@@ -13,7 +13,7 @@
 // (normal_pressure_pa,displacement_m,shear_stress_pa,normal_stress_pa) and DIR/wong_reece_fit.yaml, and
 // prints the fit. Every test starts from the bed as consolidated. Exit codes: 0 done, 1 bad input or a
 // fit that has no answer, 2 a test that diverged.
-#include "fedem_terramechanics/core/bevameter.h"
+#include "fedem_terramechanics/core/lab/bevameter.h"
 
 #include <algorithm>
 #include <chrono>
@@ -22,8 +22,8 @@
 #include <string>
 #include <vector>
 
-#include "fedem_terramechanics/core/dem_terrain.h"
-#include "fedem_terramechanics/core/wong_reece.h"
+#include "fedem_terramechanics/core/terrain/dem_terrain.h"
+#include "fedem_terramechanics/core/terrain/wong_reece.h"
 #include "fedem_terramechanics/io/data_paths.h"
 #include "fedem_terramechanics/io/scene_yaml.h"
 #include "fedem_terramechanics/io/urdf_wheel.h"

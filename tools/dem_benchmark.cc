@@ -9,6 +9,7 @@
 //                 [--bin-stl FILE]         (and the bin's triangles as a binary STL, for LIGGGHTS)
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -17,12 +18,14 @@
 #include <cstring>
 #include <fstream>
 #include <memory>
+#include <numeric>
 #include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "fedem_terramechanics/core/dem_system.h"
+#include "fedem_terramechanics/core/dem/dem_system.h"
+#include "fedem_terramechanics/core/engine_build.h"
 #include "fedem_terramechanics/io/particle_text.h"
 #include "fedem_terramechanics/io/stl_reader.h"
 #include "tool_args.h"
@@ -32,7 +35,7 @@ using namespace fedem_terramechanics;
 namespace {
 struct Args {
   int particles = 10000;
-  std::string bed, write_bed, liggghts_data, bin_stl;
+  std::string bed, write_bed, write_final, liggghts_data, bin_stl;
   int steps = 300;
   std::vector<int> threads{1, 2};
   double youngs = 1e8, dt = 1.5e-5, friction = 0.5, restitution = 0.5, rolling_friction = 0.0;
@@ -44,6 +47,9 @@ void addOptions(CLI::App& app, Args& a) {
   app.add_option("--particles", a.particles, "spheres in the bed (without --bed)")->check(pos);
   app.add_option("--bed", a.bed, "x y z r text file of the bed");
   app.add_option("--write-bed", a.write_bed, "write the settled bed as x y z r text");
+  app.add_option("--write-final", a.write_final,
+                 "write the bed after the timed steps (the last thread count's run) as x y z r text, in "
+                 "the order of --bed");
   app.add_option("--liggghts-data", a.liggghts_data, "write the bed as a LIGGGHTS data file");
   app.add_option("--bin-stl", a.bin_stl, "write the bin as STL (LIGGGHTS's mesh)");
   app.add_option("--steps", a.steps, "steps timed")->check(pos);
@@ -146,6 +152,16 @@ static std::uint64_t stateDigest(const core::Particles& p) {
   return h;
 }
 
+// The particles in identity order (the order they were added in), for comparing two runs.
+static void writeFinalBed(const std::string& path, const core::Particles& p) {
+  std::vector<std::size_t> order(p.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
+  std::vector<io::SphereRecord> out;
+  for (std::size_t k : order) out.push_back({p.position[k], p.radius[k]});
+  io::writeParticleText(path, out);
+}
+
 int run(const Args& a);
 
 int main(int argc, char** argv) {
@@ -184,6 +200,7 @@ int run(const Args& a) {
   if (!a.liggghts_data.empty()) writeLiggghtsData(a.liggghts_data, bed, lx, ly);
   if (!a.bin_stl.empty()) io::writeBinaryStl(binMesh(lx, ly), a.bin_stl);
 
+  std::printf("engine: %s\n", core::enginePath());
   std::printf(
       "bed: %zu spheres, bin %.3f x %.3f m; model: Hertz-Mindlin, E = %g Pa, nu = 0.3, mu = %g, e = %g, "
       "rolling friction %g (%s), dt = %g s, %d steps\n",
@@ -217,6 +234,7 @@ int run(const Args& a) {
                   100.0 * integrate / total, 2.0 * listed / double(bed.size()));
       std::fprintf(stderr, "dem_benchmark: %d thread(s): state digest %016llx\n", t,
                    static_cast<unsigned long long>(stateDigest(dem.particles())));
+      if (!a.write_final.empty()) writeFinalBed(a.write_final, dem.particles());
     } catch (const core::Error& e) {
       std::fprintf(stderr, "dem_benchmark: %s\n", e.what());
       return 1;

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "fedem_terramechanics/core/dem_system.h"
+#include "fedem_terramechanics/core/dem/dem_system.h"
 #include "fedem_terramechanics/core/error.h"
 #include "tool_args.h"
 

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "fedem_terramechanics/core/wong_reece.h"
+#include "fedem_terramechanics/core/terrain/wong_reece.h"
 #include "tool_args.h"
 
 using namespace fedem_terramechanics::core;

@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "fedem_terramechanics/core/scene_config.h"
+#include "fedem_terramechanics/core/rig/scene_config.h"
 #include "fedem_terramechanics/io/scene_yaml.h"
 
 namespace fedem_terramechanics {

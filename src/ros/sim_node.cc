@@ -13,8 +13,9 @@
 #include <sstream>
 
 #include "fedem_terramechanics/WheelState.h"
-#include "fedem_terramechanics/core/state_file.h"
-#include "fedem_terramechanics/core/terrain_factory.h"
+#include "fedem_terramechanics/core/engine_build.h"
+#include "fedem_terramechanics/core/rig/state_file.h"
+#include "fedem_terramechanics/core/terrain/terrain_factory.h"
 #include "fedem_terramechanics/io/data_paths.h"
 #include "fedem_terramechanics/io/scene_yaml.h"
 #include "fedem_terramechanics/ros/conversions.h"
@@ -76,10 +77,10 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), 
   }
   ROS_INFO(
       "fedem_sim: wheel '%s' r = %.4f m, b = %.4f m, %s; terrain '%s' (%zu particles); dt = %g s "
-      "(stable limit %g s)",
+      "(stable limit %g s); engine %s",
       urdf_.geometry.link_name.c_str(), urdf_.geometry.radius_m, urdf_.geometry.width_m, shape.c_str(),
       sim_->terrain().modelName().c_str(), sim_->terrain().particleCount(), sim_->timeStep(),
-      sim_->stableTimeStep());
+      sim_->stableTimeStep(), core::enginePath());
   for (const std::string& w : sim_->terrain().setUpWarnings()) ROS_WARN("fedem_sim: %s", w.c_str());
   // The wheel's radius as loaded (for a mesh wheel, its largest distance from the axle), for
   // controllers that command v = (1 - s) r w; and the frames, for tools that look them up.

@@ -1,7 +1,7 @@
 // Wheels shared by the core tests.
 #pragma once
 
-#include "fedem_terramechanics/core/wheel.h"
+#include "fedem_terramechanics/core/rig/wheel.h"
 
 namespace fedem_terramechanics {
 namespace core {

@@ -4,8 +4,8 @@
 #include <sstream>
 
 #include "fedem_terramechanics/core/error.h"
-#include "fedem_terramechanics/core/terrain_factory.h"
-#include "fedem_terramechanics/core/wheel_simulation.h"
+#include "fedem_terramechanics/core/rig/wheel_simulation.h"
+#include "fedem_terramechanics/core/terrain/terrain_factory.h"
 #include "fedem_terramechanics/io/stl_reader.h"
 #include "fedem_terramechanics/io/urdf_wheel.h"
 

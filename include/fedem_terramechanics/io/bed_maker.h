@@ -6,10 +6,10 @@
 #include <functional>
 #include <string>
 
-#include "fedem_terramechanics/core/bed_file.h"
-#include "fedem_terramechanics/core/bed_generation.h"
-#include "fedem_terramechanics/core/consolidation.h"
-#include "fedem_terramechanics/core/scene_config.h"
+#include "fedem_terramechanics/core/bed/bed_file.h"
+#include "fedem_terramechanics/core/bed/bed_generation.h"
+#include "fedem_terramechanics/core/bed/consolidation.h"
+#include "fedem_terramechanics/core/rig/scene_config.h"
 
 namespace fedem_terramechanics {
 namespace io {

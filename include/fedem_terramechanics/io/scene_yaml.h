@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "fedem_terramechanics/core/scene_config.h"
+#include "fedem_terramechanics/core/rig/scene_config.h"
 
 namespace fedem_terramechanics {
 namespace io {

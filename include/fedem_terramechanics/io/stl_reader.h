@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "fedem_terramechanics/core/triangle_mesh.h"
+#include "fedem_terramechanics/core/geometry/triangle_mesh.h"
 
 namespace fedem_terramechanics {
 namespace io {

@@ -6,7 +6,8 @@
 #include <functional>
 #include <string>
 
-#include "fedem_terramechanics/core/wheel.h"
+#include "fedem_terramechanics/core/engine_build.h"
+#include "fedem_terramechanics/core/rig/wheel.h"
 
 namespace fedem_terramechanics {
 namespace io {

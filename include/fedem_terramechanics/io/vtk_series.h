@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "fedem_terramechanics/core/dem_system.h"
+#include "fedem_terramechanics/core/dem/dem_system.h"
 
 namespace fedem_terramechanics {
 namespace io {

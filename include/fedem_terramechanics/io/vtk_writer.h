@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "fedem_terramechanics/core/mesh_surface.h"
-#include "fedem_terramechanics/core/particles.h"
+#include "fedem_terramechanics/core/dem/particles.h"
+#include "fedem_terramechanics/core/geometry/mesh_surface.h"
 
 namespace fedem_terramechanics {
 namespace io {

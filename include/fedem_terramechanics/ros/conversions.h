@@ -10,8 +10,8 @@
 
 #include "fedem_terramechanics/WheelCommand.h"
 #include "fedem_terramechanics/WheelState.h"
-#include "fedem_terramechanics/core/terrain.h"
-#include "fedem_terramechanics/core/wheel_simulation.h"
+#include "fedem_terramechanics/core/rig/wheel_simulation.h"
+#include "fedem_terramechanics/core/terrain/terrain.h"
 
 namespace fedem_terramechanics {
 namespace ros_conv {

@@ -20,7 +20,7 @@
 
 #include "fedem_terramechanics/SaveState.h"
 #include "fedem_terramechanics/WheelCommand.h"
-#include "fedem_terramechanics/core/wheel_simulation.h"
+#include "fedem_terramechanics/core/rig/wheel_simulation.h"
 #include "fedem_terramechanics/io/urdf_wheel.h"
 
 namespace fedem_terramechanics {

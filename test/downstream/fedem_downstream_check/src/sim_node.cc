@@ -1,7 +1,7 @@
 // A user's own "sim_node": fills fedem_terramechanics's command message and checks a scene with its
 // core library, the two things a controller package takes from it.
 #include <fedem_terramechanics/WheelCommand.h>
-#include <fedem_terramechanics/core/scene_config.h>
+#include <fedem_terramechanics/core/rig/scene_config.h>
 
 #include <cstdio>
 

@@ -1,7 +1,7 @@
 // fedem_terramechanics's exported headers and libraries, used from another package.
 #include <fedem_terramechanics/WheelState.h>
 #include <fedem_terramechanics/core/error.h>
-#include <fedem_terramechanics/core/scene_config.h>
+#include <fedem_terramechanics/core/rig/scene_config.h>
 #include <fedem_terramechanics/io/scene_yaml.h>
 #include <gtest/gtest.h>
 

@@ -1,0 +1,78 @@
+// The terrain interface: every model (rigid, Wong-Reece, DEM) answers the same questions.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fedem_terramechanics/core/engine_build.h"
+
+namespace fedem_terramechanics {
+namespace core {
+
+/// Motion of the wheel frame (see wheel.h), world coordinates.
+struct WheelKinematics {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d linear_velocity = Eigen::Vector3d::Zero();   ///< of the wheel centre [m/s]
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  ///< [rad/s]
+};
+
+/// What the terrain does to the wheel over one step, world frame.
+struct TerrainForces {
+  Eigen::Vector3d force_n = Eigen::Vector3d::Zero();    ///< total force on the wheel [N]
+  Eigen::Vector3d torque_nm = Eigen::Vector3d::Zero();  ///< about the wheel centre [N m]
+  double gross_traction_n = 0.0;                        ///< G = sum of positive contact F_x [N]
+  double resistance_n = 0.0;                            ///< R = sum of negative contact F_x [N] (<= 0)
+  int contacts = 0;
+  double max_overlap_fraction = 0.0;  ///< largest overlap / radius among the wheel's contacts [-]
+};
+
+/// One point of the terrain's visual cloud (a particle, or a vertex of a surface).
+struct TerrainPoint {
+  Eigen::Vector3f position_m;
+  float radius_m;
+  Eigen::Vector3f velocity_m_s;
+  std::uint32_t id = 0;  ///< a particle's stable id (follow it from cloud to cloud); 0 for surface points
+};
+
+class Terrain {
+ public:
+  virtual ~Terrain() = default;
+  virtual std::string modelName() const = 0;
+  /// Forces on the wheel at its current kinematics; advances the terrain's own state by dt.
+  virtual TerrainForces step(const WheelKinematics& wheel, double dt_s) = 0;
+  /// Height of the undisturbed surface at (x, y) [m]: the sinkage datum. NaN where there is no terrain.
+  virtual double surfaceHeight(double x_m, double y_m) const = 0;
+  /// Top of anything under the box [x - hx, x + hx] x [y - hy, y + hy] (where a wheel may be lowered
+  /// from without touching) [m]; the undisturbed surface by default.
+  virtual double highestPointUnder(double x_m, double y_m, double hx_m, double hy_m) const {
+    (void)hx_m;
+    (void)hy_m;
+    return surfaceHeight(x_m, y_m);
+  }
+  /// Largest stable time step for this terrain under the given vertical load [s].
+  virtual double stableTimeStep(double vertical_load_n, double vertical_mass_kg) const = 0;
+  /// Kinetic energy of the terrain's own bodies [J] (0 for rigid models).
+  virtual double kineticEnergy() const { return 0.0; }
+  /// What the terrain's set-up allowed but doubts (e.g. a DEM step above the force-chain spin limit),
+  /// for the node to log; empty when there is nothing to say.
+  virtual std::vector<std::string> setUpWarnings() const { return {}; }
+  /// Particles the terrain models (DEM spheres; 0 for continuum models).
+  virtual std::size_t particleCount() const { return 0; }
+  /// Of those, the ones that moved at the last step (not frozen outside an active region, not asleep).
+  virtual std::size_t movingParticles() const { return particleCount(); }
+  /// Of those, the ones asleep at the last step.
+  virtual std::size_t sleepingParticles() const { return 0; }
+  /// Particles the terrain has removed for leaving its domain (DEM, guards.remove_escaped).
+  virtual std::size_t removedParticles() const { return 0; }
+  /// Appends the points that show the terrain (particles, or surface vertices for rigid models).
+  virtual void samplePoints(std::vector<TerrainPoint>& out) const = 0;
+  /// Forgets contact history and returns to the initial state.
+  virtual void reset() = 0;
+};
+
+}  // namespace core
+}  // namespace fedem_terramechanics

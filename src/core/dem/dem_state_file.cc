@@ -1,0 +1,124 @@
+#include "fedem_terramechanics/core/dem/dem_state_file.h"
+
+#include "fedem_terramechanics/core/rig/state_file.h"
+
+namespace fedem_terramechanics {
+namespace core {
+namespace {
+template <typename T>
+void writeVector(ByteWriter& w, const std::vector<T>& v) {
+  w.u64(v.size());
+  if (!v.empty()) w.raw(v.data(), v.size() * sizeof(T));
+}
+template <typename T>
+std::vector<T> readVector(ByteReader& r, std::size_t max_count) {
+  const std::uint64_t n = r.u64();
+  if (n > max_count) throw Error("corrupt array length " + std::to_string(n));
+  std::vector<T> v(n);
+  if (n) r.raw(v.data(), n * sizeof(T));
+  return v;
+}
+}  // namespace
+
+void saveDemState(const std::string& path, const DemSystem& dem, const std::string& fingerprint) {
+  const DemState& s = dem.state();
+  const Particles& p = s.particles;
+  ByteWriter w;
+  w.str("dem");
+  w.str(fingerprint);
+  w.f64(s.time_s);
+  w.i64(s.step);
+  w.f64(s.energy_in_j);
+  writeVector(w, p.position);
+  writeVector(w, p.velocity);
+  writeVector(w, p.angular_velocity);
+  writeVector(w, p.radius);
+  writeVector(w, p.mass);
+  writeVector(w, p.inertia);
+  writeVector(w, p.id);
+  writeVector(w, p.force);
+  writeVector(w, p.torque);
+  w.u64(s.forces_valid ? 1 : 0);
+  writeVector(w, s.neighbors.offsets());
+  writeVector(w, s.neighbors.neighborArray());
+  writeVector(w, s.neighbors.builtAt());
+  writeVector(w, s.neighbors.slabStarts());
+  writeVector(w, s.pair_shear);
+  writeVector(w, s.pair_rolling);
+  w.u64(s.surface_history.size());
+  for (std::size_t i = 0; i < s.surface_history.size(); ++i) writeVector(w, s.surface_history.contacts(i));
+  writeStateFile(path, w.bytes());
+}
+
+DemState loadDemState(const std::string& path, const std::string& fingerprint) {
+  const std::vector<char> payload = readStateFile(path);
+  const std::string what = "DEM state file '" + path + "'";
+  try {
+    ByteReader r(payload, what);
+    if (r.str() != "dem") throw Error("does not hold a DEM state");
+    const std::string made_by = r.str();
+    if (made_by != fingerprint)
+      throw Error("was made with other parameters:\n    file:  " + made_by + "\n    scene: " + fingerprint);
+    DemState s;
+    s.time_s = r.f64();
+    s.step = r.i64();
+    s.energy_in_j = r.f64();
+    const std::size_t cap = payload.size();
+    Particles& p = s.particles;
+    p.position = readVector<Eigen::Vector3d>(r, cap);
+    const std::size_t n = p.position.size();
+    p.velocity = readVector<Eigen::Vector3d>(r, cap);
+    p.angular_velocity = readVector<Eigen::Vector3d>(r, cap);
+    p.radius = readVector<double>(r, cap);
+    p.mass = readVector<double>(r, cap);
+    p.inertia = readVector<double>(r, cap);
+    p.id = readVector<std::uint32_t>(r, cap);
+    p.force = readVector<Eigen::Vector3d>(r, cap);
+    p.torque = readVector<Eigen::Vector3d>(r, cap);
+    s.forces_valid = r.u64() == 1;
+    if (p.force.size() != n || p.torque.size() != n) throw Error("force arrays of the wrong length");
+    if (p.velocity.size() != n || p.angular_velocity.size() != n || p.radius.size() != n ||
+        p.mass.size() != n || p.inertia.size() != n || p.id.size() != n)
+      throw Error("particle arrays of different lengths");
+    auto offsets = readVector<int>(r, cap);
+    auto neighbors = readVector<int>(r, cap);
+    auto built_at = readVector<Eigen::Vector3d>(r, cap);
+    auto slabs = readVector<int>(r, cap);
+    s.pair_shear = readVector<Eigen::Vector3d>(r, cap);
+    s.pair_rolling = readVector<Eigen::Vector3d>(r, cap);
+    if (!offsets.empty() && (offsets.size() != n + 1 || std::size_t(offsets.back()) != neighbors.size() ||
+                             s.pair_shear.size() != neighbors.size() || built_at.size() != n))
+      throw Error("inconsistent neighbour list");
+    if (!s.pair_rolling.empty() && s.pair_rolling.size() != s.pair_shear.size())
+      throw Error("rolling springs for " + std::to_string(s.pair_rolling.size()) + " of " +
+                  std::to_string(s.pair_shear.size()) + " neighbour pairs");
+    for (std::size_t i = 0; i + 1 < offsets.size(); ++i)
+      if (offsets[i] > offsets[i + 1] || (i == 0 && offsets[0] != 0))
+        throw Error("neighbour list rows out of order at particle " + std::to_string(i));
+    for (int j : neighbors)
+      if (j < 0 || std::size_t(j) >= n) throw Error("neighbour index out of range");
+    // The slabs split the particles for the pair loop and the threads: from 0 to n, never descending.
+    if (!offsets.empty() && (slabs.size() < 2 || slabs.front() != 0 || std::size_t(slabs.back()) != n))
+      throw Error("slab starts do not span the " + std::to_string(n) + " particles");
+    for (std::size_t k = 0; k + 1 < slabs.size(); ++k)
+      if (slabs[k] > slabs[k + 1]) throw Error("slab starts out of order at slab " + std::to_string(k));
+    s.neighbors.restore(std::move(offsets), std::move(neighbors), std::move(built_at), std::move(slabs));
+    const std::uint64_t owners = r.u64();
+    if (owners != n && owners != 0)
+      throw Error("surface history for " + std::to_string(owners) + " particles");
+    s.surface_history.resize(owners);
+    for (std::size_t i = 0; i < owners; ++i) {
+      auto c = readVector<SurfaceContactState>(r, cap);
+      s.surface_history.store(i, c);
+    }
+    if (!r.atEnd()) throw Error("trailing data");
+    return s;
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    if (m.compare(0, what.size(), what) == 0) throw;
+    throw Error(what + ": " + m);
+  }
+}
+
+}  // namespace core
+}  // namespace fedem_terramechanics

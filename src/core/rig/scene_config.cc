@@ -1,0 +1,104 @@
+#include "fedem_terramechanics/core/rig/scene_config.h"
+
+#include <cmath>
+
+namespace fedem_terramechanics {
+namespace core {
+
+RigMode rigModeFromName(const std::string& name) {
+  if (name == "slip") return RigMode::kSlip;
+  if (name == "free") return RigMode::kFree;
+  throw Error("unknown rig mode '" + name + "' (valid: slip, free)");
+}
+
+const char* rigModeName(RigMode mode) { return mode == RigMode::kSlip ? "slip" : "free"; }
+
+namespace {
+bool in(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
+bool positive(double v, double hi) { return std::isfinite(v) && v > 0.0 && v <= hi; }
+}  // namespace
+
+void SceneConfig::validate() const {
+  ValidationReport r;
+  validate(r);
+  r.throwIfAny();
+}
+
+void SceneConfig::validate(ValidationReport& r) const {
+  r.require(!node.wheel_link.empty(), "node.wheel_link", "''", "non-empty link names");
+  r.require(!node.wheel_joint.empty(), "node.wheel_joint", "''", "non-empty joint names");
+  r.require(!node.world_frame.empty(), "node.world_frame", "''", "non-empty frame names");
+  r.require(!node.hub_frame.empty(), "node.hub_frame", "''", "non-empty frame names");
+  r.require(node.wrench_frame == "hub" || node.wrench_frame == "wheel", "node.wrench_frame",
+            "'" + node.wrench_frame + "'", "{hub, wheel}");
+  r.require(positive(node.publish_rate_hz, 1e5), "node.publish_rate_hz", node.publish_rate_hz, "(0, 1e5]");
+  r.require(positive(node.cloud_rate_hz, 1e3), "node.cloud_rate_hz", node.cloud_rate_hz, "(0, 1e3]");
+  r.require(node.cloud_stride >= 1 && node.cloud_stride <= 1000000, "node.cloud_stride", node.cloud_stride,
+            "[1, 1e6]");
+  r.require(in(node.cloud_behind_m, 0.0, 1e4), "node.cloud_behind_m", node.cloud_behind_m,
+            "[0, 1e4] (0 = no limit)");
+  r.require(in(node.cloud_ahead_m, 0.0, 1e4), "node.cloud_ahead_m", node.cloud_ahead_m,
+            "[0, 1e4] (0 = no limit)");
+  r.require(positive(node.diagnostics_rate_hz, 1e3), "node.diagnostics_rate_hz", node.diagnostics_rate_hz,
+            "(0, 1e3]");
+  r.require(in(node.real_time_factor_cap, 0.0, 1e6), "node.real_time_factor_cap", node.real_time_factor_cap,
+            "[0, 1e6] (0 = no cap)");
+  r.require(positive(node.control_period_s, 10.0), "node.control_period_s", node.control_period_s, "(0, 10]");
+  r.require(positive(node.max_angular_velocity_rad_s, 1e4), "node.max_angular_velocity_rad_s",
+            node.max_angular_velocity_rad_s, "(0, 1e4]");
+  r.require(positive(node.max_linear_velocity_m_s, 1e3), "node.max_linear_velocity_m_s",
+            node.max_linear_velocity_m_s, "(0, 1e3]");
+  r.require(in(node.end_time_s, 0.0, 1e6), "node.end_time_s", node.end_time_s, "[0, 1e6] (0 = no end)");
+
+  r.require(positive(rig.vertical_load_n, 1e7), "rig.vertical_load_n", rig.vertical_load_n, "(0, 1e7]");
+  r.require(in(rig.vertical_mass_kg, 0.0, 1e6), "rig.vertical_mass_kg", rig.vertical_mass_kg,
+            "[0, 1e6] (0 = load / g)");
+  r.require(in(rig.carriage_mass_kg, 0.0, 1e6), "rig.carriage_mass_kg", rig.carriage_mass_kg,
+            "[0, 1e6] (0 = vertical mass)");
+  r.require(in(rig.towing_load_n, -1e7, 1e7), "rig.towing_load_n", rig.towing_load_n, "[-1e7, 1e7]");
+  r.require(in(rig.initial_x_m, -1e4, 1e4), "rig.initial_x_m", rig.initial_x_m, "[-1e4, 1e4]");
+  r.require(in(rig.initial_clearance_m, 0.0, 1.0), "rig.initial_clearance_m", rig.initial_clearance_m,
+            "[0, 1]");
+  r.require(positive(rig.approach_speed_m_s, 10.0), "rig.approach_speed_m_s", rig.approach_speed_m_s,
+            "(0, 10]");
+  r.require(in(rig.load_ramp_time_s, 0.0, 1e3), "rig.load_ramp_time_s", rig.load_ramp_time_s, "[0, 1e3]");
+  r.require(in(rig.settle_time_s, 0.0, 1e3), "rig.settle_time_s", rig.settle_time_s, "[0, 1e3]");
+  r.require(in(rig.settle_damping_rate_per_s, 0.0, 1e5), "rig.settle_damping_rate_per_s",
+            rig.settle_damping_rate_per_s, "[0, 1e5]");
+
+  bool known = false;
+  for (const auto& n : terrainModelNames()) known = known || n == terrain.model;
+  if (!known)
+    r.add("terrain.model = '" + terrain.model + "' is not a terrain model (valid: " + terrainModelList() +
+          ")");
+  const auto& g = terrain.rigid;
+  r.require(in(g.x_start_m, -1e4, 1e4), "terrain.rigid.x_start_m", g.x_start_m, "[-1e4, 1e4]");
+  r.require(positive(g.length_m, 1e4), "terrain.rigid.length_m", g.length_m, "(0, 1e4]");
+  r.require(positive(g.width_m, 1e4), "terrain.rigid.width_m", g.width_m, "(0, 1e4]");
+  r.require(in(g.surface_z_m, -1e4, 1e4), "terrain.rigid.surface_z_m", g.surface_z_m, "[-1e4, 1e4]");
+  r.require(g.cells_x >= 1 && g.cells_x <= 100000, "terrain.rigid.cells_x", g.cells_x, "[1, 100000]");
+  r.require(g.cells_y >= 1 && g.cells_y <= 100000, "terrain.rigid.cells_y", g.cells_y, "[1, 100000]");
+  g.material.validate("terrain.rigid.material", r);
+  if (terrain.model == "dem") terrain.dem.validate("terrain.dem", r);
+  if (terrain.model == "wong_reece") terrain.wong_reece.validate("terrain.wong_reece", r);
+
+  wheel.material.validate("wheel.material", r);
+  r.require(wheel.contact_slices >= 1 && wheel.contact_slices <= 1000, "wheel.contact_slices",
+            wheel.contact_slices, "[1, 1000]");
+  r.require(wheel.mesh_probe_radius_m == 0.0 || positive(wheel.mesh_probe_radius_m, 10.0),
+            "wheel.mesh_probe_radius_m", wheel.mesh_probe_radius_m, "0 (from the mesh) or (0, 10]");
+  r.require(positive(wheel.mesh_probe_overlap_fraction, 0.25), "wheel.mesh_probe_overlap_fraction",
+            wheel.mesh_probe_overlap_fraction, "(0, 0.25]");
+  wheel.terrain_contact.validate("wheel.terrain_contact", r);
+
+  r.require(positive(integrator.time_step_s, 1.0), "integrator.time_step_s", integrator.time_step_s,
+            "(0, 1]");
+  r.require(positive(integrator.max_step_fraction, 100.0), "integrator.max_step_fraction",
+            integrator.max_step_fraction, "(0, 100]");
+  r.require(positive(guards.max_speed_m_s, 1e6), "guards.max_speed_m_s", guards.max_speed_m_s, "(0, 1e6]");
+  r.require(positive(guards.max_overlap_fraction, 1.0), "guards.max_overlap_fraction",
+            guards.max_overlap_fraction, "(0, 1]");
+}
+
+}  // namespace core
+}  // namespace fedem_terramechanics

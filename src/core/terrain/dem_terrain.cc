@@ -1,0 +1,239 @@
+#include "fedem_terramechanics/core/terrain/dem_terrain.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace fedem_terramechanics {
+namespace core {
+
+void DemTerrainConfig::validate(const std::string& path, ValidationReport& r) const {
+  r.require(!bed_file.empty(), path + ".bed_file", "''", "a bed file made by make_bed");
+  r.require(bin_lo.allFinite() && bin_hi.allFinite() && (bin_hi.array() > bin_lo.array()).all(),
+            path + ".bin_hi_m", "", "above bin_lo_m on every axis");
+  dem.validate(path, r);
+  bin_material.validate(path + ".bin_material", r);
+  bin_contact.validate(path + ".bin_contact", r);
+  wheel_contact.validate(path + ".wheel_contact", r);
+  const std::vector<std::string> methods = bedGenerationMethodNames();
+  r.require(std::find(methods.begin(), methods.end(), generation_method) != methods.end(),
+            path + ".generation_method", generation_method, "{random, han_feng_owen, hierarchical}");
+  generationInBin().validate(path + ".generation", r);
+  consolidation.validate(path + ".consolidation", r);
+  r.require(coarse_grain >= 1.0 && coarse_grain <= 10.0, path + ".coarse_grain", coarse_grain, "[1, 10]");
+  r.require(active_region.behind_m >= 0.0 && std::isfinite(active_region.behind_m),
+            path + ".active_region.behind_m", active_region.behind_m, "[0, inf) m");
+  r.require(active_region.ahead_m > 0.0 && std::isfinite(active_region.ahead_m),
+            path + ".active_region.ahead_m", active_region.ahead_m, "(0, inf) m");
+}
+
+namespace {
+ContactPairParams coarseGrained(ContactPairParams p, double f) {
+  p.normal_damping_rate_per_s /= f;
+  p.tangential_damping_rate_per_s /= f;
+  return p;
+}
+}  // namespace
+
+DemConfig DemTerrainConfig::demConfig() const {
+  DemConfig d = dem;
+  d.particle_contact = coarseGrained(d.particle_contact, coarse_grain);
+  return d;
+}
+ContactPairParams DemTerrainConfig::binContact() const { return coarseGrained(bin_contact, coarse_grain); }
+ContactPairParams DemTerrainConfig::wheelContact() const {
+  return coarseGrained(wheel_contact, coarse_grain);
+}
+
+namespace {
+// The values a bed must have been made with to serve this terrain.
+BedDescription bedFor(const DemTerrainConfig& c) { return describeBed(c.demConfig(), c.bin_lo, c.bin_hi); }
+
+// The bed's spheres must be of the scene's radius range (a bed of coarse-grained or other sand is
+// refused): the range is not part of the description a bed is checked against, so the spheres are.
+void checkRadii(const DemTerrainConfig& c, const Particles& p) {
+  const BedGenerationConfig g = c.generationInBin();
+  double lo = INFINITY, hi = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    lo = std::min(lo, p.radius[i]);
+    hi = std::max(hi, p.radius[i]);
+  }
+  const double tol = 1e-9 * g.radius_max_m;
+  if (lo < g.radius_min_m - tol || hi > g.radius_max_m + tol) {
+    std::ostringstream s;
+    s << "bed file '" << c.bed_file << "' holds spheres of radius " << lo * 1e3 << " to " << hi * 1e3
+      << " mm; the scene's sand is " << g.radius_min_m * 1e3 << " to " << g.radius_max_m * 1e3
+      << " mm (terrain.dem.generation radii x coarse_grain " << c.coarse_grain
+      << "): make the bed for this scene (make_bed --config <this scene>)";
+    throw ConfigError({s.str()});
+  }
+}
+
+RigidTerrainConfig levelled(RigidTerrainConfig strip, const DemTerrainConfig& c, double bed_top_m) {
+  if (c.level_strip_with_bed) strip.surface_z_m = bed_top_m;
+  return strip;
+}
+}  // namespace
+
+DemState loadBedFor(const DemTerrainConfig& c) {
+  {
+    std::ifstream probe(c.bed_file);
+    if (!probe)
+      throw ConfigError({"terrain.dem.bed_file = '" + c.bed_file +
+                         "' cannot be read: make the bed first (make_bed --config <this scene>)"});
+  }
+  DemState s = loadBed(c.bed_file, bedFor(c));
+  if (s.particles.size() == 0) throw ConfigError({"bed file '" + c.bed_file + "' holds no spheres"});
+  checkRadii(c, s.particles);
+  return s;
+}
+
+std::unique_ptr<DemSystem> bedInSoilBin(const DemTerrainConfig& c) {
+  auto dem = std::make_unique<DemSystem>(c.demConfig());
+  dem->addSurface(std::make_shared<MeshSurface>("soil_bin", makeOpenBoxMesh(c.bin_lo, c.bin_hi, 8), 1),
+                  c.bin_material, c.binContact());
+  dem->setState(loadBedFor(c));
+  return dem;
+}
+
+double meanColumnTop(const Particles& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  double r_max = 0.0;
+  for (double r : p.radius) r_max = std::max(r_max, r);
+  if (p.size() == 0 || !(r_max > 0.0)) return NAN;
+  const double bin = 2.0 * r_max;
+  const int nx = std::max(1, int((hi.x() - lo.x()) / bin)), ny = std::max(1, int((hi.y() - lo.y()) / bin));
+  std::vector<double> top(std::size_t(nx) * ny, -INFINITY);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Eigen::Vector3d& c = p.position[i];
+    if (c.x() < lo.x() || c.x() >= hi.x() || c.y() < lo.y() || c.y() >= hi.y()) continue;
+    const int ix = std::min(nx - 1, int((c.x() - lo.x()) / bin)),
+              iy = std::min(ny - 1, int((c.y() - lo.y()) / bin));
+    double& t = top[std::size_t(ix) * ny + iy];
+    t = std::max(t, c.z() + p.radius[i]);
+  }
+  double sum = 0.0;
+  int n = 0;
+  for (double t : top)
+    if (std::isfinite(t)) {
+      sum += t;
+      ++n;
+    }
+  return n ? sum / n : NAN;
+}
+
+DemTerrain::DemTerrain(const DemTerrainConfig& c, const RigidTerrainConfig& strip, const WheelGeometry& wheel,
+                       const WheelContactConfig& wheel_contact, double vertical_mass_kg)
+    : config_(c),
+      initial_(loadBedFor(c)),
+      bed_top_m_(meanColumnTop(initial_.particles, c.bin_lo, c.bin_hi)),
+      strip_(levelled(strip, c, bed_top_m_), wheel, wheel_contact, vertical_mass_kg),
+      dem_(c.demConfig()) {
+  // Levelled: the bin's front wall (x = bin_lo, where the strip leads in) ends at the sand surface too.
+  const double front_top = c.level_strip_with_bed ? std::min(bed_top_m_, c.bin_hi.z()) : NAN;
+  dem_.addSurface(
+      std::make_shared<MeshSurface>("soil_bin", makeOpenBoxMesh(c.bin_lo, c.bin_hi, 8, front_top), 1),
+      c.bin_material, c.binContact());
+  // The strip is a surface of the sand too: grains the wheel throws back over the front wall land on it.
+  const RigidTerrainConfig& sc = strip_.config();
+  dem_.addSurface(std::make_shared<MeshSurface>(
+                      "hard_strip",
+                      makeRectangleMesh(sc.x_start_m, sc.x_start_m + sc.length_m, -0.5 * sc.width_m,
+                                        0.5 * sc.width_m, sc.surface_z_m, sc.cells_x, sc.cells_y),
+                      3),
+                  sc.material, c.binContact());
+  // The lab floor under the whole domain, just below the bin: grains the wheel flings out of the bin
+  // land there (as in a lab) instead of falling out of the domain and stopping the run.
+  {
+    const Eigen::Vector3d lo = c.dem.domain_lo, hi = c.dem.domain_hi;
+    const double z = c.bin_lo.z() - 0.02;
+    if (z > lo.z())
+      dem_.addSurface(std::make_shared<MeshSurface>(
+                          "lab_floor", makeRectangleMesh(lo.x(), hi.x(), lo.y(), hi.y(), z, 8, 8), 4),
+                      c.bin_material, c.binContact());
+  }
+  wheel_surface_ = dem_.addSurface(std::make_shared<MeshSurface>("wheel", wheel.mesh, 2),
+                                   wheel_contact.material, c.wheelContact());
+  dem_.setState(initial_);
+}
+
+BedDescription DemTerrain::expectedBed() const { return bedFor(config_); }
+
+TerrainForces DemTerrain::step(const WheelKinematics& wheel, double dt) {
+  const double dem_dt = config_.dem.time_step_s;
+  const int substeps = int(std::lround(dt / dem_dt));
+  if (substeps < 1 || std::abs(substeps * dem_dt - dt) > 1e-9 * dt) {
+    std::ostringstream s;
+    s << "the rig's step " << dt << " s is not a whole number of DEM steps of " << dem_dt << " s";
+    throw ConfigError({s.str()});
+  }
+  TerrainForces out = strip_.step(wheel, dt);
+  DemSurface& w = dem_.surface(wheel_surface_);
+  Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
+  double gross = 0.0, resistance = 0.0;
+  int contacts = 0;
+  for (int k = 0; k < substeps; ++k) {
+    // The wheel moves on during the substeps (its velocity held over the rig's step).
+    WheelKinematics kin = wheel;
+    kin.pose.pretranslate(k * dem_dt * wheel.linear_velocity);
+    w.surface->setMotion(kin.pose, wheel.linear_velocity, wheel.angular_velocity);
+    w.reference_point = kin.pose.translation();
+    if (config_.active_region.enabled) {
+      const double x = w.reference_point.x();
+      dem_.setActiveRegion(
+          Eigen::AlignedBox3d(Eigen::Vector3d(x - config_.active_region.behind_m, -INFINITY, -INFINITY),
+                              Eigen::Vector3d(x + config_.active_region.ahead_m, INFINITY, INFINITY)));
+    }
+    dem_.step();
+    force += w.force_n;
+    torque += w.torque_nm;
+    gross += w.gross_traction_n;
+    resistance += w.resistance_n;
+    contacts = w.contacts;
+  }
+  out.force_n += force / substeps;
+  out.torque_nm += torque / substeps;
+  out.gross_traction_n += gross / substeps;
+  out.resistance_n += resistance / substeps;
+  out.contacts += contacts;
+  return out;
+}
+
+double DemTerrain::surfaceHeight(double x, double y) const {
+  if (x >= config_.bin_lo.x() && x <= config_.bin_hi.x() && y >= config_.bin_lo.y() &&
+      y <= config_.bin_hi.y())
+    return bed_top_m_;
+  return strip_.surfaceHeight(x, y);
+}
+
+double DemTerrain::highestPointUnder(double x, double y, double hx, double hy) const {
+  double top = surfaceHeight(x, y);
+  if (!std::isfinite(top)) top = -INFINITY;
+  const Particles& p = dem_.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Eigen::Vector3d& c = p.position[i];
+    if (std::abs(c.x() - x) <= hx + p.radius[i] && std::abs(c.y() - y) <= hy + p.radius[i])
+      top = std::max(top, c.z() + p.radius[i]);
+  }
+  return std::isfinite(top) ? top : surfaceHeight(x, y);
+}
+
+double DemTerrain::stableTimeStep(double load, double mass) const {
+  return std::min(strip_.stableTimeStep(load, mass), dem_.timeScales().max_time_step_s);
+}
+
+void DemTerrain::samplePoints(std::vector<TerrainPoint>& out) const {
+  const Particles& p = dem_.particles();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    out.push_back({p.position[i].cast<float>(), float(p.radius[i]), p.velocity[i].cast<float>(),
+                   std::uint32_t(p.id[i])});
+}
+
+void DemTerrain::reset() {
+  strip_.reset();
+  dem_.setState(initial_);
+}
+
+}  // namespace core
+}  // namespace fedem_terramechanics

@@ -1,0 +1,64 @@
+#include "fedem_terramechanics/core/terrain/terrain_factory.h"
+
+#include "fedem_terramechanics/core/terrain/dem_terrain.h"
+#include "fedem_terramechanics/core/terrain/rigid_terrain.h"
+#include "fedem_terramechanics/core/terrain/wong_reece_terrain.h"
+
+namespace fedem_terramechanics {
+namespace core {
+
+namespace {
+using Maker = std::unique_ptr<Terrain> (*)(const SceneConfig&, const WheelGeometry&, double);
+
+std::unique_ptr<Terrain> makeRigid(const SceneConfig& s, const WheelGeometry& w, double m) {
+  return std::make_unique<RigidTerrain>(s.terrain.rigid, w, s.wheel, m);
+}
+
+std::unique_ptr<Terrain> makeDem(const SceneConfig& s, const WheelGeometry& w, double m) {
+  return std::make_unique<DemTerrain>(s.terrain.dem, s.terrain.rigid, w, s.wheel, m);
+}
+
+std::unique_ptr<Terrain> makeWongReece(const SceneConfig& s, const WheelGeometry& w, double m) {
+  return std::make_unique<WongReeceTerrain>(s.terrain.wong_reece, s.terrain.rigid, w, s.wheel, m);
+}
+
+struct Entry {
+  const char* name;
+  Maker make;
+};
+// The one registration table of terrain models.
+const Entry kTerrains[] = {{"rigid", &makeRigid}, {"dem", &makeDem}, {"wong_reece", &makeWongReece}};
+}  // namespace
+
+std::vector<std::string> terrainModelNames() {
+  std::vector<std::string> names;
+  for (const auto& e : kTerrains) names.push_back(e.name);
+  return names;
+}
+
+std::string terrainModelList() {
+  std::string names;
+  for (const auto& n : terrainModelNames()) names += (names.empty() ? "" : ", ") + n;
+  return names;
+}
+
+double resolvedProbeRadius(const SceneConfig& scene, const WheelGeometry& wheel) {
+  if (scene.wheel.mesh_probe_radius_m > 0.0 || !wheel.from_mesh) return scene.wheel.mesh_probe_radius_m;
+  const ContactLaw law =
+      ContactLaw::make(scene.wheel.material, scene.terrain.rigid.material, scene.wheel.terrain_contact);
+  return meshProbeRadius(wheel, scene.rig.vertical_load_n, law.e_star_pa,
+                         scene.wheel.mesh_probe_overlap_fraction);
+}
+
+std::unique_ptr<Terrain> makeTerrain(const SceneConfig& given, const WheelGeometry& wheel,
+                                     double vertical_mass_kg) {
+  SceneConfig scene = given;
+  scene.wheel.mesh_probe_radius_m = resolvedProbeRadius(given, wheel);
+  for (const auto& e : kTerrains)
+    if (scene.terrain.model == e.name) return e.make(scene, wheel, vertical_mass_kg);
+  throw Error("terrain.model = '" + scene.terrain.model +
+              "' is not a terrain model (valid: " + terrainModelList() + ")");
+}
+
+}  // namespace core
+}  // namespace fedem_terramechanics

@@ -1,0 +1,162 @@
+// Sleeping (DemConfig::sleep): a bed at rest falls asleep, a plate pressed into it wakes the sand it
+// reaches and feels the force it would feel awake; nothing changes while particles move.
+#include <gtest/gtest.h>
+
+#include "fedem_terramechanics/core/bed/bed_generation.h"
+#include "fedem_terramechanics/core/dem/dem_system.h"
+
+using namespace fedem_terramechanics::core;
+
+namespace {
+const Eigen::Vector3d kLo(0.0, 0.0, 0.0), kHi(0.12, 0.12, 0.06);
+
+DemConfig sand(bool sleep) {
+  DemConfig c;
+  c.particle_material = Material{1e8, 0.3, 2400.0};
+  c.particle_contact.friction = 0.5;
+  c.particle_contact.restitution = 0.3;
+  c.particle_contact.rolling_friction = 0.3;
+  c.particle_contact.rolling_model = RollingModel::kElasticPlastic;
+  c.time_step_s = 1.5e-5;
+  c.domain_lo = kLo - Eigen::Vector3d::Constant(0.05);
+  c.domain_hi = kHi + Eigen::Vector3d::Constant(0.1);
+  c.guards.max_overlap_fraction = 0.3;
+  c.sleep.enabled = sleep;
+  c.sleep.rest_steps = 300;
+  c.sleep.speed_m_s = 0.005;
+  c.sleep.wake_distance_m = 0.01;
+  return c;
+}
+
+// A small bed in an open box, settled for 0.3 s without sleeping; its state is the start of each run.
+const DemState& settledBed() {
+  static const DemState state = [] {
+    BedGenerationConfig g;
+    g.box_lo = kLo;
+    g.box_hi = kHi;
+    g.seed = 5;
+    DemSystem dem(sand(false));
+    dem.addSurface(std::make_shared<MeshSurface>("bin", makeOpenBoxMesh(kLo, kHi, 4), 0),
+                   Material{7.5e10, 0.3, 2400}, ContactPairParams{});
+    for (const auto& s : generateHierarchicalBed(g).spheres)
+      dem.particles().add(s.position_m, s.radius_m, 2400.0);
+    for (int k = 0; k < 20000; ++k) dem.step();
+    return dem.state();
+  }();
+  return state;
+}
+
+struct Bin {
+  DemSystem dem;
+  int plate = -1;
+  explicit Bin(const DemConfig& c) : dem(c) {
+    dem.addSurface(std::make_shared<MeshSurface>("bin", makeOpenBoxMesh(kLo, kHi, 4), 0),
+                   Material{7.5e10, 0.3, 2400}, ContactPairParams{});
+    // A plate 6 cm square above the middle of the bed, its lower face at z = 0 of its frame.
+    plate = dem.addSurface(
+        std::make_shared<MeshSurface>("plate", makeRectangleMesh(-0.03, 0.03, -0.03, 0.03, 0.0, 4, 4), 1),
+        Material{7.5e10, 0.3, 2400}, ContactPairParams{});
+    dem.setState(settledBed());
+  }
+  double top() const {
+    double z = 0.0;
+    for (std::size_t i = 0; i < dem.particles().size(); ++i)
+      if (std::abs(dem.particles().position[i].x() - 0.06) < 0.03 &&
+          std::abs(dem.particles().position[i].y() - 0.06) < 0.03)
+        z = std::max(z, dem.particles().position[i].z() + dem.particles().radius[i]);
+    return z;
+  }
+  // Holds the plate at height z (no motion) or moves it down at speed v from z.
+  void placePlate(double z, double v) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = Eigen::Vector3d(0.06, 0.06, z);
+    dem.surface(plate).surface->setMotion(pose, Eigen::Vector3d(0, 0, -v), Eigen::Vector3d::Zero());
+  }
+};
+
+// Presses the plate from just above the bed's top `depth` into it at 0.1 m/s; returns the plate's
+// vertical force at the end.
+double press(Bin& bin, double depth, std::size_t* woken_min = nullptr) {
+  const double dt = bin.dem.config().time_step_s, v = 0.1;
+  const double z0 = bin.top() + 0.003;
+  std::size_t least = bin.dem.particles().size();
+  const int steps = int((depth + 0.003) / (v * dt));
+  for (int k = 0; k <= steps; ++k) {
+    bin.placePlate(z0 - v * dt * k, v);
+    bin.dem.step();
+    least = std::min(least, bin.dem.sleepingCount());
+  }
+  if (woken_min) *woken_min = least;
+  return bin.dem.surface(bin.plate).force_n.z();
+}
+}  // namespace
+
+TEST(Sleep, ABedAtRestFallsAsleepAndCostsNothingToHoldStill) {
+  Bin bin(sand(true));
+  bin.placePlate(0.2, 0.0);  // far above, still: it wakes nobody
+  const std::size_t n = bin.dem.particles().size();
+  ASSERT_GT(n, 150u);
+  for (int k = 0; k < 400; ++k) bin.dem.step();
+  // Every sphere of a settled bed is slower than 5 mm/s: after 300 steps at rest all sleep.
+  EXPECT_EQ(bin.dem.sleepingCount(), n);
+  EXPECT_EQ(bin.dem.activeCount(), 0u);
+  const Eigen::Vector3d x = bin.dem.particles().position[0];
+  for (int k = 0; k < 100; ++k) bin.dem.step();
+  EXPECT_EQ(bin.dem.particles().position[0], x);  // held still
+}
+
+TEST(Sleep, APlatePressedIntoASleepingBedWakesItAndFeelsWhatTheAwakeBedGives) {
+  Bin asleep(sand(true)), awake(sand(false));
+  asleep.placePlate(0.2, 0.0);
+  awake.placePlate(0.2, 0.0);
+  for (int k = 0; k < 400; ++k) {
+    asleep.dem.step();
+    awake.dem.step();
+  }
+  ASSERT_EQ(asleep.dem.sleepingCount(), asleep.dem.particles().size());
+  std::size_t least_asleep = 0;
+  const double f_asleep = press(asleep, 0.004, &least_asleep);
+  const double f_awake = press(awake, 0.004);
+  // The moving plate wakes the sand near it (and the sand it pushes wakes its neighbours).
+  EXPECT_LT(least_asleep, asleep.dem.particles().size() / 2) << "still asleep: " << least_asleep;
+  std::printf("plate at 4 mm: %.2f N asleep, %.2f N awake; fewest asleep while pressing %zu of %zu\n",
+              f_asleep, f_awake, least_asleep, asleep.dem.particles().size());
+  EXPECT_GT(f_awake, 5.0);
+  EXPECT_NEAR(f_asleep, f_awake, 0.25 * f_awake) << "asleep " << f_asleep << " N, awake " << f_awake << " N";
+}
+
+TEST(Sleep, NothingChangesWhileEveryParticleMoves) {
+  // A thrown bed: nobody is at rest, so the run with sleeping is the run without it, bit for bit.
+  DemState thrown = settledBed();
+  for (auto& v : thrown.particles.velocity) v = Eigen::Vector3d(0.0, 0.0, 0.5);
+  Bin a(sand(true)), b(sand(false));
+  a.dem.setState(thrown);
+  b.dem.setState(thrown);
+  a.dem.resetEnergyBudget();  // the throw is energy put in
+  b.dem.resetEnergyBudget();
+  a.placePlate(0.5, 0.0);
+  b.placePlate(0.5, 0.0);
+  for (int k = 0; k < 200; ++k) {
+    a.dem.step();
+    b.dem.step();
+  }
+  EXPECT_EQ(a.dem.sleepingCount(), 0u);
+  for (std::size_t i = 0; i < a.dem.particles().size(); ++i)
+    ASSERT_EQ(a.dem.particles().position[i], b.dem.particles().position[i]) << i;
+}
+
+TEST(Sleep, ItsSettingsAreValidatedByName) {
+  DemConfig c = sand(true);
+  c.sleep.rest_steps = 0;
+  c.sleep.speed_m_s = -1.0;
+  ValidationReport r;
+  DemConfig d = sand(true);
+  d.sleep.wake_speed_m_s = 0.5 * d.sleep.speed_m_s;  // would wake what it has just put to sleep
+  d.validate("terrain.dem", r);
+  c.validate("terrain.dem", r);
+  std::string all;
+  for (const auto& p : r.problems()) all += p + "\n";
+  EXPECT_NE(all.find("terrain.dem.sleep.rest_steps"), std::string::npos) << all;
+  EXPECT_NE(all.find("terrain.dem.sleep.speed_m_s"), std::string::npos) << all;
+  EXPECT_NE(all.find("terrain.dem.sleep.wake_speed_m_s"), std::string::npos) << all;
+}

@@ -1,0 +1,188 @@
+// The wheel on a DEM sand bed: lowered gently, it comes to rest with the sand carrying its load.
+#include <gtest/gtest.h>
+
+#include "../test_wheels.h"
+#include "fedem_terramechanics/core/bed/bed_generation.h"
+#include "fedem_terramechanics/core/bed/consolidation.h"
+#include "fedem_terramechanics/core/rig/wheel_simulation.h"
+#include "fedem_terramechanics/core/terrain/dem_terrain.h"
+
+using namespace fedem_terramechanics::core;
+
+namespace {
+// A small bin of frictional sand with rolling resistance, generated and consolidated once.
+struct SandBin {
+  DemTerrainConfig terrain;
+  std::string bed;
+  SandBin() {
+    terrain.bin_lo = Eigen::Vector3d(-0.15, -0.1, -0.06);
+    terrain.bin_hi = Eigen::Vector3d(0.15, 0.1, 0.0);
+    DemConfig& d = terrain.dem;
+    d.particle_material = Material{1e8, 0.3, 2400};
+    d.particle_contact.friction = 0.5;
+    d.particle_contact.rolling_friction = 0.1;
+    d.particle_contact.restitution = 0.3;
+    d.time_step_s = 1e-5;
+    d.domain_lo = terrain.bin_lo - Eigen::Vector3d::Constant(0.2);
+    d.domain_hi = terrain.bin_hi + Eigen::Vector3d::Constant(0.4);
+    BedGenerationConfig g;
+    g.box_lo = terrain.bin_lo;
+    g.box_hi = terrain.bin_hi;
+    const GeneratedBed b = generateHierarchicalBed(g);
+    DemSystem dem(d);
+    dem.addSurface(
+        std::make_shared<MeshSurface>("bin", makeOpenBoxMesh(terrain.bin_lo, terrain.bin_hi, 8), 1),
+        terrain.bin_material, terrain.bin_contact);
+    for (const auto& s : b.spheres) dem.particles().add(s.position_m, s.radius_m, 2400);
+    ConsolidationConfig cc;
+    cc.max_time_s = 0.6;
+    consolidate(dem, cc);
+    bed = ::testing::TempDir() + "dem_terrain_bed.fedembed";
+    saveBed(bed, dem,
+            describeBed(d, terrain.bin_lo, terrain.bin_hi, {{"generation.method", "hierarchical"}}));
+    terrain.bed_file = bed;
+  }
+};
+
+const SandBin& sandBin() {
+  static const SandBin bin;
+  return bin;
+}
+
+WheelGeometry wheel() { return test_support::rigWheel(); }
+}  // namespace
+
+TEST(DemTerrain, TheWheelComesToRestWithTheSandCarryingItsLoad) {
+  const SandBin& bin = sandBin();
+  SceneConfig scene;
+  scene.terrain.model = "rigid";  // a label here: the terrain is built below
+  scene.rig.vertical_load_n = 60.0;
+  scene.rig.initial_clearance_m = 0.002;
+  scene.rig.load_ramp_time_s = 0.1;
+  scene.rig.settle_time_s = 0.15;
+  scene.integrator.time_step_s = 1e-5;
+  scene.terrain.rigid.x_start_m = -0.6;  // the hard strip lies before the bin
+  scene.terrain.rigid.length_m = 0.45;
+  const double mass = scene.rig.vertical_load_n / 9.81;
+  auto terrain = std::make_unique<DemTerrain>(bin.terrain, scene.terrain.rigid, wheel(), scene.wheel, mass);
+  const double datum = terrain->bedSurfaceHeight();
+  EXPECT_GT(datum, -0.03);
+  EXPECT_LT(datum, 0.0);
+  EXPECT_EQ(terrain->surfaceHeight(0.0, 0.0), datum);
+  EXPECT_EQ(terrain->surfaceHeight(-0.5, 0.0), datum);  // over the strip, levelled with the sand
+  {
+    DemTerrainConfig unlevelled = bin.terrain;
+    unlevelled.level_strip_with_bed = false;
+    const DemTerrain t(unlevelled, scene.terrain.rigid, wheel(), scene.wheel, mass);
+    EXPECT_EQ(t.surfaceHeight(-0.5, 0.0), scene.terrain.rigid.surface_z_m);
+  }
+  EXPECT_TRUE(std::isnan(terrain->surfaceHeight(1.0, 0.0)));
+  WheelSimulation sim(scene, wheel(), std::move(terrain));
+  double p_max = 0;
+  while (sim.state().phase != RigPhase::kDriving) {
+    sim.step();
+    p_max = std::max(p_max, sim.report().normal_force_n);
+  }
+  double p = 0;
+  const int n = 5000;  // 0.05 s
+  for (int i = 0; i < n; ++i) {
+    sim.step();
+    p += sim.report().normal_force_n / n;
+  }
+  EXPECT_NEAR(p, 60.0, 0.1 * 60.0);
+  EXPECT_GT(sim.report().sinkage_m, 0.0);
+  EXPECT_LT(sim.report().sinkage_m, 0.03);
+  EXPECT_GT(sim.report().contacts, 10);
+  EXPECT_LT(p_max, 2.0 * 60.0);  // lowered, not dropped
+}
+
+TEST(DemTerrain, ABedMadeForAnotherSandIsRefused) {
+  SandBin bin = sandBin();
+  bin.terrain.dem.particle_contact.friction = 0.3;
+  SceneConfig scene;
+  try {
+    DemTerrain t(bin.terrain, scene.terrain.rigid, wheel(), scene.wheel, 100.0);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("sand_sand.friction: file 0.5, scene 0.29999999999999999"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(DemTerrain, CoarseGrainingScalesTheSpheresAndTheRateDampingAndNeedsItsOwnBed) {
+  SandBin bin = sandBin();
+  DemTerrainConfig coarse = bin.terrain;
+  coarse.coarse_grain = 2.0;
+  coarse.dem.particle_contact.damping_model = DampingModel::kMassProportionalRate;
+  coarse.dem.particle_contact.normal_damping_rate_per_s = 50.0;
+  coarse.dem.particle_contact.tangential_damping_rate_per_s = 45.0;
+  EXPECT_DOUBLE_EQ(coarse.generationInBin().radius_min_m, 2.0 * bin.terrain.generationInBin().radius_min_m);
+  EXPECT_DOUBLE_EQ(coarse.generationInBin().radius_max_m, 2.0 * bin.terrain.generationInBin().radius_max_m);
+  EXPECT_DOUBLE_EQ(coarse.demConfig().particle_contact.normal_damping_rate_per_s, 25.0);
+  EXPECT_DOUBLE_EQ(coarse.demConfig().particle_contact.tangential_damping_rate_per_s, 22.5);
+  EXPECT_DOUBLE_EQ(coarse.wheelContact().normal_damping_rate_per_s,
+                   0.5 * bin.terrain.wheel_contact.normal_damping_rate_per_s);
+  EXPECT_DOUBLE_EQ(coarse.binContact().tangential_damping_rate_per_s,
+                   0.5 * bin.terrain.bin_contact.tangential_damping_rate_per_s);
+  // The fine bed does not serve the coarse scene (its spheres are half the size), and says why.
+  coarse.dem.particle_contact = bin.terrain.dem.particle_contact;
+  try {
+    loadBedFor(coarse);
+    FAIL() << "a bed of fine spheres served a coarse-grained scene";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("the scene's sand is 10 to 14 mm"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("coarse_grain 2"), std::string::npos) << e.what();
+  }
+  // A bed of the coarse spheres serves it, and not the fine scene.
+  DemSystem dem(coarse.demConfig());
+  const GeneratedBed b = generateHierarchicalBed(coarse.generationInBin());
+  for (const auto& sp : b.spheres) dem.particles().add(sp.position_m, sp.radius_m, 2400);
+  coarse.bed_file = ::testing::TempDir() + "dem_terrain_coarse_bed.fedembed";
+  saveBed(coarse.bed_file, dem, describeBed(coarse.demConfig(), coarse.bin_lo, coarse.bin_hi));
+  EXPECT_EQ(loadBedFor(coarse).particles.size(), b.spheres.size());
+  DemTerrainConfig fine = bin.terrain;
+  fine.bed_file = coarse.bed_file;
+  EXPECT_THROW(loadBedFor(fine), ConfigError);
+  // Out of range is refused by name.
+  coarse.coarse_grain = 0.5;
+  ValidationReport r;
+  coarse.validate("terrain.dem", r);
+  std::string all;
+  for (const auto& p : r.problems()) all += p + "\n";
+  EXPECT_NE(all.find("terrain.dem.coarse_grain"), std::string::npos) << all;
+}
+
+TEST(DemTerrain, TheFactoryBuildsItByNameAndItsSettingsAreValidated) {
+  const SandBin& bin = sandBin();
+  SceneConfig scene;
+  scene.terrain.model = "dem";
+  scene.terrain.dem = bin.terrain;
+  scene.integrator.time_step_s = 1e-5;
+  scene.rig.vertical_load_n = 60.0;
+  scene.terrain.rigid.x_start_m = -0.6;
+  scene.terrain.rigid.length_m = 0.45;
+  WheelSimulation sim(scene, wheel());
+  EXPECT_EQ(sim.terrain().modelName(), "dem");
+  for (int i = 0; i < 200; ++i) sim.step();
+  std::vector<TerrainPoint> cloud;
+  sim.terrain().samplePoints(cloud);
+  EXPECT_GT(cloud.size(), 500u);
+  // The DEM's own limit applies: a step above it is refused with the figures.
+  scene.integrator.time_step_s = 1e-3;
+  try {
+    WheelSimulation too_big(scene, wheel());
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("exceeds the stability limit of the 'dem' terrain"),
+              std::string::npos)
+        << e.what();
+  }
+  scene.terrain.dem.bed_file.clear();
+  try {
+    scene.validate();
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("terrain.dem.bed_file"), std::string::npos) << e.what();
+  }
+}
