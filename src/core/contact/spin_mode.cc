@@ -21,7 +21,7 @@ double forceChainSpinStep(const ContactLaw& law, double r, double rho, double ov
   const double m = rho * 4.0 / 3.0 * M_PI * r * r * r, inertia = 0.4 * m * r * r;
   const double r_eff = 0.5 * r, m_eff = 0.5 * m, d = overlap_fraction * r;
   const double sqrt_rd = std::sqrt(r_eff * d);
-  const double s_t = 8.0 * law.g_star_pa * sqrt_rd, k_n = 4.0 / 3.0 * law.e_star_pa * sqrt_rd;
+  const double s_t = 8.0 * law.g_star_pa * sqrt_rd, k_n = hertzNormalStiffness(law.e_star_pa, sqrt_rd);
   const double root = std::sqrt(2.0 * law.e_star_pa * sqrt_rd * m_eff);
   const double gamma_t = law.root_damping_t * root + law.mass_damping_t * m_eff;
   const double arm = r - 0.5 * d, plane = 2.0 / 3.0 * contacts;

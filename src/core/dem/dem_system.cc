@@ -11,6 +11,7 @@
 #include <type_traits>
 
 #include "fedem_terramechanics/core/contact/spin_mode.h"
+#include "fedem_terramechanics/core/contact/surface_contact.h"
 
 namespace fedem_terramechanics {
 namespace core {
@@ -555,25 +556,13 @@ void DemSystem::surfacesOfSlab(int s, ThreadScratch& scratch, double& max_surfac
         else
           recalled = st.surface_history.recallState(i, si, h.point, 0.5 * p.radius[i]);
         SurfaceContactState& past = sole ? *sole : recalled;
-        const ContactForce f = evaluateHertzMindlin(surf.law, p.radius[i], p.mass[i], h.overlap_m, h.normal,
-                                                    v_rel, past.shear_m, dt);
+        const SurfaceContactForce c = evaluateSurfaceContact(
+            surf.law, p.radius[i], p.mass[i], p.inertia[i], h.overlap_m, h.normal, v_rel,
+            surf.surface->angularVelocity() - p.angular_velocity[i], past.shear_m, past.rolling_nm, dt);
+        const ContactForce& f = c.law;
         p.force[i] += f.force_on_j;
         p.torque[i] += rj.cross(f.force_on_j);
-        if (surf.law.rolling_friction > 0.0) {
-          // The sphere's spin relative to the surface's (the surface is body i of the law).
-          const Eigen::Vector3d w_rel = surf.surface->angularVelocity() - p.angular_velocity[i];
-          if (surf.law.rollingSpring()) {
-            const double k_n = (4.0 / 3.0) * surf.law.e_star_pa * std::sqrt(p.radius[i] * h.overlap_m);
-            const double i_r = p.inertia[i] + p.mass[i] * p.radius[i] * p.radius[i];
-            p.torque[i] -= elasticPlasticRollingTorque(
-                surf.law.rolling_friction, surf.law.rolling_damping_ratio, p.radius[i], k_n, f.normal_force_n,
-                i_r, kRollingStopShare * p.inertia[i] / dt, h.normal, w_rel, past.rolling_nm, dt);
-          } else {
-            p.torque[i] -=
-                rollingResistanceTorque(surf.law.rolling_friction, p.radius[i], f.normal_force_n, w_rel,
-                                        kRollingStopShare * p.inertia[i] * w_rel.norm() / dt);
-          }
-        }
+        if (surf.law.rolling_friction > 0.0) p.torque[i] -= c.rolling_on_surface;
         past.point = h.point;
         past.surface = si;
         if (sole)

@@ -94,7 +94,7 @@ void evaluate(const ContactLaw& law, const Particles& p, double dt, const PairBa
   const double* __restrict bdz = batch.dz.data() + first;
   // Separate loops for the contact's geometry, the law's trial forces and their Coulomb cap: each a
   // shorter chain of square roots and divisions, so that the core overlaps more pairs' chains (one
-  // loop was bound by their latency, and is measurably slower).
+  // loop over all of it is bound by their latency).
 #pragma omp simd
   for (int c = 0; c < n; ++c) {
     const double ri = b.ri[c], rj = b.rj[c], reach = ri + rj;
@@ -159,7 +159,7 @@ void evaluate(const ContactLaw& law, const Particles& p, double dt, const PairBa
     b.cz[c] = nx * fy - ny * fx;
     b.overlap_frac[c] = overlap / std::min(ri, rj);
     if (kRolling == kSpring) {
-      const double k_n = (4.0 / 3.0) * law.e_star_pa * std::sqrt(r_eff * overlap);
+      const double k_n = hertzNormalStiffness(law.e_star_pa, std::sqrt(r_eff * overlap));
       const double i_r = rollingInertia(b.ii[c], mi, ri, b.ij[c], mj, rj);
       double qx = b.qx[c], qy = b.qy[c], qz = b.qz[c];
       double tx, ty, tz;
@@ -175,16 +175,14 @@ void evaluate(const ContactLaw& law, const Particles& p, double dt, const PairBa
       b.mz[c] = tz;
     }
     if (kRolling == kConstantTorque) {
-      // M_r = -min(mu_r R* F_n, share |w_rel| / (dt (1/I_i + 1/I_j))) w_rel / |w_rel| on i, w_rel = w_i -
-      // w_j.
+      const SpinStop stop{kRollingStopShare, dt * (1.0 / b.ii[c] + 1.0 / b.ij[c])};
       const double ex = b.wix[c] - b.wjx[c], ey = b.wiy[c] - b.wjy[c], ez = b.wiz[c] - b.wjz[c];
-      const double spin = std::sqrt(ex * ex + ey * ey + ez * ez);
-      const double stop = kRollingStopShare * spin / (dt * (1.0 / b.ii[c] + 1.0 / b.ij[c]));
-      const double m = std::min(law.rolling_friction * r_eff * f_n, stop);
-      const double scale = spin < 1e-12 ? 0.0 : -m / std::max(spin, 1e-12);
-      b.mx[c] = scale * ex;
-      b.my[c] = scale * ey;
-      b.mz[c] = scale * ez;
+      double tx, ty, tz;
+      constantTorqueRollingKernel(law.rolling_friction, r_eff, f_n, stop,
+                                  std::sqrt(ex * ex + ey * ey + ez * ez), ex, ey, ez, tx, ty, tz);
+      b.mx[c] = tx;
+      b.my[c] = ty;
+      b.mz[c] = tz;
     }
   }
   // The springs back to their entries.
@@ -279,9 +277,9 @@ std::size_t gatherTouchingPairs(const int* owners, const int* neighbours, int k0
   }
 #elif defined(FEDEM_GATHER_AVX2)
   if (!active) {
-    // Four entries at a time: the positions loaded and transposed (AVX2's gather instructions were
-    // slower here, on Zen 3), the pairs tested, and the touching ones compressed to the front of a
-    // register (a table's permutation), stored whole.
+    // Four entries at a time: the positions loaded and transposed (fewer micro-ops than AVX2's gather
+    // instructions, which AVX2 cores run slowly), the pairs tested, and the touching ones compressed to the
+    // front of a register (a table's permutation), stored whole.
     const __m128i lane = _mm_setr_epi32(0, 1, 2, 3);
     for (; k + 4 <= k1; k += 4) {
       const __m128i i4 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(owners + k));

@@ -26,7 +26,7 @@ bool touchesAsPlainExpression(const Particles& p, int i, int j) {
   return dx * dx + dy * dy + dz * dz < reach * reach;
 }
 
-// The pair contact as DemSystem computed it before the batch: one pair, Eigen vectors.
+// The pair contact one pair at a time, on Eigen vectors: what the batch must give.
 Expected reference(const ContactLaw& law, const Particles& p, int i, int j, Eigen::Vector3d shear,
                    Eigen::Vector3d rolling, double dt) {
   const Eigen::Vector3d d = p.position[j] - p.position[i];
@@ -42,7 +42,7 @@ Expected reference(const ContactLaw& law, const Particles& p, int i, int j, Eige
   Expected e{f.force_on_j, -ri.cross(f.force_on_j), rj.cross(f.force_on_j), shear, rolling, f.sliding};
   if (law.rollingSpring()) {
     const Eigen::Vector3d w_rel = p.angular_velocity[i] - p.angular_velocity[j];
-    const double k_n = 4.0 / 3.0 * law.e_star_pa * std::sqrt(r_eff * overlap);
+    const double k_n = hertzNormalStiffness(law.e_star_pa, std::sqrt(r_eff * overlap));
     const double i_r = 1.0 / (1.0 / (p.inertia[i] + p.mass[i] * p.radius[i] * p.radius[i]) +
                               1.0 / (p.inertia[j] + p.mass[j] * p.radius[j] * p.radius[j]));
     const Eigen::Vector3d m = elasticPlasticRollingTorque(
@@ -52,7 +52,7 @@ Expected reference(const ContactLaw& law, const Particles& p, int i, int j, Eige
     e.torque_j -= m;
   } else if (law.rolling_friction > 0.0) {
     const Eigen::Vector3d w_rel = p.angular_velocity[i] - p.angular_velocity[j];
-    const double stop = kRollingStopShare * w_rel.norm() / (dt * (1.0 / p.inertia[i] + 1.0 / p.inertia[j]));
+    const SpinStop stop{kRollingStopShare, dt * (1.0 / p.inertia[i] + 1.0 / p.inertia[j])};
     const Eigen::Vector3d m =
         rollingResistanceTorque(law.rolling_friction, r_eff, f.normal_force_n, w_rel, stop);
     e.torque_i += m;

@@ -22,6 +22,7 @@
 #include <cmath>
 
 #include "fedem_terramechanics/core/contact/contact_params.h"
+#include "fedem_terramechanics/core/contact/contact_plane.h"
 #include "fedem_terramechanics/core/contact/material.h"
 
 namespace fedem_terramechanics {
@@ -62,6 +63,12 @@ double restitutionDampingFactor(double restitution);
 /// Coefficient of restitution of a clamped Hertz impact with damping factor f (the inverse).
 double clampedHertzRestitution(double damping_factor);
 
+/// The Hertz normal stiffness k_n = (4/3) E* sqrt(R* d), from sqrt(R* d): the secant of F_n = k_n d
+/// (the law's normal force) and the scale of the rolling spring's stiffness.
+__attribute__((always_inline)) inline double hertzNormalStiffness(double e_star_pa, double sqrt_rd) {
+  return (4.0 / 3.0) * e_star_pa * sqrt_rd;
+}
+
 /// Result of one evaluation: the force on j and the normal force magnitude.
 struct ContactForce {
   Eigen::Vector3d force_on_j = Eigen::Vector3d::Zero();  ///< [N]
@@ -83,24 +90,18 @@ __attribute__((always_inline)) inline void hertzMindlinTrial(
     double& pz, double& gx, double& gy, double& gz, double& s_t, double& f_normal) {
   const double sqrt_rd = std::sqrt(r_eff_m * overlap_m);
   s_t = 8.0 * law.g_star_pa * sqrt_rd;
-  const double k_n = (4.0 / 3.0) * law.e_star_pa * sqrt_rd;
+  const double k_n = hertzNormalStiffness(law.e_star_pa, sqrt_rd);
   // gamma = a sqrt(S_n m*) + b m*: the restitution form has b = 0, the mass-proportional form a = 0.
   const double root = std::sqrt(2.0 * law.e_star_pa * sqrt_rd * m_eff_kg);
   const double gamma_n = law.root_damping_n * root + law.mass_damping_n * m_eff_kg;
   const double gamma_t = law.root_damping_t * root + law.mass_damping_t * m_eff_kg;
   const double v_n = vx * nx + vy * ny + vz * nz;
   f_normal = std::max(k_n * overlap_m - gamma_n * v_n, 0.0);
-  // Keep the spring in the current contact plane, preserving its length (the contact rotated).
-  const double old_len2 = sx * sx + sy * sy + sz * sz;
-  const double s_n = sx * nx + sy * ny + sz * nz;
-  px = sx - s_n * nx, py = sy - s_n * ny, pz = sz - s_n * nz;
-  const double new_len2 = px * px + py * py + pz * pz;
-  // (new_len2 = 0 means the projected spring is zero, and any finite factor keeps it so.)
-  const double keep = std::sqrt(old_len2 / std::max(new_len2, 1e-200));
+  rotateIntoContactPlane(nx, ny, nz, sx, sy, sz, px, py, pz);
   const double tx = vx - v_n * nx, ty = vy - v_n * ny, tz = vz - v_n * nz;
-  px = px * keep + tx * dt_s;
-  py = py * keep + ty * dt_s;
-  pz = pz * keep + tz * dt_s;
+  px = px + tx * dt_s;
+  py = py + ty * dt_s;
+  pz = pz + tz * dt_s;
   gx = -s_t * px - gamma_t * tx, gy = -s_t * py - gamma_t * ty, gz = -s_t * pz - gamma_t * tz;
 }
 

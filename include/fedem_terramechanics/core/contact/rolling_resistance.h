@@ -27,6 +27,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fedem_terramechanics/core/contact/contact_plane.h"
+
 namespace fedem_terramechanics {
 namespace core {
 
@@ -39,18 +41,41 @@ namespace core {
 /// sinks). The elastic-plastic model needs no cap.
 constexpr double kRollingStopShare = 1.0 / 12.0;
 
-/// Constant directional torque rolling resistance: M_r = -mu_r R* F_n w_rel/|w_rel| on i,
-/// w_rel = w_i - w_j [rad/s]. Returns the torque on i [N m] (j receives its negative).
-/// `max_torque_nm` caps the magnitude: the DEM passes kRollingStopShare of the torque that would just
-/// stop the relative spin within one step, so that near rest the torque brings w_rel to zero instead of
-/// reversing it every step (the constant torque otherwise chatters and a resting bed creeps).
+/// The cap on the constant directional torque, as the torque that stops a relative spin w in one
+/// step: share |w| / per, with per = dt (1 / I_i + 1 / I_j) for two spheres, and share = kRollingStopShare
+/// I / per' with per' = dt for a sphere on a surface (whose inertia is infinite). The default caps
+/// nothing.
+struct SpinStop {
+  double share = INFINITY;  ///< [N m s] (times |w| [rad/s], over per)
+  double per = 1.0;         ///< [-]
+};
+
+/// Constant directional torque rolling resistance on plain numbers (branch-free, for the batched pair
+/// loop): M_r = -min(mu_r R* F_n, stop.share |w| / stop.per) w / |w| on i, w = w_i - w_j [rad/s] and
+/// spin = |w| (as the caller's vectors compute it), written to t [N m] (j receives its negative). The
+/// cap makes the torque bring w to zero near rest instead of reversing it every step (the constant
+/// torque otherwise chatters and a resting bed creeps).
+__attribute__((always_inline)) inline void constantTorqueRollingKernel(double mu_r, double r_eff_m,
+                                                                       double f_normal, SpinStop stop,
+                                                                       double spin, double wx, double wy,
+                                                                       double wz, double& tx, double& ty,
+                                                                       double& tz) {
+  const double cap = stop.share * spin / stop.per;
+  const double m = std::min(mu_r * r_eff_m * f_normal, cap);
+  const double scale = spin < 1e-12 ? 0.0 : -m / std::max(spin, 1e-12);
+  tx = scale * wx;
+  ty = scale * wy;
+  tz = scale * wz;
+}
+
+/// The same on Eigen vectors: returns the torque on i [N m]; zero without rolling friction.
 inline Eigen::Vector3d rollingResistanceTorque(double mu_r, double r_eff_m, double normal_force_n,
-                                               const Eigen::Vector3d& omega_rel,
-                                               double max_torque_nm = INFINITY) {
-  const double w = omega_rel.norm();
-  if (mu_r <= 0.0 || w < 1e-12) return Eigen::Vector3d::Zero();
-  const double m = std::min(mu_r * r_eff_m * normal_force_n, max_torque_nm);
-  return (-m / w) * omega_rel;
+                                               const Eigen::Vector3d& omega_rel, SpinStop stop = {}) {
+  Eigen::Vector3d t = Eigen::Vector3d::Zero();
+  if (mu_r <= 0.0) return t;
+  constantTorqueRollingKernel(mu_r, r_eff_m, normal_force_n, stop, omega_rel.norm(), omega_rel.x(),
+                              omega_rel.y(), omega_rel.z(), t.x(), t.y(), t.z());
+  return t;
 }
 
 /// The elastic-plastic spring-dashpot on plain numbers (branch-free, for the batched pair loop).
@@ -63,15 +88,12 @@ __attribute__((always_inline)) inline void elasticPlasticRollingKernel(
     double dt_s, double& tx, double& ty, double& tz) {
   const double w_n = wx * nx + wy * ny + wz * nz;
   const double rx = wx - w_n * nx, ry = wy - w_n * ny, rz = wz - w_n * nz;  // w_roll
-  // The spring into the present contact plane, keeping its length (the contact rotated).
-  const double old_len2 = sx * sx + sy * sy + sz * sz;
-  const double s_n = sx * nx + sy * ny + sz * nz;
-  double px = sx - s_n * nx, py = sy - s_n * ny, pz = sz - s_n * nz;
-  const double keep = std::sqrt(old_len2 / std::max(px * px + py * py + pz * pz, 1e-200));
+  double px, py, pz;
+  rotateIntoContactPlane(nx, ny, nz, sx, sy, sz, px, py, pz);
   const double k_r = 2.25 * mu_r * mu_r * r_eff_m * r_eff_m * k_n;
-  px = px * keep - k_r * rx * dt_s;
-  py = py * keep - k_r * ry * dt_s;
-  pz = pz * keep - k_r * rz * dt_s;
+  px = px - k_r * rx * dt_s;
+  py = py - k_r * ry * dt_s;
+  pz = pz - k_r * rz * dt_s;
   const double len2 = px * px + py * py + pz * pz;
   const double m_max = mu_r * r_eff_m * f_normal;
   const bool mobilised = len2 > m_max * m_max;

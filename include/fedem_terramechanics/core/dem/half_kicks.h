@@ -1,12 +1,11 @@
 // The velocity-Verlet half kicks of the spheres, over a range of them, with the per-particle sums
 // the step needs from the same pass (gravity's work, the largest displacement, the guards' scan).
-// With AVX2, four spheres at a time on the Vector3d arrays as flat rows of doubles: Eigen's Vector3d
-// arithmetic (a two-lane packet and a scalar per operation) cost about three times the instructions,
-// and the scalar loops were bound by them (5.5 ns per sphere for the first kick, in and out of cache).
-// Both paths give the same velocities, spins and positions to the bit (the vector path's fused
-// multiply-adds are those GCC contracts the scalar formulas into, as it does by default with FMA; a
-// build with -ffp-contract=off would break that, and test HalfKicks would say so); the sums differ
-// in rounding.
+// In the engine's AVX2 and AVX-512 builds, four spheres at a time on the Vector3d arrays as flat rows
+// of doubles: Eigen's Vector3d arithmetic (a two-lane packet and a scalar per operation) takes about
+// three times the instructions, and the scalar loop is bound by them. Within one build both paths
+// give the same velocities, spins and positions to the bit (the vector path's fused multiply-adds
+// are those GCC contracts the scalar formulas into, as it does by default with FMA; a build with
+// -ffp-contract=off would break that, and test HalfKicks would say so); the sums differ in rounding.
 #pragma once
 
 #include <Eigen/Core>
