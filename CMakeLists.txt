@@ -65,6 +65,8 @@ set(FEDEM_CORE_DEM
   src/core/dem/neighbor_list.cc
   src/core/dem/surface_neighbor_list.cc
   src/core/dem/dem_system.cc
+  src/core/dem/dem_lists.cc
+  src/core/dem/dem_forces.cc
   src/core/dem/thread_partition.cc
   src/core/dem/half_kicks.cc
   src/core/dem/pair_batch.cc

@@ -220,121 +220,163 @@ constexpr CompressTables makeCompressTables() {
 constexpr CompressTables kCompress = makeCompressTables();
 #endif
 
-}  // namespace
+// Where a gather stands: the next entry, the next slot of the batch and of the opened entries.
+struct GatherCursor {
+  int k;
+  std::size_t c, n_opened;
+};
+
+// The batch's rows and the particles' positions and radii, as the gather loops read and write them.
+struct GatherRows {
+  const double* __restrict x;
+  const double* __restrict rad;
+  int* __restrict bi;
+  int* __restrict bj;
+  int* __restrict bk;
+  double* __restrict bdx;
+  double* __restrict bdy;
+  double* __restrict bdz;
+};
 
 #ifdef FEDEM_GATHER_AVX512
 // GCC 12 takes the gather intrinsics' unused pass-through operand for an uninitialised read: silenced
 // for this function only.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-std::size_t gatherTouchingPairs(const int* owners, const int* neighbours, int k0, int k1, const Particles& p,
-                                const std::uint8_t* active, PairBatch& b, int* opened, std::uint8_t* live) {
-  const double* __restrict x = p.position.data()->data();
-  const double* __restrict rad = p.radius.data();
-  int* __restrict bi = b.i.data();
-  int* __restrict bj = b.j.data();
-  int* __restrict bk = b.entry.data();
-  double* __restrict bdx = b.dx.data(), * __restrict bdy = b.dy.data(), * __restrict bdz = b.dz.data();
-  std::size_t c = b.size, n_opened = 0;
-  int k = k0;
-#ifdef FEDEM_GATHER_AVX512
-  if (!active) {
-    // Eight entries at a time: gather, test, and compress the touching ones to the front of a
-    // register, stored whole (a compress straight to memory is slow on some cores).
-    const __m256i three = _mm256_set1_epi32(3);
-    const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-    for (; k + 8 <= k1; k += 8) {
-      const __m256i i8 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(owners + k));
-      const __m256i j8 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(neighbours + k));
-      const __m256i i3 = _mm256_mullo_epi32(i8, three), j3 = _mm256_mullo_epi32(j8, three);
-      const __m512d dx = _mm512_sub_pd(_mm512_i32gather_pd(j3, x, 8), _mm512_i32gather_pd(i3, x, 8));
-      const __m512d dy = _mm512_sub_pd(_mm512_i32gather_pd(j3, x + 1, 8), _mm512_i32gather_pd(i3, x + 1, 8));
-      const __m512d dz = _mm512_sub_pd(_mm512_i32gather_pd(j3, x + 2, 8), _mm512_i32gather_pd(i3, x + 2, 8));
-      const __m512d reach = _mm512_add_pd(_mm512_i32gather_pd(i8, rad, 8), _mm512_i32gather_pd(j8, rad, 8));
-      // dx dx + dy dy + dz dz as GCC contracts it on a machine with FMA (test_pair_batch checks the two
-      // agree on pairs within ulps of touching).
-      const __m512d d2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dx, dx, _mm512_mul_pd(dy, dy)));
-      const __mmask8 touch = _mm512_cmp_pd_mask(d2, _mm512_mul_pd(reach, reach), _CMP_LT_OQ);
-      const __m256i k8 = _mm256_add_epi32(_mm256_set1_epi32(k), lane);
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(bi + c), _mm256_maskz_compress_epi32(touch, i8));
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(bj + c), _mm256_maskz_compress_epi32(touch, j8));
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(bk + c), _mm256_maskz_compress_epi32(touch, k8));
-      _mm512_storeu_pd(bdx + c, _mm512_maskz_compress_pd(touch, dx));
-      _mm512_storeu_pd(bdy + c, _mm512_maskz_compress_pd(touch, dy));
-      _mm512_storeu_pd(bdz + c, _mm512_maskz_compress_pd(touch, dz));
-      unsigned was = 0;  // the eight entries' flags before; their new ones are written as they are read
-      for (int l = 0; l < 8; ++l) {
-        was |= unsigned(live[k + l] != 0) << l;
-        live[k + l] = std::uint8_t((unsigned(touch) >> l) & 1u);
-      }
-      const __mmask8 gone = __mmask8(~unsigned(touch) & was);
-      _mm256_storeu_si256(reinterpret_cast<__m256i*>(opened + n_opened),
-                          _mm256_maskz_compress_epi32(gone, k8));
-      c += std::size_t(__builtin_popcount(unsigned(touch)));
-      n_opened += std::size_t(__builtin_popcount(unsigned(gone)));
+// The entries up to k1, eight at a time while eight remain.
+__attribute__((always_inline)) inline void gatherVectors(const int* owners, const int* neighbours, int k1,
+                                                         const GatherRows& r, int* opened, std::uint8_t* live,
+                                                         GatherCursor& g) {
+  const double* __restrict x = r.x;
+  const double* __restrict rad = r.rad;
+  int* __restrict bi = r.bi;
+  int* __restrict bj = r.bj;
+  int* __restrict bk = r.bk;
+  double* __restrict bdx = r.bdx, * __restrict bdy = r.bdy, * __restrict bdz = r.bdz;
+  int k = g.k;
+  std::size_t c = g.c, n_opened = g.n_opened;
+  // Eight entries at a time: gather, test, and compress the touching ones to the front of a
+  // register, stored whole (a compress straight to memory is slow on some cores).
+  const __m256i three = _mm256_set1_epi32(3);
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  for (; k + 8 <= k1; k += 8) {
+    const __m256i i8 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(owners + k));
+    const __m256i j8 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(neighbours + k));
+    const __m256i i3 = _mm256_mullo_epi32(i8, three), j3 = _mm256_mullo_epi32(j8, three);
+    const __m512d dx = _mm512_sub_pd(_mm512_i32gather_pd(j3, x, 8), _mm512_i32gather_pd(i3, x, 8));
+    const __m512d dy = _mm512_sub_pd(_mm512_i32gather_pd(j3, x + 1, 8), _mm512_i32gather_pd(i3, x + 1, 8));
+    const __m512d dz = _mm512_sub_pd(_mm512_i32gather_pd(j3, x + 2, 8), _mm512_i32gather_pd(i3, x + 2, 8));
+    const __m512d reach = _mm512_add_pd(_mm512_i32gather_pd(i8, rad, 8), _mm512_i32gather_pd(j8, rad, 8));
+    // dx dx + dy dy + dz dz as GCC contracts it on a machine with FMA (test_pair_batch checks the two
+    // agree on pairs within ulps of touching).
+    const __m512d d2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dx, dx, _mm512_mul_pd(dy, dy)));
+    const __mmask8 touch = _mm512_cmp_pd_mask(d2, _mm512_mul_pd(reach, reach), _CMP_LT_OQ);
+    const __m256i k8 = _mm256_add_epi32(_mm256_set1_epi32(k), lane);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(bi + c), _mm256_maskz_compress_epi32(touch, i8));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(bj + c), _mm256_maskz_compress_epi32(touch, j8));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(bk + c), _mm256_maskz_compress_epi32(touch, k8));
+    _mm512_storeu_pd(bdx + c, _mm512_maskz_compress_pd(touch, dx));
+    _mm512_storeu_pd(bdy + c, _mm512_maskz_compress_pd(touch, dy));
+    _mm512_storeu_pd(bdz + c, _mm512_maskz_compress_pd(touch, dz));
+    unsigned was = 0;  // the eight entries' flags before; their new ones are written as they are read
+    for (int l = 0; l < 8; ++l) {
+      was |= unsigned(live[k + l] != 0) << l;
+      live[k + l] = std::uint8_t((unsigned(touch) >> l) & 1u);
     }
+    const __mmask8 gone = __mmask8(~unsigned(touch) & was);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(opened + n_opened), _mm256_maskz_compress_epi32(gone, k8));
+    c += std::size_t(__builtin_popcount(unsigned(touch)));
+    n_opened += std::size_t(__builtin_popcount(unsigned(gone)));
   }
+  g = GatherCursor{k, c, n_opened};
+}
+#pragma GCC diagnostic pop
 #elif defined(FEDEM_GATHER_AVX2)
-  if (!active) {
-    // Four entries at a time: the positions loaded and transposed (fewer micro-ops than AVX2's gather
-    // instructions, which AVX2 cores run slowly), the pairs tested, and the touching ones compressed to the
-    // front of a register (a table's permutation), stored whole.
-    const __m128i lane = _mm_setr_epi32(0, 1, 2, 3);
-    for (; k + 4 <= k1; k += 4) {
-      const __m128i i4 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(owners + k));
-      const __m128i j4 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(neighbours + k));
-      const int* oi = owners + k;
-      const int* nj = neighbours + k;
-      // Four spheres' positions into x, y and z rows: (x, y) pairs by 128-bit loads, transposed.
-      const auto rows = [&](const int* idx, __m256d& rx, __m256d& ry, __m256d& rz) {
-        const double* a = x + 3 * idx[0];
-        const double* b = x + 3 * idx[1];
-        const double* e = x + 3 * idx[2];
-        const double* d = x + 3 * idx[3];
-        const __m256d lo = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(a)), _mm_loadu_pd(e), 1);
-        const __m256d hi = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(b)), _mm_loadu_pd(d), 1);
-        rx = _mm256_unpacklo_pd(lo, hi);
-        ry = _mm256_unpackhi_pd(lo, hi);
-        rz = _mm256_setr_pd(a[2], b[2], e[2], d[2]);
-      };
-      __m256d xi, yi, zi, xj, yj, zj;
-      rows(oi, xi, yi, zi);
-      rows(nj, xj, yj, zj);
-      const __m256d dx = _mm256_sub_pd(xj, xi), dy = _mm256_sub_pd(yj, yi), dz = _mm256_sub_pd(zj, zi);
-      const __m256d reach = _mm256_add_pd(_mm256_setr_pd(rad[oi[0]], rad[oi[1]], rad[oi[2]], rad[oi[3]]),
-                                          _mm256_setr_pd(rad[nj[0]], rad[nj[1]], rad[nj[2]], rad[nj[3]]));
-      // dx dx + dy dy + dz dz as GCC contracts it (see the AVX-512 path).
-      const __m256d d2 = _mm256_fmadd_pd(dz, dz, _mm256_fmadd_pd(dx, dx, _mm256_mul_pd(dy, dy)));
-      const unsigned touch =
-          unsigned(_mm256_movemask_pd(_mm256_cmp_pd(d2, _mm256_mul_pd(reach, reach), _CMP_LT_OQ)));
-      const __m256i wide = _mm256_load_si256(reinterpret_cast<const __m256i*>(kCompress.wide[touch]));
-      const __m128i narrow = _mm_load_si128(reinterpret_cast<const __m128i*>(kCompress.narrow[touch]));
-      const __m128i k4 = _mm_add_epi32(_mm_set1_epi32(k), lane);
-      _mm_storeu_si128(reinterpret_cast<__m128i*>(bi + c), _mm_shuffle_epi8(i4, narrow));
-      _mm_storeu_si128(reinterpret_cast<__m128i*>(bj + c), _mm_shuffle_epi8(j4, narrow));
-      _mm_storeu_si128(reinterpret_cast<__m128i*>(bk + c), _mm_shuffle_epi8(k4, narrow));
-      const auto squeeze = [&](__m256d v) {
-        return _mm256_castsi256_pd(_mm256_permutevar8x32_epi32(_mm256_castpd_si256(v), wide));
-      };
-      _mm256_storeu_pd(bdx + c, squeeze(dx));
-      _mm256_storeu_pd(bdy + c, squeeze(dy));
-      _mm256_storeu_pd(bdz + c, squeeze(dz));
-      // The four entries' flags (bytes, 0 or 1) before, as a mask; their new ones, written whole.
-      std::uint32_t flags;
-      std::memcpy(&flags, live + k, 4);
-      const unsigned was = (flags & 1u) | (flags >> 7 & 2u) | (flags >> 14 & 4u) | (flags >> 21 & 8u);
-      flags = (touch & 1u) | (touch & 2u) << 7 | (touch & 4u) << 14 | (touch & 8u) << 21;
-      std::memcpy(live + k, &flags, 4);
-      const unsigned gone = ~touch & was & 15u;
-      _mm_storeu_si128(
-          reinterpret_cast<__m128i*>(opened + n_opened),
-          _mm_shuffle_epi8(k4, _mm_load_si128(reinterpret_cast<const __m128i*>(kCompress.narrow[gone]))));
-      c += std::size_t(__builtin_popcount(touch));
-      n_opened += std::size_t(__builtin_popcount(gone));
-    }
+// The entries up to k1, four at a time while four remain.
+__attribute__((always_inline)) inline void gatherVectors(const int* owners, const int* neighbours, int k1,
+                                                         const GatherRows& r, int* opened, std::uint8_t* live,
+                                                         GatherCursor& g) {
+  const double* __restrict x = r.x;
+  const double* __restrict rad = r.rad;
+  int* __restrict bi = r.bi;
+  int* __restrict bj = r.bj;
+  int* __restrict bk = r.bk;
+  double* __restrict bdx = r.bdx, * __restrict bdy = r.bdy, * __restrict bdz = r.bdz;
+  int k = g.k;
+  std::size_t c = g.c, n_opened = g.n_opened;
+  // Four entries at a time: the positions loaded and transposed (fewer micro-ops than AVX2's gather
+  // instructions, which AVX2 cores run slowly), the pairs tested, and the touching ones compressed to the
+  // front of a register (a table's permutation), stored whole.
+  const __m128i lane = _mm_setr_epi32(0, 1, 2, 3);
+  for (; k + 4 <= k1; k += 4) {
+    const __m128i i4 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(owners + k));
+    const __m128i j4 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(neighbours + k));
+    const int* oi = owners + k;
+    const int* nj = neighbours + k;
+    // Four spheres' positions into x, y and z rows: (x, y) pairs by 128-bit loads, transposed.
+    const auto rows = [&](const int* idx, __m256d& rx, __m256d& ry, __m256d& rz) {
+      const double* a = x + 3 * idx[0];
+      const double* b = x + 3 * idx[1];
+      const double* e = x + 3 * idx[2];
+      const double* d = x + 3 * idx[3];
+      const __m256d lo = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(a)), _mm_loadu_pd(e), 1);
+      const __m256d hi = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(b)), _mm_loadu_pd(d), 1);
+      rx = _mm256_unpacklo_pd(lo, hi);
+      ry = _mm256_unpackhi_pd(lo, hi);
+      rz = _mm256_setr_pd(a[2], b[2], e[2], d[2]);
+    };
+    __m256d xi, yi, zi, xj, yj, zj;
+    rows(oi, xi, yi, zi);
+    rows(nj, xj, yj, zj);
+    const __m256d dx = _mm256_sub_pd(xj, xi), dy = _mm256_sub_pd(yj, yi), dz = _mm256_sub_pd(zj, zi);
+    const __m256d reach = _mm256_add_pd(_mm256_setr_pd(rad[oi[0]], rad[oi[1]], rad[oi[2]], rad[oi[3]]),
+                                        _mm256_setr_pd(rad[nj[0]], rad[nj[1]], rad[nj[2]], rad[nj[3]]));
+    // dx dx + dy dy + dz dz as GCC contracts it (see the AVX-512 path).
+    const __m256d d2 = _mm256_fmadd_pd(dz, dz, _mm256_fmadd_pd(dx, dx, _mm256_mul_pd(dy, dy)));
+    const unsigned touch =
+        unsigned(_mm256_movemask_pd(_mm256_cmp_pd(d2, _mm256_mul_pd(reach, reach), _CMP_LT_OQ)));
+    const __m256i wide = _mm256_load_si256(reinterpret_cast<const __m256i*>(kCompress.wide[touch]));
+    const __m128i narrow = _mm_load_si128(reinterpret_cast<const __m128i*>(kCompress.narrow[touch]));
+    const __m128i k4 = _mm_add_epi32(_mm_set1_epi32(k), lane);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(bi + c), _mm_shuffle_epi8(i4, narrow));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(bj + c), _mm_shuffle_epi8(j4, narrow));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(bk + c), _mm_shuffle_epi8(k4, narrow));
+    const auto squeeze = [&](__m256d v) {
+      return _mm256_castsi256_pd(_mm256_permutevar8x32_epi32(_mm256_castpd_si256(v), wide));
+    };
+    _mm256_storeu_pd(bdx + c, squeeze(dx));
+    _mm256_storeu_pd(bdy + c, squeeze(dy));
+    _mm256_storeu_pd(bdz + c, squeeze(dz));
+    // The four entries' flags (bytes, 0 or 1) before, as a mask; their new ones, written whole.
+    std::uint32_t flags;
+    std::memcpy(&flags, live + k, 4);
+    const unsigned was = (flags & 1u) | (flags >> 7 & 2u) | (flags >> 14 & 4u) | (flags >> 21 & 8u);
+    flags = (touch & 1u) | (touch & 2u) << 7 | (touch & 4u) << 14 | (touch & 8u) << 21;
+    std::memcpy(live + k, &flags, 4);
+    const unsigned gone = ~touch & was & 15u;
+    _mm_storeu_si128(
+        reinterpret_cast<__m128i*>(opened + n_opened),
+        _mm_shuffle_epi8(k4, _mm_load_si128(reinterpret_cast<const __m128i*>(kCompress.narrow[gone]))));
+    c += std::size_t(__builtin_popcount(touch));
+    n_opened += std::size_t(__builtin_popcount(gone));
   }
+  g = GatherCursor{k, c, n_opened};
+}
 #endif
+
+// The entries up to k1, one at a time (all of them in the scalar build, and where held spheres'
+// flags must be read).
+__attribute__((always_inline)) inline void gatherOneByOne(const int* owners, const int* neighbours, int k1,
+                                                          const std::uint8_t* active, const GatherRows& r,
+                                                          int* opened, std::uint8_t* live, GatherCursor& g) {
+  const double* __restrict x = r.x;
+  const double* __restrict rad = r.rad;
+  int* __restrict bi = r.bi;
+  int* __restrict bj = r.bj;
+  int* __restrict bk = r.bk;
+  double* __restrict bdx = r.bdx, * __restrict bdy = r.bdy, * __restrict bdz = r.bdz;
+  int k = g.k;
+  std::size_t c = g.c, n_opened = g.n_opened;
   // One entry at a time: every pair is written to the next slot, and the slot advances only for a
   // pair that touches; the pairs that have stopped touching are noted the same way. The held flags are read
   // before the positions, so that a pair of two held spheres costs two bytes.
@@ -356,12 +398,29 @@ std::size_t gatherTouchingPairs(const int* owners, const int* neighbours, int k0
     opened[n_opened] = k;
     n_opened += std::size_t((1 - touch) & was);
   }
-  b.size = c;
-  return n_opened;
+  g = GatherCursor{k, c, n_opened};
 }
-#ifdef FEDEM_GATHER_AVX512
-#pragma GCC diagnostic pop
+
+}  // namespace
+
+std::size_t gatherTouchingPairs(const int* owners, const int* neighbours, int k0, int k1, const Particles& p,
+                                const std::uint8_t* active, PairBatch& b, int* opened, std::uint8_t* live) {
+  const GatherRows rows{p.position.data()->data(),
+                        p.radius.data(),
+                        b.i.data(),
+                        b.j.data(),
+                        b.entry.data(),
+                        b.dx.data(),
+                        b.dy.data(),
+                        b.dz.data()};
+  GatherCursor g{k0, b.size, 0};
+#if defined(FEDEM_GATHER_AVX512) || defined(FEDEM_GATHER_AVX2)
+  if (!active) gatherVectors(owners, neighbours, k1, rows, opened, live, g);
 #endif
+  gatherOneByOne(owners, neighbours, k1, active, rows, opened, live, g);
+  b.size = g.c;
+  return g.n_opened;
+}
 
 void liveFlagsFromSprings(const std::vector<Eigen::Vector3d>& shear,
                           const std::vector<Eigen::Vector3d>* rolling, std::vector<std::uint8_t>& live) {

@@ -20,6 +20,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -222,6 +223,29 @@ class DemSystem {
   /// With `kick`, each slab's second half kicks (half_kicks.h) follow its surface contacts (once its
   /// forces are complete, while its data are in cache), and the guards' scan's sums are left in *kick.
   void computeForces(bool initialised, double max_disp2, SecondKickSums* kick = nullptr);
+  // computeForces' steps, in order. The lists: the pair list rebuilt when a sphere has moved half the
+  // skin since it was built (`max_disp2`, < 0: measured here), the surface lists, the active flags.
+  void updateLists(double max_disp2);
+  // Which slabs hold active spheres, and the threads' shares of the slabs by their work.
+  void balanceSlabs();
+  // Gravity on every sphere, no torque.
+  void resetForces();
+  // The per-step sums and flags sized and cleared, the springs' flags made where they must be.
+  void prepareContactPhases(bool initialised);
+  // What the contact phases sum over the team.
+  struct ContactSums {
+    int contacts = 0;
+    double max_overlap = 0.0, max_surface_overlap = 0.0;
+    SecondKickSums kick;
+    double pair_end_s = 0.0;  // when the pairs were done, since `t0` [s]
+  };
+  // The team's phases: the pairs of the even slabs, of the odd ones, then each slab's surface
+  // contacts and (with `kick`) second half kicks.
+  void contactPhases(bool kick, std::chrono::steady_clock::time_point t0, ContactSums& sums);
+  // The partition learns from the phases' times; the sums go to the surfaces and the state.
+  void finishContactPhases(SecondKickSums* kick, const ContactSums& sums);
+  // Each surface's force, torque, traction, contacts and power, summed over the slabs in order.
+  void sumSurfaceTallies();
   /// What the second half kick needs, read from the configuration once per step.
   SecondKickContext secondKickContext();
   void checkGuards();
@@ -288,10 +312,23 @@ class DemSystem {
   // pairs, the largest overlap and the slab's elastic energy; a sleeping sphere touched by a sphere
   // faster than wake_speed2^(1/2) goes on the scratch's list to wake.
   void pairsOfSlab(int s, ThreadScratch& scratch, double wake_speed2, int& contacts, double& max_overlap);
+  // The scratch's batch of slab s's touching pairs: evaluated, their forces and torques added in list
+  // order, the sleepers they touch noted; then emptied.
+  void addPairBatch(int s, ThreadScratch& scratch, double wake_speed2, int& contacts, double& max_overlap);
+  // The batch's sleeping spheres touched by an awake one faster than wake_speed2^(1/2), onto the
+  // scratch's list to wake.
+  void wakeTouchedSleepers(ThreadScratch& scratch, double wake_speed2) const;
   // The sphere-surface contacts of slab s's particles (their forces from the other spheres complete;
   // the slab has active spheres and there are surfaces). Adds to the slab's surface tallies and
   // elastic energy and to the largest surface overlap.
   void surfacesOfSlab(int s, ThreadScratch& scratch, double& max_surface_overlap);
+  // Particle i's contacts with the surfaces whose lists name it at the scratch's cursors (which it
+  // moves on past it): their forces, history and tallies.
+  void surfaceContactsOfParticle(int s, int i, ThreadScratch& scratch, double& max_surface_overlap);
+  // One contact of particle i (slab s) with surface si into the slab's tally of that surface, the
+  // largest overlap and the slab's elastic energy.
+  void tallySurfaceContact(int s, int si, int i, const SurfaceHit& h, const Eigen::Vector3d& force_on_sphere,
+                           const Eigen::Vector3d& v_surf, double& max_surface_overlap);
   DemTimings timings_;
   // Active region: flags in particle order (recomputed after every re-sort), 1 = active.
   bool region_on_ = false;
