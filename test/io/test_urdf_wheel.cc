@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "fedem_terramechanics/core/contact/hertz_mindlin.h"
 #include "fedem_terramechanics/core/error.h"
 #include "fedem_terramechanics/core/rig/wheel_simulation.h"
 #include "fedem_terramechanics/core/terrain/terrain_factory.h"

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "fedem_terramechanics/core/dem/dem_system.h"
+
 namespace fedem_terramechanics {
 namespace core {
 

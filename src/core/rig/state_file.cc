@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "fedem_terramechanics/core/error.h"
+#include "fedem_terramechanics/core/rig/wheel_simulation.h"
 
 namespace fedem_terramechanics {
 namespace core {

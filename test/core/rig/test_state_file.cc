@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "fedem_terramechanics/core/rig/state_file.h"
+#include "fedem_terramechanics/core/rig/wheel_simulation.h"
 
 using namespace fedem_terramechanics::core;
 

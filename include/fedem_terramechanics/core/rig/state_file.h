@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "fedem_terramechanics/core/rig/wheel_simulation.h"
-
 namespace fedem_terramechanics {
 namespace core {
+
+class WheelSimulation;
 
 /// 2: contact history with the elastic-plastic rolling springs (pairs and surfaces).
 constexpr std::uint32_t kStateFormatVersion = 2;

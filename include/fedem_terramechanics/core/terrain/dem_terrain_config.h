@@ -1,11 +1,14 @@
 // Parameters of the FE-DEM terrain (the sand bin): the bed file, the bin, the sand and its contacts.
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 
 #include "fedem_terramechanics/core/bed/bed_generation.h"
-#include "fedem_terramechanics/core/bed/consolidation.h"
-#include "fedem_terramechanics/core/dem/dem_system.h"
+#include "fedem_terramechanics/core/bed/consolidation_config.h"
+#include "fedem_terramechanics/core/contact/contact_params.h"
+#include "fedem_terramechanics/core/contact/material.h"
+#include "fedem_terramechanics/core/dem/dem_config.h"
 
 namespace fedem_terramechanics {
 namespace core {
