@@ -88,7 +88,9 @@ set(FEDEM_CORE_RIG
   src/core/rig/state_file.cc)
 set(FEDEM_CORE_LAB
   src/core/lab/bevameter.cc)
-set(FEDEM_CORE_SOURCES src/core/error.cc src/core/engine_build.cc ${FEDEM_CORE_CONTACT} ${FEDEM_CORE_GEOMETRY} ${FEDEM_CORE_DEM} ${FEDEM_CORE_BED} ${FEDEM_CORE_TERRAIN} ${FEDEM_CORE_RIG} ${FEDEM_CORE_LAB})
+set(FEDEM_CORE_SOURCES src/core/error.cc src/core/engine_build.cc
+  ${FEDEM_CORE_CONTACT} ${FEDEM_CORE_GEOMETRY} ${FEDEM_CORE_DEM} ${FEDEM_CORE_BED} ${FEDEM_CORE_TERRAIN}
+  ${FEDEM_CORE_RIG} ${FEDEM_CORE_LAB})
 
 # The engine is built at three x86-64 levels, each a whole copy of the core library with the same
 # name and soname, so that its vector paths (the pair gather, the contact law, the kicks) and every
@@ -99,7 +101,7 @@ set(FEDEM_CORE_SOURCES src/core/error.cc src/core/engine_build.cc ${FEDEM_CORE_C
 # Every program links the baseline copy; glibc's dynamic loader (2.33 and later) loads instead the
 # copy in the highest glibc-hwcaps folder beside it that the CPU runs. The AVX-512 copy is not in such
 # a folder because the AVX2 copy is the faster one on the AVX-512 CPUs it has been measured on
-# (docs/benchmark.md, which says how to choose a copy); core::enginePath() names the one
+# (docs/benchmark.md); docs/model.md says how to run another. core::enginePath() names the one
 # a process runs.
 function(fedem_core_library target level output_dir)
   add_library(${target} ${FEDEM_CORE_SOURCES})
