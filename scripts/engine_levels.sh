@@ -16,23 +16,13 @@ mkdir -p "$(dirname "$bed")"
 [[ -f $bed ]] || "$bench" --particles "$n" --steps 1 --threads 2 --write-bed "$bed" > /dev/null
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //') (family $(grep -m1 'cpu family' /proc/cpuinfo | cut -d: -f2 | tr -d ' '))"
 echo "the loader's choice: $("$bench" --bed "$bed" --steps 1 --threads 1 2>/dev/null | awk '/^engine:/ { $1 = ""; print substr($0, 2) }')"
-loader=$("/lib64/ld-linux-x86-64.so.2" --help)
-levels=(x86-64)
-for l in x86-64-v3 x86-64-v4; do grep -qF "$l (supported" <<< "$loader" && levels+=("$l"); done
-# with LEVEL CMD...: CMD on the engine built for LEVEL.
-with() {
-  local level=$1; shift
-  case $level in
-    x86-64) GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2 "$@" ;;
-    x86-64-v3) GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX512F "$@" ;;
-    x86-64-v4) LD_LIBRARY_PATH="$lib/fedem_terramechanics_x86-64-v4:$LD_LIBRARY_PATH" "$@" ;;
-  esac
-}
+source "$FEDEM_ROOT/scripts/engine_env.sh"
+mapfile -t levels < <(fedem_engine_levels)
 rows=$(mktemp)
 for ((r = 1; r <= rounds; r++)); do
   for level in "${levels[@]}"; do
     for t in 1 2; do
-      with "$level" "$bench" --bed "$bed" --steps "$steps" --threads "$t" 2> /dev/null |
+      fedem_with_engine "$lib" "$level" "$bench" --bed "$bed" --steps "$steps" --threads "$t" 2> /dev/null |
         awk -v l="$level" '$1 ~ /^[0-9]+$/ { print l, $1, $4 }' >> "$rows"
     done
   done

@@ -8,18 +8,10 @@
 set -euo pipefail
 lib=$1 bench=$2 test_core=$3 work=$4
 mkdir -p "$work"
-# The x86-64 levels this CPU runs, as glibc's loader sees them.
-levels=$("$(ldconfig -p | awk '/ld-linux-x86-64.so.2/ { print $NF; exit }')" --help)
-supported() { [[ $1 == x86-64 ]] || grep -qF "$1 (supported" <<< "$levels"; }
-# run LEVEL CMD...: CMD with the engine of LEVEL.
-run() {
-  local level=$1; shift
-  case $level in
-    x86-64) GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2 "$@" ;;
-    x86-64-v3) GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX512F "$@" ;;
-    x86-64-v4) LD_LIBRARY_PATH="$lib/fedem_terramechanics_x86-64-v4:${LD_LIBRARY_PATH:-}" "$@" ;;
-  esac
-}
+source "$(dirname "${BASH_SOURCE[0]}")/../scripts/engine_env.sh"
+runs=$(fedem_engine_levels)
+supported() { grep -qxF "$1" <<< "$runs"; }
+run() { fedem_with_engine "$lib" "$@"; }
 bed=$work/levels_bed.xyzr
 "$bench" --particles 3000 --steps 1 --threads 1 --write-bed "$bed" > /dev/null 2>&1
 bad=0 ran=()
