@@ -30,91 +30,96 @@ SecondKickContext DemSystem::secondKickContext() {
 void DemSystem::pairsOfSlab(int s, ThreadScratch& scratch, double wake_speed2, int& contacts,
                             double& max_overlap) {
   DemState& st = state_;
-  Particles& p = st.particles;
   const NeighborList& nl = st.neighbors;
-  const int* neighbours = nl.neighbors();
-  const int* owners = nl.owners();
+  Eigen::Vector3d* shear = st.pair_shear.data();
+  Eigen::Vector3d* rolling_spring = particle_law_.rollingSpring() ? st.pair_rolling.data() : nullptr;
+  const std::vector<std::uint8_t>& slab_all_active = step_scratch_.slab_all_active;
+  PairBatch& batch = scratch.batch;
+  std::vector<int>& opened = scratch.opened;
+  batch.clear();
+  // The slab's entries in chunks: gather the touching pairs, forget the opened springs, evaluate
+  // and add. Where every sphere of this slab and the next (which holds all their neighbours) is
+  // active, no pair needs its flags looked at.
+  const std::uint8_t* held =
+      slab_all_active[std::size_t(s)] && slab_all_active[std::size_t(s) + 1] ? nullptr : active_.data();
+  const int k_end = nl.begin(std::size_t(nl.slabBegin(s + 1)));
+  constexpr int kChunk = 256;
+  batch.reserve(std::size_t(kChunk + kGatherSlack));
+  if (opened.size() < std::size_t(kChunk + kGatherSlack)) opened.resize(std::size_t(kChunk + kGatherSlack));
+  for (int k = nl.begin(std::size_t(nl.slabBegin(s))); k < k_end; k += kChunk) {
+    const std::size_t n_opened =
+        gatherTouchingPairs(nl.owners(), nl.neighbors(), k, std::min(k + kChunk, k_end), st.particles, held,
+                            batch, opened.data(), pair_live_.data());
+    forgetSprings(opened.data(), n_opened, shear);
+    if (rolling_spring) forgetSprings(opened.data(), n_opened, rolling_spring);
+    addPairBatch(s, scratch, wake_speed2, contacts, max_overlap);
+  }
+}
+
+void DemSystem::wakeTouchedSleepers(ThreadScratch& scratch, double wake_speed2) const {
+  const Particles& p = state_.particles;
   const std::uint8_t* act = active_.data();
+  const PairBatch& batch = scratch.batch;
+  for (std::size_t c = 0; c < batch.size; ++c) {
+    const int i = batch.i[c], j = batch.j[c];
+    if (act[i] == act[j]) continue;
+    const int a = act[i] ? i : j;
+    const double r2 = p.radius[a] * p.radius[a];
+    if (p.velocity[a].squaredNorm() > wake_speed2 || p.angular_velocity[a].squaredNorm() * r2 > wake_speed2)
+      scratch.wake.push_back(act[i] ? j : i);
+  }
+}
+
+void DemSystem::addPairBatch(int s, ThreadScratch& scratch, double wake_speed2, int& contacts,
+                             double& max_overlap) {
+  DemState& st = state_;
+  Particles& p = st.particles;
   const ContactLaw& law = particle_law_;
   const double dt = config_.time_step_s;
   const double e_star = law.e_star_pa;
   const bool measure_elastic = measure_elastic_;
   Eigen::Vector3d* shear = st.pair_shear.data();
   Eigen::Vector3d* rolling_spring = law.rollingSpring() ? st.pair_rolling.data() : nullptr;
-  std::uint8_t* live = pair_live_.data();
-  const std::vector<std::uint8_t>& slab_all_active = step_scratch_.slab_all_active;
   double& elastic = step_scratch_.elastic_by_slab[std::size_t(s)];
   PairBatch& batch = scratch.batch;
-  std::vector<int>& opened = scratch.opened;
-  batch.clear();
-  // Adds the batch's forces in list order, then empties it.
-  auto flush = [&]() {
-    if (wake_speed2 > 0.0) {
-      // A sleeping particle touched by a fast awake one wakes at the next step.
-      for (std::size_t c = 0; c < batch.size; ++c) {
-        const int i = batch.i[c], j = batch.j[c];
-        if (act[i] == act[j]) continue;
-        const int a = act[i] ? i : j;
-        const double r2 = p.radius[a] * p.radius[a];
-        if (p.velocity[a].squaredNorm() > wake_speed2 ||
-            p.angular_velocity[a].squaredNorm() * r2 > wake_speed2)
-          scratch.wake.push_back(act[i] ? j : i);
+  // A sleeping particle touched by a fast awake one wakes at the next step.
+  if (wake_speed2 > 0.0) wakeTouchedSleepers(scratch, wake_speed2);
+  const bool rolling = law.rolling_friction > 0.0;
+  PairBlock& out = scratch.block;
+  // (Through local pointers and a local maximum: through the vectors and a reference, each force
+  // store, an SSE store that may alias anything, makes the compiler reload them all.)
+  Eigen::Vector3d* const force = p.force.data();
+  Eigen::Vector3d* const torque = p.torque.data();
+  const int* const bi = batch.i.data();
+  const int* const bj = batch.j.data();
+  double overlap_max = max_overlap;
+  for (std::size_t first = 0; first < batch.size;) {
+    const std::size_t m =
+        evaluatePairBlock(law, p, dt, batch, first, batch.size - first, out, shear, rolling_spring);
+    for (std::size_t c = 0; c < m; ++c) {
+      const int i = bi[first + c], j = bj[first + c];
+      const Eigen::Vector3d f(out.fx[c], out.fy[c], out.fz[c]);
+      const Eigen::Vector3d nxf(out.cx[c], out.cy[c], out.cz[c]);
+      force[j] += f;
+      force[i] -= f;
+      torque[j] -= out.arm_j[c] * nxf;
+      torque[i] -= out.arm_i[c] * nxf;
+      if (rolling) {
+        const Eigen::Vector3d m_r(out.mx[c], out.my[c], out.mz[c]);
+        torque[i] += m_r;
+        torque[j] -= m_r;
+      }
+      overlap_max = std::max(overlap_max, out.overlap_frac[c]);
+      if (measure_elastic) {
+        const double overlap = out.overlap_frac[c] * std::min(p.radius[i], p.radius[j]);
+        elastic += hertzElasticEnergy(e_star, out.r_eff[c], overlap);
       }
     }
-    const bool rolling = law.rolling_friction > 0.0;
-    PairBlock& out = scratch.block;
-    // (Through local pointers and a local maximum: through the vectors and the captured
-    // reference, each force store, an SSE store that may alias anything, made the compiler
-    // reload them all.)
-    Eigen::Vector3d* const force = p.force.data();
-    Eigen::Vector3d* const torque = p.torque.data();
-    const int* const bi = batch.i.data();
-    const int* const bj = batch.j.data();
-    double overlap_max = max_overlap;
-    for (std::size_t first = 0; first < batch.size;) {
-      const std::size_t m =
-          evaluatePairBlock(law, p, dt, batch, first, batch.size - first, out, shear, rolling_spring);
-      for (std::size_t c = 0; c < m; ++c) {
-        const int i = bi[first + c], j = bj[first + c];
-        const Eigen::Vector3d f(out.fx[c], out.fy[c], out.fz[c]);
-        const Eigen::Vector3d nxf(out.cx[c], out.cy[c], out.cz[c]);
-        force[j] += f;
-        force[i] -= f;
-        torque[j] -= out.arm_j[c] * nxf;
-        torque[i] -= out.arm_i[c] * nxf;
-        if (rolling) {
-          const Eigen::Vector3d m_r(out.mx[c], out.my[c], out.mz[c]);
-          torque[i] += m_r;
-          torque[j] -= m_r;
-        }
-        overlap_max = std::max(overlap_max, out.overlap_frac[c]);
-        if (measure_elastic) {
-          const double overlap = out.overlap_frac[c] * std::min(p.radius[i], p.radius[j]);
-          elastic += hertzElasticEnergy(e_star, out.r_eff[c], overlap);
-        }
-      }
-      first += m;
-    }
-    max_overlap = overlap_max;
-    contacts += int(batch.size);
-    batch.clear();
-  };
-  // The slab's entries in chunks: gather the touching pairs, forget the opened springs, evaluate
-  // and add. Where every sphere of this slab and the next (which holds all their neighbours) is
-  // active, no pair needs its flags looked at.
-  const std::uint8_t* held =
-      slab_all_active[std::size_t(s)] && slab_all_active[std::size_t(s) + 1] ? nullptr : act;
-  const int k_end = nl.begin(std::size_t(nl.slabBegin(s + 1)));
-  constexpr int kChunk = 256;
-  batch.reserve(std::size_t(kChunk + kGatherSlack));
-  if (opened.size() < std::size_t(kChunk + kGatherSlack)) opened.resize(std::size_t(kChunk + kGatherSlack));
-  for (int k = nl.begin(std::size_t(nl.slabBegin(s))); k < k_end; k += kChunk) {
-    const std::size_t n_opened = gatherTouchingPairs(owners, neighbours, k, std::min(k + kChunk, k_end), p,
-                                                     held, batch, opened.data(), live);
-    forgetSprings(opened.data(), n_opened, shear);
-    if (rolling_spring) forgetSprings(opened.data(), n_opened, rolling_spring);
-    flush();
+    first += m;
   }
+  max_overlap = overlap_max;
+  contacts += int(batch.size);
+  batch.clear();
 }
 
 // (This and surfaceContactsOfParticle are always inlined into surfacesOfSlab's loop: the compiler
