@@ -85,16 +85,13 @@ void unpackSprings(const int* __restrict entries, int n, const double* x, const 
   }
 }
 
-template <Rolling kRolling>
-void evaluate(const ContactLaw& law, const Particles& p, double dt, const PairBatch& batch, std::size_t first,
-              int n, PairBlock& b, Eigen::Vector3d* shear, Eigen::Vector3d* rolling) {
-  pack<kRolling>(p, batch, first, n, b, shear, rolling);
+// The contact's geometry for the block's pairs: the unit normal, the overlap, R*, m*, the torque arms,
+// and the relative velocity at the contact point (into the rows of v_j - v_i).
+__attribute__((always_inline)) inline void contactGeometry(const PairBatch& batch, std::size_t first, int n,
+                                                           PairBlock& b) {
   const double* __restrict bdx = batch.dx.data() + first;  // (x_j - x_i: read where the gather put it)
   const double* __restrict bdy = batch.dy.data() + first;
   const double* __restrict bdz = batch.dz.data() + first;
-  // Separate loops for the contact's geometry, the law's trial forces and their Coulomb cap: each a
-  // shorter chain of square roots and divisions, so that the core overlaps more pairs' chains (one
-  // loop over all of it is bound by their latency).
 #pragma omp simd
   for (int c = 0; c < n; ++c) {
     const double ri = b.ri[c], rj = b.rj[c], reach = ri + rj;
@@ -122,14 +119,11 @@ void evaluate(const ContactLaw& law, const Particles& p, double dt, const PairBa
     b.arm_i[c] = ai;
     b.arm_j[c] = aj;
   }
-#pragma omp simd
-  for (int c = 0; c < n; ++c) {
-    // (The trial spring and force go to the spring's and the force's rows: inputs are taken by value.)
-    hertzMindlinTrial(law, b.r_eff[c], b.m_eff[c], b.overlap[c], b.nx[c], b.ny[c], b.nz[c], b.dvx[c],
-                      b.dvy[c], b.dvz[c], b.sx[c], b.sy[c], b.sz[c], dt, b.sx[c], b.sy[c], b.sz[c], b.fx[c],
-                      b.fy[c], b.fz[c], b.s_t[c], b.f_n[c]);
-  }
-  // The Coulomb cap: which contacts slide, tested for all, and the cut (a square root and two
+}
+
+// The Coulomb cap: which contacts slide, tested for all, and the cut for those alone.
+__attribute__((always_inline)) inline void coulombCap(const ContactLaw& law, int n, PairBlock& b) {
+  // Which contacts slide is tested for all, and the cut (a square root and two
   // divisions, the costliest part of the cap) for those alone; a sticking contact keeps its trial
   // force, and its trial spring becomes the spring. (hertzMindlinCap, in steps.)
 #pragma omp simd
@@ -144,6 +138,12 @@ void evaluate(const ContactLaw& law, const Particles& p, double dt, const PairBa
     const int c = b.sliding[q];
     hertzMindlinSlide(law, b.f_n[c], b.s_t[c], b.g2[c], b.fx[c], b.fy[c], b.fz[c], b.sx[c], b.sy[c], b.sz[c]);
   }
+}
+
+// The force on j, n x F, the overlap fraction and the rolling-resistance torque of the block's pairs.
+template <Rolling kRolling>
+__attribute__((always_inline)) inline void contactTorques(const ContactLaw& law, double dt, int n,
+                                                          PairBlock& b) {
 #pragma omp simd
   for (int c = 0; c < n; ++c) {
     const double ri = b.ri[c], rj = b.rj[c];
@@ -185,6 +185,26 @@ void evaluate(const ContactLaw& law, const Particles& p, double dt, const PairBa
       b.mz[c] = tz;
     }
   }
+}
+
+// (The steps are always inlined, so that the block's loops compile as the one function they were.)
+template <Rolling kRolling>
+void evaluate(const ContactLaw& law, const Particles& p, double dt, const PairBatch& batch, std::size_t first,
+              int n, PairBlock& b, Eigen::Vector3d* shear, Eigen::Vector3d* rolling) {
+  pack<kRolling>(p, batch, first, n, b, shear, rolling);
+  // Separate loops for the contact's geometry, the law's trial forces and their Coulomb cap: each a
+  // shorter chain of square roots and divisions, so that the core overlaps more pairs' chains (one
+  // loop over all of it is bound by their latency).
+  contactGeometry(batch, first, n, b);
+#pragma omp simd
+  for (int c = 0; c < n; ++c) {
+    // (The trial spring and force go to the spring's and the force's rows: inputs are taken by value.)
+    hertzMindlinTrial(law, b.r_eff[c], b.m_eff[c], b.overlap[c], b.nx[c], b.ny[c], b.nz[c], b.dvx[c],
+                      b.dvy[c], b.dvz[c], b.sx[c], b.sy[c], b.sz[c], dt, b.sx[c], b.sy[c], b.sz[c], b.fx[c],
+                      b.fy[c], b.fz[c], b.s_t[c], b.f_n[c]);
+  }
+  coulombCap(law, n, b);
+  contactTorques<kRolling>(law, dt, n, b);
   // The springs back to their entries.
   const int* entries = batch.entry.data() + first;
   unpackSprings(entries, n, b.sx, b.sy, b.sz, shear);
