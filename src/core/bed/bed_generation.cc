@@ -156,96 +156,115 @@ struct Builder {
     return std::max(0.0, t - 1e-9);
   }
 
-  // Where sphere i, moved from p to q, first meets something: used to stop a roll.
   // Drop and roll under gravity (Visscher & Bolsterli 1972): fall until a contact, roll over one
   // support, then along the groove of two, until the floor, a wall or three supports hold the sphere
   // (its centre above their triangle). The sphere only ever moves downhill and never overlaps.
   void settle(int i) {
-    const Eigen::Vector3d down(0, 0, -1);
     std::vector<int> supports;
     for (int iter = 0; iter < 64; ++iter) {
-      Eigen::Vector3d& p = spheres[i].position_m;
-      const double r = spheres[i].radius_m;
-      if (supports.empty()) {
-        int hit = -2;
-        const double t = sweepHit(i, down, &hit);
-        relocate(i, p + t * down);
-        if (hit < 0) return;  // floor or wall
-        supports = {hit};
-        continue;
-      }
-      if (supports.size() == 1) {
-        const int j = supports[0];
-        const Eigen::Vector3d cj = spheres[j].position_m;
-        const double rj = r + spheres[j].radius_m;
-        const Eigen::Vector3d n = (p - cj) / (p - cj).norm();
-        const double elev = std::asin(std::max(-1.0, std::min(1.0, n.z())));
-        if (elev <= 1e-9) {  // at or below the equator of its support: it falls
-          supports.clear();
-          continue;
-        }
-        Eigen::Vector3d u = down - down.dot(n) * n;
-        if (u.norm() < 1e-9) u = n.unitOrthogonal();  // balanced on top: any way is downhill
-        u.normalize();
-        // Roll over the great circle c_j + rj (n cos phi + u sin phi) down to the equator.
-        double phi = elev;
-        int hit = -2;
-        rollCandidates(i, cj, rj, n, u, phi, hit, supports);
-        relocate(i, cj + rj * (n * std::cos(phi) + u * std::sin(phi)));
-        if (hit == -2) {  // reached the equator
-          supports.clear();
-          continue;
-        }
-        if (hit < 0) return;  // floor or wall
-        supports.push_back(hit);
-        continue;
-      }
-      // Two supports j, k: roll along the circle of centres touching both.
-      const int j = supports[0], k = supports[1];
-      const Eigen::Vector3d cj = spheres[j].position_m, ck = spheres[k].position_m;
-      const double Rj = r + spheres[j].radius_m, Rk = r + spheres[k].radius_m, L = (ck - cj).norm();
-      const Eigen::Vector3d e = (ck - cj) / L;
-      const double a = (Rj * Rj - Rk * Rk + L * L) / (2.0 * L);
-      const double rho = std::sqrt(std::max(0.0, Rj * Rj - a * a));
-      const Eigen::Vector3d q = cj + a * e;
-      if (rho < 1e-12) return;
-      Eigen::Vector3d m = (p - q) - (p - q).dot(e) * e;
-      m.normalize();
-      // Compressive contacts? The part of the weight not along the groove must push on both.
-      Eigen::Vector3d t = e.cross(m);
-      if (t.z() > 0.0) t = -t;
-      const Eigen::Vector3d g_perp = down - down.dot(t) * t;
-      const Eigen::Vector3d nj = (p - cj).normalized(), nk = (p - ck).normalized();
-      // Solve -g_perp = fj nj + fk nk in the plane of (nj, nk).
-      const double jj = nj.dot(nj), jk = nj.dot(nk), kk = nk.dot(nk), bj = -g_perp.dot(nj),
-                   bk = -g_perp.dot(nk);
-      const double det = jj * kk - jk * jk;
-      const double fj = det > 1e-14 ? (bj * kk - bk * jk) / det : 1.0,
-                   fk = det > 1e-14 ? (bk * jj - bj * jk) / det : 1.0;
-      if (fj < 0.0 || fk < 0.0) {  // it leaves the support that would have to pull
-        supports = {fj < 0.0 ? k : j};
-        continue;
-      }
-      if (std::abs(t.z()) < 1e-9) return;  // the bottom of the groove: held by two supports
-      // Roll to the lowest point of the circle at most.
-      const double gamma = std::atan2(t.z(), m.z());
-      double phi = std::fmod(gamma + M_PI + 4.0 * M_PI, 2.0 * M_PI);
-      int hit = -2;
-      rollCandidates(i, q, rho, m, t, phi, hit, supports);
-      relocate(i, q + rho * (m * std::cos(phi) + t * std::sin(phi)));
-      if (hit == -2) return;  // the bottom of the groove
-      if (hit < 0) return;    // floor or wall
-      // Three supports: held if the centre is above their triangle; else roll on the pair that
-      // leads away from the third.
-      const Eigen::Vector3d cl = spheres[hit].position_m;
-      if (aboveTriangle(p, cj, ck, cl)) return;
-      if (pairLeadsAway(i, j, hit, ck))
-        supports = {j, hit};
-      else if (pairLeadsAway(i, k, hit, cj))
-        supports = {k, hit};
-      else
-        return;  // wedged: every groove leads into the third support
+      const Move m = supports.empty()       ? fall(i, supports)
+                     : supports.size() == 1 ? rollOverOne(i, supports)
+                                            : rollInGroove(i, supports);
+      if (m == Move::kHeld) return;
     }
+  }
+
+  // One move of settle, on the sphere's supports: after it the sphere rests, or moves on. The moves
+  // are always inlined: a bed depends on every rounding of its making, and compiled as one body with
+  // settle their arithmetic is contracted the same whatever the inliner decides, so a seed keeps
+  // giving the same bed.
+  enum class Move { kOn, kHeld };
+
+  // No support: straight down until a sphere (then its one support), the floor or a wall.
+  __attribute__((always_inline)) Move fall(int i, std::vector<int>& supports) {
+    const Eigen::Vector3d down(0, 0, -1);
+    int hit = -2;
+    const double t = sweepHit(i, down, &hit);
+    relocate(i, spheres[i].position_m + t * down);
+    if (hit < 0) return Move::kHeld;  // floor or wall
+    supports = {hit};
+    return Move::kOn;
+  }
+
+  // One support j: roll over it, down to its equator (then it falls) or into a second support.
+  __attribute__((always_inline)) Move rollOverOne(int i, std::vector<int>& supports) {
+    const Eigen::Vector3d down(0, 0, -1);
+    const Eigen::Vector3d& p = spheres[i].position_m;
+    const int j = supports[0];
+    const Eigen::Vector3d cj = spheres[j].position_m;
+    const double rj = spheres[i].radius_m + spheres[j].radius_m;
+    const Eigen::Vector3d n = (p - cj) / (p - cj).norm();
+    const double elev = std::asin(std::max(-1.0, std::min(1.0, n.z())));
+    if (elev <= 1e-9) {  // at or below the equator of its support: it falls
+      supports.clear();
+      return Move::kOn;
+    }
+    Eigen::Vector3d u = down - down.dot(n) * n;
+    if (u.norm() < 1e-9) u = n.unitOrthogonal();  // balanced on top: any way is downhill
+    u.normalize();
+    // Roll over the great circle c_j + rj (n cos phi + u sin phi) down to the equator.
+    double phi = elev;
+    int hit = -2;
+    rollCandidates(i, cj, rj, n, u, phi, hit, supports);
+    relocate(i, cj + rj * (n * std::cos(phi) + u * std::sin(phi)));
+    if (hit == -2) {  // reached the equator
+      supports.clear();
+      return Move::kOn;
+    }
+    if (hit < 0) return Move::kHeld;  // floor or wall
+    supports.push_back(hit);
+    return Move::kOn;
+  }
+
+  // Two supports j, k: roll along the circle of centres touching both, to its lowest point or a third.
+  __attribute__((always_inline)) Move rollInGroove(int i, std::vector<int>& supports) {
+    const Eigen::Vector3d down(0, 0, -1);
+    const Eigen::Vector3d& p = spheres[i].position_m;
+    const double r = spheres[i].radius_m;
+    const int j = supports[0], k = supports[1];
+    const Eigen::Vector3d cj = spheres[j].position_m, ck = spheres[k].position_m;
+    const double Rj = r + spheres[j].radius_m, Rk = r + spheres[k].radius_m, L = (ck - cj).norm();
+    const Eigen::Vector3d e = (ck - cj) / L;
+    const double a = (Rj * Rj - Rk * Rk + L * L) / (2.0 * L);
+    const double rho = std::sqrt(std::max(0.0, Rj * Rj - a * a));
+    const Eigen::Vector3d q = cj + a * e;
+    if (rho < 1e-12) return Move::kHeld;
+    Eigen::Vector3d m = (p - q) - (p - q).dot(e) * e;
+    m.normalize();
+    // Compressive contacts? The part of the weight not along the groove must push on both.
+    Eigen::Vector3d t = e.cross(m);
+    if (t.z() > 0.0) t = -t;
+    const Eigen::Vector3d g_perp = down - down.dot(t) * t;
+    const Eigen::Vector3d nj = (p - cj).normalized(), nk = (p - ck).normalized();
+    // Solve -g_perp = fj nj + fk nk in the plane of (nj, nk).
+    const double jj = nj.dot(nj), jk = nj.dot(nk), kk = nk.dot(nk), bj = -g_perp.dot(nj),
+                 bk = -g_perp.dot(nk);
+    const double det = jj * kk - jk * jk;
+    const double fj = det > 1e-14 ? (bj * kk - bk * jk) / det : 1.0,
+                 fk = det > 1e-14 ? (bk * jj - bj * jk) / det : 1.0;
+    if (fj < 0.0 || fk < 0.0) {  // it leaves the support that would have to pull
+      supports = {fj < 0.0 ? k : j};
+      return Move::kOn;
+    }
+    if (std::abs(t.z()) < 1e-9) return Move::kHeld;  // the bottom of the groove: held by two supports
+    // Roll to the lowest point of the circle at most.
+    const double gamma = std::atan2(t.z(), m.z());
+    double phi = std::fmod(gamma + M_PI + 4.0 * M_PI, 2.0 * M_PI);
+    int hit = -2;
+    rollCandidates(i, q, rho, m, t, phi, hit, supports);
+    relocate(i, q + rho * (m * std::cos(phi) + t * std::sin(phi)));
+    if (hit < 0) return Move::kHeld;  // the bottom of the groove (-2), the floor or a wall
+    // Three supports: held if the centre is above their triangle; else roll on the pair that
+    // leads away from the third.
+    const Eigen::Vector3d cl = spheres[hit].position_m;
+    if (aboveTriangle(p, cj, ck, cl)) return Move::kHeld;
+    if (pairLeadsAway(i, j, hit, ck))
+      supports = {j, hit};
+    else if (pairLeadsAway(i, k, hit, cj))
+      supports = {k, hit};
+    else
+      return Move::kHeld;  // wedged: every groove leads into the third support
+    return Move::kOn;
   }
 
   static bool aboveTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,

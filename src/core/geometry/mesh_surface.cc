@@ -153,6 +153,21 @@ void MeshSurface::findContactsAmong(const Eigen::Vector3d& centre_world, double 
   // to the world frame: `out` is the caller's buffer, kept from call to call (no allocation, and no
   // scratch array to initialise on every call).
   const std::size_t base = out.size();
+  appendHits(c, radius, triangles, count, out);
+  SurfaceHit* hits = out.data() + base;
+  const int n_hits = int(out.size() - base);
+  if (n_hits == 0) return;
+  if (n_hits == 1) {  // the common case: nothing to rank or merge
+    toWorld(hits[0]);
+    return;
+  }
+  const int n_kept = rankAndMerge(hits, n_hits, radius);
+  out.resize(base + std::size_t(n_kept));
+  for (int k = 0; k < n_kept; ++k) toWorld(out[base + std::size_t(k)]);
+}
+
+void MeshSurface::appendHits(const Eigen::Vector3d& c, double radius, const int* triangles, int count,
+                             std::vector<SurfaceHit>& out) const {
   const double r2 = radius * radius;
   for (int q = 0; q < count; ++q) {
     const int t = triangles[q];
@@ -203,18 +218,9 @@ void MeshSurface::findContactsAmong(const Eigen::Vector3d& centre_world, double 
     h.triangle = t;
     h.region = cp.region;
   }
-  SurfaceHit* hits = out.data() + base;
-  const int n_hits = int(out.size() - base);
-  auto toWorld = [&](SurfaceHit& h) {
-    if (identity_pose_) return;
-    h.point = pose_ * h.point;
-    h.normal = pose_.linear() * h.normal;
-  };
-  if (n_hits == 0) return;
-  if (n_hits == 1) {  // the common case: nothing to rank or merge
-    toWorld(hits[0]);
-    return;
-  }
+}
+
+int MeshSurface::rankAndMerge(SurfaceHit* hits, int n_hits, double radius) const {
   // A hit is "planar" when the sphere centre lies straight above it along its triangle's normal (every
   // face hit, and an edge or vertex hit whose centre is exactly over that edge or vertex): its plane
   // then holds the sphere's closest approach to the whole flat neighbourhood. Planar and deeper hits
@@ -244,8 +250,13 @@ void MeshSurface::findContactsAmong(const Eigen::Vector3d& centre_world, double 
     if (!keep) continue;
     hits[n_kept++] = h;
   }
-  out.resize(base + std::size_t(n_kept));
-  for (int k = 0; k < n_kept; ++k) toWorld(out[base + std::size_t(k)]);
+  return n_kept;
+}
+
+void MeshSurface::toWorld(SurfaceHit& h) const {
+  if (identity_pose_) return;
+  h.point = pose_ * h.point;
+  h.normal = pose_.linear() * h.normal;
 }
 
 }  // namespace core

@@ -160,141 +160,181 @@ PlateTestResult runPlateTest(DemSystem& dem, const BevameterSite& site, const Pl
   return out;
 }
 
-ShearTestResult runShearTest(DemSystem& dem, const BevameterSite& site, const ShearTestConfig& c,
-                             const BevameterProgress& progress) {
-  ValidationReport report;
-  c.validate("shear", report);
-  report.throwIfAny();
-  const bool annular = c.ring == ShearRing::kAnnular;
-  // The footprint over which the sand's surface is read.
-  const double ha = annular ? c.outer_radius_m : 0.5 * c.side_m;
-  const double x0 = site.x_m - ha, x1 = site.x_m + ha, y0 = site.y_m - ha, y1 = site.y_m + ha;
-  const double surface =
-      meanColumnTop(dem.particles(), Eigen::Vector3d(x0, y0, 0.0), Eigen::Vector3d(x1, y1, 0.0));
-  if (!std::isfinite(surface)) throw Error("shear test: no sand under the ring");
-  // The ring's lid at its body origin, its walls or grousers reaching d below it. The square ring is an
-  // open box turned upside down (its floor the lid).
-  std::shared_ptr<MeshSurface> ring;
-  Eigen::Matrix3d base = Eigen::Matrix3d::Identity();
-  if (annular) {
-    ring = std::make_shared<MeshSurface>(
-        "shear_ring",
-        makeAnnularRingMesh(c.inner_radius_m, c.outer_radius_m, c.wall_depth_m, c.grousers, 0.01), 5);
-  } else {
-    ring = std::make_shared<MeshSurface>(
-        "shear_ring",
-        makeOpenBoxMesh(Eigen::Vector3d(-ha, -ha, 0.0), Eigen::Vector3d(ha, ha, c.wall_depth_m),
-                        std::max(4, int(std::ceil(c.side_m / 0.01)))),
-        5);
-    base = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+namespace {
+
+// One shear test: the ring, where it is and how it moves, and the test's phases.
+class ShearRun {
+ public:
+  ShearRun(DemSystem& dem, const BevameterSite& site, const ShearTestConfig& c)
+      : dem_(dem), c_(c), annular_(c.ring == ShearRing::kAnnular) {
+    // The footprint over which the sand's surface is read.
+    ha_ = annular_ ? c.outer_radius_m : 0.5 * c.side_m;
+    surface_ = meanColumnTop(dem.particles(), Eigen::Vector3d(site.x_m - ha_, site.y_m - ha_, 0.0),
+                             Eigen::Vector3d(site.x_m + ha_, site.y_m + ha_, 0.0));
+    if (!std::isfinite(surface_)) throw Error("shear test: no sand under the ring");
+    makeRing();
+    si_ = dem.addSurface(ring_, site.material, site.contact);
+    freezeAllBut(dem, site);
+    dt_ = dem.config().time_step_s;
+    area_ = c.area();
+    target_ = c.normal_pressure_pa * area_;
+    r_mean_ = 0.5 * (c.inner_radius_m + c.outer_radius_m);
+    // tau from the torque of a uniform shear stress over the annulus.
+    torque_per_pa_ = 2.0 * M_PI / 3.0 * (std::pow(c.outer_radius_m, 3) - std::pow(c.inner_radius_m, 3));
+    at_ = Eigen::Vector3d(site.x_m, site.y_m, surface_);
+    mass_ = target_ / 9.81;
   }
-  const int si = dem.addSurface(ring, site.material, site.contact);
-  freezeAllBut(dem, site);
-  ShearTestResult out;
-  out.normal_pressure_pa = c.normal_pressure_pa;
-  const double dt = dem.config().time_step_s, area = c.area();
-  const double target = c.normal_pressure_pa * area;
-  const double r_mean = 0.5 * (c.inner_radius_m + c.outer_radius_m);
-  // tau from the torque of a uniform shear stress over the annulus.
-  const double torque_per_pa =
-      2.0 * M_PI / 3.0 * (std::pow(c.outer_radius_m, 3) - std::pow(c.inner_radius_m, 3));
-  const int per_sample = std::max(1, int(std::lround(c.sample_s / dt)));
-  Eigen::Vector3d at(site.x_m, site.y_m, surface);  // the lid's centre
-  double turned = 0.0;                              // the annular ring's angle about z [rad]
-  double vz = 0.0, t = 0.0;
-  // The ring hangs free vertically under a dead weight, the normal load with its mass (load / g, as the
-  // wheel's rig does): the sand carries it at rest, and lifts it where the sand dilates as it shears
-  // (a servo on the ring's height, tried first, could not follow the dilation: it held 1.5-4 times the
-  // pressure asked for). One step: sheared at `speed` (along x, or at the mean radius about z) under
-  // the vertical load `load`.
-  const double mass = target / 9.81;
-  auto advance = [&](double speed, double load) {
-    const double omega = annular ? speed / r_mean : 0.0;
-    const Eigen::Vector3d v(annular ? 0.0 : speed, 0.0, vz);
-    setPose(*ring, at, Eigen::AngleAxisd(turned, Eigen::Vector3d::UnitZ()).toRotationMatrix() * base, v,
-            Eigen::Vector3d(0.0, 0.0, omega));
-    dem.surface(si).reference_point = at;
-    dem.step();
-    t += dt;
-    at += dt * v;
-    turned += dt * omega;
-    vz += (dem.surface(si).force_n.z() - load) / mass * dt;
-  };
-  auto displacement = [&](double x_start) { return annular ? turned * r_mean : at.x() - x_start; };
-  // The sand resists the shear: a force along -x on the square ring, a torque about -z on the annulus.
-  auto shearStress = [&](const Eigen::Vector3d& f, const Eigen::Vector3d& torque) {
-    return annular ? -torque.z() / torque_per_pa : -f.x() / area;
-  };
+
   // Set the ring in as an experimenter pushes a shear ring's grousers into the sand: its lid at the
   // sand's mean surface, the grains its lid and its walls or grousers cut through removed (a wall is a
   // sheet of no thickness: one layer of grains along each), and those above its lid. Pressed in from
   // above instead, the grousers stand on the dense bed's top grains: at 3 times the normal load the lid
   // was still 20 mm above the surface with 20 mm grousers (measured on both shipped beds).
-  {
-    const Particles& p = dem.particles();
+  std::size_t setIn() {
+    const Particles& p = dem_.particles();
     std::vector<std::uint8_t> drop(p.size(), 0);
     std::vector<SurfaceHit> hits;
-    setPose(*ring, at, base, Eigen::Vector3d::Zero());
+    setPose(*ring_, at_, base_, Eigen::Vector3d::Zero());
     for (std::size_t i = 0; i < p.size(); ++i) {
-      const Eigen::Vector3d d = p.position[i] - at;
+      const Eigen::Vector3d d = p.position[i] - at_;
       const double r = p.radius[i], rho = std::hypot(d.x(), d.y());
-      const bool under = annular ? rho + r >= c.inner_radius_m && rho - r <= c.outer_radius_m
-                                 : std::abs(d.x()) - r <= ha && std::abs(d.y()) - r <= ha;
-      if (!under || d.z() < -c.wall_depth_m - r) continue;
+      const bool under = annular_ ? rho + r >= c_.inner_radius_m && rho - r <= c_.outer_radius_m
+                                  : std::abs(d.x()) - r <= ha_ && std::abs(d.y()) - r <= ha_;
+      if (!under || d.z() < -c_.wall_depth_m - r) continue;
       if (d.z() > 0.0) {
         drop[i] = 1;
         continue;
       }
       hits.clear();
-      ring->findContacts(p.position[i], r, hits);
+      ring_->findContacts(p.position[i], r, hits);
       drop[i] = !hits.empty();
     }
-    out.displaced_grains = dem.removeParticles(drop);
+    return dem_.removeParticles(drop);
   }
-  // Then the load, ramped in over load_ramp_s, and settle_s under it. A ring whose lid sinks past its
-  // walls' depth below the surface is not carried: the test stops and says so.
-  while (t < c.load_ramp_s + c.settle_s) {
-    advance(0.0, target * std::min(1.0, t / c.load_ramp_s));
-    if (surface - at.z() > c.wall_depth_m) {
-      char m[200];
-      std::snprintf(
-          m, sizeof m,
-          "shear test: the bed does not carry %.0f Pa under the ring: its lid sank %.1f mm, past its "
-          "walls' depth, within %.2f s",
-          c.normal_pressure_pa, 1e3 * (surface - at.z()), t);
-      throw Error(m);
+
+  // The load, ramped in over load_ramp_s, and settle_s under it. A ring whose lid sinks past its walls'
+  // depth below the surface is not carried: the test stops and says so.
+  void loadAndSettle() {
+    while (t_ < c_.load_ramp_s + c_.settle_s) {
+      advance(0.0, target_ * std::min(1.0, t_ / c_.load_ramp_s));
+      if (sinkage() > c_.wall_depth_m) {
+        char m[200];
+        std::snprintf(
+            m, sizeof m,
+            "shear test: the bed does not carry %.0f Pa under the ring: its lid sank %.1f mm, past its "
+            "walls' depth, within %.2f s",
+            c_.normal_pressure_pa, 1e3 * sinkage(), t_);
+        throw Error(m);
+      }
     }
   }
+
+  // Shear at shear_speed_m_s under the full load until shear_distance_m, sampling the stresses.
+  void shear(ShearTestResult& out, const BevameterProgress& progress) {
+    const double x_start = at_.x();
+    const int per_sample = std::max(1, int(std::lround(c_.sample_s / dt_)));
+    Sample s;
+    int reported = 0;
+    while (displacement(x_start) < c_.shear_distance_m) {
+      advance(c_.shear_speed_m_s, target_);
+      s.add(dem_.surface(si_).force_n, displacement(x_start), dem_.surface(si_).torque_nm);
+      if (s.steps < per_sample) continue;
+      const Eigen::Vector3d f = s.force / s.steps;
+      out.curve.push_back({s.position / s.steps, shearStress(f, s.torque / s.steps), f.z() / area_});
+      s.clear();
+      const int tenth = int(10.0 * displacement(x_start) / c_.shear_distance_m);
+      if (progress && tenth > reported) {
+        reported = tenth;
+        char line[160];
+        std::snprintf(line, sizeof line, "shear %.1f kPa: j %.1f mm, tau %.1f kPa, sigma %.1f kPa",
+                      1e-3 * c_.normal_pressure_pa, 1e3 * out.curve.back().displacement_m,
+                      1e-3 * out.curve.back().shear_stress_pa, 1e-3 * out.curve.back().normal_stress_pa);
+        progress(line);
+      }
+    }
+  }
+
+  // How far the lid is below the sand's mean surface [m].
+  double sinkage() const { return surface_ - at_.z(); }
+
+ private:
+  // The ring's lid at its body origin, its walls or grousers reaching d below it. The square ring is an
+  // open box turned upside down (its floor the lid).
+  void makeRing() {
+    if (annular_) {
+      ring_ = std::make_shared<MeshSurface>(
+          "shear_ring",
+          makeAnnularRingMesh(c_.inner_radius_m, c_.outer_radius_m, c_.wall_depth_m, c_.grousers, 0.01), 5);
+      return;
+    }
+    ring_ = std::make_shared<MeshSurface>(
+        "shear_ring",
+        makeOpenBoxMesh(Eigen::Vector3d(-ha_, -ha_, 0.0), Eigen::Vector3d(ha_, ha_, c_.wall_depth_m),
+                        std::max(4, int(std::ceil(c_.side_m / 0.01)))),
+        5);
+    base_ = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  }
+
+  // The ring hangs free vertically under a dead weight, the normal load with its mass (load / g, as the
+  // wheel's rig does): the sand carries it at rest, and lifts it where the sand dilates as it shears (a
+  // servo on the ring's height cannot follow the dilation: it holds 1.5-4 times the pressure asked
+  // for). One step: sheared at `speed` (along x, or at the mean radius about z) under the vertical load
+  // `load`.
+  void advance(double speed, double load) {
+    const double omega = annular_ ? speed / r_mean_ : 0.0;
+    const Eigen::Vector3d v(annular_ ? 0.0 : speed, 0.0, vz_);
+    setPose(*ring_, at_, Eigen::AngleAxisd(turned_, Eigen::Vector3d::UnitZ()).toRotationMatrix() * base_, v,
+            Eigen::Vector3d(0.0, 0.0, omega));
+    dem_.surface(si_).reference_point = at_;
+    dem_.step();
+    t_ += dt_;
+    at_ += dt_ * v;
+    turned_ += dt_ * omega;
+    vz_ += (dem_.surface(si_).force_n.z() - load) / mass_ * dt_;
+  }
+
+  double displacement(double x_start) const { return annular_ ? turned_ * r_mean_ : at_.x() - x_start; }
+
+  // The sand resists the shear: a force along -x on the square ring, a torque about -z on the annulus.
+  double shearStress(const Eigen::Vector3d& f, const Eigen::Vector3d& torque) const {
+    return annular_ ? -torque.z() / torque_per_pa_ : -f.x() / area_;
+  }
+
+  DemSystem& dem_;
+  const ShearTestConfig& c_;
+  const bool annular_;
+  double ha_ = 0.0, surface_ = 0.0;
+  std::shared_ptr<MeshSurface> ring_;
+  Eigen::Matrix3d base_ = Eigen::Matrix3d::Identity();
+  int si_ = -1;
+  double dt_ = 0.0, area_ = 0.0, target_ = 0.0, r_mean_ = 0.0, torque_per_pa_ = 0.0, mass_ = 0.0;
+  Eigen::Vector3d at_;   // the lid's centre
+  double turned_ = 0.0;  // the annular ring's angle about z [rad]
+  double vz_ = 0.0, t_ = 0.0;
+};
+
+}  // namespace
+
+ShearTestResult runShearTest(DemSystem& dem, const BevameterSite& site, const ShearTestConfig& c,
+                             const BevameterProgress& progress) {
+  ValidationReport report;
+  c.validate("shear", report);
+  report.throwIfAny();
+  ShearRun run(dem, site, c);
+  ShearTestResult out;
+  out.normal_pressure_pa = c.normal_pressure_pa;
+  out.displaced_grains = run.setIn();
+  run.loadAndSettle();
   if (progress) {
     char line[160];
     std::snprintf(
         line, sizeof line,
         "shear %.1f kPa (%s ring): set in (%zu grains displaced), lid %.1f mm below the sand's mean "
         "surface under load",
-        1e-3 * c.normal_pressure_pa, shearRingName(c.ring), out.displaced_grains, 1e3 * (surface - at.z()));
+        1e-3 * c.normal_pressure_pa, shearRingName(c.ring), out.displaced_grains, 1e3 * run.sinkage());
     progress(line);
   }
-  const double x_start = at.x();
-  Sample s;
-  int reported = 0;
-  while (displacement(x_start) < c.shear_distance_m) {
-    advance(c.shear_speed_m_s, target);
-    s.add(dem.surface(si).force_n, displacement(x_start), dem.surface(si).torque_nm);
-    if (s.steps == per_sample) {
-      const Eigen::Vector3d f = s.force / s.steps;
-      out.curve.push_back({s.position / s.steps, shearStress(f, s.torque / s.steps), f.z() / area});
-      s.clear();
-      const int tenth = int(10.0 * displacement(x_start) / c.shear_distance_m);
-      if (progress && tenth > reported) {
-        reported = tenth;
-        char line[160];
-        std::snprintf(line, sizeof line, "shear %.1f kPa: j %.1f mm, tau %.1f kPa, sigma %.1f kPa",
-                      1e-3 * c.normal_pressure_pa, 1e3 * out.curve.back().displacement_m,
-                      1e-3 * out.curve.back().shear_stress_pa, 1e-3 * out.curve.back().normal_stress_pa);
-        progress(line);
-      }
-    }
-  }
+  run.shear(out, progress);
   return out;
 }
 

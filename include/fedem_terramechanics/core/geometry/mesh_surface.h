@@ -57,6 +57,12 @@ class MeshSurface {
 
  private:
   void buildGrid();
+  // findContactsAmong's steps, in the body frame: the hits among the candidates appended to `out`;
+  // several hits of one sphere ranked and merged in place (the number kept); a kept hit to the world.
+  void appendHits(const Eigen::Vector3d& centre, double radius, const int* triangles, int count,
+                  std::vector<SurfaceHit>& out) const;
+  int rankAndMerge(SurfaceHit* hits, int n_hits, double radius) const;
+  void toWorld(SurfaceHit& hit) const;
 
   std::string name_;
   TriangleMesh mesh_;
