@@ -139,6 +139,7 @@ target_link_libraries(${IO} PUBLIC ${CORE} yaml-cpp ${urdfdom_LIBRARIES} console
 # ---- ROS layer: the node, message conversions ----
 add_library(${ROSLAYER}
   src/ros/conversions.cc
+  src/ros/node_config.cc
   src/ros/xmlrpc_yaml.cc
   src/ros/sim_node.cc
   src/ros/bed_maker_node.cc)
@@ -158,11 +159,13 @@ endfunction()
 fedem_executable(sim_node src/nodes/sim_node_main.cc ${ROSLAYER})
 fedem_executable(bed_maker src/nodes/bed_maker_main.cc ${ROSLAYER})
 # The command-line tools: CLI11 for their arguments (tools/tool_args.h).
-foreach(tool dem_benchmark make_bed bed_study angle_of_repose stability_map wong_reece_table bevameter
-        config_reference)
+foreach(tool dem_benchmark make_bed bed_study angle_of_repose stability_map wong_reece_table bevameter)
   fedem_executable(${tool} tools/${tool}.cc ${IO})
   target_link_libraries(${PROJECT_NAME}_${tool} CLI11::CLI11)
 endforeach()
+# (The reference documents the node's settings too, which the ROS layer owns.)
+fedem_executable(config_reference tools/config_reference.cc ${ROSLAYER})
+target_link_libraries(${PROJECT_NAME}_config_reference CLI11::CLI11)
 
 install(TARGETS ${CORE} ${IO} ${ROSLAYER} ${FEDEM_EXECUTABLES}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -50,7 +50,7 @@ fedem_add_gtest(test_io LIBRARY ${IO} SOURCES
   test/io/test_bed_maker.cc
   test/io/test_data_paths.cc)
 
-fedem_add_gtest(test_conversions LIBRARY ${ROSLAYER} SOURCES test/ros/test_conversions.cc)
+fedem_add_gtest(test_ros_layer LIBRARY ${ROSLAYER} SOURCES test/ros/test_conversions.cc test/ros/test_node_config.cc)
 
 set(T ${PROJECT_NAME})
 fedem_add_check(core_has_no_ros_headers DEPENDENCIES ${CORE}

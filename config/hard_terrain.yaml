@@ -1,5 +1,6 @@
 # Default scene: the single-wheel rig on the hard-terrain strip (seed Tables 1-2 materials).
-# Every key equals the default in include/fedem_terramechanics/core/rig/scene_config.h (a test checks it).
+# Every key equals its default (the node's in include/fedem_terramechanics/ros/node_config.h, the rest
+# in include/fedem_terramechanics/core/rig/scene_config.h; tests check both).
 # Units are in the key names; see docs/node.md for the conventions (frames, slip, sinkage datum).
 node:
   wheel_link: wheel
@@ -17,8 +18,6 @@ node:
   real_time_factor_cap: 0.0      # 0: as fast as possible
   lock_step: false               # true: one control period per received WheelCommand
   control_period_s: 0.01
-  max_angular_velocity_rad_s: 50.0
-  max_linear_velocity_m_s: 5.0
   end_time_s: 0.0                # 0: run until shut down
   state_file: fedem_state.bin    # relative: under $ROS_HOME/fedem_terramechanics
   exit_on_divergence: true
@@ -34,6 +33,8 @@ rig:
   load_ramp_time_s: 0.2
   settle_time_s: 0.3
   settle_damping_rate_per_s: 30.0
+  max_angular_velocity_rad_s: 50.0   # commands beyond are refused
+  max_linear_velocity_m_s: 5.0
 terrain:
   model: rigid
   rigid:

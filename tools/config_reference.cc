@@ -1,19 +1,23 @@
 // config_reference: prints the configuration reference (docs/configuration.md) generated from the
-// scene's schema. Exit codes: 0 done, 1 bad input.
+// schemas of the node's settings and of the scene. Exit codes: 0 done, 1 bad input.
 #include "fedem_terramechanics/io/config_reference.h"
 
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 
+#include "fedem_terramechanics/ros/node_config.h"
 #include "tool_args.h"
 
 int main(int argc, char** argv) {
+  namespace fedem = fedem_terramechanics;
   CLI::App app{"Prints the scene's configuration reference (Markdown) from its schema.", "config_reference"};
   std::string out;
   app.add_option("--out", out, "write it to this file instead of standard output");
   FEDEM_PARSE_ARGS(app, argc, argv);
-  const std::string text = fedem_terramechanics::io::configurationReference();
+  std::vector<fedem::io::SceneKey> keys = fedem::nodeConfigKeys();
+  for (const auto& k : fedem::io::sceneReferenceKeys()) keys.push_back(k);
+  const std::string text = fedem::io::configurationReference(keys);
   if (out.empty()) {
     std::cout << text;
     return 0;

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <utility>
 
-#include "fedem_terramechanics/io/yaml_reader.h"
+#include "fedem_terramechanics/io/schema.h"
 
 namespace fedem_terramechanics {
 namespace io {
@@ -34,28 +34,6 @@ void visitContact(V& v, ContactPairParams& c) {
 
 template <class V>
 void visitScene(V& v, SceneConfig& s) {
-  v.section("node", [&](V& n) {
-    n.field("wheel_link", s.node.wheel_link);
-    n.field("wheel_joint", s.node.wheel_joint);
-    n.field("world_frame", s.node.world_frame);
-    n.field("frame_prefix", s.node.frame_prefix);
-    n.field("hub_frame", s.node.hub_frame);
-    n.field("wrench_frame", s.node.wrench_frame);
-    n.field("publish_rate_hz", s.node.publish_rate_hz);
-    n.field("cloud_rate_hz", s.node.cloud_rate_hz);
-    n.field("cloud_stride", s.node.cloud_stride);
-    n.field("cloud_behind_m", s.node.cloud_behind_m);
-    n.field("cloud_ahead_m", s.node.cloud_ahead_m);
-    n.field("diagnostics_rate_hz", s.node.diagnostics_rate_hz);
-    n.field("real_time_factor_cap", s.node.real_time_factor_cap);
-    n.field("lock_step", s.node.lock_step);
-    n.field("control_period_s", s.node.control_period_s);
-    n.field("max_angular_velocity_rad_s", s.node.max_angular_velocity_rad_s);
-    n.field("max_linear_velocity_m_s", s.node.max_linear_velocity_m_s);
-    n.field("end_time_s", s.node.end_time_s);
-    n.field("state_file", s.node.state_file);
-    n.field("exit_on_divergence", s.node.exit_on_divergence);
-  });
   v.section("rig", [&](V& r) {
     r.enumField("mode", s.rig.mode, &rigModeFromName, &rigModeName);
     r.field("vertical_load_n", s.rig.vertical_load_n);
@@ -68,6 +46,8 @@ void visitScene(V& v, SceneConfig& s) {
     r.field("load_ramp_time_s", s.rig.load_ramp_time_s);
     r.field("settle_time_s", s.rig.settle_time_s);
     r.field("settle_damping_rate_per_s", s.rig.settle_damping_rate_per_s);
+    r.field("max_angular_velocity_rad_s", s.rig.max_angular_velocity_rad_s);
+    r.field("max_linear_velocity_m_s", s.rig.max_linear_velocity_m_s);
   });
   v.section("terrain", [&](V& t) {
     t.field("model", s.terrain.model);
@@ -187,112 +167,6 @@ void visitScene(V& v, SceneConfig& s) {
   });
 }
 
-class Reader {
- public:
-  Reader(const YAML::Node& node, const std::string& path, ValidationReport& r)
-      : map_(std::make_unique<YamlMap>(node, path, r)), path_(path), report_(r) {}
-  template <typename T>
-  void field(const char* key, T& value) {
-    map_->get(key, value);
-  }
-  template <typename E>
-  void enumField(const char* key, E& value, E (*parse)(const std::string&), const char* (*)(E)) {
-    map_->getEnum(key, value, parse);
-  }
-  template <typename F>
-  void section(const char* key, F&& f) {
-    Reader child(map_->childNode(key), map_->keyPath(key), report_);
-    f(child);
-  }
-
- private:
-  std::unique_ptr<YamlMap> map_;
-  std::string path_;
-  ValidationReport& report_;
-};
-
-class Writer {
- public:
-  explicit Writer(YAML::Node node) : node_(node) {}
-  template <typename T>
-  void field(const char* key, T& value) {
-    node_[key] = value;
-  }
-  void field(const char* key, Eigen::Vector3d& value) {
-    YAML::Node seq(YAML::NodeType::Sequence);
-    for (int k = 0; k < 3; ++k) seq.push_back(value[k]);
-    seq.SetStyle(YAML::EmitterStyle::Flow);
-    node_[key] = seq;
-  }
-  template <typename E>
-  void enumField(const char* key, E& value, E (*)(const std::string&), const char* (*name)(E)) {
-    node_[key] = std::string(name(value));
-  }
-  template <typename F>
-  void section(const char* key, F&& f) {
-    Writer child(node_[key]);
-    f(child);
-  }
-
- private:
-  YAML::Node node_;
-};
-
-// Lists every key with its type and default (the scene's defaults as the schema writes them).
-class Documenter {
- public:
-  Documenter(std::string path, std::vector<SceneKey>& out) : path_(std::move(path)), out_(out) {}
-  template <typename T>
-  void field(const char* key, T& value) {
-    add(key, typeName(value), value);
-  }
-  void field(const char* key, Eigen::Vector3d& value) { add(key, "3 numbers", value); }
-  template <typename E>
-  void enumField(const char* key, E& value, E (*parse)(const std::string&), const char* (*name)(E)) {
-    std::string valid;
-    try {
-      parse("");
-    } catch (const Error& e) {  // the parser's own message lists the valid names
-      const std::string m = e.what();
-      const auto at = m.find("valid: ");
-      if (at != std::string::npos) valid = "{" + m.substr(at + 7, m.find(')', at) - at - 7) + "}";
-    }
-    add(key, "name", std::string(name(value)), valid);
-  }
-  template <typename F>
-  void section(const char* key, F&& f) {
-    Documenter child(path_.empty() ? key : path_ + "." + key, out_);
-    f(child);
-  }
-
- private:
-  static const char* typeName(double) { return "number"; }
-  static const char* typeName(int) { return "integer"; }
-  static const char* typeName(unsigned) { return "integer"; }
-  static const char* typeName(bool) { return "bool"; }
-  static const char* typeName(const std::string&) { return "string"; }
-  static std::string text(double v) {
-    std::ostringstream s;
-    s.precision(10);
-    s << v;
-    return s.str();
-  }
-  static std::string text(const Eigen::Vector3d& v) {
-    return "[" + text(v.x()) + ", " + text(v.y()) + ", " + text(v.z()) + "]";
-  }
-  static std::string text(const std::string& v) { return v.empty() ? "\"\"" : v; }
-  static std::string text(bool v) { return v ? "true" : "false"; }
-  static std::string text(int v) { return std::to_string(v); }
-  static std::string text(unsigned v) { return std::to_string(v); }
-  template <typename T>
-  void add(const char* key, const char* type, const T& value, const std::string& range = "") {
-    out_.push_back({path_.empty() ? key : path_ + "." + key, type, text(value), range});
-  }
-
-  std::string path_;
-  std::vector<SceneKey>& out_;
-};
-
 }  // namespace
 
 std::string schemaPathOf(const std::string& check_path) {
@@ -312,6 +186,7 @@ SceneConfig sceneFromYaml(const YAML::Node& root, const std::string& source) {
   ValidationReport report;
   {
     Reader reader(root, "", report);
+    reader.leave(kNodeSection);
     visitScene(reader, scene);
   }  // unknown keys are reported when the readers close
   // Range checks run too (on the defaults where a value could not be read): one report for all.
@@ -326,7 +201,7 @@ SceneConfig sceneFromYaml(const YAML::Node& root, const std::string& source) {
   return scene;
 }
 
-SceneConfig loadSceneFile(const std::string& path) {
+YAML::Node loadSceneYaml(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ConfigError({"cannot open scene file '" + path + "'"});
   YAML::Node root;
@@ -335,8 +210,10 @@ SceneConfig loadSceneFile(const std::string& path) {
   } catch (const YAML::Exception& e) {
     throw ConfigError({path + ": not valid YAML: " + e.what()});
   }
-  return sceneFromYaml(root, path);
+  return root;
 }
+
+SceneConfig loadSceneFile(const std::string& path) { return sceneFromYaml(loadSceneYaml(path), path); }
 
 std::vector<SceneKey> sceneKeys() {
   SceneConfig defaults;

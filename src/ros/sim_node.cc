@@ -36,13 +36,13 @@ constexpr double kStampToleranceS = 1.0;
 // diagnostic_updater's own ~diagnostic_period. A respawned node finds them and must not refuse them.
 const char* const kNotScene[] = {"loaded", "diagnostic_period"};
 
-core::SceneConfig loadScene(ros::NodeHandle& pnh) {
+NodeScene loadScene(ros::NodeHandle& pnh) {
   XmlRpc::XmlRpcValue params;
   YAML::Node root(YAML::NodeType::Map);
   if (pnh.getParam(pnh.getNamespace(), params)) root = ros_conv::toYaml(params);
   for (const char* key : kNotScene)
     if (root.IsMap()) root.remove(key);
-  return io::sceneFromYaml(root, "parameters " + pnh.getNamespace());
+  return nodeSceneFromYaml(root, "parameters " + pnh.getNamespace());
 }
 
 io::PackageResolver packageResolver() {
@@ -59,13 +59,15 @@ std::string loadRobotDescription(ros::NodeHandle& pnh) {
 }  // namespace
 
 SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), diagnostics_(nh, pnh) {
-  core::SceneConfig scene = loadScene(pnh_);
+  NodeScene loaded = loadScene(pnh_);
+  node_ = loaded.node;
+  core::SceneConfig& scene = loaded.scene;
   const io::PackageResolver resolve = packageResolver();
   if (scene.terrain.model == "dem")
     scene.terrain.dem.bed_file = io::dataPath(scene.terrain.dem.bed_file, resolve);
   io::UrdfWheelOptions opt;
-  opt.wheel_link = scene.node.wheel_link;
-  opt.wheel_joint = scene.node.wheel_joint;
+  opt.wheel_link = node_.wheel_link;
+  opt.wheel_joint = node_.wheel_joint;
   urdf_ = io::wheelFromUrdf(loadRobotDescription(pnh_), opt, resolve);
   sim_ = std::make_unique<core::WheelSimulation>(scene, urdf_.geometry);
   std::string shape = "cylinder";
@@ -85,7 +87,7 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), 
   // The wheel's radius as loaded (for a mesh wheel, its largest distance from the axle), for
   // controllers that command v = (1 - s) r w; and the frames, for tools that look them up.
   pnh_.setParam("loaded/wheel_radius_m", urdf_.geometry.radius_m);
-  pnh_.setParam("loaded/hub_frame", frame(scene.node.hub_frame));
+  pnh_.setParam("loaded/hub_frame", frame(node_.hub_frame));
   pnh_.setParam("loaded/wheel_frame", frame(urdf_.geometry.link_name));
 
   // The simulation's clock is relative: a launch file remaps it to /clock for the nodes on sim time,
@@ -97,11 +99,11 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), 
   joint_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 100);
   diagnostics_.setHardwareID(sim_->terrain().modelName() + " terrain");
   diagnostics_.add("simulation", this, &SimNode::diagnose);
-  if (scene.node.lock_step)
+  if (node_.lock_step)
     ROS_INFO(
         "fedem_sim: lock-step: each %s (fedem_terramechanics/WheelCommand) advances %g s; Float64 "
         "commands are refused in this mode",
-        nh_.resolveName("cmd").c_str(), scene.node.control_period_s);
+        nh_.resolveName("cmd").c_str(), node_.control_period_s);
   ang_sub_ = nh_.subscribe("cmd_angular_velocity", 10, &SimNode::onAngular, this);
   lin_sub_ = nh_.subscribe("cmd_linear_velocity", 10, &SimNode::onLinear, this);
   cmd_sub_ = nh_.subscribe("cmd", 100, &SimNode::onCommand, this);
@@ -136,7 +138,7 @@ bool SimNode::applyCommand(const core::RigCommand& c, const char* source) {
 }
 
 bool SimNode::refusedInLockStep(const char* topic) {
-  if (!sim_->scene().node.lock_step) return false;
+  if (!node_.lock_step) return false;
   ++rejected_commands_;
   ROS_ERROR_THROTTLE(5.0,
                      "fedem_sim: refused a Float64 on %s: in lock-step (node.lock_step) only a "
@@ -174,7 +176,7 @@ void SimNode::onCommand(const fedem_terramechanics::WheelCommand::ConstPtr& msg)
   checkStamp(msg->header.stamp);
   applyCommand(ros_conv::fromCommandMsg(*msg), "cmd");
   // In lock-step every command, accepted or not, advances one period: the controller is never stalled.
-  if (sim_->scene().node.lock_step) ++pending_periods_;
+  if (node_.lock_step) ++pending_periods_;
   waiting_ = false;
 }
 
@@ -202,8 +204,8 @@ bool SimNode::onUnpause(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
 
 bool SimNode::onSaveState(SaveState::Request& req, SaveState::Response& res) {
   try {
-    const std::string path = io::dataPathForWriting(
-        req.path.empty() ? sim_->scene().node.state_file : req.path, packageResolver());
+    const std::string path =
+        io::dataPathForWriting(req.path.empty() ? node_.state_file : req.path, packageResolver());
     core::saveSimulationState(path, *sim_, fingerprint());
     res.success = true;
     res.message = "saved t = " + std::to_string(sim_->state().time_s) + " s to " + path;
@@ -223,12 +225,12 @@ void SimNode::publishClock() {
 void SimNode::publishWheelState() {
   last_state_wall_ = ros::WallTime::now();
   state_pub_.publish(ros_conv::toWheelStateMsg(sim_->report(), sim_->terrain().modelName(),
-                                               sim_->state().step, sim_->scene().node.world_frame));
+                                               sim_->state().step, node_.world_frame));
 }
 
 void SimNode::publishState() {
   const core::WheelReport& r = sim_->report();
-  const core::NodeConfig& nc = sim_->scene().node;
+  const NodeConfig& nc = node_;
   const ros::Time stamp = ros_conv::toRosTime(r.time_s);
   const std::string link = frame(urdf_.geometry.link_name), carriage_frame = frame(urdf_.parent_link);
   const std::string hub = frame(nc.hub_frame);
@@ -283,7 +285,7 @@ void SimNode::publishCloud() {
   if (cloud_pub_.getNumSubscribers() == 0) return;
   std::vector<core::TerrainPoint> points;
   sim_->terrain().samplePoints(points);
-  const core::NodeConfig& nc = sim_->scene().node;
+  const NodeConfig& nc = node_;
   const int stride = nc.cloud_stride;
   Eigen::Vector3f lo = Eigen::Vector3f::Constant(-INFINITY), hi = Eigen::Vector3f::Constant(INFINITY);
   const double x = sim_->state().x_m;
@@ -297,7 +299,7 @@ void SimNode::publishCloud() {
 void SimNode::publishDiagnostics(bool force) {
   const ros::WallTime now = ros::WallTime::now();
   const double wall = (now - last_diag_wall_).toSec();
-  if (!force && wall < 1.0 / sim_->scene().node.diagnostics_rate_hz) return;
+  if (!force && wall < 1.0 / node_.diagnostics_rate_hz) return;
   if (wall > 0.0) {
     steps_per_second_ = double(sim_->state().step - last_diag_step_) / wall;
     real_time_factor_ = (sim_->state().time_s - last_diag_sim_s_) / wall;
@@ -355,7 +357,7 @@ void SimNode::warnWhileWaiting() {
 }
 
 void SimNode::advance(double until_s, bool publish) {
-  const core::NodeConfig& cfg = sim_->scene().node;
+  const NodeConfig& cfg = node_;
   const double dt = sim_->timeStep();
   while (sim_->state().time_s + 0.5 * dt < until_s && error_.empty()) {
     try {
@@ -379,7 +381,7 @@ void SimNode::advance(double until_s, bool publish) {
 }
 
 int SimNode::run() {
-  const core::NodeConfig& cfg = sim_->scene().node;
+  const NodeConfig& cfg = node_;
   last_diag_wall_ = ros::WallTime::now();
   publishClock();
   publishState();

@@ -76,13 +76,13 @@ TEST(SceneYaml, AProblemOfTheSandIsNamedByItsYamlKey) {
 
 TEST(SceneYaml, WrongTypesAndNaNAreNamed) {
   try {
-    io::sceneFromYaml(YAML::Load("rig: {vertical_load_n: heavy}\nintegrator: {time_step_s: .nan}\nnode: 3"),
+    io::sceneFromYaml(YAML::Load("rig: {vertical_load_n: heavy}\nintegrator: {time_step_s: .nan}\nguards: 3"),
                       "t");
     FAIL();
   } catch (const core::ConfigError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("rig.vertical_load_n = 'heavy': expected a number"), std::string::npos) << m;
-    EXPECT_NE(m.find("node must be a map of keys"), std::string::npos) << m;
+    EXPECT_NE(m.find("guards must be a map of keys"), std::string::npos) << m;
   }
   try {
     io::sceneFromYaml(YAML::Load("integrator: {time_step_s: .nan}"), "t");
@@ -90,6 +90,26 @@ TEST(SceneYaml, WrongTypesAndNaNAreNamed) {
   } catch (const core::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("integrator.time_step_s = nan not in (0, 1]"), std::string::npos)
         << e.what();
+  }
+}
+
+TEST(SceneYaml, TheNodeSectionIsLeftToTheNode) {
+  // The tools read the node's scene files: its section is not theirs to check (ros/node_config.h).
+  const core::SceneConfig s = io::sceneFromYaml(
+      YAML::Load("node: {lock_step: true, anything: 1}\nrig: {vertical_load_n: 100.0}"), "t");
+  EXPECT_EQ(s.rig.vertical_load_n, 100.0);
+  for (const auto& k : io::sceneKeys()) EXPECT_NE(k.path.rfind("node.", 0), 0u) << k.path;
+}
+
+TEST(SceneYaml, TheRigsCommandLimitsAreChecked) {
+  try {
+    io::sceneFromYaml(YAML::Load("rig: {max_angular_velocity_rad_s: 0.0, max_linear_velocity_m_s: .inf}"),
+                      "t");
+    FAIL();
+  } catch (const core::ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("t: rig.max_angular_velocity_rad_s = 0 not in (0, 1e4]"), std::string::npos) << m;
+    EXPECT_NE(m.find("t: rig.max_linear_velocity_m_s = inf not in (0, 1e3]"), std::string::npos) << m;
   }
 }
 

@@ -1,5 +1,7 @@
 // YAML -> core::SceneConfig. Absent keys keep the struct defaults; unknown keys are errors; every
-// problem is reported at once in one core::ConfigError.
+// problem is reported at once in one core::ConfigError. A scene file may also hold the node's
+// settings (its `node` section): they are the ROS node's, read by it (ros/node_config.h), and left
+// alone here, so that the tools read the same files.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -8,6 +10,7 @@
 #include <vector>
 
 #include "fedem_terramechanics/core/rig/scene_config.h"
+#include "fedem_terramechanics/io/schema.h"
 
 namespace fedem_terramechanics {
 namespace io {
@@ -16,14 +19,13 @@ namespace io {
 core::SceneConfig sceneFromYaml(const YAML::Node& root, const std::string& source);
 /// Reads and validates a scene file; an unreadable or unparsable file is a ConfigError naming it.
 core::SceneConfig loadSceneFile(const std::string& path);
-/// One key of the scene's schema.
-struct SceneKey {
-  std::string path;           ///< e.g. "rig.vertical_load_n"
-  std::string type;           ///< number, integer, bool, string, name, 3 numbers
-  std::string default_value;  ///< the struct default, as YAML
-  std::string valid;          ///< for a name: the valid names; else empty
-};
-/// Every key the scene reader accepts, in the schema's order, with its default.
+/// A scene file's YAML, unread; an unreadable or unparsable file is a ConfigError naming it.
+YAML::Node loadSceneYaml(const std::string& path);
+/// The top-level section of a scene file that holds the node's settings.
+constexpr const char* kNodeSection = "node";
+
+/// Every key the scene reader accepts, in the schema's order, with its default (and for a name, the
+/// valid names).
 std::vector<SceneKey> sceneKeys();
 
 /// A path as the core's checks name it, as the scene's YAML names it: the checks name a few structs

@@ -41,6 +41,8 @@ class YamlMap {
       report_.add(keyPath(key) + ": " + e.what());
     }
   }
+  /// Marks `key` as read elsewhere, so that it is not reported as unknown.
+  void claim(const char* key) { used_.insert(key); }
   /// The sub-map at `key` (absent: an empty map).
   YAML::Node childNode(const char* key);
   std::string keyPath(const char* key) const { return path_.empty() ? key : path_ + "." + key; }

@@ -22,6 +22,7 @@
 #include "fedem_terramechanics/WheelCommand.h"
 #include "fedem_terramechanics/core/rig/wheel_simulation.h"
 #include "fedem_terramechanics/io/urdf_wheel.h"
+#include "fedem_terramechanics/ros/node_config.h"
 
 namespace fedem_terramechanics {
 
@@ -54,10 +55,11 @@ class SimNode {
   void publishClock();
   void warnWhileWaiting();
   std::string fingerprint() const;
-  std::string frame(const std::string& name) const { return sim_->scene().node.frame_prefix + name; }
+  std::string frame(const std::string& name) const { return node_.frame_prefix + name; }
 
   ros::NodeHandle nh_, pnh_;
   io::UrdfWheel urdf_;
+  NodeConfig node_;  // the node's own settings (the scene's `node` section)
   std::unique_ptr<core::WheelSimulation> sim_;
   core::RigCommand command_;
   bool paused_ = false;

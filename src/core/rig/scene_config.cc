@@ -25,31 +25,6 @@ void SceneConfig::validate() const {
 }
 
 void SceneConfig::validate(ValidationReport& r) const {
-  r.require(!node.wheel_link.empty(), "node.wheel_link", "''", "non-empty link names");
-  r.require(!node.wheel_joint.empty(), "node.wheel_joint", "''", "non-empty joint names");
-  r.require(!node.world_frame.empty(), "node.world_frame", "''", "non-empty frame names");
-  r.require(!node.hub_frame.empty(), "node.hub_frame", "''", "non-empty frame names");
-  r.require(node.wrench_frame == "hub" || node.wrench_frame == "wheel", "node.wrench_frame",
-            "'" + node.wrench_frame + "'", "{hub, wheel}");
-  r.require(positive(node.publish_rate_hz, 1e5), "node.publish_rate_hz", node.publish_rate_hz, "(0, 1e5]");
-  r.require(positive(node.cloud_rate_hz, 1e3), "node.cloud_rate_hz", node.cloud_rate_hz, "(0, 1e3]");
-  r.require(node.cloud_stride >= 1 && node.cloud_stride <= 1000000, "node.cloud_stride", node.cloud_stride,
-            "[1, 1e6]");
-  r.require(in(node.cloud_behind_m, 0.0, 1e4), "node.cloud_behind_m", node.cloud_behind_m,
-            "[0, 1e4] (0 = no limit)");
-  r.require(in(node.cloud_ahead_m, 0.0, 1e4), "node.cloud_ahead_m", node.cloud_ahead_m,
-            "[0, 1e4] (0 = no limit)");
-  r.require(positive(node.diagnostics_rate_hz, 1e3), "node.diagnostics_rate_hz", node.diagnostics_rate_hz,
-            "(0, 1e3]");
-  r.require(in(node.real_time_factor_cap, 0.0, 1e6), "node.real_time_factor_cap", node.real_time_factor_cap,
-            "[0, 1e6] (0 = no cap)");
-  r.require(positive(node.control_period_s, 10.0), "node.control_period_s", node.control_period_s, "(0, 10]");
-  r.require(positive(node.max_angular_velocity_rad_s, 1e4), "node.max_angular_velocity_rad_s",
-            node.max_angular_velocity_rad_s, "(0, 1e4]");
-  r.require(positive(node.max_linear_velocity_m_s, 1e3), "node.max_linear_velocity_m_s",
-            node.max_linear_velocity_m_s, "(0, 1e3]");
-  r.require(in(node.end_time_s, 0.0, 1e6), "node.end_time_s", node.end_time_s, "[0, 1e6] (0 = no end)");
-
   r.require(positive(rig.vertical_load_n, 1e7), "rig.vertical_load_n", rig.vertical_load_n, "(0, 1e7]");
   r.require(in(rig.vertical_mass_kg, 0.0, 1e6), "rig.vertical_mass_kg", rig.vertical_mass_kg,
             "[0, 1e6] (0 = load / g)");
@@ -65,6 +40,10 @@ void SceneConfig::validate(ValidationReport& r) const {
   r.require(in(rig.settle_time_s, 0.0, 1e3), "rig.settle_time_s", rig.settle_time_s, "[0, 1e3]");
   r.require(in(rig.settle_damping_rate_per_s, 0.0, 1e5), "rig.settle_damping_rate_per_s",
             rig.settle_damping_rate_per_s, "[0, 1e5]");
+  r.require(positive(rig.max_angular_velocity_rad_s, 1e4), "rig.max_angular_velocity_rad_s",
+            rig.max_angular_velocity_rad_s, "(0, 1e4]");
+  r.require(positive(rig.max_linear_velocity_m_s, 1e3), "rig.max_linear_velocity_m_s",
+            rig.max_linear_velocity_m_s, "(0, 1e3]");
 
   bool known = false;
   for (const auto& n : terrainModelNames()) known = known || n == terrain.model;

@@ -92,17 +92,17 @@ void WheelSimulation::reset() {
 
 void WheelSimulation::setCommand(const RigCommand& c) {
   if (!std::isfinite(c.angular_velocity_rad_s) ||
-      std::abs(c.angular_velocity_rad_s) > scene_.node.max_angular_velocity_rad_s) {
+      std::abs(c.angular_velocity_rad_s) > scene_.rig.max_angular_velocity_rad_s) {
     std::ostringstream s;
     s << "angular velocity command " << c.angular_velocity_rad_s << " rad/s not in [-"
-      << scene_.node.max_angular_velocity_rad_s << ", " << scene_.node.max_angular_velocity_rad_s << "]";
+      << scene_.rig.max_angular_velocity_rad_s << ", " << scene_.rig.max_angular_velocity_rad_s << "]";
     throw Error(s.str());
   }
   if (!std::isfinite(c.linear_velocity_m_s) ||
-      std::abs(c.linear_velocity_m_s) > scene_.node.max_linear_velocity_m_s) {
+      std::abs(c.linear_velocity_m_s) > scene_.rig.max_linear_velocity_m_s) {
     std::ostringstream s;
     s << "linear velocity command " << c.linear_velocity_m_s << " m/s not in [-"
-      << scene_.node.max_linear_velocity_m_s << ", " << scene_.node.max_linear_velocity_m_s << "]";
+      << scene_.rig.max_linear_velocity_m_s << ", " << scene_.rig.max_linear_velocity_m_s << "]";
     throw Error(s.str());
   }
   state_.command = c;

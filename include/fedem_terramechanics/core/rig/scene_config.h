@@ -22,34 +22,6 @@ enum class RigMode {
 RigMode rigModeFromName(const std::string& name);  ///< "slip" / "free"; throws Error listing both
 const char* rigModeName(RigMode mode);
 
-struct NodeConfig {
-  std::string wheel_link = "wheel";         ///< URDF link of the wheel
-  std::string wheel_joint = "wheel_joint";  ///< URDF joint driving it (continuous or revolute)
-  std::string world_frame = "world";        ///< fixed frame of tf, wheel_state and terrain_cloud
-  /// Put before the rig's frames (the URDF's carriage and wheel links, the hub): "a/" for a second
-  /// simulator beside the first.
-  std::string frame_prefix;
-  std::string hub_frame = "wheel_hub";  ///< at the wheel centre, axes of the world: x along travel, z up
-  std::string wrench_frame = "hub";     ///< wheel_wrench expressed in: hub | wheel (the spinning link)
-  double publish_rate_hz = 100.0;       ///< state, wrench, joint states, tf [Hz, sim time]
-  double cloud_rate_hz = 5.0;           ///< terrain PointCloud2, built only when subscribed [Hz]
-  int cloud_stride = 1;                 ///< keep every n-th terrain point in the cloud
-  /// The cloud holds only the terrain within this distance behind / ahead of the wheel centre along x
-  /// (the particles that matter; 0: no limit) [m].
-  double cloud_behind_m = 0.0, cloud_ahead_m = 0.0;
-  double diagnostics_rate_hz = 1.0;          ///< /diagnostics [Hz, wall time]
-  double real_time_factor_cap = 0.0;         ///< 0: as fast as possible; else sim/wall speed limit
-  bool lock_step = false;                    ///< advance one control period per received WheelCommand
-  double control_period_s = 0.01;            ///< lock-step period [s]
-  double max_angular_velocity_rad_s = 50.0;  ///< commands beyond are rejected
-  double max_linear_velocity_m_s = 5.0;
-  double end_time_s = 0.0;  ///< 0: run until shut down; else stop (exit 0) at this sim time
-  /// Where save_state (and a diverged run) writes; a relative path is under the data directory
-  /// ($ROS_HOME/fedem_terramechanics by default, io/data_paths.h).
-  std::string state_file = "fedem_state.bin";
-  bool exit_on_divergence = true;  ///< diverged: save the last good state and exit non-zero
-};
-
 struct RigConfig {
   RigMode mode = RigMode::kSlip;
   double vertical_load_n = 1295.0;     ///< wheel weight plus external load (the seed's 1295 N) [N]
@@ -61,7 +33,9 @@ struct RigConfig {
   double approach_speed_m_s = 0.05;    ///< lowering speed until first contact [m/s]
   double load_ramp_time_s = 0.2;       ///< load rises linearly from 0 to its value over this [s]
   double settle_time_s = 0.3;          ///< hold after the ramp before commands are applied [s]
-  double settle_damping_rate_per_s = 30.0;  ///< extra vertical damping while settling [1/s]
+  double settle_damping_rate_per_s = 30.0;   ///< extra vertical damping while settling [1/s]
+  double max_angular_velocity_rad_s = 50.0;  ///< commanded wheel speeds beyond are refused [rad/s]
+  double max_linear_velocity_m_s = 5.0;      ///< commanded carriage speeds beyond are refused [m/s]
 };
 
 struct RigidTerrainConfig {
@@ -104,8 +78,9 @@ struct GuardConfig {
   double max_overlap_fraction = 0.25;  ///< contact overlap / radius beyond this stops the run [-]
 };
 
+/// Everything the simulation needs. (The ROS node's own settings, frames and rates, are its own:
+/// ros/node_config.h.)
 struct SceneConfig {
-  NodeConfig node;
   RigConfig rig;
   TerrainConfig terrain;
   WheelContactConfig wheel;
