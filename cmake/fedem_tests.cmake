@@ -67,7 +67,7 @@ fedem_add_check(make_bed_end_to_end DEPENDENCIES ${T}_make_bed
 # Each build of the engine (x86-64 level) the CPU runs: chosen as asked, its kernels' tests, and its
 # results against the scalar build's.
 fedem_add_check(engine_levels DEPENDENCIES ${T}_dem_benchmark ${T}_test_core
-  COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_engine_levels.sh ${CATKIN_DEVEL_PREFIX}/lib
+  COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_engine_levels.sh
           $<TARGET_FILE:${T}_dem_benchmark> $<TARGET_FILE:${T}_test_core> ${CMAKE_CURRENT_BINARY_DIR}/engine_levels)
 # Every executable's exit codes: 0 done, 1 bad input (2 is a diverged run, tested with the node).
 fedem_add_check(tool_exit_codes DEPENDENCIES ${FEDEM_EXECUTABLES}

@@ -23,6 +23,9 @@
   <arg name="bed" default=""/>
   <!-- where save_state and a diverged run write (relative: under $ROS_HOME/fedem_terramechanics) -->
   <arg name="state_file" default=""/>
+  <!-- the engine build to run: auto (the loader's choice for this CPU), x86-64, x86-64-v3 or
+       x86-64-v4 (docs/model.md); FEDEM_ENGINE in the environment when not given -->
+  <arg name="engine" default="$(optenv FEDEM_ENGINE auto)"/>
   <arg name="respawn" default="false"/>
   <arg name="required" default="false"/>
 
@@ -33,6 +36,7 @@
     <param name="robot_description" textfile="$(arg urdf)"/>
     <node name="fedem_sim" pkg="fedem_terramechanics" type="sim_node" output="screen" clear_params="true"
           respawn="$(arg respawn)" required="$(arg required)">
+      <env name="FEDEM_ENGINE" value="$(arg engine)"/>
       <rosparam command="load" file="$(arg config)"/>
       <param name="node/lock_step" value="$(arg lock_step)"/>
       <param name="node/real_time_factor_cap" value="$(arg real_time_factor)"/>

@@ -11,7 +11,6 @@ n=${1:-93024}
 rounds=${ROUNDS:-5} steps=${STEPS:-300}
 bed=${FEDEM_OUT:-$FEDEM_DATA}/bench_bed_$n.xyzr
 bench=$FEDEM_WS/devel/lib/fedem_terramechanics/dem_benchmark
-lib=$FEDEM_WS/devel/lib
 mkdir -p "$(dirname "$bed")"
 [[ -f $bed ]] || "$bench" --particles "$n" --steps 1 --threads 2 --write-bed "$bed" > /dev/null
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //') (family $(grep -m1 'cpu family' /proc/cpuinfo | cut -d: -f2 | tr -d ' '))"
@@ -22,7 +21,7 @@ rows=$(mktemp)
 for ((r = 1; r <= rounds; r++)); do
   for level in "${levels[@]}"; do
     for t in 1 2; do
-      fedem_with_engine "$lib" "$level" "$bench" --bed "$bed" --steps "$steps" --threads "$t" 2> /dev/null |
+      FEDEM_ENGINE=$level "$bench" --bed "$bed" --steps "$steps" --threads "$t" 2> /dev/null |
         awk -v l="$level" '$1 ~ /^[0-9]+$/ { print l, $1, $4 }' >> "$rows"
     done
   done

@@ -1,29 +1,46 @@
 #!/usr/bin/env bash
 # Every build of the engine this CPU runs (the core library's x86-64 levels, CMakeLists.txt): the
-# loader picks the expected one, its vector kernels pass their unit tests, and a bed stepped with it
-# ends where the scalar build's does, to within rounding (the builds contract a*b+c into fused
-# multiply-adds differently, so they agree to rounding, not bit for bit). A level the CPU cannot run
-# is skipped with a message.
-# Usage: check_engine_levels.sh LIB_DIR DEM_BENCHMARK TEST_CORE WORK_DIR
+# loader's own choice is the expected one, FEDEM_ENGINE gives the build it names, its vector kernels
+# pass their unit tests, and a bed stepped with it ends where the scalar build's does, to within
+# rounding (the builds contract a*b+c into fused multiply-adds differently, so they agree to
+# rounding, not bit for bit). A level the CPU cannot run is refused with a message; a name that is no
+# level too.
+# Usage: check_engine_levels.sh DEM_BENCHMARK TEST_CORE WORK_DIR
 set -euo pipefail
-lib=$1 bench=$2 test_core=$3 work=$4
+bench=$1 test_core=$2 work=$3
 mkdir -p "$work"
 source "$(dirname "${BASH_SOURCE[0]}")/../scripts/engine_env.sh"
 runs=$(fedem_engine_levels)
 supported() { grep -qxF "$1" <<< "$runs"; }
-run() { fedem_with_engine "$lib" "$@"; }
+engineOf() { awk '/^engine:/{print $2}' <<< "$1"; }
 bed=$work/levels_bed.xyzr
 "$bench" --particles 3000 --steps 1 --threads 1 --write-bed "$bed" > /dev/null 2>&1
 bad=0 ran=()
+expected=x86-64
+supported x86-64-v3 && expected=x86-64-v3
+for asked in "" auto; do
+  engine=$(engineOf "$(FEDEM_ENGINE=$asked "$bench" --bed "$bed" --steps 1 --threads 1 2>&1)")
+  if [[ $engine == "$expected" ]]; then echo "OK: FEDEM_ENGINE='$asked': the loader's choice, $engine"
+  else echo "FAIL: FEDEM_ENGINE='$asked' gave '$engine', not the loader's choice $expected"; bad=1; fi
+done
+# Refusals: exit code 1 and a message naming the variable, before the program does anything.
+refused() {
+  local out rc=0
+  out=$(FEDEM_ENGINE=$1 "$bench" --bed "$bed" --steps 1 --threads 1 2>&1) || rc=$?
+  if [[ $rc == 1 && $out == *"FEDEM_ENGINE=$1: $2"* && $out != *"engine:"* ]]; then echo "OK: FEDEM_ENGINE=$1 refused: $out"
+  else echo "FAIL: FEDEM_ENGINE=$1: exit $rc, '$out' (expected exit 1 and '$2')"; bad=1; fi
+}
+refused x86-64-v5 "not an engine build"
 for level in x86-64 x86-64-v3 x86-64-v4; do
   if ! supported "$level"; then
     echo "SKIPPED $level: this CPU cannot run it"
+    refused "$level" "this CPU cannot run it"
     continue
   fi
-  out=$(run "$level" "$bench" --bed "$bed" --steps 400 --threads 2 --write-final "$work/final_$level.xyzr" 2>&1)
-  engine=$(awk '/^engine:/{print $2}' <<< "$out")
-  if [[ $engine != "$level" ]]; then echo "FAIL: asked for $level, the loader gave '$engine'"; bad=1; continue; fi
-  if ! run "$level" "$test_core" --gtest_filter='PairBatch*:HalfKicks*:DemEngine*' > "$work/gtest_$level.log" 2>&1; then
+  out=$(FEDEM_ENGINE=$level "$bench" --bed "$bed" --steps 400 --threads 2 --write-final "$work/final_$level.xyzr" 2>&1)
+  engine=$(engineOf "$out")
+  if [[ $engine != "$level" ]]; then echo "FAIL: asked for $level, ran '$engine'"; bad=1; continue; fi
+  if ! FEDEM_ENGINE=$level "$test_core" --gtest_filter='PairBatch*:HalfKicks*:DemEngine*' > "$work/gtest_$level.log" 2>&1; then
     echo "FAIL: $level: the kernels' unit tests ($work/gtest_$level.log)"; bad=1; continue
   fi
   ran+=("$level")
