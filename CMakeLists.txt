@@ -88,7 +88,7 @@ set(FEDEM_CORE_RIG
   src/core/rig/state_file.cc)
 set(FEDEM_CORE_LAB
   src/core/lab/bevameter.cc)
-set(FEDEM_CORE_SOURCES src/core/error.cc src/core/engine_build.cc
+set(FEDEM_CORE_SOURCES src/core/error.cc src/core/engine_build.cc src/core/read_file.cc
   ${FEDEM_CORE_CONTACT} ${FEDEM_CORE_GEOMETRY} ${FEDEM_CORE_DEM} ${FEDEM_CORE_BED} ${FEDEM_CORE_TERRAIN}
   ${FEDEM_CORE_RIG} ${FEDEM_CORE_LAB})
 

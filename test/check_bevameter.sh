@@ -7,12 +7,20 @@ bin=$1 config=$2 bed=$3
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 set +e
-out=$(OMP_NUM_THREADS=1 "$bin" --config "$config" --bed "$bed" --out "$dir" --at 0.15,0 --region-half 0.2 \
-  --plates 0.03,0.05 --plate-length 0.08 --plate-speed 0.05 --max-sinkage 0.01 --max-pressure 2e4 --min-sinkage 0.002 \
-  --pressures 2e3,6e3 --ring annular --ring-radii 0.012,0.035 --grousers 6 --ring-depth 0.012 --settle 0.05 --shear-distance 0.015 --shear-speed 0.1 2>&1)
+tests=(--at 0.15,0 --region-half 0.2
+  --plates 0.03,0.05 --plate-length 0.08 --plate-speed 0.05 --max-sinkage 0.01 --max-pressure 2e4 --min-sinkage 0.002
+  --pressures 2e3,6e3 --ring annular --ring-radii 0.012,0.035 --grousers 6 --ring-depth 0.012 --settle 0.05 --shear-distance 0.015 --shear-speed 0.1)
+out=$(OMP_NUM_THREADS=1 "$bin" --config "$config" --bed "$bed" --out "$dir" "${tests[@]}" 2>&1)
 code=$?
 set -e
 echo "$out" | grep -v "^bevameter: \(plate\|shear\) " || true
+# Without --bed, the scene's relative bed_file is looked for under the data directory.
+set +e
+missing=$(FEDEM_DATA_DIR=$dir/data "$bin" --config "$config" --out "$dir/missing" "${tests[@]}" 2>&1)
+missing_code=$?
+set -e
+[[ $missing_code == 1 && $missing == *"'$dir/data/pass_bin.fedembed' cannot be read"* ]] ||
+  { echo "FAIL: the scene's bed_file is not looked for under the data directory: exit $missing_code, $missing"; exit 1; }
 # A fit that is not a valid soil exits 1 after writing the curves; either way the curves are there.
 [[ $code == 0 || ( $code == 1 && $out == *"not a valid soil"* ) ]] || { echo "FAIL: exit $code"; exit 1; }
 [[ -s $dir/plate_sinkage.csv && -s $dir/shear.csv && -s $dir/wong_reece_fit.yaml ]] || { echo "FAIL: outputs"; exit 1; }

@@ -174,7 +174,7 @@ int main(int argc, char** argv) {
       throw ConfigError(
           {a.config + ": terrain.model is '" + scene.terrain.model + "'; the bevameter needs 'dem'"});
     DemTerrainConfig& t = scene.terrain.dem;
-    t.bed_file = a.bed.empty() ? io::resolveMeshPath(t.bed_file, &io::packagePathFromEnvironment) : a.bed;
+    t.bed_file = a.bed.empty() ? io::dataPath(t.bed_file, &io::packagePathFromEnvironment) : a.bed;
     BevameterSite site;
     site.x_m = a.at.empty() ? 0.5 * (t.bin_lo.x() + t.bin_hi.x()) : a.at[0];
     site.y_m = a.at.empty() ? 0.5 * (t.bin_lo.y() + t.bin_hi.y()) : a.at[1];

@@ -6,11 +6,13 @@
 #include <sstream>
 
 #include "fedem_terramechanics/core/error.h"
+#include "fedem_terramechanics/core/read_file.h"
 
 namespace fedem_terramechanics {
 namespace io {
 
 std::vector<SphereRecord> readParticleText(const std::string& path) {
+  core::requireRegularFile(path, "particle file");
   std::ifstream in(path);
   if (!in) throw core::Error("cannot open particle file '" + path + "'");
   std::vector<SphereRecord> out;

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <utility>
 
+#include "fedem_terramechanics/core/read_file.h"
 #include "fedem_terramechanics/io/schema.h"
 
 namespace fedem_terramechanics {
@@ -202,6 +203,11 @@ SceneConfig sceneFromYaml(const YAML::Node& root, const std::string& source) {
 }
 
 YAML::Node loadSceneYaml(const std::string& path) {
+  try {
+    core::requireRegularFile(path, "scene file");
+  } catch (const Error& e) {
+    throw ConfigError({e.what()});
+  }
   std::ifstream in(path);
   if (!in) throw ConfigError({"cannot open scene file '" + path + "'"});
   YAML::Node root;

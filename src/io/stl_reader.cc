@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "fedem_terramechanics/core/error.h"
+#include "fedem_terramechanics/core/read_file.h"
 
 namespace fedem_terramechanics {
 namespace io {
@@ -89,11 +90,7 @@ core::TriangleMesh readAscii(const std::string& path, const std::string& data) {
 }  // namespace
 
 core::TriangleMesh readStl(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw core::Error("cannot open STL file '" + path + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string data = ss.str();
+  const std::string data = core::readRegularFile(path, "STL file");
   if (data.size() < 15) throw core::Error("STL file '" + path + "' is too short to be an STL file");
   // ASCII files start with "solid" but some binary exporters write that too: trust the size formula.
   bool binary = true;

@@ -23,8 +23,15 @@ YamlMap::YamlMap(const YAML::Node& node, std::string path, core::ValidationRepor
 
 YamlMap::~YamlMap() {
   if (!node_ || !node_.IsMap()) return;
+  // (A destructor must not throw: a key that is not a plain name, `[a]: 1` or `? :`, is reported as
+  // such instead of converted.)
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) {
+      report_.add((path_.empty() ? std::string("the document") : path_) + " has a key that is not a name" +
+                  yamlWhere(kv.first));
+      continue;
+    }
+    const std::string& key = kv.first.Scalar();
     if (!used_.count(key))
       report_.add(keyPath(key.c_str()) + " is not a known parameter" + yamlWhere(kv.first));
   }

@@ -37,6 +37,8 @@ TEST(ParticleText, BadLinesAreNamedByFileAndLine) {
   EXPECT_THROW(io::readParticleText("/no/such.xyzr"), core::Error);
 }
 
+TEST(ParticleText, ADeviceIsRefusedNotRead) { EXPECT_THROW(io::readParticleText("/dev/zero"), core::Error); }
+
 TEST(Vtk, WritesParticlesAndSurfaces) {
   core::Particles p;
   p.add({0, 0, 0}, 0.005, 2400);

@@ -113,8 +113,24 @@ TEST(SceneYaml, TheRigsCommandLimitsAreChecked) {
   }
 }
 
+TEST(SceneYaml, AKeyThatIsNotANameIsReportedNotFatal) {
+  // Keys that are sequences, maps or null are reported by the readers (converting one to a name throws).
+  for (const auto& [yaml, expected] :
+       {std::pair<const char*, const char*>{"? :", "t: the document has a key that is not a name"},
+        {"rig: {[a]: 1}", "t: rig has a key that is not a name (line 1)"},
+        {"terrain: {dem: {? {x: 1} : 2}}", "t: terrain.dem has a key that is not a name"}}) {
+    try {
+      io::sceneFromYaml(YAML::Load(yaml), "t");
+      ADD_FAILURE() << "accepted " << yaml;
+    } catch (const core::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << yaml << ": " << e.what();
+    }
+  }
+}
+
 TEST(SceneYaml, MissingOrUnparsableFileIsNamed) {
   EXPECT_THROW(io::loadSceneFile("/no/such/scene.yaml"), core::ConfigError);
+  EXPECT_THROW(io::loadSceneFile("/dev/zero"), core::ConfigError);  // read without end otherwise
   const std::string bad = ::testing::TempDir() + "bad.yaml";
   FILE* f = fopen(bad.c_str(), "w");
   fputs("rig: {vertical_load_n: [1, 2\n", f);

@@ -46,3 +46,17 @@ TEST(Stl, TruncatedAndMalformedFilesAreNamed) {
   EXPECT_THROW(io::readStl(p), core::Error);
   EXPECT_THROW(io::readStl("/no/such.stl"), core::Error);
 }
+
+TEST(Stl, ADeviceOrAFolderIsRefusedNotRead) {
+  // /dev/zero would be read without end.
+  for (const char* path : {"/dev/zero", "/tmp"}) {
+    try {
+      io::readStl(path);
+      ADD_FAILURE() << "read " << path;
+    } catch (const core::Error& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("STL file '") + path + "' is not a regular file"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}

@@ -1,5 +1,7 @@
 #include "fedem_terramechanics/core/dem/dem_state_file.h"
 
+#include <cmath>
+
 #include "fedem_terramechanics/core/rig/state_file.h"
 
 namespace fedem_terramechanics {
@@ -10,14 +12,29 @@ void writeVector(ByteWriter& w, const std::vector<T>& v) {
   w.u64(v.size());
   if (!v.empty()) w.raw(v.data(), v.size() * sizeof(T));
 }
+// (The length is checked against the bytes left before anything is allocated: a corrupt length
+// cannot ask for more memory than the file holds.)
 template <typename T>
-std::vector<T> readVector(ByteReader& r, std::size_t max_count) {
+std::vector<T> readVector(ByteReader& r) {
   const std::uint64_t n = r.u64();
-  if (n > max_count) throw Error("corrupt array length " + std::to_string(n));
+  if (n > r.remaining() / sizeof(T))
+    throw Error("corrupt array length " + std::to_string(n) + " (" + std::to_string(r.remaining()) +
+                " bytes left)");
   std::vector<T> v(n);
   if (n) r.raw(v.data(), n * sizeof(T));
   return v;
 }
+// Every particle's state finite, its radius, mass and inertia positive.
+void checkParticles(const Particles& p) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!p.position[i].allFinite() || !p.velocity[i].allFinite() || !p.angular_velocity[i].allFinite())
+      throw Error("particle " + std::to_string(i) + " has a non-finite position or velocity");
+    if (!(p.radius[i] > 0.0 && p.mass[i] > 0.0 && p.inertia[i] > 0.0) ||
+        !std::isfinite(p.radius[i] + p.mass[i] + p.inertia[i]))
+      throw Error("particle " + std::to_string(i) + " has a radius, mass or inertia that is not positive");
+  }
+}
+
 }  // namespace
 
 void saveDemState(const std::string& path, const DemSystem& dem, const std::string& fingerprint) {
@@ -63,29 +80,31 @@ DemState loadDemState(const std::string& path, const std::string& fingerprint) {
     s.time_s = r.f64();
     s.step = r.i64();
     s.energy_in_j = r.f64();
-    const std::size_t cap = payload.size();
     Particles& p = s.particles;
-    p.position = readVector<Eigen::Vector3d>(r, cap);
+    p.position = readVector<Eigen::Vector3d>(r);
     const std::size_t n = p.position.size();
-    p.velocity = readVector<Eigen::Vector3d>(r, cap);
-    p.angular_velocity = readVector<Eigen::Vector3d>(r, cap);
-    p.radius = readVector<double>(r, cap);
-    p.mass = readVector<double>(r, cap);
-    p.inertia = readVector<double>(r, cap);
-    p.id = readVector<std::uint32_t>(r, cap);
-    p.force = readVector<Eigen::Vector3d>(r, cap);
-    p.torque = readVector<Eigen::Vector3d>(r, cap);
+    p.velocity = readVector<Eigen::Vector3d>(r);
+    p.angular_velocity = readVector<Eigen::Vector3d>(r);
+    p.radius = readVector<double>(r);
+    p.mass = readVector<double>(r);
+    p.inertia = readVector<double>(r);
+    p.id = readVector<std::uint32_t>(r);
+    p.force = readVector<Eigen::Vector3d>(r);
+    p.torque = readVector<Eigen::Vector3d>(r);
     s.forces_valid = r.u64() == 1;
     if (p.force.size() != n || p.torque.size() != n) throw Error("force arrays of the wrong length");
     if (p.velocity.size() != n || p.angular_velocity.size() != n || p.radius.size() != n ||
         p.mass.size() != n || p.inertia.size() != n || p.id.size() != n)
       throw Error("particle arrays of different lengths");
-    auto offsets = readVector<int>(r, cap);
-    auto neighbors = readVector<int>(r, cap);
-    auto built_at = readVector<Eigen::Vector3d>(r, cap);
-    auto slabs = readVector<int>(r, cap);
-    s.pair_shear = readVector<Eigen::Vector3d>(r, cap);
-    s.pair_rolling = readVector<Eigen::Vector3d>(r, cap);
+    checkParticles(p);
+    auto offsets = readVector<int>(r);
+    auto neighbors = readVector<int>(r);
+    auto built_at = readVector<Eigen::Vector3d>(r);
+    auto slabs = readVector<int>(r);
+    s.pair_shear = readVector<Eigen::Vector3d>(r);
+    s.pair_rolling = readVector<Eigen::Vector3d>(r);
+    if (offsets.empty() && !(neighbors.empty() && built_at.empty() && slabs.empty() && s.pair_shear.empty()))
+      throw Error("a neighbour list without rows");
     if (!offsets.empty() && (offsets.size() != n + 1 || std::size_t(offsets.back()) != neighbors.size() ||
                              s.pair_shear.size() != neighbors.size() || built_at.size() != n))
       throw Error("inconsistent neighbour list");
@@ -108,7 +127,10 @@ DemState loadDemState(const std::string& path, const std::string& fingerprint) {
       throw Error("surface history for " + std::to_string(owners) + " particles");
     s.surface_history.resize(owners);
     for (std::size_t i = 0; i < owners; ++i) {
-      auto c = readVector<SurfaceContactState>(r, cap);
+      auto c = readVector<SurfaceContactState>(r);
+      for (const SurfaceContactState& k : c)
+        if (k.surface < 0 || !k.point.allFinite() || !k.shear_m.allFinite() || !k.rolling_nm.allFinite())
+          throw Error("a corrupt surface contact of particle " + std::to_string(i));
       s.surface_history.store(i, c);
     }
     if (!r.atEnd()) throw Error("trailing data");

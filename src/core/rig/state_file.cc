@@ -3,9 +3,9 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 
 #include "fedem_terramechanics/core/error.h"
+#include "fedem_terramechanics/core/read_file.h"
 #include "fedem_terramechanics/core/rig/wheel_simulation.h"
 
 namespace fedem_terramechanics {
@@ -83,11 +83,7 @@ void writeStateFile(const std::string& path, const std::vector<char>& payload) {
 }
 
 std::vector<char> readStateFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot open state file '" + path + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string data = ss.str();
+  const std::string data = readRegularFile(path, "state file");
   if (data.size() < kHeader) throw Error("state file '" + path + "' is truncated (no complete header)");
   if (std::memcmp(data.data(), kMagic, 8) != 0)
     throw Error("'" + path + "' is not a fedem state file (bad magic)");

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "fedem_terramechanics/core/dem/dem_state_file.h"
+#include "fedem_terramechanics/core/rig/state_file.h"
 
 using namespace fedem_terramechanics::core;
 
@@ -381,6 +382,59 @@ TEST(DemEngine, AStateFileWhoseSlabStartsAreBadIsRefused) {
     } catch (const Error& e) {
       EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
     }
+  }
+  std::remove(path.c_str());
+}
+
+TEST(DemEngine, AStateFileWithCorruptValuesIsRefused) {
+  // Values a checksum cannot vouch for (a file written by another program, or edited): each is
+  // refused with what is wrong and where, before the engine runs on it.
+  auto a = build(makeBed(6, 6, 5, 6));
+  for (int s = 0; s < 1500; ++s) a->step();
+  const DemState good = a->state();
+  std::size_t owner = 0;
+  while (owner < good.surface_history.size() && good.surface_history.contacts(owner).empty()) ++owner;
+  ASSERT_LT(owner, good.surface_history.size());
+  const std::string path = ::testing::TempDir() + "dem_state_corrupt.bin";
+  auto refused = [&](DemState st, const std::string& message) {
+    a->setState(std::move(st));
+    saveDemState(path, *a, "bed-v1");
+    try {
+      loadDemState(path, "bed-v1");
+      ADD_FAILURE() << "loaded a state with " << message;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  };
+  DemState st = good;
+  st.particles.radius[3] = -1.0;
+  refused(st, "particle 3 has a radius, mass or inertia that is not positive");
+  st = good;
+  st.particles.velocity[4].x() = NAN;
+  refused(st, "particle 4 has a non-finite position or velocity");
+  st = good;
+  std::vector<SurfaceContactState> c = st.surface_history.contacts(owner);
+  c[0].surface = -2;
+  st.surface_history.store(owner, c);
+  refused(st, "a corrupt surface contact of particle " + std::to_string(owner));
+  st = good;
+  st.neighbors.restore({}, {}, {}, good.neighbors.slabStarts());
+  refused(st, "a neighbour list without rows");
+  // A length past the file's end is refused before anything is allocated for it.
+  ByteWriter w;
+  w.str("dem");
+  w.str("bed-v1");
+  w.f64(0.0);
+  w.i64(0);
+  w.f64(0.0);
+  w.u64(std::uint64_t(1) << 40);
+  writeStateFile(path, w.bytes());
+  try {
+    loadDemState(path, "bed-v1");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("corrupt array length 1099511627776"), std::string::npos)
+        << e.what();
   }
   std::remove(path.c_str());
 }

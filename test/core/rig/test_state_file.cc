@@ -64,6 +64,17 @@ TEST(StateFile, RefusesTruncatedCorruptMismatchedAndMissingFiles) {
   EXPECT_THROW(loadSimulationState(tmpPath("no_such_file.bin"), a, "scene-1"), Error);
 }
 
+TEST(StateFile, ADeviceIsRefusedNotRead) {
+  try {
+    readStateFile("/dev/zero");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("state file '/dev/zero' is not a regular file (a device"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(StateFile, WritesAtomically) {
   WheelSimulation a(SceneConfig{}, wheel());
   const std::string path = tmpPath("rig_state3.bin");

@@ -48,6 +48,7 @@ class ByteReader {
   std::string str();
   void raw(void* p, std::size_t n);
   bool atEnd() const { return pos_ == bytes_.size(); }
+  std::size_t remaining() const { return bytes_.size() - pos_; }
 
  private:
   const std::vector<char>& bytes_;
