@@ -53,44 +53,8 @@ catkin_package(
   CFG_EXTRAS fedem_terramechanics-extras.cmake)
 
 # ---- physics core: Eigen and the standard library only (test/check_core_no_ros.sh enforces it) ----
-# One list per folder of src/core: the folders are the engine's parts.
-set(FEDEM_CORE_CONTACT
-  src/core/contact/material.cc
-  src/core/contact/spin_mode.cc)
-set(FEDEM_CORE_GEOMETRY
-  src/core/geometry/triangle_mesh.cc
-  src/core/geometry/mesh_surface.cc)
-set(FEDEM_CORE_DEM
-  src/core/dem/particles.cc
-  src/core/dem/neighbor_list.cc
-  src/core/dem/surface_neighbor_list.cc
-  src/core/dem/dem_system.cc
-  src/core/dem/dem_lists.cc
-  src/core/dem/dem_forces.cc
-  src/core/dem/thread_partition.cc
-  src/core/dem/half_kicks.cc
-  src/core/dem/pair_batch.cc
-  src/core/dem/dem_state_file.cc)
-set(FEDEM_CORE_BED
-  src/core/bed/bed_generation.cc
-  src/core/bed/consolidation.cc
-  src/core/bed/bed_file.cc)
-set(FEDEM_CORE_TERRAIN
-  src/core/terrain/terrain_factory.cc
-  src/core/terrain/rigid_terrain.cc
-  src/core/terrain/wong_reece.cc
-  src/core/terrain/wong_reece_terrain.cc
-  src/core/terrain/dem_terrain.cc)
-set(FEDEM_CORE_RIG
-  src/core/rig/wheel.cc
-  src/core/rig/wheel_simulation.cc
-  src/core/rig/scene_config.cc
-  src/core/rig/state_file.cc)
-set(FEDEM_CORE_LAB
-  src/core/lab/bevameter.cc)
-set(FEDEM_CORE_SOURCES src/core/error.cc src/core/engine_build.cc src/core/read_file.cc
-  ${FEDEM_CORE_CONTACT} ${FEDEM_CORE_GEOMETRY} ${FEDEM_CORE_DEM} ${FEDEM_CORE_BED} ${FEDEM_CORE_TERRAIN}
-  ${FEDEM_CORE_RIG} ${FEDEM_CORE_LAB})
+# The source lists of the libraries (shared with the fuzzing build, test/fuzz/).
+include(cmake/fedem_sources.cmake)
 
 # The engine is built at three x86-64 levels, each a whole copy of the core library with the same
 # name and soname, so that its vector paths (the pair gather, the contact law, the kicks) and every
@@ -122,17 +86,7 @@ fedem_core_library(${CORE}_v4 x86-64-v4 ${PROJECT_NAME}_x86-64-v4)
 add_dependencies(${CORE} ${CORE}_v3 ${CORE}_v4)
 
 # ---- loaders: URDF (urdfdom), STL, YAML -> core structs ----
-add_library(${IO}
-  src/io/yaml_reader.cc
-  src/io/scene_yaml.cc
-  src/io/config_reference.cc
-  src/io/data_paths.cc
-  src/io/stl_reader.cc
-  src/io/urdf_wheel.cc
-  src/io/particle_text.cc
-  src/io/vtk_writer.cc
-  src/io/vtk_series.cc
-  src/io/bed_maker.cc)
+add_library(${IO} ${FEDEM_IO_SOURCES})
 target_include_directories(${IO} PUBLIC include)
 target_link_libraries(${IO} PUBLIC ${CORE} yaml-cpp ${urdfdom_LIBRARIES} console_bridge::console_bridge)
 

@@ -64,6 +64,12 @@ fedem_add_check(wong_reece_table_end_to_end DEPENDENCIES ${T}_wong_reece_table
   COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_wong_reece_table.sh $<TARGET_FILE:${T}_wong_reece_table>)
 fedem_add_check(make_bed_end_to_end DEPENDENCIES ${T}_make_bed
   COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_make_bed.sh $<TARGET_FILE:${T}_make_bed>)
+# The readers of outside data under libFuzzer, AddressSanitizer and UndefinedBehaviorSanitizer, for
+# FEDEM_FUZZ_SECONDS each (scripts/fuzz.sh runs them for longer).
+set(FEDEM_FUZZ_SECONDS 10 CACHE STRING "seconds of fuzzing per reader in ctest fuzz_readers")
+fedem_add_check(fuzz_readers DEPENDENCIES ${T}_make_bed
+  COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_fuzz.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/fuzz
+          ${FEDEM_FUZZ_SECONDS} $<TARGET_FILE:${T}_make_bed>)
 # Each build of the engine (x86-64 level) the CPU runs: chosen as asked, its kernels' tests, and its
 # results against the scalar build's.
 fedem_add_check(engine_levels DEPENDENCIES ${T}_dem_benchmark ${T}_test_core

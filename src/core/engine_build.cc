@@ -52,10 +52,16 @@ bool endsWith(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
+// The instruction sets of each level that the compilers can ask the CPU about (and the system has
+// enabled: the AVX state is saved on a switch).
 bool cpuRuns(const std::string& level) {
   if (level == "x86-64") return true;
-  if (level == "x86-64-v3") return __builtin_cpu_supports("x86-64-v3");
-  return __builtin_cpu_supports("x86-64-v4");
+  const bool v3 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") &&
+                  __builtin_cpu_supports("bmi") && __builtin_cpu_supports("bmi2");
+  if (level == "x86-64-v3") return v3;
+  return v3 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+         __builtin_cpu_supports("avx512cd") && __builtin_cpu_supports("avx512dq") &&
+         __builtin_cpu_supports("avx512vl");
 }
 
 // The folder of the baseline copy: the loaded copy's folder, less its level's sub-folder.

@@ -16,6 +16,24 @@ namespace fedem_terramechanics {
 namespace io {
 namespace {
 
+// The XML parser under urdfdom (TinyXML) takes a byte that starts a multi-byte UTF-8 character for the
+// whole character and steps over the bytes that should follow it, past the end of the text when they
+// are missing: a URDF is checked to be well-formed UTF-8 before it is parsed.
+void requireUtf8(const std::string& xml) {
+  int line = 1;
+  for (std::size_t i = 0; i < xml.size();) {
+    const unsigned char c = static_cast<unsigned char>(xml[i]);
+    const int length = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    bool ok = length > 0 && i + std::size_t(length) <= xml.size();
+    for (int k = 1; ok && k < length; ++k) ok = (static_cast<unsigned char>(xml[i + k]) >> 6) == 0x2;
+    if (!ok)
+      throw core::Error("malformed URDF: not UTF-8 text (byte " + std::to_string(i) + ", line " +
+                        std::to_string(line) + ")");
+    line += c == '\n';
+    i += std::size_t(length);
+  }
+}
+
 // Collects what urdfdom reports through console_bridge while it parses, for our own message.
 class CaptureOutput : public console_bridge::OutputHandler {
  public:
@@ -81,6 +99,7 @@ std::string packagePathFromEnvironment(const std::string& package) {
 UrdfWheel wheelFromUrdf(const std::string& xml, const UrdfWheelOptions& opt, const PackageResolver& resolve) {
   const std::string& ln = opt.wheel_link;
   urdf::ModelInterfaceSharedPtr model;
+  requireUtf8(xml);
   {
     CaptureOutput capture;
     model = urdf::parseURDF(xml);

@@ -104,6 +104,23 @@ TEST(UrdfWheel, TheGrouseredWheelsProbeRadiusComesFromItsMesh) {
   EXPECT_EQ(core::resolvedProbeRadius(scene, w.geometry), 0.02);
 }
 
+TEST(UrdfWheel, TextThatIsNotUtf8IsRefusedBeforeItIsParsed) {
+  // A character cut short at the end (the XML parser would step past the text's end) and a stray
+  // continuation byte; well-formed multi-byte characters (a comment in Greek) pass.
+  const std::string good = read("test/fixtures/urdf/wheel_minimal.urdf");
+  for (const auto& [text, where] : {std::pair<std::string, std::string>{good + "<!-- \xea\xea", "byte "},
+                                    {"<robot name=\"a\">\n\x80</robot>", "byte 17, line 2"}}) {
+    try {
+      io::wheelFromUrdf(text, {}, resolver());
+      ADD_FAILURE() << "parsed";
+    } catch (const core::Error& e) {
+      EXPECT_NE(std::string(e.what()).find("malformed URDF: not UTF-8 text (" + where), std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_NO_THROW(io::wheelFromUrdf(good + "<!-- \xce\xb1\xce\xb2 -->\n", {}, resolver()));
+}
+
 TEST(UrdfWheel, EveryInvalidFixtureNamesLinkAndProblem) {
   EXPECT_NE(errorOf("wheel_invalid_malformed.urdf").find("malformed URDF"), std::string::npos);
   EXPECT_NE(errorOf("wheel_invalid_no_link.urdf").find("link 'wheel': no such link"), std::string::npos);

@@ -102,11 +102,13 @@ void MeshSurface::candidates(const Eigen::Vector3d& centre_world, double reach, 
   int lo[3], hi[3];
   const int n[3] = {nx_, ny_, nz_};
   for (int k = 0; k < 3; ++k) {
-    lo[k] = int(std::floor((c[k] - reach - grid_lo_[k]) / cell_m_));
-    hi[k] = int(std::floor((c[k] + reach - grid_lo_[k]) / cell_m_));
-    if (hi[k] < 0 || lo[k] >= n[k]) return;
-    lo[k] = std::max(lo[k], 0);
-    hi[k] = std::min(hi[k], n[k] - 1);
+    // Clamped to the grid before the conversion to int: a point far outside it (or not finite) has
+    // no candidates, whatever its coordinates.
+    const double first = std::floor((c[k] - reach - grid_lo_[k]) / cell_m_),
+                 last = std::floor((c[k] + reach - grid_lo_[k]) / cell_m_);
+    if (!(last >= 0.0 && first < n[k])) return;
+    lo[k] = first > 0.0 ? int(first) : 0;
+    hi[k] = last < n[k] - 1 ? int(last) : n[k] - 1;
   }
   for (int z = lo[2]; z <= hi[2]; ++z)
     for (int y = lo[1]; y <= hi[1]; ++y)

@@ -1,5 +1,6 @@
 #include "fedem_terramechanics/core/rig/state_file.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -136,7 +137,10 @@ void loadSimulationState(const std::string& path, WheelSimulation& sim, const st
                       &s.phase_start_s,
                       &s.command.angular_velocity_rad_s,
                       &s.command.linear_velocity_m_s};
-  for (double* f : fields) *f = r.f64();
+  for (double* f : fields) {
+    *f = r.f64();
+    if (!std::isfinite(*f)) throw Error("state file '" + path + "': a rig state value is not finite");
+  }
   const std::uint64_t phase = r.u64();
   if (phase > 2) throw Error("state file '" + path + "': invalid rig phase " + std::to_string(phase));
   s.phase = static_cast<RigPhase>(phase);
