@@ -57,6 +57,17 @@ TEST(MeshSurface, TessellatedPlaneCountsEachContactOnce) {
   }
 }
 
+TEST(MeshSurface, APointFarOffItsGridOrNotFiniteHasNoContacts) {
+  const MeshSurface fine("fine", makeRectangleMesh(-1, 1, -1, 1, 0.0, 20, 20), 0);
+  std::vector<SurfaceHit> hits;
+  for (const Eigen::Vector3d& c : {Eigen::Vector3d(1.8e184, 0.0, 0.0), Eigen::Vector3d(0.0, -1e300, 0.0),
+                                   Eigen::Vector3d(NAN, 0.0, 0.0), Eigen::Vector3d(0.0, 0.0, INFINITY)}) {
+    hits.clear();
+    fine.findContacts(c, 0.01, hits);
+    EXPECT_TRUE(hits.empty()) << c.transpose();
+  }
+}
+
 TEST(MeshSurface, ConvexEdgeGivesOneContact) {
   // A ridge: two faces meeting at x = 0 along y, sloping down on both sides.
   TriangleMesh m;

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -62,6 +63,25 @@ TEST(StateFile, RefusesTruncatedCorruptMismatchedAndMissingFiles) {
   expectError("not a state file at all, just text", "scene-1", "bad magic");
   expectError(good, "scene-2", "another scene");
   EXPECT_THROW(loadSimulationState(tmpPath("no_such_file.bin"), a, "scene-1"), Error);
+}
+
+TEST(StateFile, ARigStateThatIsNotFiniteIsRefused) {
+  // A payload with a right checksum (another program's file, or an edited one): x is NaN.
+  ByteWriter w;
+  w.str("rig");
+  w.str("scene-1");
+  w.i64(10);
+  for (int k = 0; k < 10; ++k) w.f64(k == 1 ? NAN : 0.0);
+  w.u64(0);
+  const std::string path = tmpPath("rig_state_nan.bin");
+  writeStateFile(path, w.bytes());
+  WheelSimulation a(SceneConfig{}, wheel());
+  try {
+    loadSimulationState(path, a, "scene-1");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("a rig state value is not finite"), std::string::npos) << e.what();
+  }
 }
 
 TEST(StateFile, ADeviceIsRefusedNotRead) {
