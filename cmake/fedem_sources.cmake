@@ -1,6 +1,6 @@
-# The source lists of the package's libraries, relative to the package root: the core (one list per
-# folder of src/core: the folders are the engine's parts) and the loaders. CMakeLists.txt builds them;
-# test/fuzz/ builds them again with clang and the sanitizers.
+# The source lists of the package's libraries and of their unit tests, relative to the package root:
+# the core (one list per folder of src/core: the folders are the engine's parts) and the loaders.
+# CMakeLists.txt builds them; test/fuzz/ builds them again with clang and the sanitizers.
 set(FEDEM_CORE_CONTACT
   src/core/contact/material.cc
   src/core/contact/spin_mode.cc)
@@ -50,3 +50,33 @@ set(FEDEM_IO_SOURCES
   src/io/vtk_writer.cc
   src/io/vtk_series.cc
   src/io/bed_maker.cc)
+
+set(FEDEM_TEST_CORE_SOURCES
+  test/core/contact/test_hertz_mindlin.cc
+  test/core/geometry/test_mesh_contact.cc
+  test/core/rig/test_wheel_simulation.cc
+  test/core/rig/test_state_file.cc
+  test/core/dem/test_dem.cc
+  test/core/dem/test_dem_physics.cc
+  test/core/dem/test_dem_engine.cc
+  test/core/bed/test_bed_generation.cc
+  test/core/bed/test_consolidation.cc
+  test/core/terrain/test_dem_terrain.cc
+  test/core/terrain/test_wong_reece.cc
+  test/core/dem/test_pair_batch.cc
+  test/core/contact/test_rolling_resistance.cc
+  test/core/contact/test_spin_mode.cc
+  test/core/dem/test_sleep.cc
+  test/core/lab/test_bevameter.cc
+  test/core/dem/test_surface_neighbor_list.cc
+  test/core/dem/test_half_kicks.cc
+  test/core/dem/test_thread_partition.cc
+  test/core/dem/test_slab_claims.cc
+  test/core/dem/test_surface_history.cc)
+set(FEDEM_TEST_IO_SOURCES
+  test/io/test_scene_yaml.cc
+  test/io/test_urdf_wheel.cc
+  test/io/test_stl.cc
+  test/io/test_particle_io.cc
+  test/io/test_bed_maker.cc
+  test/io/test_data_paths.cc)

@@ -19,37 +19,8 @@ function(fedem_add_gtest name)
   target_link_libraries(${PROJECT_NAME}_${name} ${_gt_LIBRARY} gtest_main)
 endfunction()
 
-fedem_add_gtest(test_core LIBRARY ${CORE} SOURCES
-  test/core/contact/test_hertz_mindlin.cc
-  test/core/geometry/test_mesh_contact.cc
-  test/core/rig/test_wheel_simulation.cc
-  test/core/rig/test_state_file.cc
-  test/core/dem/test_dem.cc
-  test/core/dem/test_dem_physics.cc
-  test/core/dem/test_dem_engine.cc
-  test/core/bed/test_bed_generation.cc
-  test/core/bed/test_consolidation.cc
-  test/core/terrain/test_dem_terrain.cc
-  test/core/terrain/test_wong_reece.cc
-  test/core/dem/test_pair_batch.cc
-  test/core/contact/test_rolling_resistance.cc
-  test/core/contact/test_spin_mode.cc
-  test/core/dem/test_sleep.cc
-  test/core/lab/test_bevameter.cc
-  test/core/dem/test_surface_neighbor_list.cc
-  test/core/dem/test_half_kicks.cc
-  test/core/dem/test_thread_partition.cc
-  test/core/dem/test_slab_claims.cc
-  test/core/dem/test_surface_history.cc)
-
-fedem_add_gtest(test_io LIBRARY ${IO} SOURCES
-  test/io/test_scene_yaml.cc
-  test/io/test_urdf_wheel.cc
-  test/io/test_stl.cc
-  test/io/test_particle_io.cc
-  test/io/test_bed_maker.cc
-  test/io/test_data_paths.cc)
-
+fedem_add_gtest(test_core LIBRARY ${CORE} SOURCES ${FEDEM_TEST_CORE_SOURCES})
+fedem_add_gtest(test_io LIBRARY ${IO} SOURCES ${FEDEM_TEST_IO_SOURCES})
 fedem_add_gtest(test_ros_layer LIBRARY ${ROSLAYER} SOURCES test/ros/test_conversions.cc test/ros/test_node_config.cc)
 
 set(T ${PROJECT_NAME})

@@ -1,7 +1,8 @@
-# libFuzzer harnesses for the readers of outside data, built with clang, AddressSanitizer and
-# UndefinedBehaviorSanitizer over the core and io sources (one build, apart from the catkin one, which
-# is GCC's). test/check_fuzz.sh builds and runs them for seconds each (ctest fuzz_readers);
-# scripts/fuzz.sh for longer (docs/testing.md).
+# The core and io sources built with clang, AddressSanitizer and UndefinedBehaviorSanitizer (apart from
+# the catkin build, which is GCC's), and on them: libFuzzer harnesses for the readers of outside data
+# (test/check_fuzz.sh builds and runs them for seconds each, ctest fuzz_readers; scripts/fuzz.sh for
+# longer), and with -DFEDEM_SANITIZED_TESTS=ON the core and io unit tests (scripts/sanitize.sh).
+# -DFEDEM_LEVEL=x86-64-v3 builds the engine for that level instead of baseline x86-64.
 cmake_minimum_required(VERSION 3.16)
 project(fedem_terramechanics_fuzz CXX)
 set(CMAKE_CXX_STANDARD 17)
@@ -14,14 +15,17 @@ find_package(urdfdom REQUIRED)
 find_package(console_bridge REQUIRED)
 find_package(OpenMP REQUIRED)
 
+set(FEDEM_LEVEL x86-64 CACHE STRING "the x86-64 level the engine is built for")
+option(FEDEM_SANITIZED_TESTS "build the core and io unit tests on the sanitized libraries" OFF)
 set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 set(SOURCES ${FEDEM_CORE_SOURCES} ${FEDEM_IO_SOURCES} src/ros/node_config.cc)
 list(TRANSFORM SOURCES PREPEND ${ROOT}/)
 add_library(fedem_fuzz_readers STATIC ${SOURCES})
 target_include_directories(fedem_fuzz_readers PUBLIC ${ROOT}/include ${urdfdom_INCLUDE_DIRS})
 target_compile_definitions(fedem_fuzz_readers PUBLIC EIGEN_MAX_STATIC_ALIGN_BYTES=16
-                           PRIVATE FEDEM_ENGINE_LEVEL="x86-64")
-target_compile_options(fedem_fuzz_readers PUBLIC -g -O1 ${SANITIZE} -fsanitize=fuzzer-no-link)
+                           PRIVATE FEDEM_ENGINE_LEVEL="${FEDEM_LEVEL}")
+target_compile_options(fedem_fuzz_readers PUBLIC -g -O1 -march=${FEDEM_LEVEL} ${SANITIZE}
+                       -fsanitize=fuzzer-no-link)
 target_link_libraries(fedem_fuzz_readers PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp
                       ${urdfdom_LIBRARIES} console_bridge::console_bridge)
 
@@ -30,3 +34,16 @@ foreach(reader scene urdf stl particle_text dem_state rig_state)
   target_link_libraries(fuzz_${reader} fedem_fuzz_readers)
   target_link_options(fuzz_${reader} PRIVATE ${SANITIZE} -fsanitize=fuzzer)
 endforeach()
+
+if(FEDEM_SANITIZED_TESTS)
+  find_package(GTest REQUIRED)
+  foreach(suite core io)
+    string(TOUPPER ${suite} SUITE)
+    set(tests ${FEDEM_TEST_${SUITE}_SOURCES})
+    list(TRANSFORM tests PREPEND ${ROOT}/)
+    add_executable(sanitized_test_${suite} ${tests})
+    target_compile_definitions(sanitized_test_${suite} PRIVATE FEDEM_SOURCE_DIR="${ROOT}")
+    target_link_libraries(sanitized_test_${suite} fedem_fuzz_readers GTest::gtest_main)
+    target_link_options(sanitized_test_${suite} PRIVATE ${SANITIZE})
+  endforeach()
+endif()

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# The core and io unit tests built with clang, AddressSanitizer and UndefinedBehaviorSanitizer
+# (test/fuzz/CMakeLists.txt with FEDEM_SANITIZED_TESTS), the engine at x86-64-v3 where the CPU runs
+# it (the copy the loader gives such CPUs), and run: any sanitizer report fails its test. Prints
+# gtest's summary of each. Usage: scripts/sanitize.sh [GTEST_FILTER]
+set -eo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
+level=x86-64
+grep -qw avx2 /proc/cpuinfo && grep -qw fma /proc/cpuinfo && level=x86-64-v3
+build=$FEDEM_WS/build/sanitized_$level
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'); $(clang++ --version | head -1); engine $level"
+cmake -S "$FEDEM_ROOT/test/fuzz" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DFEDEM_SANITIZED_TESTS=ON \
+  -DFEDEM_LEVEL=$level > "$build.configure.log" 2>&1 || { tail -20 "$build.configure.log"; exit 1; }
+cmake --build "$build" -j "$(nproc)" --target sanitized_test_core sanitized_test_io > "$build.log" 2>&1 ||
+  { grep -m20 -B2 -A8 error "$build.log"; exit 1; }
+bad=0
+for suite in core io; do
+  start=$(date +%s)
+  set +e
+  (cd "$FEDEM_ROOT" && ASAN_OPTIONS=detect_leaks=1:halt_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+    "$build/sanitized_test_$suite" --gtest_filter="${1:-*}" > "$build/test_$suite.log" 2>&1)
+  rc=$?
+  set -e
+  echo "test_$suite: exit $rc in $(($(date +%s) - start)) s; $(grep -E '^\[  (PASSED|FAILED)  \]' "$build/test_$suite.log" | tr '\n' ' ')"
+  grep -m3 -A12 "ERROR: AddressSanitizer\|runtime error\|ERROR: LeakSanitizer" "$build/test_$suite.log" || true
+  [[ $rc == 0 ]] || bad=1
+done
+exit $bad
