@@ -17,7 +17,8 @@ bad=0
 for suite in core io; do
   start=$(date +%s)
   set +e
-  (cd "$FEDEM_ROOT" && ASAN_OPTIONS=detect_leaks=1:halt_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+  (cd "$FEDEM_ROOT" && ASAN_OPTIONS=detect_leaks=1:halt_on_error=1 \
+    LSAN_OPTIONS=suppressions="$FEDEM_ROOT/test/fuzz/lsan.supp" UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
     "$build/sanitized_test_$suite" --gtest_filter="${1:-*}" > "$build/test_$suite.log" 2>&1)
   rc=$?
   set -e

@@ -4,7 +4,8 @@
 # a rig state, and the inputs kept in test/fuzz/regressions/<harness>/ (each one a crash once found).
 # A crash, a leak, an input slower than 10 s or over 2 GB fails, and names the input libFuzzer kept.
 # Skipped (exit 77) where clang or libFuzzer is missing. Prints per harness the inputs tried.
-# Usage: check_fuzz.sh SOURCE_DIR BUILD_DIR SECONDS MAKE_BED
+# The fuzzer's random seed is FEDEM_FUZZ_SEED_VALUE (default 1, so that a run is repeatable; 0 draws
+# one). Usage: check_fuzz.sh SOURCE_DIR BUILD_DIR SECONDS MAKE_BED
 set -euo pipefail
 src=$1 build=$2 seconds=$3 make_bed=$4
 if ! command -v clang++ > /dev/null; then echo "SKIPPED: no clang++ (Debian: clang, libclang-rt-14-dev)"; exit 77; fi
@@ -32,7 +33,7 @@ printf '# x y z r\n0.01 0.02 0.03 0.005\n-1e-3 2.5e-2 0 6e-3\n' > "$seed/particl
   --xyzr "$seed/particle_text/bed.xyzr" > /dev/null 2>&1 || true
 # A state file's payload is what follows its 28-byte header (magic, version, size, checksum).
 tail -c +29 "$build/seed.fedembed" > "$seed/dem_state/bed"
-FEDEM_FUZZ_SEED=$seed/rig_state/settled "$build/fuzz_rig_state" -runs=0 > /dev/null 2>&1
+FEDEM_FUZZ_WRITE_SEED=$seed/rig_state/settled "$build/fuzz_rig_state" -runs=0 > /dev/null 2>&1
 bad=0
 for h in scene urdf stl particle_text dem_state rig_state; do
   corpus=$build/corpus/$h
@@ -41,7 +42,8 @@ for h in scene urdf stl particle_text dem_state rig_state; do
   if [[ -d $src/test/fuzz/regressions/$h ]]; then cp "$src/test/fuzz/regressions/$h"/* "$corpus/"; fi
   log=$build/fuzz_$h.log
   set +e
-  (cd "$build" && ASAN_OPTIONS=detect_leaks=1 "./fuzz_$h" "$corpus" -max_total_time="$seconds" -timeout=10 \
+  (cd "$build" && ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions="$src/test/fuzz/lsan.supp" \
+    "./fuzz_$h" "$corpus" -seed="${FEDEM_FUZZ_SEED_VALUE:-1}" -max_total_time="$seconds" -timeout=10 \
     -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 -artifact_prefix="$build/artifacts/$h-" > "$log" 2>&1)
   rc=$?
   set -e

@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <string>
 
+#include "fedem_terramechanics/core/error.h"
+
 namespace fedem_fuzz {
 
 /// The input as a file named for this process and `suffix` (kept from input to input, rewritten).
@@ -21,6 +23,18 @@ inline std::string writeInput(const std::uint8_t* data, std::size_t size, const 
   if (size && std::fwrite(data, 1, size, f) != size) std::abort();
   std::fclose(f);
   return path;
+}
+
+/// Writes the input to a file and reads it with `read(path)`; a refusal (core::Error) is the reader's
+/// answer to a bad input, anything else escapes to libFuzzer.
+template <typename Read>
+int readAsFile(const std::uint8_t* data, std::size_t size, const char* suffix, Read read) {
+  const std::string path = writeInput(data, size, suffix);
+  try {
+    read(path);
+  } catch (const fedem_terramechanics::core::Error&) {
+  }
+  return 0;
 }
 
 }  // namespace fedem_fuzz

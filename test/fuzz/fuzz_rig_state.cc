@@ -25,10 +25,10 @@ const core::WheelGeometry& wheel() {
 }
 }  // namespace
 
-// With FEDEM_FUZZ_SEED set, writes there the payload of a real state (a wheel that has settled and
+// With FEDEM_FUZZ_WRITE_SEED set, writes there the payload of a real state (a wheel that has settled and
 // driven a little) for the corpus to start from.
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  const char* seed = std::getenv("FEDEM_FUZZ_SEED");
+  const char* seed = std::getenv("FEDEM_FUZZ_WRITE_SEED");
   if (!seed || !*seed) return 0;
   core::WheelSimulation sim(scene(), wheel());
   sim.setCommand({2.0, 0.3});

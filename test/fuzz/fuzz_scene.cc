@@ -7,14 +7,14 @@
 #include "fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  namespace fedem = fedem_terramechanics;
-  const std::string path = fedem_fuzz::writeInput(data, size, ".yaml");
-  try {
-    const fedem::NodeScene s = fedem::loadNodeSceneFile(path);
-    const YAML::Node again = fedem::io::sceneToYaml(s.scene);
-    if (YAML::Dump(fedem::io::sceneToYaml(fedem::io::sceneFromYaml(again, "again"))) != YAML::Dump(again))
-      std::abort();  // a scene that does not survive its own writing
-  } catch (const fedem::core::Error&) {
-  }
-  return 0;
+  namespace io = fedem_terramechanics::io;
+  return fedem_fuzz::readAsFile(data, size, ".yaml", [](const std::string& path) {
+    const YAML::Node again = io::sceneToYaml(fedem_terramechanics::loadNodeSceneFile(path).scene);
+    // A scene that was read must survive its own writing: read again, the same scene.
+    try {
+      if (YAML::Dump(io::sceneToYaml(io::sceneFromYaml(again, "again"))) != YAML::Dump(again)) std::abort();
+    } catch (const fedem_terramechanics::core::Error&) {
+      std::abort();
+    }
+  });
 }
