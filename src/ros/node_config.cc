@@ -1,17 +1,9 @@
 #include "fedem_terramechanics/ros/node_config.h"
 
-#include <cmath>
-#include <fstream>
-
 #include "fedem_terramechanics/io/config_reference.h"
 #include "fedem_terramechanics/io/scene_yaml.h"
 
 namespace fedem_terramechanics {
-namespace {
-bool in(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
-bool positive(double v, double hi) { return std::isfinite(v) && v > 0.0 && v <= hi; }
-}  // namespace
-
 void NodeConfig::validate(core::ValidationReport& r) const {
   r.require(!wheel_link.empty(), "node.wheel_link", "''", "non-empty link names");
   r.require(!wheel_joint.empty(), "node.wheel_joint", "''", "non-empty joint names");
@@ -19,16 +11,20 @@ void NodeConfig::validate(core::ValidationReport& r) const {
   r.require(!hub_frame.empty(), "node.hub_frame", "''", "non-empty frame names");
   r.require(wrench_frame == "hub" || wrench_frame == "wheel", "node.wrench_frame", "'" + wrench_frame + "'",
             "{hub, wheel}");
-  r.require(positive(publish_rate_hz, 1e5), "node.publish_rate_hz", publish_rate_hz, "(0, 1e5]");
-  r.require(positive(cloud_rate_hz, 1e3), "node.cloud_rate_hz", cloud_rate_hz, "(0, 1e3]");
+  r.require(core::finitePositive(publish_rate_hz, 1e5), "node.publish_rate_hz", publish_rate_hz, "(0, 1e5]");
+  r.require(core::finitePositive(cloud_rate_hz, 1e3), "node.cloud_rate_hz", cloud_rate_hz, "(0, 1e3]");
   r.require(cloud_stride >= 1 && cloud_stride <= 1000000, "node.cloud_stride", cloud_stride, "[1, 1e6]");
-  r.require(in(cloud_behind_m, 0.0, 1e4), "node.cloud_behind_m", cloud_behind_m, "[0, 1e4] (0 = no limit)");
-  r.require(in(cloud_ahead_m, 0.0, 1e4), "node.cloud_ahead_m", cloud_ahead_m, "[0, 1e4] (0 = no limit)");
-  r.require(positive(diagnostics_rate_hz, 1e3), "node.diagnostics_rate_hz", diagnostics_rate_hz, "(0, 1e3]");
-  r.require(in(real_time_factor_cap, 0.0, 1e6), "node.real_time_factor_cap", real_time_factor_cap,
+  r.require(core::finiteIn(cloud_behind_m, 0.0, 1e4), "node.cloud_behind_m", cloud_behind_m,
+            "[0, 1e4] (0 = no limit)");
+  r.require(core::finiteIn(cloud_ahead_m, 0.0, 1e4), "node.cloud_ahead_m", cloud_ahead_m,
+            "[0, 1e4] (0 = no limit)");
+  r.require(core::finitePositive(diagnostics_rate_hz, 1e3), "node.diagnostics_rate_hz", diagnostics_rate_hz,
+            "(0, 1e3]");
+  r.require(core::finiteIn(real_time_factor_cap, 0.0, 1e6), "node.real_time_factor_cap", real_time_factor_cap,
             "[0, 1e6] (0 = no cap)");
-  r.require(positive(control_period_s, 10.0), "node.control_period_s", control_period_s, "(0, 10]");
-  r.require(in(end_time_s, 0.0, 1e6), "node.end_time_s", end_time_s, "[0, 1e6] (0 = no end)");
+  r.require(core::finitePositive(control_period_s, 10.0), "node.control_period_s", control_period_s,
+            "(0, 10]");
+  r.require(core::finiteIn(end_time_s, 0.0, 1e6), "node.end_time_s", end_time_s, "[0, 1e6] (0 = no end)");
 }
 
 NodeScene nodeSceneFromYaml(const YAML::Node& root, const std::string& source) {

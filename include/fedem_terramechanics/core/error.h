@@ -1,6 +1,7 @@
 // Error types and the validation report shared by every layer.
 #pragma once
 
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -31,6 +32,11 @@ class SimulationError : public Error {
  public:
   using Error::Error;
 };
+
+/// The two tests most checks pass to ValidationReport::require(): finite and in [lo, hi]; finite and
+/// in (0, hi].
+inline bool finiteIn(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
+inline bool finitePositive(double v, double hi) { return std::isfinite(v) && v > 0.0 && v <= hi; }
 
 /// Collects validation problems so that all of them are reported at once.
 class ValidationReport {
