@@ -15,8 +15,7 @@ std::string yamlWhere(const YAML::Node& node) {
 YamlMap::YamlMap(const YAML::Node& node, std::string path, core::ValidationReport& report)
     : node_(node), path_(std::move(path)), report_(report) {
   if (node_ && !node_.IsNull() && !node_.IsMap()) {
-    report_.add((path_.empty() ? std::string("the document") : path_) + " must be a map of keys" +
-                yamlWhere(node_));
+    report_.add(name() + " must be a map of keys" + yamlWhere(node_));
     node_ = YAML::Node();
   }
 }
@@ -27,8 +26,7 @@ YamlMap::~YamlMap() {
   // such instead of converted.)
   for (const auto& kv : node_) {
     if (!kv.first.IsScalar()) {
-      report_.add((path_.empty() ? std::string("the document") : path_) + " has a key that is not a name" +
-                  yamlWhere(kv.first));
+      report_.add(name() + " has a key that is not a name" + yamlWhere(kv.first));
       continue;
     }
     const std::string& key = kv.first.Scalar();

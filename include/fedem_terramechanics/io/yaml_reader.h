@@ -46,6 +46,8 @@ class YamlMap {
   /// The sub-map at `key` (absent: an empty map).
   YAML::Node childNode(const char* key);
   std::string keyPath(const char* key) const { return path_.empty() ? key : path_ + "." + key; }
+  /// The map itself, for messages: its key path, or "the document" at the top.
+  std::string name() const { return path_.empty() ? "the document" : path_; }
   core::ValidationReport& report() { return report_; }
 
  private:
