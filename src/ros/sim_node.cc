@@ -230,10 +230,9 @@ void SimNode::publishWheelState() {
 
 void SimNode::publishState() {
   const core::WheelReport& r = sim_->report();
-  const NodeConfig& nc = node_;
   const ros::Time stamp = ros_conv::toRosTime(r.time_s);
   const std::string link = frame(urdf_.geometry.link_name), carriage_frame = frame(urdf_.parent_link);
-  const std::string hub = frame(nc.hub_frame);
+  const std::string hub = frame(node_.hub_frame);
   publishWheelState();
   // Wheel link orientation in the world: the joint origin turned by the joint angle about its axis.
   const double joint_angle = urdf_.geometry.joint_axis_sign * sim_->state().spin_angle_rad;
@@ -242,7 +241,7 @@ void SimNode::publishState() {
       joint_rot * Eigen::Quaterniond(Eigen::AngleAxisd(joint_angle, urdf_.joint_axis));
   // The hub's axes are the world's (the carriage does not turn): in it, force.x is the drawbar pull
   // and force.z the vertical reaction.
-  if (nc.wrench_frame == "wheel")
+  if (node_.wrench_frame == "wheel")
     wrench_pub_.publish(ros_conv::toWrenchMsg(r, link_rot.toRotationMatrix(), link));
   else
     wrench_pub_.publish(ros_conv::toWrenchMsg(r, Eigen::Matrix3d::Identity(), hub));
@@ -259,7 +258,7 @@ void SimNode::publishState() {
   // carriage -> hub (the wheel centre, not turning).
   geometry_msgs::TransformStamped carriage, wheel, hub_tf;
   carriage.header.stamp = wheel.header.stamp = hub_tf.header.stamp = stamp;
-  carriage.header.frame_id = nc.world_frame;
+  carriage.header.frame_id = node_.world_frame;
   carriage.child_frame_id = carriage_frame;
   const Eigen::Vector3d base = r.position_m - urdf_.joint_origin.translation();
   carriage.transform.translation.x = base.x();
@@ -285,13 +284,12 @@ void SimNode::publishCloud() {
   if (cloud_pub_.getNumSubscribers() == 0) return;
   std::vector<core::TerrainPoint> points;
   sim_->terrain().samplePoints(points);
-  const NodeConfig& nc = node_;
-  const int stride = nc.cloud_stride;
+  const int stride = node_.cloud_stride;
   Eigen::Vector3f lo = Eigen::Vector3f::Constant(-INFINITY), hi = Eigen::Vector3f::Constant(INFINITY);
   const double x = sim_->state().x_m;
-  if (nc.cloud_behind_m > 0.0) lo.x() = float(x - nc.cloud_behind_m);
-  if (nc.cloud_ahead_m > 0.0) hi.x() = float(x + nc.cloud_ahead_m);
-  sensor_msgs::PointCloud2 cloud = ros_conv::toPointCloud(points, nc.world_frame, stride, lo, hi);
+  if (node_.cloud_behind_m > 0.0) lo.x() = float(x - node_.cloud_behind_m);
+  if (node_.cloud_ahead_m > 0.0) hi.x() = float(x + node_.cloud_ahead_m);
+  sensor_msgs::PointCloud2 cloud = ros_conv::toPointCloud(points, node_.world_frame, stride, lo, hi);
   cloud.header.stamp = ros_conv::toRosTime(sim_->state().time_s);
   cloud_pub_.publish(cloud);
 }
@@ -357,7 +355,6 @@ void SimNode::warnWhileWaiting() {
 }
 
 void SimNode::advance(double until_s, bool publish) {
-  const NodeConfig& cfg = node_;
   const double dt = sim_->timeStep();
   while (sim_->state().time_s + 0.5 * dt < until_s && error_.empty()) {
     try {
@@ -371,32 +368,31 @@ void SimNode::advance(double until_s, bool publish) {
     if (publish && sim_->state().time_s + 0.5 * dt >= next_publish_s_) {
       publishClock();
       publishState();
-      next_publish_s_ += 1.0 / cfg.publish_rate_hz;
+      next_publish_s_ += 1.0 / node_.publish_rate_hz;
     }
     if (sim_->state().time_s + 0.5 * dt >= next_cloud_s_) {
       publishCloud();
-      next_cloud_s_ += 1.0 / cfg.cloud_rate_hz;
+      next_cloud_s_ += 1.0 / node_.cloud_rate_hz;
     }
   }
 }
 
 int SimNode::run() {
-  const NodeConfig& cfg = node_;
   last_diag_wall_ = ros::WallTime::now();
   publishClock();
   publishState();
-  next_publish_s_ = 1.0 / cfg.publish_rate_hz;
+  next_publish_s_ = 1.0 / node_.publish_rate_hz;
   rtf_wall_start_ = ros::WallTime::now();
   rtf_sim_start_ = sim_->state().time_s;
   // Chunk of simulated time advanced between callback checks in free-running mode.
-  const double chunk = std::max(sim_->timeStep(), 1.0 / cfg.publish_rate_hz);
+  const double chunk = std::max(sim_->timeStep(), 1.0 / node_.publish_rate_hz);
   while (ros::ok()) {
     ros::spinOnce();
     publishDiagnostics(false);
     if (!error_.empty()) {
-      if (cfg.exit_on_divergence) {
+      if (node_.exit_on_divergence) {
         try {
-          const std::string path = io::dataPathForWriting(cfg.state_file, packageResolver());
+          const std::string path = io::dataPathForWriting(node_.state_file, packageResolver());
           core::saveSimulationState(path, *sim_, fingerprint());
           ROS_ERROR("fedem_sim: last good state saved to %s", path.c_str());
         } catch (const core::Error& e) {
@@ -408,13 +404,13 @@ int SimNode::run() {
       ros::WallDuration(0.01).sleep();
       continue;
     }
-    if (cfg.end_time_s > 0.0 && sim_->state().time_s + 0.5 * sim_->timeStep() >= cfg.end_time_s) {
-      ROS_INFO("fedem_sim: reached end_time_s = %g s after %ld steps", cfg.end_time_s,
+    if (node_.end_time_s > 0.0 && sim_->state().time_s + 0.5 * sim_->timeStep() >= node_.end_time_s) {
+      ROS_INFO("fedem_sim: reached end_time_s = %g s after %ld steps", node_.end_time_s,
                (long)sim_->state().step);
       publishDiagnostics(true);
       return 0;
     }
-    if (paused_ || (cfg.lock_step && pending_periods_ == 0)) {
+    if (paused_ || (node_.lock_step && pending_periods_ == 0)) {
       // Waiting in lock-step: the last wheel_state again every half second of wall time, for a
       // controller that connected after it was published (it answers each stamp once, so this adds no
       // period). Only wheel_state: tf listeners warn about a repeated stamp.
@@ -424,18 +420,18 @@ int SimNode::run() {
       ros::WallDuration(0.0005).sleep();
       continue;
     }
-    if (cfg.lock_step) {
+    if (node_.lock_step) {
       --pending_periods_;
       // Period boundaries on an integer grid, so that rounding does not drift.
-      const double k = std::round(sim_->state().time_s / cfg.control_period_s) + 1.0;
-      advance(k * cfg.control_period_s, false);
+      const double k = std::round(sim_->state().time_s / node_.control_period_s) + 1.0;
+      advance(k * node_.control_period_s, false);
       publishClock();
       publishState();
       continue;
     }
     advance(sim_->state().time_s + chunk, true);
-    if (cfg.real_time_factor_cap > 0.0) {
-      const double wall_target = (sim_->state().time_s - rtf_sim_start_) / cfg.real_time_factor_cap;
+    if (node_.real_time_factor_cap > 0.0) {
+      const double wall_target = (sim_->state().time_s - rtf_sim_start_) / node_.real_time_factor_cap;
       const double ahead = wall_target - (ros::WallTime::now() - rtf_wall_start_).toSec();
       if (ahead > 0.0) ros::WallDuration(ahead).sleep();
     }
