@@ -36,6 +36,7 @@ set(FEDEM_CORE_RIG
 set(FEDEM_CORE_LAB
   src/core/lab/bevameter.cc)
 set(FEDEM_CORE_SOURCES src/core/error.cc src/core/engine_build.cc src/core/read_file.cc
+  src/core/state_container.cc
   ${FEDEM_CORE_CONTACT} ${FEDEM_CORE_GEOMETRY} ${FEDEM_CORE_DEM} ${FEDEM_CORE_BED} ${FEDEM_CORE_TERRAIN}
   ${FEDEM_CORE_RIG} ${FEDEM_CORE_LAB})
 

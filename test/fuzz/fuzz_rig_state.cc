@@ -1,5 +1,5 @@
-// The rig's part of a state file, restored into a wheel on the hard strip. As for bed files, the
-// input is the payload, written with a right header and checksum.
+// A simulation's state file (rig, report, the strip's springs), restored into a wheel on the hard
+// strip. As for bed files, the input is the payload, written with a right header and checksum.
 #include <memory>
 
 #include "fedem_terramechanics/core/error.h"

@@ -21,15 +21,16 @@ void DemSystem::updateActive() {
     return;
   }
   if (sleep.enabled && rest_steps_.size() != n) rest_steps_.assign(n, 0);
-  // Sleeping: the moving surfaces' world boxes, grown by the wake distance (their sand stays awake).
+  // Sleeping: the moving surfaces' world boxes, grown by the wake distance and a sphere's radius (the
+  // sand they may touch stays awake: a sphere is tested by its centre, but touched on its rim).
   std::vector<Eigen::AlignedBox3d> moving;
   for (std::size_t si = 0; si < surfaces_.size() && sleep.enabled; ++si) {
     const MeshSurface& m = *surfaces_[si].surface;
     if (m.angularVelocity().squaredNorm() == 0.0 && m.velocityAt(m.pose().translation()).squaredNorm() == 0.0)
       continue;
     Eigen::AlignedBox3d world = m.worldBounds();
-    world.min().array() -= sleep.wake_distance_m;
-    world.max().array() += sleep.wake_distance_m;
+    world.min().array() -= sleep.wake_distance_m + max_radius_m_;
+    world.max().array() += sleep.wake_distance_m + max_radius_m_;
     moving.push_back(world);
   }
   const std::uint32_t asleep_after = std::uint32_t(sleep.rest_steps);

@@ -123,6 +123,7 @@ void DemSystem::prepare() {
     if (r.problems().size() > 20) break;
   }
   r.throwIfAny();
+  max_radius_m_ = p.size() ? *std::max_element(p.radius.begin(), p.radius.end()) : 0.0;
   const DemTimeScales t = timeScales();
   if (config_.time_step_s > t.max_time_step_s && !config_.allow_unstable_time_step) {
     std::ostringstream s;
@@ -156,6 +157,14 @@ void DemSystem::setState(DemState s) {
   clearSurfaceLists();  // they follow the particle order: rebuild them
   rest_steps_.clear();  // a restart wakes everyone
   prepared_ = false;
+}
+
+void DemSystem::restoreCounters(std::vector<std::uint32_t> rest_steps, std::size_t removed) {
+  if (!rest_steps.empty() && rest_steps.size() != state_.particles.size())
+    throw Error("sleep counters for " + std::to_string(rest_steps.size()) + " of " +
+                std::to_string(state_.particles.size()) + " particles");
+  rest_steps_ = std::move(rest_steps);
+  removed_count_ = removed;
 }
 
 void DemSystem::setActiveRegion(const Eigen::AlignedBox3d& box) {

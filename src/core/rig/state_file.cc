@@ -1,151 +1,116 @@
 #include "fedem_terramechanics/core/rig/state_file.h"
 
 #include <cmath>
-#include <cstdio>
-#include <cstring>
-#include <fstream>
+#include <limits>
 
 #include "fedem_terramechanics/core/error.h"
-#include "fedem_terramechanics/core/read_file.h"
 #include "fedem_terramechanics/core/rig/wheel_simulation.h"
 
 namespace fedem_terramechanics {
 namespace core {
+
 namespace {
-constexpr char kMagic[8] = {'F', 'E', 'D', 'E', 'M', 'S', 'T', 'A'};
-constexpr std::size_t kHeader = 8 + 4 + 8 + 8;
+constexpr const char* kKind = "wheel_simulation";
 
-std::uint64_t fnv1a(const std::vector<char>& b) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (char c : b) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-}  // namespace
-
-void ByteReader::raw(void* p, std::size_t n) {
-  if (pos_ + n > bytes_.size())
-    throw Error(what_ + ": truncated (needs " + std::to_string(pos_ + n) + " bytes)");
-  std::memcpy(p, bytes_.data() + pos_, n);
-  pos_ += n;
-}
-std::uint64_t ByteReader::u64() {
-  std::uint64_t v;
-  raw(&v, sizeof v);
-  return v;
-}
-std::int64_t ByteReader::i64() {
-  std::int64_t v;
-  raw(&v, sizeof v);
-  return v;
-}
-double ByteReader::f64() {
-  double v;
-  raw(&v, sizeof v);
-  return v;
-}
-Eigen::Vector3d ByteReader::vec3() {
-  Eigen::Vector3d v;
-  raw(v.data(), 3 * sizeof(double));
-  return v;
-}
-std::string ByteReader::str() {
-  const std::uint64_t n = u64();
-  if (n > bytes_.size()) throw Error(what_ + ": corrupt string length");
-  std::string s(n, '\0');
-  raw(s.data(), n);
-  return s;
-}
-
-void writeStateFile(const std::string& path, const std::vector<char>& payload) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error("cannot write state file '" + tmp + "'");
-    const std::uint32_t version = kStateFormatVersion;
-    const std::uint64_t size = payload.size(), sum = fnv1a(payload);
-    out.write(kMagic, 8);
-    out.write(reinterpret_cast<const char*>(&version), 4);
-    out.write(reinterpret_cast<const char*>(&size), 8);
-    out.write(reinterpret_cast<const char*>(&sum), 8);
-    out.write(payload.data(), std::streamsize(payload.size()));
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw Error("failed writing state file '" + tmp + "'");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw Error("cannot move state file into place at '" + path + "'");
-  }
-}
-
-std::vector<char> readStateFile(const std::string& path) {
-  const std::string data = readRegularFile(path, "state file");
-  if (data.size() < kHeader) throw Error("state file '" + path + "' is truncated (no complete header)");
-  if (std::memcmp(data.data(), kMagic, 8) != 0)
-    throw Error("'" + path + "' is not a fedem state file (bad magic)");
-  std::uint32_t version;
-  std::uint64_t size, sum;
-  std::memcpy(&version, data.data() + 8, 4);
-  std::memcpy(&size, data.data() + 12, 8);
-  std::memcpy(&sum, data.data() + 20, 8);
-  if (version != kStateFormatVersion)
-    throw Error("state file '" + path + "' has format version " + std::to_string(version) +
-                ", this build reads " + std::to_string(kStateFormatVersion));
-  if (data.size() - kHeader != size)
-    throw Error("state file '" + path + "' is truncated or padded: header says " + std::to_string(size) +
-                " payload bytes, file has " + std::to_string(data.size() - kHeader));
-  std::vector<char> payload(data.begin() + kHeader, data.end());
-  if (fnv1a(payload) != sum) throw Error("state file '" + path + "' is corrupt (checksum mismatch)");
-  return payload;
-}
-
-void saveSimulationState(const std::string& path, const WheelSimulation& sim,
-                         const std::string& fingerprint) {
-  const RigState& s = sim.state();
-  ByteWriter w;
-  w.str("rig");
-  w.str(fingerprint);
+void writeRig(ByteWriter& w, const RigState& s) {
   w.i64(s.step);
   for (double v : {s.time_s, s.x_m, s.z_m, s.vx_m_s, s.vz_m_s, s.spin_angle_rad, s.omega_rad_s,
                    s.phase_start_s, s.command.angular_velocity_rad_s, s.command.linear_velocity_m_s})
     w.f64(v);
   w.u64(static_cast<std::uint64_t>(s.phase));
-  writeStateFile(path, w.bytes());
+}
+
+RigPhase readPhase(ByteReader& r) {
+  const std::uint64_t phase = r.u64();
+  if (phase > 2) throw Error("invalid rig phase " + std::to_string(phase));
+  return static_cast<RigPhase>(phase);
+}
+
+RigState readRig(ByteReader& r) {
+  RigState s;
+  s.step = r.i64();
+  for (double* f : {&s.time_s, &s.x_m, &s.z_m, &s.vx_m_s, &s.vz_m_s, &s.spin_angle_rad, &s.omega_rad_s,
+                    &s.phase_start_s, &s.command.angular_velocity_rad_s, &s.command.linear_velocity_m_s}) {
+    *f = r.f64();
+    if (!std::isfinite(*f)) throw Error("a rig state value is not finite");
+  }
+  s.phase = readPhase(r);
+  return s;
+}
+
+// The report the node publishes, so that a restored run publishes at once what the run it continues
+// published at that instant.
+void writeReport(ByteWriter& w, const WheelReport& p) {
+  for (double v : {p.time_s, p.slip, p.omega_rad_s, p.v_m_s, p.drawbar_pull_n, p.gross_traction_n,
+                   p.resistance_n, p.normal_force_n, p.driving_torque_nm, p.sinkage_m})
+    w.f64(v);
+  w.u64(static_cast<std::uint64_t>(p.phase));
+  w.i64(p.contacts);
+  for (const Eigen::Vector3d* v : {&p.position_m, &p.force_n, &p.torque_nm}) w.vec3(*v);
+}
+
+WheelReport readReport(ByteReader& r) {
+  WheelReport p;
+  for (double* f : {&p.time_s, &p.slip, &p.omega_rad_s, &p.v_m_s, &p.drawbar_pull_n, &p.gross_traction_n,
+                    &p.resistance_n, &p.normal_force_n, &p.driving_torque_nm, &p.sinkage_m})
+    *f = r.f64();  // (not checked finite: the slip of a wheel at rest is NaN)
+  p.phase = readPhase(r);
+  const std::int64_t contacts = r.i64();
+  if (contacts < 0 || contacts > std::numeric_limits<int>::max())
+    throw Error("invalid contact count " + std::to_string(contacts));
+  p.contacts = int(contacts);
+  for (Eigen::Vector3d* v : {&p.position_m, &p.force_n, &p.torque_nm}) *v = r.vec3();
+  return p;
+}
+
+// The whole simulation from a payload (after its kind and fingerprint).
+void readSimulation(ByteReader& r, WheelSimulation& sim) {
+  const std::string model = r.str();
+  if (model != sim.terrain().modelName())
+    throw Error("holds a '" + model + "' terrain, this scene's is '" + sim.terrain().modelName() + "'");
+  const RigState rig = readRig(r);
+  const WheelReport report = readReport(r);
+  sim.terrain().restoreState(r);
+  if (!r.atEnd()) throw Error("trailing data");
+  sim.restore(rig, report);
+}
+}  // namespace
+
+std::vector<char> simulationPayload(const WheelSimulation& sim, const std::string& fingerprint) {
+  ByteWriter w;
+  w.str(kKind);
+  w.str(fingerprint);
+  w.str(sim.terrain().modelName());
+  writeRig(w, sim.state());
+  writeReport(w, sim.report());
+  sim.terrain().saveState(w);
+  return w.bytes();
+}
+
+void saveSimulationState(const std::string& path, const WheelSimulation& sim,
+                         const std::string& fingerprint) {
+  writeStateFile(path, simulationPayload(sim, fingerprint));
 }
 
 void loadSimulationState(const std::string& path, WheelSimulation& sim, const std::string& fingerprint) {
+  const std::string what = "state file '" + path + "'";
   const std::vector<char> payload = readStateFile(path);
-  ByteReader r(payload, "state file '" + path + "'");
-  if (r.str() != "rig") throw Error("state file '" + path + "' does not hold a rig state");
+  ByteReader r(payload, what);
+  if (r.str() != kKind) throw Error(what + " does not hold a wheel simulation's state");
   if (r.str() != fingerprint)
-    throw Error("state file '" + path +
-                "' was made with another scene (its parameters differ from this one's)");
-  RigState s;
-  s.step = r.i64();
-  double* fields[] = {&s.time_s,
-                      &s.x_m,
-                      &s.z_m,
-                      &s.vx_m_s,
-                      &s.vz_m_s,
-                      &s.spin_angle_rad,
-                      &s.omega_rad_s,
-                      &s.phase_start_s,
-                      &s.command.angular_velocity_rad_s,
-                      &s.command.linear_velocity_m_s};
-  for (double* f : fields) {
-    *f = r.f64();
-    if (!std::isfinite(*f)) throw Error("state file '" + path + "': a rig state value is not finite");
+    throw Error(what + " was made with another scene (its parameters differ from this one's)");
+  // A file that fails half-way must not leave the simulation half restored: it goes back as it was.
+  const std::vector<char> before = simulationPayload(sim, fingerprint);
+  try {
+    readSimulation(r, sim);
+  } catch (const Error& e) {
+    ByteReader back(before, "the state before the restore");
+    back.str();
+    back.str();
+    readSimulation(back, sim);
+    const std::string m = e.what();
+    throw Error(m.compare(0, what.size(), what) == 0 ? m : what + ": " + m);
   }
-  const std::uint64_t phase = r.u64();
-  if (phase > 2) throw Error("state file '" + path + "': invalid rig phase " + std::to_string(phase));
-  s.phase = static_cast<RigPhase>(phase);
-  if (!r.atEnd()) throw Error("state file '" + path + "' has trailing data");
-  sim.setState(s);
 }
 
 }  // namespace core

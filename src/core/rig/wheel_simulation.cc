@@ -108,12 +108,13 @@ void WheelSimulation::setCommand(const RigCommand& c) {
   state_.command = c;
 }
 
-void WheelSimulation::setState(const RigState& s) {
+void WheelSimulation::restore(const RigState& s, const WheelReport& report) {
   const double v[] = {s.time_s,         s.x_m,         s.z_m,          s.vx_m_s, s.vz_m_s,
                       s.spin_angle_rad, s.omega_rad_s, s.phase_start_s};
   for (double x : v)
     if (!std::isfinite(x)) throw Error("rig state has a non-finite value");
   state_ = s;
+  report_ = report;
 }
 
 WheelKinematics WheelSimulation::kinematicsOf(const RigState& s) const {

@@ -6,6 +6,8 @@
 #include <limits>
 #include <sstream>
 
+#include "fedem_terramechanics/core/dem/dem_state_file.h"
+
 namespace fedem_terramechanics {
 namespace core {
 
@@ -233,6 +235,20 @@ void DemTerrain::samplePoints(std::vector<TerrainPoint>& out) const {
 void DemTerrain::reset() {
   strip_.reset();
   dem_.setState(initial_);
+}
+
+void DemTerrain::saveState(ByteWriter& w) const {
+  strip_.saveState(w);
+  writeDemState(w, dem_.state());
+  writeVector(w, dem_.restSteps());
+  w.u64(dem_.removedCount());
+}
+
+void DemTerrain::restoreState(ByteReader& r) {
+  strip_.restoreState(r);
+  dem_.setState(readDemState(r));
+  std::vector<std::uint32_t> rest = readVector<std::uint32_t>(r);
+  dem_.restoreCounters(std::move(rest), r.u64());
 }
 
 }  // namespace core

@@ -21,6 +21,14 @@ RigidTerrain::RigidTerrain(const RigidTerrainConfig& c, const WheelGeometry& whe
 
 void RigidTerrain::reset() { history_.clear(); }
 
+void RigidTerrain::saveState(ByteWriter& w) const { writeSurfaceHistory(w, history_); }
+
+void RigidTerrain::restoreState(ByteReader& r) {
+  SurfaceHistory h = readSurfaceHistory(r, probes_.size(), "probe");
+  if (h.size() == 0) h.resize(probes_.size());
+  history_ = std::move(h);
+}
+
 void RigidTerrain::samplePoints(std::vector<TerrainPoint>& out) const {
   for (const auto& v : surface_.mesh().vertices)
     out.push_back({(surface_.pose() * v).cast<float>(), 0.0f, Eigen::Vector3f::Zero()});

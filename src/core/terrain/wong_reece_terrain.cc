@@ -59,6 +59,23 @@ void WongReeceTerrain::reset() {
   last_ = WongReeceForces();
 }
 
+void WongReeceTerrain::saveState(ByteWriter& w) const {
+  if (strip_) strip_->saveState(w);
+  writeVector(w, rut_z_);
+  w.raw(&last_, sizeof last_);
+}
+
+void WongReeceTerrain::restoreState(ByteReader& r) {
+  if (strip_) strip_->restoreState(r);
+  std::vector<double> rut = readVector<double>(r);
+  if (rut.size() != rut_z_.size())
+    throw Error("a rut of " + std::to_string(rut.size()) + " cells, not " + std::to_string(rut_z_.size()));
+  for (double z : rut)
+    if (!std::isfinite(z)) throw Error("a rut depth that is not finite");
+  rut_z_ = std::move(rut);
+  r.raw(&last_, sizeof last_);
+}
+
 bool WongReeceTerrain::overSoil(double x, double y) const {
   return x >= config_.x_start_m && x <= config_.x_start_m + config_.length_m &&
          std::abs(y) <= 0.5 * config_.width_m;

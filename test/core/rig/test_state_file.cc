@@ -23,7 +23,9 @@ std::string slurp(const std::string& p) {
 void spit(const std::string& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
 }  // namespace
 
-TEST(StateFile, RoundTripsTheRigExactly) {
+// The rig on the hard strip: its state, its report and the strip's contact springs come back, and
+// the restored run goes on bit for bit.
+TEST(StateFile, ARestoredRunGoesOnBitForBit) {
   WheelSimulation a(SceneConfig{}, wheel());
   a.setCommand({3.0, 0.2});
   a.advanceTo(0.8);
@@ -32,10 +34,17 @@ TEST(StateFile, RoundTripsTheRigExactly) {
   WheelSimulation b(SceneConfig{}, wheel());
   loadSimulationState(path, b, "scene-1");
   EXPECT_EQ(b.state().step, a.state().step);
-  EXPECT_EQ(b.state().z_m, a.state().z_m);
-  EXPECT_EQ(b.state().vz_m_s, a.state().vz_m_s);
   EXPECT_EQ(b.state().phase, a.state().phase);
   EXPECT_EQ(b.state().command.angular_velocity_rad_s, 3.0);
+  EXPECT_EQ(b.report().force_n, a.report().force_n);
+  a.advanceTo(1.2);
+  b.advanceTo(1.2);
+  EXPECT_EQ(b.state().step, a.state().step);
+  EXPECT_EQ(b.state().x_m, a.state().x_m);
+  EXPECT_EQ(b.state().z_m, a.state().z_m);
+  EXPECT_EQ(b.state().vz_m_s, a.state().vz_m_s);
+  EXPECT_EQ(b.report().force_n, a.report().force_n);  // the springs came back too
+  EXPECT_EQ(b.report().torque_nm, a.report().torque_nm);
 }
 
 TEST(StateFile, RefusesTruncatedCorruptMismatchedAndMissingFiles) {
@@ -65,23 +74,41 @@ TEST(StateFile, RefusesTruncatedCorruptMismatchedAndMissingFiles) {
   EXPECT_THROW(loadSimulationState(tmpPath("no_such_file.bin"), a, "scene-1"), Error);
 }
 
-TEST(StateFile, ARigStateThatIsNotFiniteIsRefused) {
-  // A payload with a right checksum (another program's file, or an edited one): x is NaN.
+namespace {
+// A payload with a right checksum (another program's file, or an edited one), with the rig's x as given.
+void writeRigState(const std::string& path, const char* kind, const char* model, double x) {
   ByteWriter w;
-  w.str("rig");
+  w.str(kind);
   w.str("scene-1");
+  w.str(model);
   w.i64(10);
-  for (int k = 0; k < 10; ++k) w.f64(k == 1 ? NAN : 0.0);
+  for (int k = 0; k < 10; ++k) w.f64(k == 1 ? x : 0.0);
   w.u64(0);
-  const std::string path = tmpPath("rig_state_nan.bin");
   writeStateFile(path, w.bytes());
-  WheelSimulation a(SceneConfig{}, wheel());
+}
+void expectRefused(const std::string& path, WheelSimulation& sim, const std::string& needle) {
   try {
-    loadSimulationState(path, a, "scene-1");
-    FAIL();
+    loadSimulationState(path, sim, "scene-1");
+    ADD_FAILURE() << "accepted: " << needle;
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("a rig state value is not finite"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
   }
+}
+}  // namespace
+
+TEST(StateFile, ARigStateThatIsNotFiniteOrOfAnotherTerrainIsRefused) {
+  const std::string path = tmpPath("rig_state_nan.bin");
+  WheelSimulation a(SceneConfig{}, wheel());
+  ASSERT_EQ(a.terrain().modelName(), "rigid");
+  writeRigState(path, "wheel_simulation", "rigid", NAN);
+  expectRefused(path, a, "state file '" + path + "': a rig state value is not finite");
+  writeRigState(path, "wheel_simulation", "dem", 0.0);
+  expectRefused(path, a, "holds a 'dem' terrain, this scene's is 'rigid'");
+  writeRigState(path, "rig", "rigid", 0.0);
+  expectRefused(path, a, "does not hold a wheel simulation's state");
+  writeRigState(path, "wheel_simulation", "rigid", 0.0);  // no report, no springs
+  expectRefused(path, a, "truncated");
+  EXPECT_EQ(a.state().step, 0);  // and the simulation is as it was
 }
 
 TEST(StateFile, ADeviceIsRefusedNotRead) {

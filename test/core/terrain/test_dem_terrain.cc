@@ -4,6 +4,7 @@
 #include "../test_wheels.h"
 #include "fedem_terramechanics/core/bed/bed_generation.h"
 #include "fedem_terramechanics/core/bed/consolidation.h"
+#include "fedem_terramechanics/core/rig/state_file.h"
 #include "fedem_terramechanics/core/rig/wheel_simulation.h"
 #include "fedem_terramechanics/core/terrain/dem_terrain.h"
 
@@ -94,6 +95,106 @@ TEST(DemTerrain, TheWheelComesToRestWithTheSandCarryingItsLoad) {
   EXPECT_LT(sim.report().sinkage_m, 0.03);
   EXPECT_GT(sim.report().contacts, 10);
   EXPECT_LT(p_max, 2.0 * 60.0);  // lowered, not dropped
+}
+
+namespace {
+// The wheel driving into the sand bin at 30 % slip, with sleeping and an active region on: every
+// kind of state the DEM terrain keeps is in play.
+struct DrivenRun {
+  SceneConfig scene;
+  DemTerrainConfig terrain = sandBin().terrain;
+  DrivenRun() {
+    scene.terrain.model = "rigid";  // a label here: the terrain is built in make()
+    scene.rig.vertical_load_n = 60.0;
+    scene.rig.initial_x_m = 0.0;
+    scene.rig.initial_clearance_m = 0.001;
+    scene.rig.load_ramp_time_s = 0.01;
+    scene.rig.settle_time_s = 0.01;
+    scene.integrator.time_step_s = 1e-5;
+    scene.terrain.rigid.x_start_m = -0.6;
+    scene.terrain.rigid.length_m = 0.45;
+    terrain.dem.sleep.enabled = true;
+    terrain.dem.sleep.rest_steps = 100;
+    terrain.dem.sleep.wake_distance_m = 0.0;    // the sand beside the wheel sleeps
+    terrain.active_region = {true, 0.12, 0.3};  // the sand at the back wall is frozen
+  }
+  std::unique_ptr<WheelSimulation> make() const {
+    const double mass = scene.rig.vertical_load_n / 9.81;
+    return std::make_unique<WheelSimulation>(
+        scene, wheel(),
+        std::make_unique<DemTerrain>(terrain, scene.terrain.rigid, wheel(), scene.wheel, mass));
+  }
+};
+
+void expectSameRun(const WheelSimulation& a, const WheelSimulation& b) {
+  EXPECT_EQ(a.state().step, b.state().step);
+  EXPECT_EQ(a.state().x_m, b.state().x_m);
+  EXPECT_EQ(a.state().z_m, b.state().z_m);
+  EXPECT_EQ(a.state().vz_m_s, b.state().vz_m_s);
+  EXPECT_EQ(a.report().force_n, b.report().force_n);
+  EXPECT_EQ(a.report().torque_nm, b.report().torque_nm);
+  EXPECT_EQ(a.report().sinkage_m, b.report().sinkage_m);
+  const auto& pa = static_cast<const DemTerrain&>(a.terrain()).dem().particles();
+  const auto& pb = static_cast<const DemTerrain&>(b.terrain()).dem().particles();
+  ASSERT_EQ(pa.size(), pb.size());
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    ASSERT_EQ(pa.position[i], pb.position[i]) << i;
+    ASSERT_EQ(pa.angular_velocity[i], pb.angular_velocity[i]) << i;
+  }
+  EXPECT_EQ(a.terrain().sleepingParticles(), b.terrain().sleepingParticles());
+}
+}  // namespace
+
+// A state file holds the whole run (the rig and its report, the strip's springs, the sand with its
+// springs, sleep counters and removed count): the run restored from it goes on bit for bit.
+TEST(DemTerrain, ARunRestoredFromItsStateFileGoesOnBitForBit) {
+  const DrivenRun run;
+  auto a = run.make();
+  // (With no wake distance the wheel still wakes the sleeping sand it reaches: the moving box is grown
+  // by a sphere's radius. Without that it went through the sand and stopped the run.)
+  while (a->state().phase != RigPhase::kDriving) a->step();
+  a->setCommand({3.0, 0.7 * 3.0 * wheel().radius_m});
+  for (int k = 0; k < 1500; ++k) a->step();
+  ASSERT_GT(a->terrain().sleepingParticles(), 0u);
+  ASSERT_GT(a->report().contacts, 0);
+  const std::string path = ::testing::TempDir() + "dem_run_state.bin";
+  saveSimulationState(path, *a, "run");
+  auto b = run.make();
+  loadSimulationState(path, *b, "run");
+  EXPECT_EQ(b->report().force_n, a->report().force_n);  // it publishes what the run published
+  for (int k = 0; k < 1500; ++k) {
+    a->step();
+    b->step();
+  }
+  expectSameRun(*a, *b);
+}
+
+// A file that fails half-way (the sand's part cut short) leaves the simulation as it was.
+TEST(DemTerrain, ARestoreThatFailsLeavesTheRunAsItWas) {
+  const DrivenRun run;
+  auto a = run.make();
+  for (int k = 0; k < 300; ++k) a->step();
+  const std::string path = ::testing::TempDir() + "dem_run_cut.bin";
+  saveSimulationState(path, *a, "run");
+  std::vector<char> payload = readStateFile(path);
+  payload.resize(payload.size() - 1000);
+  writeStateFile(path, payload);
+  auto b = run.make(), twin = run.make();
+  for (int k = 0; k < 200; ++k) {
+    b->step();
+    twin->step();
+  }
+  try {
+    loadSimulationState(path, *b, "run");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("state file '" + path + "': "), std::string::npos) << e.what();
+  }
+  for (int k = 0; k < 200; ++k) {
+    b->step();
+    twin->step();
+  }
+  expectSameRun(*b, *twin);
 }
 
 TEST(DemTerrain, ABedMadeForAnotherSandIsRefused) {

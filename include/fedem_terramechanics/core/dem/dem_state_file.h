@@ -6,9 +6,16 @@
 #include <string>
 
 #include "fedem_terramechanics/core/dem/dem_system.h"
+#include "fedem_terramechanics/core/state_container.h"
 
 namespace fedem_terramechanics {
 namespace core {
+
+/// The evolving state into a payload (the DEM state file's body, and the DEM terrain's part of a
+/// simulation's state file).
+void writeDemState(ByteWriter& w, const DemState& state);
+/// What writeDemState wrote; throws Error on inconsistent contents.
+DemState readDemState(ByteReader& r);
 
 /// `fingerprint` names what made the state (materials, bin, parameters); loading checks it.
 void saveDemState(const std::string& path, const DemSystem& dem, const std::string& fingerprint);

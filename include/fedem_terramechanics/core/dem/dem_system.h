@@ -135,8 +135,14 @@ class DemSystem {
   /// restore of the last good state does not bring them back. Returns how many were removed; throws
   /// Error when drop does not have one flag per particle.
   std::size_t removeParticles(const std::vector<std::uint8_t>& drop);
-  /// Replaces the evolving state (a restart); the next step re-validates it.
+  /// Replaces the evolving state (a restart); the next step re-validates it. Every particle wakes.
   void setState(DemState state);
+  /// Steps each particle has been at rest, in particle order (empty while sleeping is off or before
+  /// the first step): with the state, what a checkpoint needs for the run to continue bit for bit.
+  const std::vector<std::uint32_t>& restSteps() const { return rest_steps_; }
+  /// After setState: the sleep counters and the removed count of the run being continued. Throws
+  /// Error when the counters are not one per particle (or none).
+  void restoreCounters(std::vector<std::uint32_t> rest_steps, std::size_t removed);
   double potentialEnergy() const;
   /// Bytes held per particle by the particle arrays, the neighbour list and the contact history.
   double bytesPerParticle() const;
@@ -287,6 +293,7 @@ class DemSystem {
   // not in the state: a restart wakes everyone).
   std::vector<std::uint32_t> rest_steps_;
   std::size_t sleeping_count_ = 0;
+  double max_radius_m_ = 0.0;  // the largest sphere's, at prepare() (removals only lower it)
   void updateActive();
   // The threads' shares of the particles (thread_partition.h): balanced by slab work at every force
   // evaluation; partitionFor() splits evenly when the particles or the thread count have changed since.

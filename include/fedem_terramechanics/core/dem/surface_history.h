@@ -4,7 +4,10 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <string>
 #include <vector>
+
+#include "fedem_terramechanics/core/state_container.h"
 
 namespace fedem_terramechanics {
 namespace core {
@@ -85,6 +88,12 @@ class SurfaceHistory {
  private:
   std::vector<std::vector<SurfaceContactState>> previous_;
 };
+
+/// The springs into a state file's payload, one list per owner (a particle, a probe); defined with
+/// the DEM state file (dem_state_file.cc).
+void writeSurfaceHistory(ByteWriter& w, const SurfaceHistory& history);
+/// What writeSurfaceHistory wrote, for `owners` owners (or none), each called `owner` in messages.
+SurfaceHistory readSurfaceHistory(ByteReader& r, std::size_t owners, const std::string& owner);
 
 }  // namespace core
 }  // namespace fedem_terramechanics

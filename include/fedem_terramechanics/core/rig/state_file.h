@@ -1,70 +1,27 @@
-// Binary state files: versioned, checksummed, written atomically (temporary file + rename).
-//
-// Layout: magic "FEDEMSTA", u32 format version, u64 payload size, u64 FNV-1a checksum of the
-// payload, then the payload: a sequence of length-prefixed fields written by ByteWriter.
+// The simulation's state files: the rig, its last report and the terrain's own state (every model's
+// evolving state, the DEM's sand included), in the container of core/state_container.h. A run
+// restored from one continues bit for bit as the run that wrote it would have.
 #pragma once
 
-#include <Eigen/Core>
-#include <cstdint>
 #include <string>
 #include <vector>
+
+#include "fedem_terramechanics/core/state_container.h"
 
 namespace fedem_terramechanics {
 namespace core {
 
 class WheelSimulation;
 
-/// 2: contact history with the elastic-plastic rolling springs (pairs and surfaces).
-constexpr std::uint32_t kStateFormatVersion = 2;
-
-class ByteWriter {
- public:
-  void u64(std::uint64_t v) { raw(&v, sizeof v); }
-  void i64(std::int64_t v) { raw(&v, sizeof v); }
-  void f64(double v) { raw(&v, sizeof v); }
-  void vec3(const Eigen::Vector3d& v) { raw(v.data(), 3 * sizeof(double)); }
-  void str(const std::string& s) {
-    u64(s.size());
-    raw(s.data(), s.size());
-  }
-  void raw(const void* p, std::size_t n) {
-    const char* c = static_cast<const char*>(p);
-    bytes_.insert(bytes_.end(), c, c + n);
-  }
-  const std::vector<char>& bytes() const { return bytes_; }
-
- private:
-  std::vector<char> bytes_;
-};
-
-/// Reads what ByteWriter wrote; every read past the end throws Error naming `what`.
-class ByteReader {
- public:
-  ByteReader(const std::vector<char>& bytes, std::string what) : bytes_(bytes), what_(std::move(what)) {}
-  std::uint64_t u64();
-  std::int64_t i64();
-  double f64();
-  Eigen::Vector3d vec3();
-  std::string str();
-  void raw(void* p, std::size_t n);
-  bool atEnd() const { return pos_ == bytes_.size(); }
-  std::size_t remaining() const { return bytes_.size() - pos_; }
-
- private:
-  const std::vector<char>& bytes_;
-  std::string what_;
-  std::size_t pos_ = 0;
-};
-
-/// Writes magic, version, size, checksum and payload to `path` atomically; throws Error on failure.
-void writeStateFile(const std::string& path, const std::vector<char>& payload);
-/// Reads and checks a state file; a missing, truncated, corrupt or other-version file throws Error.
-std::vector<char> readStateFile(const std::string& path);
-
-/// The rig part of a simulation state, with a fingerprint of the scene that made it.
+/// The whole simulation (rig, last report, terrain) as a state file's payload, with a fingerprint of
+/// the scene that made it.
+std::vector<char> simulationPayload(const WheelSimulation& sim, const std::string& scene_fingerprint);
+/// That payload written to `path` atomically (state_container.h); throws Error when it cannot be.
 void saveSimulationState(const std::string& path, const WheelSimulation& sim,
                          const std::string& scene_fingerprint);
-/// Restores the rig state; refuses a file made from another scene (fingerprints differ).
+/// Restores the whole simulation from `path`. Refuses (Error naming the file and what is wrong) a
+/// file made from another scene, with another terrain model, or with contents that do not fit; the
+/// simulation is then as it was before the call.
 void loadSimulationState(const std::string& path, WheelSimulation& sim, const std::string& scene_fingerprint);
 
 }  // namespace core

@@ -75,8 +75,9 @@ class WheelSimulation {
   void reset();
 
   const RigState& state() const { return state_; }
-  /// Replaces the rig state (a restart); throws Error when it is not finite.
-  void setState(const RigState& state);
+  /// Replaces the rig state and its last report (a restart: rig/state_file.h restores the terrain's
+  /// own state first); throws Error when the state is not finite.
+  void restore(const RigState& state, const WheelReport& report);
   const WheelReport& report() const { return report_; }
   const SceneConfig& scene() const { return scene_; }
   const WheelGeometry& wheel() const { return wheel_; }

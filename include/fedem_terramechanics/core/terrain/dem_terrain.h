@@ -48,6 +48,8 @@ class DemTerrain : public Terrain {
   std::vector<std::string> setUpWarnings() const override { return dem_.setUpWarnings(); }
   void samplePoints(std::vector<TerrainPoint>& out) const override;
   void reset() override;
+  void saveState(ByteWriter& w) const override;
+  void restoreState(ByteReader& r) override;
 
   const DemSystem& dem() const { return dem_; }
   double bedSurfaceHeight() const { return bed_top_m_; }

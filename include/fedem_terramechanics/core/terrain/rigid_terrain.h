@@ -25,6 +25,8 @@ class RigidTerrain : public Terrain {
   double surfaceHeight(double x_m, double y_m) const override;
   double stableTimeStep(double vertical_load_n, double vertical_mass_kg) const override;
   void reset() override;
+  void saveState(ByteWriter& w) const override;
+  void restoreState(ByteReader& r) override;
   void samplePoints(std::vector<TerrainPoint>& out) const override;
 
   const MeshSurface& surface() const { return surface_; }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "fedem_terramechanics/core/engine_build.h"
+#include "fedem_terramechanics/core/state_container.h"
 
 namespace fedem_terramechanics {
 namespace core {
@@ -72,6 +73,12 @@ class Terrain {
   virtual void samplePoints(std::vector<TerrainPoint>& out) const = 0;
   /// Forgets contact history and returns to the initial state.
   virtual void reset() = 0;
+  /// Writes what of the terrain evolves (contact springs, ruts, the DEM's sand and its counters): the
+  /// terrain's part of a checkpoint.
+  virtual void saveState(ByteWriter& w) const = 0;
+  /// Reads what saveState wrote, into a terrain built from the same scene; the run then continues
+  /// bit for bit. Throws Error on contents that do not fit this terrain.
+  virtual void restoreState(ByteReader& r) = 0;
 };
 
 }  // namespace core

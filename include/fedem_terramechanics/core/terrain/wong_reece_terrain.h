@@ -27,6 +27,8 @@ class WongReeceTerrain : public Terrain {
   /// The rut (lowest rim height passed over each cell) across the wheel's width, the surface elsewhere.
   void samplePoints(std::vector<TerrainPoint>& out) const override;
   void reset() override;
+  void saveState(ByteWriter& w) const override;
+  void restoreState(ByteReader& r) override;
 
   const WongReeceSoil& soil() const { return soil_; }
   /// Forces of the last step's soil contact (zero when the wheel was off the soil).
