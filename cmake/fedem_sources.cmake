@@ -32,7 +32,8 @@ set(FEDEM_CORE_RIG
   src/core/rig/wheel.cc
   src/core/rig/wheel_simulation.cc
   src/core/rig/scene_config.cc
-  src/core/rig/state_file.cc)
+  src/core/rig/state_file.cc
+  src/core/rig/checkpoint.cc)
 set(FEDEM_CORE_LAB
   src/core/lab/bevameter.cc)
 set(FEDEM_CORE_SOURCES src/core/error.cc src/core/engine_build.cc src/core/read_file.cc

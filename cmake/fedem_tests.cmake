@@ -56,6 +56,9 @@ fedem_add_check(configuration_reference_up_to_date DEPENDENCIES ${T}_config_refe
 # The controllers' lock-step answer rule, without ROS.
 fedem_add_check(lock_step_gate_unit
   COMMAND ${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/test/scripts/test_lock_step_gate.py)
+# What a killed pass's journal keeps and a resumed pass goes on from, without ROS.
+fedem_add_check(pass_journal_unit
+  COMMAND ${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/test/scripts/test_pass_journal.py)
 
 find_package(rostest REQUIRED)
 set(SIM ${T}_sim_node)
@@ -77,6 +80,8 @@ add_dependencies(tests ${T}_test_pass_bed)
 add_rostest(test/ros/sand_pass.test ARGS bed:=${PASS_BED} DEPENDENCIES ${SIM} ${T}_test_pass_bed)
 fedem_add_check(speed_accuracy_end_to_end DEPENDENCIES ${SIM} ${T}_test_pass_bed
   COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_speed_accuracy.sh ${PROJECT_SOURCE_DIR} ${PASS_BED})
+fedem_add_check(kill_and_resume DEPENDENCIES ${SIM} ${T}_test_pass_bed
+  COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_kill_resume.sh ${PROJECT_SOURCE_DIR} ${PASS_BED})
 fedem_add_check(sand_trends_end_to_end DEPENDENCIES ${SIM} ${T}_make_bed
   COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_sand_trends.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:${T}_make_bed>)
 fedem_add_check(bevameter_end_to_end DEPENDENCIES ${T}_bevameter ${T}_test_pass_bed

@@ -23,7 +23,9 @@
     <arg name="csv" value="$(arg csv)"/>
   </include>
   <group ns="$(arg ns)">
+    <!-- 32 KB chunks: a run killed mid-way loses at most its last chunk (rosbag reindex recovers
+         the rest of the .bag.active; docs/node.md), where rosbag's default 768 KB loses seconds -->
     <node name="record" pkg="rosbag" type="record" output="log"
-          args="-O $(arg bag) $(arg clock_topic) $(arg p)wheel_state $(arg p)wheel_wrench $(arg p)joint_states $(arg p)cmd /tf /diagnostics"/>
+          args="--chunksize=32 -O $(arg bag) $(arg clock_topic) $(arg p)wheel_state $(arg p)wheel_wrench $(arg p)joint_states $(arg p)cmd /tf /diagnostics"/>
   </group>
 </launch>

@@ -19,6 +19,11 @@
   <arg name="csv" default=""/>
   <arg name="bag" default=""/>
   <arg name="state_file" default="pass_state.bin"/>
+  <!-- checkpoints (sim.launch); resume:=true continues a killed pass from its checkpoint and the
+       controller's journal (<csv>.partial) -->
+  <arg name="checkpoint_period" default=""/>
+  <arg name="checkpoint_file" default="pass_checkpoint.bin"/>
+  <arg name="resume" default="false"/>
   <!-- bed:=FILE replaces the scene's terrain.dem.bed_file (a bed made for the same sand and bin) -->
   <arg name="bed" default=""/>
   <!-- region:=true moves only the sand from region_behind behind to region_ahead ahead of the wheel -->
@@ -35,6 +40,9 @@
     <arg name="real_time_factor" value="0.0"/>
     <arg name="bed" value="$(arg bed)"/>
     <arg name="state_file" value="$(arg state_file)"/>
+    <arg name="checkpoint_period" value="$(arg checkpoint_period)"/>
+    <arg name="checkpoint_file" value="$(arg checkpoint_file)"/>
+    <arg name="resume" value="$(arg resume)"/>
     <arg name="required" value="true"/>
   </include>
   <group ns="$(arg ns)">
@@ -52,8 +60,11 @@
       <param name="end_x_m" value="$(arg end_x)"/>
       <param name="max_time_s" value="$(arg max_time)"/>
       <param name="csv" value="$(arg csv)"/>
+      <param name="resume" value="$(arg resume)"/>
     </node>
+    <!-- 32 KB chunks: a run killed mid-way loses at most its last chunk (rosbag reindex recovers
+         the rest of the .bag.active; docs/node.md), where rosbag's default 768 KB loses seconds -->
     <node if="$(eval bag != '')" name="record" pkg="rosbag" type="record" output="log"
-          args="-O $(arg bag) $(arg clock_topic) $(arg p)wheel_state $(arg p)wheel_wrench $(arg p)joint_states $(arg p)cmd /tf /diagnostics"/>
+          args="--chunksize=32 -O $(arg bag) $(arg clock_topic) $(arg p)wheel_state $(arg p)wheel_wrench $(arg p)joint_states $(arg p)cmd /tf /diagnostics"/>
   </group>
 </launch>

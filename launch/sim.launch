@@ -23,6 +23,12 @@
   <arg name="bed" default=""/>
   <!-- where save_state and a diverged run write (relative: under $ROS_HOME/fedem_terramechanics) -->
   <arg name="state_file" default=""/>
+  <!-- checkpoints: every checkpoint_period seconds of wall time (the scene's node.checkpoint_period_s
+       when empty, 0: none) to checkpoint_file (empty: checkpoints/<ns>/fedem_sim.bin there);
+       resume:=true restarts from that file when it exists -->
+  <arg name="checkpoint_period" default=""/>
+  <arg name="checkpoint_file" default=""/>
+  <arg name="resume" default="false"/>
   <!-- the engine build to run: auto (the loader's choice for this CPU), x86-64, x86-64-v3 or
        x86-64-v4 (docs/model.md); FEDEM_ENGINE in the environment when not given -->
   <arg name="engine" default="$(optenv FEDEM_ENGINE auto)"/>
@@ -43,6 +49,10 @@
       <param name="node/frame_prefix" value="$(arg frame_prefix)"/>
       <param if="$(eval bed != '')" name="terrain/dem/bed_file" value="$(arg bed)"/>
       <param if="$(eval state_file != '')" name="node/state_file" value="$(arg state_file)"/>
+      <param if="$(eval checkpoint_period != '')" name="node/checkpoint_period_s" type="double"
+             value="$(arg checkpoint_period)"/>
+      <param if="$(eval checkpoint_file != '')" name="node/checkpoint_file" value="$(arg checkpoint_file)"/>
+      <param name="node/resume" value="$(arg resume)"/>
     </node>
   </group>
 </launch>

@@ -2,6 +2,7 @@
 """The seed's slip sweep on a sand-bin scene: one independent pass per slip, all from the same bed.
 
   sand_sweep.py [--config SCENE.yaml] [--slips 0,0.1,...] [--jobs J] [--end-x X] [--out DIR] [--bags]
+                [--resume] [--checkpoint-period S]
 
 Each pass is its own roslaunch of launch/sand_bin.launch (its own ROS master on its own port, so passes
 run one after another or J at a time side by side, the slowest (highest slip) first; each gets
@@ -10,6 +11,9 @@ the consolidated bed named by the scene, settles the wheel on the hard strip und
 w and v = (1 - s) r w into the sand until the centre reaches --end-x, and writes DIR/pass_s<slip>.csv
 (and a rosbag with --bags). Then the passes are summarised (fedem_terramechanics.sand_runs): a table here and
 DIR/sweep.csv. Exit 0 when every pass finished, 1 otherwise (naming the failed passes and their logs).
+Each pass checkpoints its simulator (DIR/pass_<slip>_checkpoint.bin) and journals its rows
+(<csv>.partial); --resume, after a sweep was killed, keeps the passes that finished and continues the
+others from their checkpoints, with the results an uninterrupted sweep gives.
 Needs the ROS environment (scripts/setup.sh).
 """
 import argparse
@@ -45,24 +49,40 @@ def run_pass(job, args, port, threads, lock, results):
     tag = "s%.2f" % slip + ("" if scale == 1 else "_region_x%g" % scale)
     csv = os.path.join(args.out, "pass_%s.csv" % tag)
     log = os.path.join(args.out, "pass_%s.log" % tag)
-    for stale in (csv, csv + ".cloud_start.csv", csv + ".cloud_end.csv"):
-        if os.path.exists(stale):
-            os.remove(stale)
+    checkpoint = os.path.join(args.out, "pass_%s_checkpoint.bin" % tag)
+    if args.resume and _finished(csv, args.end_x) and not os.path.exists(csv + ".partial"):
+        with lock:
+            results[job] = (True, csv, log, 0.0)
+            print("  pass %s finished before: kept" % tag, flush=True)
+        return
+    stale = [csv, csv + ".cloud_end.csv"]
+    if not args.resume:
+        stale += [csv + ".cloud_start.csv", csv + ".partial", checkpoint]
+    for path in stale:
+        if os.path.exists(path):
+            os.remove(path)
     cmd = ["roslaunch", "-p", str(port), "fedem_terramechanics", "sand_bin.launch", "config:=" + args.config,
            "slip:=%r" % slip, "end_x:=%r" % args.end_x, "max_time:=%r" % args.max_time, "csv:=" + csv,
-           "state_file:=" + os.path.join(args.out, "pass_%s_state.bin" % tag)]
+           "state_file:=" + os.path.join(args.out, "pass_%s_state.bin" % tag), "checkpoint_file:=" + checkpoint,
+           "resume:=%s" % ("true" if args.resume else "false")]
+    if args.checkpoint_period is not None:
+        cmd.append("checkpoint_period:=%r" % args.checkpoint_period)
     if args.urdf:
         cmd.append("urdf:=" + os.path.abspath(args.urdf))
     if args.bed:
         cmd.append("bed:=" + args.bed)
     if args.bags:
-        cmd.append("bag:=" + os.path.join(args.out, "pass_%s.bag" % tag))
+        bag = os.path.join(args.out, "pass_%s.bag" % tag)
+        if args.resume and os.path.exists(bag + ".active"):  # the killed run's part (docs/node.md)
+            print("  pass %s: %s.active is the killed run's bag (rosbag reindex recovers it); this run "
+                  "records the rest to %s" % (tag, bag, bag), flush=True)
+        cmd.append("bag:=" + bag)
     if args.region:
         cmd += ["region:=true", "region_behind:=%r" % (scale * args.region[0]),
                 "region_ahead:=%r" % (scale * args.region[1])]
     env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % port, OMP_NUM_THREADS=str(threads))
     start = time.time()
-    with open(log, "w") as lf:
+    with open(log, "a" if args.resume else "w") as lf:
         proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env, text=True)
         for line in proc.stdout:
             lf.write(line)
@@ -100,6 +120,11 @@ def main():
     ap.add_argument("--out", default=os.path.join(paths.data_dir(), "sand_sweep"))
     ap.add_argument("--port", type=int, default=11411, help="first ROS master port; pass k uses port + k")
     ap.add_argument("--bags", action="store_true", help="record a rosbag of every pass")
+    ap.add_argument("--resume", action="store_true", help="after a killed sweep: keep the finished passes, "
+                    "continue the others from their checkpoints")
+    ap.add_argument("--checkpoint-period", type=float, default=None,
+                    help="seconds of wall time between a pass's checkpoints (default: the scene's "
+                    "node.checkpoint_period_s; 0: none)")
     ap.add_argument("--region", default="", help="BEHIND,AHEAD: only the sand this far behind and ahead of the "
                     "wheel centre moves (the active-region reduction) [m]")
     ap.add_argument("--region-check", action="store_true", help="run every slip again with the region doubled "
@@ -124,6 +149,8 @@ def main():
         raise SystemExit("sand_sweep: --region-check needs --region")
     if args.jobs < 1:
         raise SystemExit("sand_sweep: --jobs must be at least 1")
+    if args.checkpoint_period is not None and not 0.0 <= args.checkpoint_period < float("inf"):
+        raise SystemExit("sand_sweep: --checkpoint-period must be a number of seconds >= 0")
     if args.bed:
         args.bed = os.path.abspath(args.bed)
         if not os.path.isfile(args.bed):

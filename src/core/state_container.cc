@@ -1,8 +1,11 @@
 #include "fedem_terramechanics/core/state_container.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 
 #include "fedem_terramechanics/core/read_file.h"
 
@@ -56,27 +59,48 @@ std::string ByteReader::str() {
   return s;
 }
 
+namespace {
+// All of `n` bytes to `fd`; false (errno set) when the disk refuses them.
+bool writeAll(int fd, const char* p, std::size_t n) {
+  while (n > 0) {
+    const ssize_t k = ::write(fd, p, n);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) return false;
+    p += k;
+    n -= std::size_t(k);
+  }
+  return true;
+}
+
+[[noreturn]] void failWriting(const std::string& tmp, int fd, const std::string& what) {
+  const std::string why = std::strerror(errno);
+  if (fd >= 0) ::close(fd);
+  ::unlink(tmp.c_str());
+  throw Error(what + " state file '" + tmp + "': " + why);
+}
+}  // namespace
+
+// Written beside the target and renamed over it once on disk (fsync), so that a process killed or a
+// machine that fails at any moment leaves either the old file or the new one, never a part of one.
 void writeStateFile(const std::string& path, const std::vector<char>& payload) {
   const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error("cannot write state file '" + tmp + "'");
-    const std::uint32_t version = kStateFormatVersion;
-    const std::uint64_t size = payload.size(), sum = fnv1a(payload);
-    out.write(kMagic, 8);
-    out.write(reinterpret_cast<const char*>(&version), 4);
-    out.write(reinterpret_cast<const char*>(&size), 8);
-    out.write(reinterpret_cast<const char*>(&sum), 8);
-    out.write(payload.data(), std::streamsize(payload.size()));
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw Error("failed writing state file '" + tmp + "'");
-    }
-  }
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) failWriting(tmp, fd, "cannot write");
+  char header[kHeader];
+  const std::uint32_t version = kStateFormatVersion;
+  const std::uint64_t size = payload.size(), sum = fnv1a(payload);
+  std::memcpy(header, kMagic, 8);
+  std::memcpy(header + 8, &version, 4);
+  std::memcpy(header + 12, &size, 8);
+  std::memcpy(header + 20, &sum, 8);
+  if (!writeAll(fd, header, kHeader) || !writeAll(fd, payload.data(), payload.size()))
+    failWriting(tmp, fd, "failed writing");
+  if (::fsync(fd) != 0) failWriting(tmp, fd, "failed writing");
+  if (::close(fd) != 0) failWriting(tmp, -1, "failed writing");
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw Error("cannot move state file into place at '" + path + "'");
+    const std::string why = std::strerror(errno);
+    ::unlink(tmp.c_str());
+    throw Error("cannot move state file into place at '" + path + "': " + why);
   }
 }
 

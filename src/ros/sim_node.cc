@@ -111,6 +111,57 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), 
   pause_srv_ = pnh_.advertiseService("pause", &SimNode::onPause, this);
   unpause_srv_ = pnh_.advertiseService("unpause", &SimNode::onUnpause, this);
   save_srv_ = pnh_.advertiseService("save_state", &SimNode::onSaveState, this);
+  checkpoint_ = std::make_unique<core::Checkpointer>(
+      io::dataPathForWriting(checkpointPath(), packageResolver()), node_.checkpoint_period_s, fingerprint());
+  if (node_.resume) resumeFromCheckpoint();
+}
+
+std::string SimNode::checkpointPath() const {
+  if (!node_.checkpoint_file.empty()) return node_.checkpoint_file;
+  std::string name = ros::this_node::getName();  // "/ns/fedem_sim": one file per simulator
+  return "checkpoints" + name + ".bin";
+}
+
+void SimNode::resumeFromCheckpoint() {
+  const std::string& path = checkpoint_->path();
+  if (!checkpoint_->resume(*sim_)) {
+    ROS_INFO("fedem_sim: node.resume: no checkpoint at %s; starting from the beginning", path.c_str());
+    return;
+  }
+  resumed_ = true;
+  command_ = sim_->state().command;
+  ROS_INFO("fedem_sim: resumed from %s at t = %.6f s (step %ld, %s)", path.c_str(), sim_->state().time_s,
+           (long)sim_->state().step, core::rigPhaseName(sim_->state().phase));
+}
+
+void SimNode::checkpoint(bool now) {
+  if (!(now ? checkpoint_->write(*sim_) : checkpoint_->maybeWrite(*sim_))) {
+    if (!checkpoint_->lastError().empty())
+      ROS_ERROR_THROTTLE(60.0, "fedem_sim: checkpoint not written (%s); the last one (t = %.6f s) stays",
+                         checkpoint_->lastError().c_str(), checkpoint_->lastSimTime());
+    return;
+  }
+  ROS_DEBUG("fedem_sim: checkpoint t = %.6f s to %s in %.3f s", checkpoint_->lastSimTime(),
+            checkpoint_->path().c_str(), checkpoint_->lastWriteSeconds());
+}
+
+void SimNode::finishCheckpoints() {
+  if (!(checkpoint_->period() > 0.0) || !error_.empty()) return;  // (a diverged run saves its state_file)
+  checkpoint(true);
+  const double wall = (ros::WallTime::now() - run_wall_start_).toSec();
+  char line[400];
+  std::snprintf(
+      line, sizeof line,
+      "fedem_sim: %zu checkpoints to %s (the last at t = %.6f s), %.3f s writing them (%.2f %% of %.1f "
+      "s wall time)",
+      checkpoint_->written(), checkpoint_->path().c_str(), checkpoint_->lastSimTime(),
+      checkpoint_->secondsWriting(), wall > 0.0 ? 100.0 * checkpoint_->secondsWriting() / wall : 0.0, wall);
+  if (ros::ok()) {
+    ROS_INFO("%s", line);
+  } else {  // (shut down: rosconsole may be gone)
+    std::printf("[ INFO] %s\n", line);
+    std::fflush(stdout);
+  }
 }
 
 std::string SimNode::fingerprint() const {
@@ -322,6 +373,8 @@ void SimNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& st) {
   using diagnostic_msgs::DiagnosticStatus;
   if (!error_.empty())
     st.summary(DiagnosticStatus::ERROR, "diverged: " + error_);
+  else if (!checkpoint_->lastError().empty())
+    st.summary(DiagnosticStatus::WARN, "checkpoint not written: " + checkpoint_->lastError());
   else if (rejected_commands_ > 0)
     st.summary(DiagnosticStatus::WARN, std::to_string(rejected_commands_) + " commands rejected");
   else
@@ -336,6 +389,10 @@ void SimNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& st) {
   st.add("particles", sim_->terrain().particleCount());
   st.add("moving_particles", sim_->terrain().movingParticles());
   st.add("sleeping_particles", sim_->terrain().sleepingParticles());
+  st.add("checkpoints", checkpoint_->written());
+  st.add("checkpoint_failures", checkpoint_->failures());
+  st.add("last_checkpoint_sim_time_s", checkpoint_->lastSimTime());
+  st.add("last_checkpoint_write_s", checkpoint_->lastWriteSeconds());
 }
 
 void SimNode::warnWhileWaiting() {
@@ -378,10 +435,14 @@ void SimNode::advance(double until_s, bool publish) {
 }
 
 int SimNode::run() {
-  last_diag_wall_ = ros::WallTime::now();
+  last_diag_wall_ = run_wall_start_ = ros::WallTime::now();
   publishClock();
   publishState();
-  next_publish_s_ = 1.0 / node_.publish_rate_hz;
+  // The publishing grids, continued where a resumed run left them (a fresh run's first cloud is at its
+  // first step).
+  const double t = sim_->state().time_s + 0.5 * sim_->timeStep();
+  next_publish_s_ = (std::floor(t * node_.publish_rate_hz) + 1.0) / node_.publish_rate_hz;
+  if (resumed_) next_cloud_s_ = (std::floor(t * node_.cloud_rate_hz) + 1.0) / node_.cloud_rate_hz;
   rtf_wall_start_ = ros::WallTime::now();
   rtf_sim_start_ = sim_->state().time_s;
   // Chunk of simulated time advanced between callback checks in free-running mode.
@@ -407,6 +468,7 @@ int SimNode::run() {
     if (node_.end_time_s > 0.0 && sim_->state().time_s + 0.5 * sim_->timeStep() >= node_.end_time_s) {
       ROS_INFO("fedem_sim: reached end_time_s = %g s after %ld steps", node_.end_time_s,
                (long)sim_->state().step);
+      finishCheckpoints();
       publishDiagnostics(true);
       return 0;
     }
@@ -420,6 +482,7 @@ int SimNode::run() {
       ros::WallDuration(0.0005).sleep();
       continue;
     }
+    checkpoint(false);  // (in lock-step: the period's command is in, its steps not yet taken)
     if (node_.lock_step) {
       --pending_periods_;
       // Period boundaries on an integer grid, so that rounding does not drift.
@@ -436,6 +499,7 @@ int SimNode::run() {
       if (ahead > 0.0) ros::WallDuration(ahead).sleep();
     }
   }
+  finishCheckpoints();
   return error_.empty() ? 0 : 2;
 }
 

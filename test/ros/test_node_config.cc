@@ -46,6 +46,9 @@ TEST(NodeConfig, ItsProblemsAndTheScenesAreReportedAtOnce) {
   EXPECT_NE(m.find("t: node.wrench_frame = 'axle' not in {hub, wheel}"), std::string::npos) << m;
   EXPECT_NE(m.find("t: rig.vertical_load_n = -5 not in (0, 1e7]"), std::string::npos) << m;
   EXPECT_NE(problemsOf("node: 3").find("t: node must be a map of keys"), std::string::npos);
+  EXPECT_NE(problemsOf("node: {checkpoint_period_s: -1.0}")
+                .find("t: node.checkpoint_period_s = -1 not in [0, 1e6] s"),
+            std::string::npos);
   // The command limits are the rig's: the simulation refuses the commands beyond them.
   EXPECT_NE(problemsOf("node: {max_angular_velocity_rad_s: 10.0}")
                 .find("node.max_angular_velocity_rad_s is not a known parameter"),

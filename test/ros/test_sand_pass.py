@@ -33,7 +33,7 @@ class SandPass(unittest.TestCase):
             time.sleep(0.05)
         run.write()
         self.assertEqual(run.result, 0, "the pass did not reach its end (x = %r)" %
-                         (run.rows[-1][1] if run.rows else None))
+                         (run.rows[-1].split(",")[1] if run.rows else None))
         s = sand_runs.summarise(run.csv, 0.0)
         msg = repr(s)
         self.assertGreater(s["samples_hard"], 10, msg)

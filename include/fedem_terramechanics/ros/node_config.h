@@ -1,5 +1,5 @@
-// The simulator node's own settings: its frames, rates, clock mode and state file (the scene file's
-// `node` section, or ~node/... parameters). The simulation's settings are core::SceneConfig.
+// The simulator node's own settings: its frames, rates, clock mode, state and checkpoint files (the scene
+// file's `node` section, or ~node/... parameters). The simulation's settings are core::SceneConfig.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -37,6 +37,16 @@ struct NodeConfig {
   /// ($ROS_HOME/fedem_terramechanics by default, io/data_paths.h).
   std::string state_file = "fedem_state.bin";
   bool exit_on_divergence = true;  ///< diverged: save the last good state and exit non-zero
+  /// A checkpoint of the whole simulation every this much wall time, and at a clean exit (0: none)
+  /// [s, wall time]. In lock-step it is taken at a period's start, so a resumed run repeats the
+  /// periods that followed it exactly.
+  double checkpoint_period_s = 60.0;
+  /// Where the checkpoints go (relative: under the data directory); empty: checkpoints/<the node's
+  /// name>.bin there, one file per simulator.
+  std::string checkpoint_file;
+  /// At start, restore the checkpoint file when there is one (and start from the beginning when there
+  /// is none); a file of another scene is refused.
+  bool resume = false;
 
   /// Checks every value into `report` (paths "node.<key>").
   void validate(core::ValidationReport& report) const;
@@ -63,6 +73,9 @@ void visitNodeConfig(V& v, NodeConfig& c) {
   v.field("end_time_s", c.end_time_s);
   v.field("state_file", c.state_file);
   v.field("exit_on_divergence", c.exit_on_divergence);
+  v.field("checkpoint_period_s", c.checkpoint_period_s);
+  v.field("checkpoint_file", c.checkpoint_file);
+  v.field("resume", c.resume);
 }
 
 /// What the node runs: its own settings and the simulation's.

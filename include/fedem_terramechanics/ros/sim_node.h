@@ -7,6 +7,8 @@
 // Subscribes: cmd (WheelCommand), cmd_angular_velocity, cmd_linear_velocity (std_msgs/Float64).
 // Publishes: clock, wheel_state, wheel_wrench, terrain_cloud, joint_states, tf, /diagnostics.
 // Services: ~reset, ~pause, ~unpause (std_srvs/Empty), ~save_state (SaveState).
+// Checkpoints: the whole simulation every node.checkpoint_period_s of wall time; node.resume restarts
+// from the last one.
 #pragma once
 
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -20,6 +22,7 @@
 
 #include "fedem_terramechanics/SaveState.h"
 #include "fedem_terramechanics/WheelCommand.h"
+#include "fedem_terramechanics/core/rig/checkpoint.h"
 #include "fedem_terramechanics/core/rig/wheel_simulation.h"
 #include "fedem_terramechanics/io/urdf_wheel.h"
 #include "fedem_terramechanics/ros/node_config.h"
@@ -55,6 +58,13 @@ class SimNode {
   void publishClock();
   void warnWhileWaiting();
   std::string fingerprint() const;
+  // Checkpoints (node.checkpoint_period_s): the file named by node.checkpoint_file or made from the
+  // node's name; restored at start with node.resume.
+  std::string checkpointPath() const;
+  void resumeFromCheckpoint();
+  void checkpoint(bool now);
+  // The last checkpoint at a clean exit, and what the checkpoints cost.
+  void finishCheckpoints();
   std::string frame(const std::string& name) const { return node_.frame_prefix + name; }
 
   ros::NodeHandle nh_, pnh_;
@@ -77,6 +87,9 @@ class SimNode {
   double steps_per_second_ = 0.0, real_time_factor_ = 0.0;
   ros::WallTime rtf_wall_start_;  // reference of the real-time-factor cap
   double rtf_sim_start_ = 0.0;
+  std::unique_ptr<core::Checkpointer> checkpoint_;
+  ros::WallTime run_wall_start_;
+  bool resumed_ = false;
 
   ros::Publisher clock_pub_, state_pub_, wrench_pub_, cloud_pub_, joint_pub_;
   ros::Subscriber ang_sub_, lin_sub_, cmd_sub_;

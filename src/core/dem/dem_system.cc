@@ -159,12 +159,15 @@ void DemSystem::setState(DemState s) {
   prepared_ = false;
 }
 
-void DemSystem::restoreCounters(std::vector<std::uint32_t> rest_steps, std::size_t removed) {
-  if (!rest_steps.empty() && rest_steps.size() != state_.particles.size())
-    throw Error("sleep counters for " + std::to_string(rest_steps.size()) + " of " +
+void DemSystem::restoreRunCounters(RunCounters c) {
+  if (!c.rest_steps.empty() && c.rest_steps.size() != state_.particles.size())
+    throw Error("sleep counters for " + std::to_string(c.rest_steps.size()) + " of " +
                 std::to_string(state_.particles.size()) + " particles");
-  rest_steps_ = std::move(rest_steps);
-  removed_count_ = removed;
+  if (!std::isfinite(c.surface_power_w)) throw Error("a surface power that is not finite");
+  rest_steps_ = std::move(c.rest_steps);
+  removed_count_ = c.removed;
+  surface_power_w_ = c.surface_power_w;
+  measure_elastic_ = c.elastic_pending;
 }
 
 void DemSystem::setActiveRegion(const Eigen::AlignedBox3d& box) {

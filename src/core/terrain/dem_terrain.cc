@@ -240,15 +240,22 @@ void DemTerrain::reset() {
 void DemTerrain::saveState(ByteWriter& w) const {
   strip_.saveState(w);
   writeDemState(w, dem_.state());
-  writeVector(w, dem_.restSteps());
-  w.u64(dem_.removedCount());
+  const DemSystem::RunCounters c = dem_.runCounters();
+  writeVector(w, c.rest_steps);
+  w.u64(c.removed);
+  w.f64(c.surface_power_w);
+  w.u64(c.elastic_pending ? 1 : 0);
 }
 
 void DemTerrain::restoreState(ByteReader& r) {
   strip_.restoreState(r);
   dem_.setState(readDemState(r));
-  std::vector<std::uint32_t> rest = readVector<std::uint32_t>(r);
-  dem_.restoreCounters(std::move(rest), r.u64());
+  DemSystem::RunCounters c;
+  c.rest_steps = readVector<std::uint32_t>(r);
+  c.removed = r.u64();
+  c.surface_power_w = r.f64();
+  c.elastic_pending = r.u64() != 0;
+  dem_.restoreRunCounters(std::move(c));
 }
 
 }  // namespace core

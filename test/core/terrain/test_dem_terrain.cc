@@ -142,6 +142,8 @@ void expectSameRun(const WheelSimulation& a, const WheelSimulation& b) {
     ASSERT_EQ(pa.angular_velocity[i], pb.angular_velocity[i]) << i;
   }
   EXPECT_EQ(a.terrain().sleepingParticles(), b.terrain().sleepingParticles());
+  // and everything else a state file holds (the energy guard's budget, the counters, the springs)
+  EXPECT_TRUE(simulationPayload(a, "") == simulationPayload(b, ""));
 }
 }  // namespace
 

@@ -137,12 +137,20 @@ class DemSystem {
   std::size_t removeParticles(const std::vector<std::uint8_t>& drop);
   /// Replaces the evolving state (a restart); the next step re-validates it. Every particle wakes.
   void setState(DemState state);
-  /// Steps each particle has been at rest, in particle order (empty while sleeping is off or before
-  /// the first step): with the state, what a checkpoint needs for the run to continue bit for bit.
-  const std::vector<std::uint32_t>& restSteps() const { return rest_steps_; }
-  /// After setState: the sleep counters and the removed count of the run being continued. Throws
-  /// Error when the counters are not one per particle (or none).
-  void restoreCounters(std::vector<std::uint32_t> rest_steps, std::size_t removed);
+  /// What evolves besides the state and a checkpoint needs with it for the run to continue bit for bit.
+  struct RunCounters {
+    /// Steps each particle has been at rest, in particle order (empty while sleeping is off).
+    std::vector<std::uint32_t> rest_steps;
+    std::size_t removed = 0;
+    double surface_power_w = 0.0;  ///< at the last force evaluation (the energy guard's half step)
+    bool elastic_pending = false;  ///< the energy budget still to take in the elastic energy
+  };
+  RunCounters runCounters() const {
+    return {rest_steps_, removed_count_, surface_power_w_, measure_elastic_};
+  }
+  /// After setState: the counters of the run being continued. Throws Error when the sleep counters
+  /// are not one per particle (or none).
+  void restoreRunCounters(RunCounters counters);
   double potentialEnergy() const;
   /// Bytes held per particle by the particle arrays, the neighbour list and the contact history.
   double bytesPerParticle() const;
