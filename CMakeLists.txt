@@ -131,7 +131,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 install(DIRECTORY launch config urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 catkin_install_python(PROGRAMS
     scripts/slip_sweep_controller.py scripts/pass_controller.py scripts/summarize_bag.py
-    scripts/sand_sweep.py scripts/plot_sand_sweep.py
+    scripts/sand_sweep.py scripts/plot_sand_sweep.py scripts/soak.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---- tests ----

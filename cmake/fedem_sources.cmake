@@ -58,6 +58,7 @@ set(FEDEM_TEST_CORE_SOURCES
   test/core/geometry/test_mesh_contact.cc
   test/core/rig/test_wheel_simulation.cc
   test/core/rig/test_state_file.cc
+  test/core/rig/test_checkpoint.cc
   test/core/dem/test_dem.cc
   test/core/dem/test_dem_physics.cc
   test/core/dem/test_dem_engine.cc

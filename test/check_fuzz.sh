@@ -24,7 +24,7 @@ echo "built the harnesses in $(($(date +%s) - start)) s"
 # Seed corpora.
 seed=$build/seeds
 rm -rf "$seed" "$build/corpus" "$build/artifacts"
-mkdir -p "$seed"/{scene,urdf,stl,particle_text,dem_state,rig_state} "$build/artifacts"
+mkdir -p "$seed"/{scene,urdf,stl,particle_text,dem_state,rig_state,command,rosparam} "$build/artifacts"
 cp "$src"/config/*.yaml "$src"/test/fixtures/config/*.yaml "$seed/scene/"
 cp "$src"/urdf/*.urdf "$src"/test/fixtures/urdf/*.urdf "$seed/urdf/"
 cp "$src"/urdf/meshes/*.stl "$seed/stl/"
@@ -34,8 +34,22 @@ printf '# x y z r\n0.01 0.02 0.03 0.005\n-1e-3 2.5e-2 0 6e-3\n' > "$seed/particl
 # A state file's payload is what follows its 28-byte header (magic, version, size, checksum).
 tail -c +29 "$build/seed.fedembed" > "$seed/dem_state/bed"
 FEDEM_FUZZ_WRITE_SEED=$seed/rig_state/settled "$build/fuzz_rig_state" -runs=0 > /dev/null 2>&1
+# Commands: (w, v) pairs of doubles; parameters: each scene as the parameter server sends it (XML-RPC).
+/usr/bin/python3 - "$seed" "$src"/config/*.yaml "$src"/test/fixtures/config/*.yaml <<'PY'
+import os, struct, sys, xmlrpc.client, yaml
+seed = sys.argv[1]
+open(os.path.join(seed, "command", "drive"), "wb").write(struct.pack("<6d", 5.0, 0.35, 5.0, 0.5, -3.0, -0.2))
+for path in sys.argv[2:]:
+    try:
+        tree = yaml.safe_load(open(path)) or {}
+        xml = xmlrpc.client.dumps((tree,))
+    except Exception:  # (a fixture that is meant not to load)
+        continue
+    value = xml[xml.index("<value>"):xml.rindex("</value>") + len("</value>")]
+    open(os.path.join(seed, "rosparam", os.path.basename(path) + ".xml"), "w").write(value)
+PY
 bad=0
-for h in scene urdf stl particle_text dem_state rig_state; do
+for h in scene urdf stl particle_text dem_state rig_state command rosparam; do
   corpus=$build/corpus/$h
   mkdir -p "$corpus"
   cp "$seed/$h"/* "$corpus/"

@@ -29,11 +29,18 @@ target_compile_options(fedem_fuzz_readers PUBLIC -g -O1 -march=${FEDEM_LEVEL} ${
 target_link_libraries(fedem_fuzz_readers PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp
                       ${urdfdom_LIBRARIES} console_bridge::console_bridge)
 
-foreach(reader scene urdf stl particle_text dem_state rig_state)
+foreach(reader scene urdf stl particle_text dem_state rig_state command rosparam)
   add_executable(fuzz_${reader} fuzz_${reader}.cc)
   target_link_libraries(fuzz_${reader} fedem_fuzz_readers)
   target_link_options(fuzz_${reader} PRIVATE ${SANITIZE} -fsanitize=fuzzer)
 endforeach()
+# The parameter server's values: ROS's XML-RPC library (not instrumented) and the ROS layer's
+# conversion to YAML.
+find_library(XMLRPCPP xmlrpcpp REQUIRED)
+find_path(XMLRPCPP_INCLUDE xmlrpcpp/XmlRpcValue.h REQUIRED)
+target_sources(fuzz_rosparam PRIVATE ${ROOT}/src/ros/xmlrpc_yaml.cc)
+target_include_directories(fuzz_rosparam PRIVATE ${XMLRPCPP_INCLUDE})
+target_link_libraries(fuzz_rosparam ${XMLRPCPP})
 
 if(FEDEM_SANITIZED_TESTS)
   find_package(GTest REQUIRED)
