@@ -82,6 +82,8 @@ fedem_add_check(speed_accuracy_end_to_end DEPENDENCIES ${SIM} ${T}_test_pass_bed
   COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_speed_accuracy.sh ${PROJECT_SOURCE_DIR} ${PASS_BED})
 fedem_add_check(kill_and_resume DEPENDENCIES ${SIM} ${T}_test_pass_bed
   COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_kill_resume.sh ${PROJECT_SOURCE_DIR} ${PASS_BED})
+fedem_add_check(master_restart DEPENDENCIES ${SIM}
+  COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_master_restart.sh)
 fedem_add_check(sand_trends_end_to_end DEPENDENCIES ${SIM} ${T}_make_bed
   COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_sand_trends.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:${T}_make_bed>)
 fedem_add_check(bevameter_end_to_end DEPENDENCIES ${T}_bevameter ${T}_test_pass_bed

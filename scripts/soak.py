@@ -11,7 +11,7 @@ of run) and the terrain cloud subscribed at 50 Hz of simulated time. Every 10 s 
 simulator's resident memory (/proc/PID/status), its simulated time and steps per second
 (/diagnostics), the commands sent and the clouds received, into DIR/soak.csv, and at the end draws
 DIR/soak.png and prints: the memory at the start of the load and at the end (and its growth per
-hour, fitted over the load), the real-time factor of the baseline and of the load, and whether the
+hour, fitted over the load's second half), the real-time factor of the baseline and of the load, and whether the
 simulator ran to the end. Exit 0 when it did, 1 otherwise. Not a test: it reports, it asserts nothing
 about speed. Needs the ROS environment (scripts/setup.sh).
 """
@@ -182,12 +182,13 @@ def report(out, rows, survived):
         return (rs[-1]["sim_time_s"] - rs[0]["sim_time_s"]) / (rs[-1]["wall_s"] - rs[0]["wall_s"])
 
     growth = math.nan
-    if len(load) >= 3:
-        xs, ys = [r["wall_s"] for r in load], [r["rss_mb"] for r in load]
+    late = load[len(load) // 2:]  # (the second half: after the buffers of the load have been made)
+    if len(late) >= 3:
+        xs, ys = [r["wall_s"] for r in late], [r["rss_mb"] for r in late]
         mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
         growth = 3600.0 * sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
     print("soak: %s; resident memory %.1f MB at the start of the load, %.1f MB at the end (%+.2f MB per hour "
-          "fitted over the load); real-time factor %.4f in the baseline, %.4f under the load; %s" % (
+          "fitted over the second half of the load); real-time factor %.4f in the baseline, %.4f under the load; %s" % (
               "the simulator ran to the end" if survived else "THE SIMULATOR STOPPED",
               load[0]["rss_mb"] if load else math.nan, load[-1]["rss_mb"] if load else math.nan, growth,
               rtf(base), rtf(load), path))

@@ -24,6 +24,8 @@ void NodeConfig::validate(core::ValidationReport& r) const {
             "[0, 1e6] (0 = no cap)");
   r.require(core::finitePositive(control_period_s, 10.0), "node.control_period_s", control_period_s,
             "(0, 10]");
+  r.require(core::finiteIn(lock_step_timeout_s, 0.0, 1e6), "node.lock_step_timeout_s", lock_step_timeout_s,
+            "[0, 1e6] s (0 = wait for ever)");
   r.require(core::finiteIn(end_time_s, 0.0, 1e6), "node.end_time_s", end_time_s, "[0, 1e6] (0 = no end)");
   r.require(core::finiteIn(checkpoint_period_s, 0.0, 1e6), "node.checkpoint_period_s", checkpoint_period_s,
             "[0, 1e6] s (0 = none)");

@@ -2,6 +2,7 @@
 
 #include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/WrenchStamped.h>
+#include <ros/master.h>
 #include <ros/package.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/JointState.h>
@@ -411,6 +412,61 @@ void SimNode::warnWhileWaiting() {
                     nh_.resolveName("wheel_state").c_str());
 }
 
+namespace {
+// The master's pid, or 0 when it does not answer (one try, no waiting).
+int masterPid() {
+  XmlRpc::XmlRpcValue args, result, payload;
+  args[0] = ros::this_node::getName();
+  if (!ros::master::execute("getPid", args, result, payload, false)) return 0;
+  return payload.getType() == XmlRpc::XmlRpcValue::TypeInt ? int(payload) : 0;
+}
+}  // namespace
+
+void SimNode::watchMaster() {
+  const ros::WallTime now = ros::WallTime::now();
+  if ((now - master_checked_).toSec() < 1.0) return;
+  master_checked_ = now;
+  const int pid = masterPid();
+  if (master_pid_ == 0) {  // (the first answer: the master the node registered with at start)
+    master_pid_ = pid;
+    return;
+  }
+  if (pid == 0) {
+    if (!master_lost_)
+      ROS_WARN(
+          "fedem_sim: the ROS master (%s) does not answer; the simulation goes on at t = %.3f s with the "
+          "connections it has, and keeps checkpointing",
+          ros::master::getURI().c_str(), sim_->state().time_s);
+    master_lost_ = true;
+    return;
+  }
+  if (master_lost_ && pid == master_pid_) ROS_INFO("fedem_sim: the ROS master answers again");
+  if (pid != master_pid_) {
+    std::string resume = "(no checkpoint: node.checkpoint_period_s is 0)";
+    if (checkpoint_->period() > 0.0 && checkpoint_->write(*sim_))
+      resume = "(t = " + std::to_string(checkpoint_->lastSimTime()) + " s, " + checkpoint_->path() + ")";
+    ROS_ERROR(
+        "fedem_sim: a new ROS master answers at %s (pid %d, was %d): it knows nothing of this node or its "
+        "parameters, so nothing started from now on finds it. Relaunch with resume:=true (node.resume) to go "
+        "on from the checkpoint just written %s",
+        ros::master::getURI().c_str(), pid, master_pid_, resume.c_str());
+    master_pid_ = pid;
+  }
+  master_lost_ = false;
+}
+
+bool SimNode::controllerGone() const {
+  if (!node_.lock_step || !(node_.lock_step_timeout_s > 0.0) || !waiting_) return false;
+  const double silent = (ros::WallTime::now() - waiting_since_).toSec();
+  if (silent < node_.lock_step_timeout_s) return false;
+  ROS_ERROR(
+      "fedem_sim: lock-step: no fedem_terramechanics/WheelCommand on %s for %.1f s "
+      "(node.lock_step_timeout_s); "
+      "the run ends at t = %.6f s",
+      nh_.resolveName("cmd").c_str(), silent, sim_->state().time_s);
+  return true;
+}
+
 void SimNode::advance(double until_s, bool publish) {
   const double dt = sim_->timeStep();
   while (sim_->state().time_s + 0.5 * dt < until_s && error_.empty()) {
@@ -450,6 +506,7 @@ int SimNode::run() {
   while (ros::ok()) {
     ros::spinOnce();
     publishDiagnostics(false);
+    watchMaster();
     if (!error_.empty()) {
       if (node_.exit_on_divergence) {
         try {
@@ -479,6 +536,11 @@ int SimNode::run() {
       if (!paused_ && (ros::WallTime::now() - last_state_wall_).toSec() >= kLockStepRepeatS)
         publishWheelState();
       if (!paused_) warnWhileWaiting();
+      if (!paused_ && controllerGone()) {
+        finishCheckpoints();
+        publishDiagnostics(true);
+        return 3;
+      }
       ros::WallDuration(0.0005).sleep();
       continue;
     }

@@ -94,6 +94,21 @@ class BadInput(unittest.TestCase):
         self.assertIn("guards.max_overlap_fraction", out)
         self.assertTrue(os.path.exists(state), out)
 
+    def test_a_silent_lock_step_controller_ends_the_run_with_a_checkpoint_to_resume(self):
+        checkpoint = os.path.join(os.environ.get("ROS_HOME", "/tmp"), "silent_checkpoint.bin")
+        if os.path.exists(checkpoint):
+            os.remove(checkpoint)
+        params = {"node/lock_step": True, "node/lock_step_timeout_s": 1.5, "node/checkpoint_file": checkpoint}
+        code, out = self.run_node(read("urdf/single_wheel_rig.urdf"), params)
+        self.assertEqual(code, 3, out)
+        self.assertIn("no fedem_terramechanics/WheelCommand on /bad_", out)
+        self.assertIn("(node.lock_step_timeout_s); the run ends at t = 0.000000 s", out)
+        self.assertTrue(os.path.exists(checkpoint), out)
+        params["node/resume"] = True
+        code, out = self.run_node(read("urdf/single_wheel_rig.urdf"), params)
+        self.assertEqual(code, 3, out)
+        self.assertIn("resumed from " + checkpoint + " at t = 0.000000 s", out)
+
 
 if __name__ == "__main__":
     rospy.init_node("test_bad_input")

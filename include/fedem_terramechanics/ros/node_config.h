@@ -32,7 +32,11 @@ struct NodeConfig {
   double real_time_factor_cap = 0.0;  ///< 0: as fast as possible; else sim/wall speed limit
   bool lock_step = false;             ///< advance one control period per received WheelCommand
   double control_period_s = 0.01;     ///< lock-step period [s]
-  double end_time_s = 0.0;            ///< 0: run until shut down; else stop (exit 0) at this sim time
+  /// Lock-step: no command for this long (since the last one, or the start) ends the run, with its
+  /// checkpoint written, exit 3: a controller that died does not leave the simulator waiting for
+  /// ever. 0: wait for ever (the node warns every 5 s) [s, wall time].
+  double lock_step_timeout_s = 0.0;
+  double end_time_s = 0.0;  ///< 0: run until shut down; else stop (exit 0) at this sim time
   /// Where save_state (and a diverged run) writes; a relative path is under the data directory
   /// ($ROS_HOME/fedem_terramechanics by default, io/data_paths.h).
   std::string state_file = "fedem_state.bin";
@@ -70,6 +74,7 @@ void visitNodeConfig(V& v, NodeConfig& c) {
   v.field("real_time_factor_cap", c.real_time_factor_cap);
   v.field("lock_step", c.lock_step);
   v.field("control_period_s", c.control_period_s);
+  v.field("lock_step_timeout_s", c.lock_step_timeout_s);
   v.field("end_time_s", c.end_time_s);
   v.field("state_file", c.state_file);
   v.field("exit_on_divergence", c.exit_on_divergence);

@@ -57,6 +57,11 @@ class SimNode {
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
   void publishClock();
   void warnWhileWaiting();
+  // Lock-step: the controller has been silent past node.lock_step_timeout_s (said once, as an error).
+  bool controllerGone() const;
+  // Once a second of wall time: does the ROS master answer, and is it the one this node registered
+  // with (its pid)? Says when it goes and when it (or a new one) comes back.
+  void watchMaster();
   std::string fingerprint() const;
   // Checkpoints (node.checkpoint_period_s): the file named by node.checkpoint_file or made from the
   // node's name; restored at start with node.resume.
@@ -90,6 +95,9 @@ class SimNode {
   std::unique_ptr<core::Checkpointer> checkpoint_;
   ros::WallTime run_wall_start_;
   bool resumed_ = false;
+  int master_pid_ = 0;  // of the master this node registered with
+  bool master_lost_ = false;
+  ros::WallTime master_checked_;
 
   ros::Publisher clock_pub_, state_pub_, wrench_pub_, cloud_pub_, joint_pub_;
   ros::Subscriber ang_sub_, lin_sub_, cmd_sub_;
