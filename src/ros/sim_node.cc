@@ -137,9 +137,12 @@ void SimNode::resumeFromCheckpoint() {
 
 void SimNode::checkpoint(bool now) {
   if (!(now ? checkpoint_->write(*sim_) : checkpoint_->maybeWrite(*sim_))) {
-    if (!checkpoint_->lastError().empty())
-      ROS_ERROR_THROTTLE(60.0, "fedem_sim: checkpoint not written (%s); the last one (t = %.6f s) stays",
-                         checkpoint_->lastError().c_str(), checkpoint_->lastSimTime());
+    if (!checkpoint_->lastError().empty() && checkpoint_throttle_.due()) {
+      const double last = checkpoint_->lastSimTime();
+      ROS_ERROR("fedem_sim: checkpoint not written (%s); %s", checkpoint_->lastError().c_str(),
+                std::isnan(last) ? "none written yet, tried again a period later"
+                                 : ("the last one (t = " + std::to_string(last) + " s) stays").c_str());
+    }
     return;
   }
   ROS_DEBUG("fedem_sim: checkpoint t = %.6f s to %s in %.3f s", checkpoint_->lastSimTime(),
@@ -182,9 +185,9 @@ bool SimNode::applyCommand(const core::RigCommand& c, const char* source) {
     return true;
   } catch (const core::Error& e) {
     ++rejected_commands_;
-    ROS_WARN_THROTTLE(1.0,
-                      "fedem_sim: rejected %s: %s; holding the last good command (w = %g rad/s, v = %g m/s)",
-                      source, e.what(), command_.angular_velocity_rad_s, command_.linear_velocity_m_s);
+    if (reject_throttle_.due())
+      ROS_WARN("fedem_sim: rejected %s: %s; holding the last good command (w = %g rad/s, v = %g m/s)", source,
+               e.what(), command_.angular_velocity_rad_s, command_.linear_velocity_m_s);
     return false;
   }
 }
@@ -192,11 +195,12 @@ bool SimNode::applyCommand(const core::RigCommand& c, const char* source) {
 bool SimNode::refusedInLockStep(const char* topic) {
   if (!node_.lock_step) return false;
   ++rejected_commands_;
-  ROS_ERROR_THROTTLE(5.0,
-                     "fedem_sim: refused a Float64 on %s: in lock-step (node.lock_step) only a "
-                     "fedem_terramechanics/WheelCommand on %s advances the simulation; send that, or run "
-                     "with node.lock_step false",
-                     nh_.resolveName(topic).c_str(), nh_.resolveName("cmd").c_str());
+  if (float_throttle_.due())
+    ROS_ERROR(
+        "fedem_sim: refused a Float64 on %s: in lock-step (node.lock_step) only a "
+        "fedem_terramechanics/WheelCommand on %s advances the simulation; send that, or run "
+        "with node.lock_step false",
+        nh_.resolveName(topic).c_str(), nh_.resolveName("cmd").c_str());
   return true;
 }
 
@@ -204,10 +208,11 @@ void SimNode::checkStamp(const ros::Time& stamp) {
   if (stamp.isZero()) return;  // unstamped
   const double off = stamp.toSec() - sim_->state().time_s;
   if (std::abs(off) > kStampToleranceS)
-    ROS_WARN_THROTTLE(5.0,
-                      "fedem_sim: a command stamped %.3f s %s the simulated time (t = %.3f s) is applied on "
-                      "arrival all the same; is the controller on /use_sim_time?",
-                      std::abs(off), off > 0 ? "after" : "before", sim_->state().time_s);
+    if (stamp_throttle_.due())
+      ROS_WARN(
+          "fedem_sim: a command stamped %.3f s %s the simulated time (t = %.3f s) is applied on "
+          "arrival all the same; is the controller on /use_sim_time?",
+          std::abs(off), off > 0 ? "after" : "before", sim_->state().time_s);
 }
 
 void SimNode::onAngular(const std_msgs::Float64::ConstPtr& msg) {
@@ -404,12 +409,13 @@ void SimNode::warnWhileWaiting() {
     return;
   }
   if ((now - waiting_since_).toSec() < kLockStepSilenceS) return;
-  ROS_WARN_THROTTLE(kLockStepSilenceS,
-                    "fedem_sim: lock-step: no fedem_terramechanics/WheelCommand on %s for %.0f s; the "
-                    "simulation waits at t = %.4f s (each command advances node.control_period_s; answer "
-                    "each %s)",
-                    nh_.resolveName("cmd").c_str(), (now - waiting_since_).toSec(), sim_->state().time_s,
-                    nh_.resolveName("wheel_state").c_str());
+  if (waiting_throttle_.due())
+    ROS_WARN(
+        "fedem_sim: lock-step: no fedem_terramechanics/WheelCommand on %s for %.0f s; the "
+        "simulation waits at t = %.4f s (each command advances node.control_period_s; answer "
+        "each %s)",
+        nh_.resolveName("cmd").c_str(), (now - waiting_since_).toSec(), sim_->state().time_s,
+        nh_.resolveName("wheel_state").c_str());
 }
 
 namespace {

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "fedem_terramechanics/ros/conversions.h"
+#include "fedem_terramechanics/ros/wall_throttle.h"
 #include "fedem_terramechanics/ros/xmlrpc_yaml.h"
 
 using namespace fedem_terramechanics;
@@ -85,4 +86,15 @@ TEST(Conversions, ParameterValuesBecomeYaml) {
   EXPECT_EQ(y["rig"]["mode"].as<std::string>(), "free");
   EXPECT_TRUE(y["node"]["lock_step"].as<bool>());
   EXPECT_EQ(y["node"]["cloud_stride"].as<int>(), 3);
+}
+
+// The node's repeated messages: the first at once, then at most once per period of wall time (not of
+// ros::Time, which stands still in a waiting lock-step run).
+TEST(WallThrottle, FirstAtOnceThenOncePerPeriod) {
+  fedem_terramechanics::WallThrottle t(0.05);
+  EXPECT_TRUE(t.due());
+  EXPECT_FALSE(t.due());
+  ros::WallDuration(0.06).sleep();
+  EXPECT_TRUE(t.due());
+  EXPECT_FALSE(t.due());
 }

@@ -26,6 +26,7 @@
 #include "fedem_terramechanics/core/rig/wheel_simulation.h"
 #include "fedem_terramechanics/io/urdf_wheel.h"
 #include "fedem_terramechanics/ros/node_config.h"
+#include "fedem_terramechanics/ros/wall_throttle.h"
 
 namespace fedem_terramechanics {
 
@@ -98,6 +99,9 @@ class SimNode {
   int master_pid_ = 0;  // of the master this node registered with
   bool master_lost_ = false;
   ros::WallTime master_checked_;
+  // The repeated messages, each at most once per its period of wall time.
+  WallThrottle reject_throttle_{1.0}, float_throttle_{5.0}, stamp_throttle_{5.0}, waiting_throttle_{5.0},
+      checkpoint_throttle_{60.0};
 
   ros::Publisher clock_pub_, state_pub_, wrench_pub_, cloud_pub_, joint_pub_;
   ros::Subscriber ang_sub_, lin_sub_, cmd_sub_;
