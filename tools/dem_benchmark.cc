@@ -105,9 +105,12 @@ std::vector<io::SphereRecord> makeSettledBed(int n, double lx, double ly, const 
   const int nx = std::max(1, int((lx - 0.016) / pitch)), ny = std::max(1, int((ly - 0.016) / pitch));
   for (int k = 0; dem.particles().size() < std::size_t(n); ++k)
     for (int y = 0; y < ny && dem.particles().size() < std::size_t(n); ++y)
-      for (int x = 0; x < nx && dem.particles().size() < std::size_t(n); ++x)
-        dem.particles().add({0.008 + pitch * x + j(rng), 0.008 + pitch * y + j(rng), 0.008 + pitch * k},
-                            r(rng), 2400);
+      for (int x = 0; x < nx && dem.particles().size() < std::size_t(n); ++x) {
+        // One draw after another: a call's arguments are evaluated in an order each compiler chooses.
+        const double radius = r(rng), jx = j(rng), jy = j(rng);
+        dem.particles().add({0.008 + pitch * x + jx, 0.008 + pitch * y + jy, 0.008 + pitch * k}, radius,
+                            2400);
+      }
   const int steps = int(std::ceil(0.3 / a.dt));
   std::fprintf(stderr, "dem_benchmark: settling %d spheres for 0.3 s (%d steps) ...\n", n, steps);
   for (int s = 0; s < steps; ++s) {

@@ -110,8 +110,9 @@ std::string runCell(const Cell& cell, const Settings& set, DemTimeScales& scales
       for (int x = 0; x < nxy; ++x) {
         dem.particles().add(Eigen::Vector3d((x + 0.5) * pitch, (y + 0.5) * pitch, (z + 1.0) * pitch), r(rng),
                             2400.0);
-        dem.particles().velocity.back() =
-            set.speed_m_s * Eigen::Vector3d(jitter(rng), jitter(rng), -1.0 + jitter(rng));
+        // One draw after another: a call's arguments are evaluated in an order each compiler chooses.
+        const double jz = jitter(rng), jy = jitter(rng), jx = jitter(rng);
+        dem.particles().velocity.back() = set.speed_m_s * Eigen::Vector3d(jx, jy, -1.0 + jz);
       }
   scales = dem.timeScales();
   const std::int64_t n_steps = std::int64_t(std::ceil(set.time_s / cell.dt));

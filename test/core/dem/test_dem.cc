@@ -122,10 +122,11 @@ TEST(DemSystem, ARestingBedIsCarriedByItsFloorAndWalls) {
   for (int k = 0; k < 6; ++k)
     for (int i = 0; i < 5; ++i)
       for (int j = 0; j < 5; ++j) {
-        // Jittered columns collapse into a disordered bed.
-        dem.particles().add(
-            {0.009 + 0.0155 * i + jitter(rng), 0.009 + 0.0155 * j + jitter(rng), 0.01 + 0.016 * k}, r(rng),
-            2400);
+        // Jittered columns collapse into a disordered bed. (One draw after another: a call's arguments
+        // are evaluated in an order each compiler chooses, and the bed must not depend on it.)
+        const double radius = r(rng), jx = jitter(rng), jy = jitter(rng);
+        dem.particles().add({0.009 + 0.0155 * i + jx, 0.009 + 0.0155 * j + jy, 0.01 + 0.016 * k}, radius,
+                            2400);
         weight += dem.particles().mass.back() * 9.81;
       }
   try {

@@ -37,10 +37,12 @@ Bed makeBed(int nx, int ny, int nz, unsigned seed) {
   std::uniform_real_distribution<double> r(0.005, 0.007), j(-0.0005, 0.0005);
   for (int k = 0; k < nz; ++k)
     for (int y = 0; y < ny; ++y)
-      for (int x = 0; x < nx; ++x)
+      for (int x = 0; x < nx; ++x) {
+        // (one draw after another: a call's arguments are evaluated in an order each compiler chooses)
+        const double jy = j(rng), jx = j(rng), radius = r(rng);
         b.spheres.push_back(
-            {Eigen::Vector3d(0.008 + 0.0155 * x + j(rng), 0.008 + 0.0155 * y + j(rng), 0.008 + 0.0155 * k),
-             r(rng)});
+            {Eigen::Vector3d(0.008 + 0.0155 * x + jx, 0.008 + 0.0155 * y + jy, 0.008 + 0.0155 * k), radius});
+      }
   return b;
 }
 

@@ -101,11 +101,13 @@ TEST(SurfaceNeighborList, EngineListsCoverEveryReachableTriangle) {
   std::uniform_real_distribution<double> jitter(-0.0005, 0.0005), r(0.005, 0.006);
   for (int ix = 0; ix < 7; ++ix)
     for (int iy = 0; iy < 7; ++iy)
-      for (int iz = 0; iz < 6; ++iz)
+      for (int iz = 0; iz < 6; ++iz) {
+        // (one draw after another: a call's arguments are evaluated in an order each compiler chooses)
+        const double radius = r(rng), jz = jitter(rng), jy = jitter(rng), jx = jitter(rng);
         dem.particles().add(
-            Eigen::Vector3d(0.008 + 0.014 * ix + jitter(rng), 0.008 + 0.014 * iy + jitter(rng),
-                            0.007 + 0.014 * iz + jitter(rng)),
-            r(rng), 2400.0);
+            Eigen::Vector3d(0.008 + 0.014 * ix + jx, 0.008 + 0.014 * iy + jy, 0.007 + 0.014 * iz + jz),
+            radius, 2400.0);
+      }
   const double plate_speed = 0.2;  // m/s down, for the first 3000 steps
   double plate_z = 0.11;
   int checks = 0;
