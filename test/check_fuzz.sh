@@ -24,7 +24,7 @@ echo "built the harnesses in $(($(date +%s) - start)) s"
 # Seed corpora.
 seed=$build/seeds
 rm -rf "$seed" "$build/corpus" "$build/artifacts"
-mkdir -p "$seed"/{scene,urdf,stl,particle_text,dem_state,rig_state,command,rosparam} "$build/artifacts"
+mkdir -p "$seed"/{scene,urdf,stl,particle_text,dem_state,rig_state,command,rosparam,save_path} "$build/artifacts"
 cp "$src"/config/*.yaml "$src"/test/fixtures/config/*.yaml "$seed/scene/"
 cp "$src"/urdf/*.urdf "$src"/test/fixtures/urdf/*.urdf "$seed/urdf/"
 cp "$src"/urdf/meshes/*.stl "$seed/stl/"
@@ -39,6 +39,8 @@ FEDEM_FUZZ_WRITE_SEED=$seed/rig_state/settled "$build/fuzz_rig_state" -runs=0 > 
 import os, struct, sys, xmlrpc.client, yaml
 seed = sys.argv[1]
 open(os.path.join(seed, "command", "drive"), "wb").write(struct.pack("<6d", 5.0, 0.35, 5.0, 0.5, -3.0, -0.2))
+for name, text in (("plain", "fedem_state.bin"), ("folders", "runs/a/state.bin")):
+    open(os.path.join(seed, "save_path", name), "w").write(text)
 for path in sys.argv[2:]:
     try:
         tree = yaml.safe_load(open(path)) or {}
@@ -49,7 +51,7 @@ for path in sys.argv[2:]:
     open(os.path.join(seed, "rosparam", os.path.basename(path) + ".xml"), "w").write(value)
 PY
 bad=0
-for h in scene urdf stl particle_text dem_state rig_state command rosparam; do
+for h in scene urdf stl particle_text dem_state rig_state command rosparam save_path; do
   corpus=$build/corpus/$h
   mkdir -p "$corpus"
   cp "$seed/$h"/* "$corpus/"

@@ -29,7 +29,7 @@ target_compile_options(fedem_fuzz_readers PUBLIC -g -O1 -march=${FEDEM_LEVEL} ${
 target_link_libraries(fedem_fuzz_readers PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp
                       ${urdfdom_LIBRARIES} console_bridge::console_bridge)
 
-foreach(reader scene urdf stl particle_text dem_state rig_state command rosparam)
+foreach(reader scene urdf stl particle_text dem_state rig_state command rosparam save_path)
   add_executable(fuzz_${reader} fuzz_${reader}.cc)
   target_link_libraries(fuzz_${reader} fedem_fuzz_readers)
   target_link_options(fuzz_${reader} PRIVATE ${SANITIZE} -fsanitize=fuzzer)
