@@ -22,7 +22,8 @@
   <!-- checkpoints (sim.launch); resume:=true continues a killed pass from its checkpoint and the
        controller's journal (<csv>.partial) -->
   <arg name="checkpoint_period" default=""/>
-  <arg name="checkpoint_file" default="pass_checkpoint.bin"/>
+  <!-- beside the CSV by default, so that passes run side by side never share one -->
+  <arg name="checkpoint_file" default="$(eval csv + '.checkpoint.bin' if csv else '')"/>
   <arg name="resume" default="false"/>
   <!-- bed:=FILE replaces the scene's terrain.dem.bed_file (a bed made for the same sand and bin) -->
   <arg name="bed" default=""/>
