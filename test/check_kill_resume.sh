@@ -18,12 +18,25 @@ tag=pass_s0.30
 
 "${sweep[@]}" --port 11561 --out "$dir/whole" >"$dir/whole.log" 2>&1 || { cat "$dir/whole.log"; exit 1; }
 
+# Every process below $1, from /proc (no procps needed).
 descendants() {
-  local c
-  for c in $(pgrep -P "$1" || true); do
-    descendants "$c"
-    echo "$c"
-  done
+  "$py" - "$1" <<'PY'
+import os, sys
+children = {}
+for d in filter(str.isdigit, os.listdir("/proc")):
+    try:
+        stat = open("/proc/%s/stat" % d).read()
+    except (OSError, ValueError):
+        continue
+    ppid = int(stat.rsplit(")", 1)[1].split()[1])
+    children.setdefault(ppid, []).append(int(d))
+todo, found = [int(sys.argv[1])], []
+while todo:
+    for c in children.get(todo.pop(), []):
+        found.append(c)
+        todo.append(c)
+print(" ".join(map(str, found)))
+PY
 }
 setsid "${sweep[@]}" --port 11562 --out "$dir/killed" --bags >"$dir/killed.log" 2>&1 &
 pid=$!
