@@ -38,6 +38,12 @@ class SimulationError : public Error {
 inline bool finiteIn(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
 inline bool finitePositive(double v, double hi) { return std::isfinite(v) && v > 0.0 && v <= hi; }
 
+/// `message` as said of `what` ("state file 'x': truncated"), unless it already names it (a reader
+/// that knows its file says so itself).
+inline std::string about(const std::string& what, const std::string& message) {
+  return message.compare(0, what.size(), what) == 0 ? message : what + ": " + message;
+}
+
 /// Collects validation problems so that all of them are reported at once.
 class ValidationReport {
  public:

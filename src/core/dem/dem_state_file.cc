@@ -138,9 +138,7 @@ DemState loadDemState(const std::string& path, const std::string& fingerprint) {
     if (!r.atEnd()) throw Error("trailing data");
     return s;
   } catch (const Error& e) {
-    const std::string m = e.what();
-    if (m.compare(0, what.size(), what) == 0) throw;
-    throw Error(what + ": " + m);
+    throw Error(about(what, e.what()));
   }
 }
 

@@ -108,8 +108,7 @@ void loadSimulationState(const std::string& path, WheelSimulation& sim, const st
     back.str();
     back.str();
     readSimulation(back, sim);
-    const std::string m = e.what();
-    throw Error(m.compare(0, what.size(), what) == 0 ? m : what + ": " + m);
+    throw Error(about(what, e.what()));
   }
 }
 
