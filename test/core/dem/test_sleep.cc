@@ -28,7 +28,8 @@ DemConfig sand(bool sleep) {
   return c;
 }
 
-// A small bed in an open box, settled for 0.3 s without sleeping; its state is the start of each run.
+// A small bed in an open box, settled for at least 0.3 s without sleeping; its state is the start of
+// each run.
 const DemState& settledBed() {
   static const DemState state = [] {
     BedGenerationConfig g;
@@ -40,7 +41,14 @@ const DemState& settledBed() {
                    Material{7.5e10, 0.3, 2400}, ContactPairParams{});
     for (const auto& s : generateHierarchicalBed(g).spheres)
       dem.particles().add(s.position_m, s.radius_m, 2400.0);
-    for (int k = 0; k < 20000; ++k) dem.step();
+    // Settled means every sphere slower than a fifth of the sleep speed, whichever engine build
+    // steps it (the builds round differently, so a bed's last rattling grain stops at another time).
+    const auto fastest = [&dem] {
+      double v = 0.0;
+      for (const auto& u : dem.particles().velocity) v = std::max(v, u.norm());
+      return v;
+    };
+    for (int k = 0; k < 20000 || (fastest() > 0.001 && k < 100000); ++k) dem.step();
     return dem.state();
   }();
   return state;
@@ -74,20 +82,27 @@ struct Bin {
   }
 };
 
-// Presses the plate from just above the bed's top `depth` into it at 0.1 m/s; returns the plate's
-// vertical force at the end.
+// Presses the plate from just above the bed's top `depth` into it at 0.1 m/s; returns the plate's mean
+// vertical force over the second half of the press (a few grains carry a shallow plate, so the force
+// at one instant scatters by a factor of two between beds that differ by a rounding).
 double press(Bin& bin, double depth, std::size_t* woken_min = nullptr) {
   const double dt = bin.dem.config().time_step_s, v = 0.1;
   const double z0 = bin.top() + 0.003;
   std::size_t least = bin.dem.particles().size();
   const int steps = int((depth + 0.003) / (v * dt));
+  double sum = 0.0;
+  int n = 0;
   for (int k = 0; k <= steps; ++k) {
     bin.placePlate(z0 - v * dt * k, v);
     bin.dem.step();
     least = std::min(least, bin.dem.sleepingCount());
+    if (2 * k > steps) {
+      sum += bin.dem.surface(bin.plate).force_n.z();
+      ++n;
+    }
   }
   if (woken_min) *woken_min = least;
-  return bin.dem.surface(bin.plate).force_n.z();
+  return sum / n;
 }
 }  // namespace
 
@@ -115,12 +130,13 @@ TEST(Sleep, APlatePressedIntoASleepingBedWakesItAndFeelsWhatTheAwakeBedGives) {
   }
   ASSERT_EQ(asleep.dem.sleepingCount(), asleep.dem.particles().size());
   std::size_t least_asleep = 0;
-  const double f_asleep = press(asleep, 0.004, &least_asleep);
-  const double f_awake = press(awake, 0.004);
+  const double f_asleep = press(asleep, 0.008, &least_asleep);
+  const double f_awake = press(awake, 0.008);
   // The moving plate wakes the sand near it (and the sand it pushes wakes its neighbours).
   EXPECT_LT(least_asleep, asleep.dem.particles().size() / 2) << "still asleep: " << least_asleep;
-  std::printf("plate at 4 mm: %.2f N asleep, %.2f N awake; fewest asleep while pressing %zu of %zu\n",
-              f_asleep, f_awake, least_asleep, asleep.dem.particles().size());
+  std::printf(
+      "plate from 4 to 8 mm: mean %.2f N asleep, %.2f N awake; fewest asleep while pressing %zu of %zu\n",
+      f_asleep, f_awake, least_asleep, asleep.dem.particles().size());
   EXPECT_GT(f_awake, 5.0);
   EXPECT_NEAR(f_asleep, f_awake, 0.25 * f_awake) << "asleep " << f_asleep << " N, awake " << f_awake << " N";
 }
