@@ -33,7 +33,8 @@ set(FEDEM_CORE_RIG
   src/core/rig/wheel_simulation.cc
   src/core/rig/scene_config.cc
   src/core/rig/state_file.cc
-  src/core/rig/checkpoint.cc)
+  src/core/rig/checkpoint.cc
+  src/core/rig/run_profile.cc)
 set(FEDEM_CORE_LAB
   src/core/lab/bevameter.cc)
 set(FEDEM_CORE_SOURCES src/core/error.cc src/core/engine_build.cc src/core/read_file.cc
@@ -59,6 +60,7 @@ set(FEDEM_TEST_CORE_SOURCES
   test/core/rig/test_wheel_simulation.cc
   test/core/rig/test_state_file.cc
   test/core/rig/test_checkpoint.cc
+  test/core/rig/test_run_profile.cc
   test/core/dem/test_dem.cc
   test/core/dem/test_dem_physics.cc
   test/core/dem/test_dem_engine.cc

@@ -25,6 +25,8 @@
   <!-- beside the CSV by default, so that passes run side by side never share one -->
   <arg name="checkpoint_file" default="$(eval csv + '.checkpoint.bin' if csv else '')"/>
   <arg name="resume" default="false"/>
+  <!-- the pass's cost profile (node.profile_file), beside the CSV by default -->
+  <arg name="profile_file" default="$(eval csv + '.profile.csv' if csv else '')"/>
   <!-- bed:=FILE replaces the scene's terrain.dem.bed_file (a bed made for the same sand and bin) -->
   <arg name="bed" default=""/>
   <!-- region:=true moves only the sand from region_behind behind to region_ahead ahead of the wheel -->
@@ -44,6 +46,7 @@
     <arg name="checkpoint_period" value="$(arg checkpoint_period)"/>
     <arg name="checkpoint_file" value="$(arg checkpoint_file)"/>
     <arg name="resume" value="$(arg resume)"/>
+    <arg name="profile_file" value="$(arg profile_file)"/>
     <arg name="required" value="true"/>
   </include>
   <group ns="$(arg ns)">

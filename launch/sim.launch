@@ -29,6 +29,8 @@
   <arg name="checkpoint_period" default=""/>
   <arg name="checkpoint_file" default=""/>
   <arg name="resume" default="false"/>
+  <!-- where the run's cost profile goes at its end (node.profile_file; empty: the scene's) -->
+  <arg name="profile_file" default=""/>
   <!-- the engine build to run: auto (the loader's choice for this CPU), x86-64, x86-64-v3 or
        x86-64-v4 (docs/model.md); FEDEM_ENGINE in the environment when not given -->
   <arg name="engine" default="$(optenv FEDEM_ENGINE auto)"/>
@@ -53,6 +55,7 @@
              value="$(arg checkpoint_period)"/>
       <param if="$(eval checkpoint_file != '')" name="node/checkpoint_file" value="$(arg checkpoint_file)"/>
       <param name="node/resume" value="$(arg resume)"/>
+      <param if="$(eval profile_file != '')" name="node/profile_file" value="$(arg profile_file)"/>
     </node>
   </group>
 </launch>

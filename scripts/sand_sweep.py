@@ -27,7 +27,7 @@ import time
 import rospkg
 import yaml
 
-from fedem_terramechanics import paths, sand_runs  # noqa: E402
+from fedem_terramechanics import cost_profile, paths, sand_runs  # noqa: E402
 
 
 def bin_front(config):
@@ -55,7 +55,7 @@ def run_pass(job, args, port, threads, lock, results):
             results[job] = (True, csv, log, 0.0)
             print("  pass %s finished before: kept" % tag, flush=True)
         return
-    stale = [csv, csv + ".cloud_end.csv"]
+    stale = [csv, csv + ".cloud_end.csv", csv + ".profile.csv"]
     if not args.resume:
         stale += [csv + ".cloud_start.csv", csv + ".partial", checkpoint]
     for path in stale:
@@ -95,6 +95,32 @@ def run_pass(job, args, port, threads, lock, results):
     with lock:
         results[job] = (ok, csv, log, wall)
         print("  pass %s %s in %.0f s wall" % (tag, "done" if ok else "FAILED (see %s)" % log, wall), flush=True)
+
+
+def report_cost(args, jobs, results, threads, wall):
+    """Where the passes' wall time went (their nodes' profiles, added up: DIR/cost_profile.csv), and
+    how busy the cores were over the sweep (the passes' wall time times their threads, against the
+    sweep's wall time times the cores)."""
+    profiles = []
+    for j in jobs:
+        path = results[j][1] + ".profile.csv"
+        try:
+            profiles.append(cost_profile.read(path))
+        except (OSError, ValueError):
+            continue  # (a pass kept from before, or one that did not end cleanly, has none)
+    busy = sum(results[j][3] for j in jobs) * threads / max(wall * (os.cpu_count() or 1), 1e-9)
+    print("sand_sweep: the cores were busy %.0f %% of the sweep's %.0f s (%d cores, %d pass(es) at a time, "
+          "%d thread(s) each)" % (100.0 * busy, wall, os.cpu_count() or 1, args.jobs, threads))
+    if not profiles:
+        return
+    total = cost_profile.add(profiles)
+    with open(os.path.join(args.out, "cost_profile.csv"), "w") as f:
+        cols = ("sim_s", "steps", "wall_s", "particle_steps") + cost_profile.PARTS
+        f.write("stage," + ",".join(cols) + "\n")
+        for name, row in total.items():
+            f.write(name + "," + ",".join(repr(row[c]) for c in cols) + "\n")
+    print("Where the %d passes' wall time went (their nodes' profiles, added up; parts in wall s):" % len(profiles))
+    print("\n".join(cost_profile.table(total)))
 
 
 def _finished(csv, end_x):
@@ -211,8 +237,10 @@ def main():
                 a["slip_cmd"], a["sand_drawbar_pull_n"], d["sand_drawbar_pull_n"], 100 * dp_change,
                 1e3 * a["sand_sinkage_m"], 1e3 * d["sand_sinkage_m"], 100 * z_change))
     failed = [j for j in jobs if not results[j][0]]
+    wall = time.time() - start
+    report_cost(args, jobs, results, threads, wall)
     print("sand_sweep: %d of %d passes done in %.0f s wall; outputs in %s" %
-          (len(jobs) - len(failed), len(jobs), time.time() - start, args.out))
+          (len(jobs) - len(failed), len(jobs), wall, args.out))
     if failed:
         for j in failed:
             print("sand_sweep: pass s=%.2f (region x%g) failed; log %s, its last lines:" % (j[0], j[1], results[j][2]),

@@ -9,7 +9,8 @@
 # s = 0 to 0.3 and less from 0.3 to 0.6, the wheel sinks deeper at 0.6 than at 0 and 0.3, and at 0.3 and
 # 0.6 it sinks further in the second half of its way over the sand than in the first. Not checked: 0
 # against 0.3 in sinkage, which this bin does not separate (the same passes started 10 mm earlier or
-# later: 5.5-9.7 mm at s = 0, 7.7-8.4 mm at 0.3, 12.5-16.8 mm at 0.6).
+# later: 5.5-9.7 mm at s = 0, 7.7-8.4 mm at 0.3, 12.5-16.8 mm at 0.6). Each pass's cost profile
+# (node.profile_file) is checked too: steps in every stage, adding up, parts within the run's time.
 set -euo pipefail
 root=$1 make_bed=$2
 dir=$(mktemp -d)
@@ -54,6 +55,20 @@ for s in (0.3, 0.6):
     second = [r["sinkage_m"] for r in sand if r["x_m"] >= mid]
     a, b = 1e3 * sum(first) / len(first), 1e3 * sum(second) / len(second)
     check(b > a, "s = %.1f: sinkage rises with distance: %.1f mm in the first half of the sand, %.1f in the second" % (s, a, b))
+from fedem_terramechanics import cost_profile
+for s in sorted(rows):
+    prof = cost_profile.read(os.path.join(d, "pass_s%.2f.csv.profile.csv" % s))
+    stages = [prof[k] for k in cost_profile.STAGES]
+    check(all(st["steps"] > 0 for st in stages), "s = %.1f: the profile has steps in every stage: %s" %
+          (s, ", ".join("%s %d" % (k, prof[k]["steps"]) for k in cost_profile.STAGES)))
+    check(sum(st["steps"] for st in stages) == prof["total"]["steps"] == prof["run"]["steps"],
+          "s = %.1f: the stages' steps add up to the run's, %d" % (s, prof["run"]["steps"]))
+    parts = sum(prof["total"][k] for k in cost_profile.PARTS)
+    check(abs(parts - prof["total"]["wall_s"]) < 1e-3 and 0 < prof["total"]["wall_s"] <= prof["run"]["wall_s"],
+          "s = %.1f: the parts add up to the simulation's %.2f s, within the run's %.2f s" %
+          (s, prof["total"]["wall_s"], prof["run"]["wall_s"]))
+    check(prof["total"]["particle_steps"] > 0, "s = %.1f: %.3g particle-steps" % (s, prof["total"]["particle_steps"]))
+check(os.path.exists(os.path.join(d, "cost_profile.csv")), "the sweep's cost_profile.csv")
 if fails:
     sys.exit("sand trends: %d check(s) failed" % len(fails))
 print("sand trends: OK")

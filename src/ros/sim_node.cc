@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <sstream>
 
 #include "fedem_terramechanics/WheelState.h"
@@ -149,6 +150,18 @@ void SimNode::checkpoint(bool now) {
             checkpoint_->path().c_str(), checkpoint_->lastWriteSeconds());
 }
 
+namespace {
+// A line to the log, or to stdout once the node has shut down (rosconsole may be gone then).
+void logInfo(const char* line) {
+  if (ros::ok()) {
+    ROS_INFO("%s", line);
+  } else {
+    std::printf("[ INFO] %s\n", line);
+    std::fflush(stdout);
+  }
+}
+}  // namespace
+
 void SimNode::finishCheckpoints() {
   if (!(checkpoint_->period() > 0.0) || !error_.empty()) return;  // (a diverged run saves its state_file)
   checkpoint(true);
@@ -160,12 +173,7 @@ void SimNode::finishCheckpoints() {
       "s wall time)",
       checkpoint_->written(), checkpoint_->path().c_str(), checkpoint_->lastSimTime(),
       checkpoint_->secondsWriting(), wall > 0.0 ? 100.0 * checkpoint_->secondsWriting() / wall : 0.0, wall);
-  if (ros::ok()) {
-    ROS_INFO("%s", line);
-  } else {  // (shut down: rosconsole may be gone)
-    std::printf("[ INFO] %s\n", line);
-    std::fflush(stdout);
-  }
+  logInfo(line);
 }
 
 std::string SimNode::fingerprint() const {
@@ -337,6 +345,54 @@ void SimNode::publishState() {
   tf_.sendTransform(std::vector<geometry_msgs::TransformStamped>{carriage, wheel, hub_tf});
 }
 
+void SimNode::finish() {
+  finishCheckpoints();
+  reportCost();
+}
+
+void SimNode::reportCost() {
+  const double wall = (ros::WallTime::now() - run_wall_start_).toSec();
+  const core::StageCost sim = profile_.total();
+  const double checkpoints = checkpoint_->secondsWriting();
+  const double node = std::max(0.0, wall - sim.wall_s - waited_s_ - checkpoints);
+  const auto stage = [this](core::RunStage s) { return profile_.stage(s).wall_s; };
+  char line[600];
+  std::snprintf(
+      line, sizeof line,
+      "fedem_sim: %.1f s wall: the simulation %.1f s (start-up %.1f, hard ground %.1f, entering the "
+      "soft ground %.1f, steady on it %.1f), waiting for lock-step commands %.1f, checkpoints %.2f, "
+      "ROS and the rest %.1f; %.4g particle-steps (%.1f ns each)",
+      wall, sim.wall_s, stage(core::RunStage::kStartUp), stage(core::RunStage::kHardGround),
+      stage(core::RunStage::kEntering), stage(core::RunStage::kSteady), waited_s_, checkpoints, node,
+      sim.terrain.particle_steps,
+      sim.terrain.particle_steps > 0.0 ? 1e9 * sim.wall_s / sim.terrain.particle_steps : 0.0);
+  logInfo(line);
+  if (node_.profile_file.empty()) return;
+  try {
+    const std::string path = io::dataPathForWriting(node_.profile_file, packageResolver());
+    std::ofstream out(path);
+    const auto wallOnly = [](double s) {
+      core::StageCost c;
+      c.wall_s = s;
+      return c;
+    };
+    core::StageCost run = wallOnly(wall);
+    run.sim_s = sim.sim_s;
+    run.steps = sim.steps;
+    profile_.writeCsv(out, {{"node_lock_step_wait", wallOnly(waited_s_)},
+                            {"node_checkpoints", wallOnly(checkpoints)},
+                            {"node_ros_and_rest", wallOnly(node)},
+                            {"run", run}});
+    out.close();
+    if (!out) throw core::Error("cannot write " + path);
+    std::snprintf(line, sizeof line, "fedem_sim: cost profile written to %s", path.c_str());
+    logInfo(line);
+  } catch (const core::Error& e) {
+    std::snprintf(line, sizeof line, "fedem_sim: cost profile not written: %s", e.what());
+    logInfo(line);
+  }
+}
+
 void SimNode::publishCloud() {
   if (cloud_pub_.getNumSubscribers() == 0) return;
   std::vector<core::TerrainPoint> points;
@@ -477,7 +533,7 @@ void SimNode::advance(double until_s, bool publish) {
   const double dt = sim_->timeStep();
   while (sim_->state().time_s + 0.5 * dt < until_s && error_.empty()) {
     try {
-      sim_->step();
+      profile_.step(*sim_);
     } catch (const core::SimulationError& e) {
       error_ = e.what();
       ROS_ERROR("fedem_sim: run stopped, %s; the last good state (t = %.6f s) is kept", e.what(),
@@ -522,6 +578,7 @@ int SimNode::run() {
         } catch (const core::Error& e) {
           ROS_ERROR("fedem_sim: could not save the last good state: %s", e.what());
         }
+        reportCost();
         publishDiagnostics(true);
         return 2;
       }
@@ -531,7 +588,7 @@ int SimNode::run() {
     if (node_.end_time_s > 0.0 && sim_->state().time_s + 0.5 * sim_->timeStep() >= node_.end_time_s) {
       ROS_INFO("fedem_sim: reached end_time_s = %g s after %ld steps", node_.end_time_s,
                (long)sim_->state().step);
-      finishCheckpoints();
+      finish();
       publishDiagnostics(true);
       return 0;
     }
@@ -543,11 +600,13 @@ int SimNode::run() {
         publishWheelState();
       if (!paused_) warnWhileWaiting();
       if (!paused_ && controllerGone()) {
-        finishCheckpoints();
+        finish();
         publishDiagnostics(true);
         return 3;
       }
+      const ros::WallTime w0 = ros::WallTime::now();
       ros::WallDuration(0.0005).sleep();
+      if (!paused_) waited_s_ += (ros::WallTime::now() - w0).toSec();
       continue;
     }
     checkpoint(false);  // (in lock-step: the period's command is in, its steps not yet taken)
@@ -567,7 +626,7 @@ int SimNode::run() {
       if (ahead > 0.0) ros::WallDuration(ahead).sleep();
     }
   }
-  finishCheckpoints();
+  finish();
   return error_.empty() ? 0 : 2;
 }
 

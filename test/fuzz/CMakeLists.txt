@@ -20,14 +20,18 @@ option(FEDEM_SANITIZED_TESTS "build the core and io unit tests on the sanitized 
 set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 set(SOURCES ${FEDEM_CORE_SOURCES} ${FEDEM_IO_SOURCES} src/ros/node_config.cc)
 list(TRANSFORM SOURCES PREPEND ${ROOT}/)
-add_library(fedem_fuzz_readers STATIC ${SOURCES})
-target_include_directories(fedem_fuzz_readers PUBLIC ${ROOT}/include ${urdfdom_INCLUDE_DIRS})
-target_compile_definitions(fedem_fuzz_readers PUBLIC EIGEN_MAX_STATIC_ALIGN_BYTES=16
-                           PRIVATE FEDEM_ENGINE_LEVEL="${FEDEM_LEVEL}")
-target_compile_options(fedem_fuzz_readers PUBLIC -g -O1 -march=${FEDEM_LEVEL} ${SANITIZE}
-                       -fsanitize=fuzzer-no-link)
-target_link_libraries(fedem_fuzz_readers PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp
-                      ${urdfdom_LIBRARIES} console_bridge::console_bridge)
+# The sanitized libraries: NAME built with the optimisation OPT and the further options of ARGN.
+function(fedem_sanitized_library name opt)
+  add_library(${name} STATIC ${SOURCES})
+  target_include_directories(${name} PUBLIC ${ROOT}/include ${urdfdom_INCLUDE_DIRS})
+  target_compile_definitions(${name} PUBLIC EIGEN_MAX_STATIC_ALIGN_BYTES=16
+                             PRIVATE FEDEM_ENGINE_LEVEL="${FEDEM_LEVEL}")
+  target_compile_options(${name} PUBLIC -g ${opt} -march=${FEDEM_LEVEL} ${SANITIZE} ${ARGN})
+  target_link_libraries(${name} PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX yaml-cpp ${urdfdom_LIBRARIES}
+                        console_bridge::console_bridge)
+endfunction()
+# The fuzzers' copy carries libFuzzer's coverage instrumentation on every branch.
+fedem_sanitized_library(fedem_fuzz_readers -O1 -fsanitize=fuzzer-no-link)
 
 foreach(reader scene urdf stl particle_text dem_state rig_state command rosparam save_path)
   add_executable(fuzz_${reader} fuzz_${reader}.cc)
@@ -43,6 +47,10 @@ target_include_directories(fuzz_rosparam PRIVATE ${XMLRPCPP_INCLUDE})
 target_link_libraries(fuzz_rosparam ${XMLRPCPP})
 
 if(FEDEM_SANITIZED_TESTS)
+  # The unit tests' copy has no coverage instrumentation and is optimised (-O2, assertions on; the physics
+  # tests step beds for seconds: at -O1 with coverage they ran hundreds of times slower than in the
+  # catkin build), so that the whole suite can run under the sanitizers.
+  fedem_sanitized_library(fedem_sanitized -O2)
   find_package(GTest REQUIRED)
   foreach(suite core io)
     string(TOUPPER ${suite} SUITE)
@@ -50,7 +58,7 @@ if(FEDEM_SANITIZED_TESTS)
     list(TRANSFORM tests PREPEND ${ROOT}/)
     add_executable(sanitized_test_${suite} ${tests})
     target_compile_definitions(sanitized_test_${suite} PRIVATE FEDEM_SOURCE_DIR="${ROOT}")
-    target_link_libraries(sanitized_test_${suite} fedem_fuzz_readers GTest::gtest_main)
+    target_link_libraries(sanitized_test_${suite} fedem_sanitized GTest::gtest_main)
     target_link_options(sanitized_test_${suite} PRIVATE ${SANITIZE})
   endforeach()
 endif()

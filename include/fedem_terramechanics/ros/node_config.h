@@ -51,6 +51,10 @@ struct NodeConfig {
   /// At start, restore the checkpoint file when there is one (and start from the beginning when there
   /// is none); a file of another scene is refused.
   bool resume = false;
+  /// At the end of the run, write where its wall time went to this CSV file (core/rig/run_profile.h: by
+  /// stage of the pass and by part of the step, with the particle-steps each cost, and the node's own
+  /// share; relative: under the data directory); empty: the summary is logged only.
+  std::string profile_file;
 
   /// Checks every value into `report` (paths "node.<key>").
   void validate(core::ValidationReport& report) const;
@@ -81,6 +85,7 @@ void visitNodeConfig(V& v, NodeConfig& c) {
   v.field("checkpoint_period_s", c.checkpoint_period_s);
   v.field("checkpoint_file", c.checkpoint_file);
   v.field("resume", c.resume);
+  v.field("profile_file", c.profile_file);
 }
 
 /// What the node runs: its own settings and the simulation's.

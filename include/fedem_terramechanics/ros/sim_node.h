@@ -23,6 +23,7 @@
 #include "fedem_terramechanics/SaveState.h"
 #include "fedem_terramechanics/WheelCommand.h"
 #include "fedem_terramechanics/core/rig/checkpoint.h"
+#include "fedem_terramechanics/core/rig/run_profile.h"
 #include "fedem_terramechanics/core/rig/wheel_simulation.h"
 #include "fedem_terramechanics/io/urdf_wheel.h"
 #include "fedem_terramechanics/ros/node_config.h"
@@ -71,6 +72,10 @@ class SimNode {
   void checkpoint(bool now);
   // The last checkpoint at a clean exit, and what the checkpoints cost.
   void finishCheckpoints();
+  // Where the run's wall time went (node.profile_file): logged, and written when a file is named.
+  void reportCost();
+  // At every exit: the last checkpoint (unless diverged) and the cost.
+  void finish();
   std::string frame(const std::string& name) const { return node_.frame_prefix + name; }
 
   ros::NodeHandle nh_, pnh_;
@@ -95,6 +100,8 @@ class SimNode {
   double rtf_sim_start_ = 0.0;
   std::unique_ptr<core::Checkpointer> checkpoint_;
   ros::WallTime run_wall_start_;
+  core::RunProfile profile_;
+  double waited_s_ = 0.0;  // lock-step: wall time spent waiting for commands
   bool resumed_ = false;
   int master_pid_ = 0;  // of the master this node registered with
   bool master_lost_ = false;

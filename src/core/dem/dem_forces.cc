@@ -248,6 +248,7 @@ void DemSystem::computeForces(bool initialised, double max_disp2, SecondKickSums
   auto t0 = std::chrono::steady_clock::now();
   updateLists(max_disp2);
   timings_.neighbor_s += seconds(t0);
+  updateActive();  // after a re-sort, and for positions that have just drifted
   t0 = std::chrono::steady_clock::now();
   balanceSlabs();
   if (!initialised) resetForces();
@@ -268,7 +269,6 @@ void DemSystem::updateLists(double max_disp2) {
                                           st.neighbors.builtAt().size() != st.particles.size());
   if (rebuild) rebuildNeighbors();
   rebuildSurfaceLists();
-  updateActive();  // after a re-sort, and for positions that have just drifted
 }
 
 void DemSystem::balanceSlabs() {

@@ -3,14 +3,22 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <numeric>
 
 #include "fedem_terramechanics/core/dem/dem_system.h"
+#include "seconds_since.h"
 
 namespace fedem_terramechanics {
 namespace core {
 
 void DemSystem::updateActive() {
+  const auto t0 = std::chrono::steady_clock::now();
+  markActive();
+  timings_.active_s += seconds(t0);
+}
+
+void DemSystem::markActive() {
   const Particles& p = state_.particles;
   const std::size_t n = p.size();
   const DemSleepConfig& sleep = config_.sleep;

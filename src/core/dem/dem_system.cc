@@ -199,13 +199,14 @@ void DemSystem::step() {
   const std::size_t n = p.size();
   const double dt = config_.time_step_s;
   if (!state_.forces_valid) computeForces(false, -1.0);
+  updateActive();
+  moved_particle_steps_ += active_count_;
   auto t0 = std::chrono::steady_clock::now();
   const Eigen::Vector3d g = config_.gravity_m_s2;
   double gravity_work = 0.0, max_disp2 = 0.0;
   const double power_before = surface_power_w_;
   const std::vector<Eigen::Vector3d>& built_at = state_.neighbors.builtAt();
   const bool track = built_at.size() == n;
-  updateActive();
   const std::uint8_t* act = active_.data();
   // First half kick and drift, fused with the displacement check of the neighbour list and the
   // gravity that starts the next force sum. The work of gravity enters the state (the energy put in):

@@ -202,11 +202,26 @@ TerrainForces DemTerrain::step(const WheelKinematics& wheel, double dt) {
   return out;
 }
 
+bool DemTerrain::softGroundAt(double x, double y) const {
+  return x >= config_.bin_lo.x() && x <= config_.bin_hi.x() && y >= config_.bin_lo.y() &&
+         y <= config_.bin_hi.y();
+}
+
 double DemTerrain::surfaceHeight(double x, double y) const {
-  if (x >= config_.bin_lo.x() && x <= config_.bin_hi.x() && y >= config_.bin_lo.y() &&
-      y <= config_.bin_hi.y())
-    return bed_top_m_;
-  return strip_.surfaceHeight(x, y);
+  return softGroundAt(x, y) ? bed_top_m_ : strip_.surfaceHeight(x, y);
+}
+
+TerrainCost DemTerrain::cost() const {
+  const DemTimings& t = dem_.timings();
+  TerrainCost c;
+  c.particle_steps = double(dem_.movedParticleSteps());
+  c.lists_s = t.neighbor_s;
+  c.active_s = t.active_s;
+  c.pairs_s = t.pair_s;
+  c.surfaces_s = t.surface_s;
+  c.integrate_s = t.integrate_s;
+  c.guards_s = t.guard_s;
+  return c;
 }
 
 double DemTerrain::highestPointUnder(double x, double y, double hx, double hy) const {

@@ -85,9 +85,9 @@ struct DemState {
 
 /// Time spent in the parts of a step [s, wall]. surface_s holds the sphere-surface contacts and the
 /// second half kick (one pass per slab: its particles are kicked once their forces are complete); integrate_s
-/// the first half kick and drift.
+/// the first half kick and drift; active_s the active flags (the region's and the sleep counters').
 struct DemTimings {
-  double neighbor_s = 0.0, pair_s = 0.0, surface_s = 0.0, integrate_s = 0.0, guard_s = 0.0;
+  double neighbor_s = 0.0, pair_s = 0.0, surface_s = 0.0, integrate_s = 0.0, guard_s = 0.0, active_s = 0.0;
 };
 
 class DemSystem {
@@ -123,6 +123,9 @@ class DemSystem {
   /// (guards.remove_escaped), since construction.
   std::size_t removedCount() const { return removed_count_; }
   const DemTimings& timings() const { return timings_; }
+  /// The particles each step has moved (active ones), summed over the steps since construction: the
+  /// work a run has cost in the field's unit, whatever the machine.
+  std::uint64_t movedParticleSteps() const { return moved_particle_steps_; }
   const DemConfig& config() const { return config_; }
   const DemState& state() const { return state_; }
   /// Surface si's contact list (for tests).
@@ -292,6 +295,7 @@ class DemSystem {
   void tallySurfaceContact(int s, int si, int i, const SurfaceHit& h, const Eigen::Vector3d& force_on_sphere,
                            const Eigen::Vector3d& v_surf, double& max_surface_overlap);
   DemTimings timings_;
+  std::uint64_t moved_particle_steps_ = 0;
   // Active region: flags in particle order (recomputed after every re-sort), 1 = active.
   bool region_on_ = false;
   Eigen::AlignedBox3d region_;
@@ -303,6 +307,7 @@ class DemSystem {
   std::size_t sleeping_count_ = 0;
   double max_radius_m_ = 0.0;  // the largest sphere's, at prepare() (removals only lower it)
   void updateActive();
+  void markActive();  // updateActive's work, untimed
   // The threads' shares of the particles (thread_partition.h): balanced by slab work at every force
   // evaluation; partitionFor() splits evenly when the particles or the thread count have changed since.
   ThreadPartition partition_;

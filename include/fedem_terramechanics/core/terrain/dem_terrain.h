@@ -45,6 +45,9 @@ class DemTerrain : public Terrain {
   std::size_t particleCount() const override { return dem_.particles().size(); }
   std::size_t movingParticles() const override { return dem_.activeCount(); }
   std::size_t sleepingParticles() const override { return dem_.sleepingCount(); }
+  /// Over the bin.
+  bool softGroundAt(double x_m, double y_m) const override;
+  TerrainCost cost() const override;
   std::vector<std::string> setUpWarnings() const override { return dem_.setUpWarnings(); }
   void samplePoints(std::vector<TerrainPoint>& out) const override;
   void reset() override;

@@ -39,6 +39,18 @@ struct TerrainPoint {
   std::uint32_t id = 0;  ///< a particle's stable id (follow it from cloud to cloud); 0 for surface points
 };
 
+/// What a terrain's steps have cost since it was made (sums): the particle-steps moved and the wall
+/// time by part of a particle engine's step (zero for the continuum models, whose steps cost little).
+struct TerrainCost {
+  double particle_steps = 0.0;  ///< over the steps, the particles each moved
+  double lists_s = 0.0;         ///< neighbour and surface lists: rebuilds, re-sorts [s]
+  double active_s = 0.0;        ///< which particles move: the active region and sleeping [s]
+  double pairs_s = 0.0;         ///< particle-particle contacts [s]
+  double surfaces_s = 0.0;      ///< particle-surface contacts and the second half kick [s]
+  double integrate_s = 0.0;     ///< first half kick and drift [s]
+  double guards_s = 0.0;        ///< the divergence guards and checkpoints [s]
+};
+
 class Terrain {
  public:
   virtual ~Terrain() = default;
@@ -69,6 +81,14 @@ class Terrain {
   virtual std::size_t sleepingParticles() const { return 0; }
   /// Particles the terrain has removed for leaving its domain (DEM, guards.remove_escaped).
   virtual std::size_t removedParticles() const { return 0; }
+  /// True where (x, y) is over deformable ground (the sand bin, the soil), false over hard ground.
+  virtual bool softGroundAt(double x_m, double y_m) const {
+    (void)x_m;
+    (void)y_m;
+    return false;
+  }
+  /// The cost of the steps taken since the terrain was made.
+  virtual TerrainCost cost() const { return {}; }
   /// Appends the points that show the terrain (particles, or surface vertices for rigid models).
   virtual void samplePoints(std::vector<TerrainPoint>& out) const = 0;
   /// Forgets contact history and returns to the initial state.

@@ -23,6 +23,7 @@ class WongReeceTerrain : public Terrain {
   std::string modelName() const override { return "wong_reece"; }
   TerrainForces step(const WheelKinematics& wheel, double dt_s) override;
   double surfaceHeight(double x_m, double y_m) const override;
+  bool softGroundAt(double x_m, double y_m) const override { return overSoil(x_m, y_m); }
   double stableTimeStep(double vertical_load_n, double vertical_mass_kg) const override;
   /// The rut (lowest rim height passed over each cell) across the wheel's width, the surface elsewhere.
   void samplePoints(std::vector<TerrainPoint>& out) const override;
