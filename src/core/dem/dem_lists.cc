@@ -44,22 +44,34 @@ void DemSystem::markActive() {
   const std::uint32_t asleep_after = std::uint32_t(sleep.rest_steps);
   std::uint32_t* rest = sleep.enabled ? rest_steps_.data() : nullptr;
   active_.resize(n);
+  std::uint8_t* act = active_.data();
+  const Eigen::Vector3d lo = region_on_ ? region_.min() : Eigen::Vector3d::Constant(-INFINITY);
+  const Eigen::Vector3d hi = region_on_ ? region_.max() : Eigen::Vector3d::Constant(INFINITY);
+  const auto inside = [](const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return (a.x() <= x.x()) & (x.x() <= b.x()) & (a.y() <= x.y()) & (x.y() <= b.y()) & (a.z() <= x.z()) &
+           (x.z() <= b.z());
+  };
   std::size_t count = 0, sleeping = 0;
-  const ThreadPartition& part = partitionFor(n);
-#pragma omp parallel num_threads(part.parts()) reduction(+ : count, sleeping) if (part.parts() > 1)
-  for (int t = omp_get_thread_num(); t < part.parts(); t += omp_get_num_threads())
-    for (std::size_t i = part.particleBegin(t); i < part.particleBegin(t + 1); ++i) {
-      const bool in_region = !region_on_ || region_.contains(p.position[i]);
+  // Every particle costs this loop the same, whatever the threads' shares of the force work (the
+  // partition's, balanced by slab work): it is split evenly by count.
+  const int team = teamSize(n);
+#pragma omp parallel num_threads(team) reduction(+ : count, sleeping) if (team > 1)
+  {
+    const std::size_t t = std::size_t(omp_get_thread_num()), m = std::size_t(omp_get_num_threads());
+    for (std::size_t i = n * t / m; i < n * (t + 1) / m; ++i) {
+      const Eigen::Vector3d& x = p.position[i];
+      const bool in_region = inside(x, lo, hi);
       bool asleep = false;
       if (rest && in_region) {
         for (const auto& box : moving)
-          if (box.contains(p.position[i])) rest[i] = 0;
+          if (inside(x, box.min(), box.max())) rest[i] = 0;
         asleep = rest[i] >= asleep_after;
       }
-      active_[i] = in_region && !asleep ? 1 : 0;
-      count += active_[i];
+      act[i] = in_region & !asleep;
+      count += act[i];
       sleeping += asleep;
     }
+  }
   active_count_ = count;
   sleeping_count_ = sleeping;
 }

@@ -93,6 +93,20 @@ inline void secondKickOne(const Arrays& a, std::size_t i, bool active, const Sec
   scanOne(a, i, v2, w2, c, bad, escaped);
 }
 
+#ifdef FEDEM_KICKS_AVX2
+// The sleep counters of four kicked spheres, as secondKickOne keeps them (v2 and w2 r2 against the rest
+// speed squared, each product rounded as there).
+inline void restCountsOfFour(const SecondKickContext& c, const double* radius, __m256d vv, __m256d ww,
+                             std::uint32_t* rest) {
+  const __m256d r = _mm256_loadu_pd(radius), limit = _mm256_set1_pd(c.rest_speed2);
+  const __m256d still =
+      _mm256_and_pd(_mm256_cmp_pd(vv, limit, _CMP_LT_OQ),
+                    _mm256_cmp_pd(_mm256_mul_pd(ww, _mm256_mul_pd(r, r)), limit, _CMP_LT_OQ));
+  const int mask = _mm256_movemask_pd(still);
+  for (int k = 0; k < 4; ++k) rest[k] = (mask >> k) & 1 ? std::min(rest[k] + 1, c.rest_cap) : 0;
+}
+#endif
+
 // Whether the four spheres from i are all active (their flags, bytes 0 or 1, read as one word).
 inline bool fourActive(const std::uint8_t* active, std::size_t i) {
   std::uint32_t flags;
@@ -239,7 +253,7 @@ void secondHalfKick(Particles& p, std::size_t begin, std::size_t end, const std:
   int bad = sums.bad, escaped = sums.escaped;
   std::size_t i = begin;
 #ifdef FEDEM_KICKS_AVX2
-  if (!c.rest) {  // (with sleep counters, sphere by sphere)
+  {
     double* const v = a.v->data();
     double* const w = a.w->data();
     const double* const x = a.x->data();
@@ -262,6 +276,7 @@ void secondHalfKick(Particles& p, std::size_t begin, std::size_t end, const std:
       ke4 = _mm256_add_pd(
           ke4, _mm256_fmadd_pd(_mm256_mul_pd(half, m), vv, _mm256_mul_pd(_mm256_mul_pd(half, inertia), ww)));
       v2max4 = _mm256_max_pd(v2max4, finiteOrInfinite(vv));
+      if (c.rest) restCountsOfFour(c, a.radius + i, vv, ww, c.rest + i);
       // The scan: all finite and inside the domain (the usual case), or each sphere looked at.
       const __m256d finite = finiteMask(_mm256_add_pd(vv, ww));
       const __m256d x0 = _mm256_loadu_pd(x + o), x1 = _mm256_loadu_pd(x + o + 4),

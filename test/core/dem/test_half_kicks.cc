@@ -214,6 +214,45 @@ TEST(HalfKicks, SecondKickCountsRestingSpheres) {
   for (std::size_t i = 0; i < 12; ++i) EXPECT_EQ(rest[i], i < 6 ? 5u : 0u) << i;
 }
 
+// The sleep counters change nothing else, and every sphere's follows the rule, in a vector of four or
+// in the loop after them: still (v^2 and w^2 r^2 below the rest speed squared) counts up to the cap,
+// moving resets.
+TEST(HalfKicks, SleepCountersFollowTheRuleAndChangeNothingElse) {
+  Case with = randomCase(45, false), without = randomCase(45, false);
+  std::vector<std::uint32_t> rest(45);
+  for (std::size_t i = 0; i < 45; ++i) {
+    rest[i] = std::uint32_t(i % 7);
+    for (Case* c : {&with, &without}) {  // a third of the spheres still, a third moving, a third spinning
+      c->p.velocity[i] *= i % 3 == 0 ? 1e-4 : 1.0;
+      c->p.angular_velocity[i] *= i % 3 == 2 ? 1.0 : 1e-4;
+    }
+  }
+  SecondKickContext k;
+  k.half_dt = 5e-6;
+  k.lo = Eigen::Array3d::Zero();
+  k.hi = Eigen::Array3d::Ones();
+  SecondKickSums a, b;
+  secondHalfKick(without.p, 3, 45, without.active.data(), k, a);
+  const std::vector<std::uint32_t> before = rest;
+  k.rest = rest.data();
+  k.rest_speed2 = 1e-4;
+  k.rest_cap = 5;
+  secondHalfKick(with.p, 3, 45, with.active.data(), k, b);
+  expectIdentical(with.p, without.p, 0);
+  int still = 0;
+  for (std::size_t i = 0; i < 45; ++i) {
+    const double v2 = with.p.velocity[i].squaredNorm(), w2 = with.p.angular_velocity[i].squaredNorm();
+    const double r2 = with.p.radius[i] * with.p.radius[i];
+    const bool rests = with.active[i] && v2 < k.rest_speed2 && w2 * r2 < k.rest_speed2;
+    const std::uint32_t expected = i < 3 || !with.active[i] ? before[i]
+                                   : rests                  ? std::min(before[i] + 1, 5u)
+                                                            : 0u;
+    EXPECT_EQ(rest[i], expected) << i;
+    still += i >= 3 && rests;
+  }
+  EXPECT_GT(still, 3);  // the case has resting spheres to count
+}
+
 }  // namespace
 }  // namespace core
 }  // namespace fedem_terramechanics
