@@ -34,6 +34,16 @@ struct Arrays {
   const double* radius;
 };
 
+// u + c f, fused where the CPU has FMA as the AVX2 path fuses it (GCC contracts the plain form so,
+// clang does not across Eigen's expressions), so that a sphere gets the same bits in either path.
+inline Eigen::Vector3d kicked(const Eigen::Vector3d& u, double c, const Eigen::Vector3d& f) {
+#ifdef __FMA__
+  return {std::fma(c, f.x(), u.x()), std::fma(c, f.y(), u.y()), std::fma(c, f.z(), u.z())};
+#else
+  return u + c * f;
+#endif
+}
+
 // One sphere of the first kick (the scalar path, and the reference of the AVX2 one).
 inline void firstKickOne(const Arrays& a, std::size_t i, bool active, double dt, const Eigen::Vector3d& g,
                          const Eigen::Vector3d* built_at, double& work, double& disp2) {
@@ -45,8 +55,8 @@ inline void firstKickOne(const Arrays& a, std::size_t i, bool active, double dt,
     a.t[i].setZero();
     return;
   }
-  const Eigen::Vector3d vi = a.v[i] + 0.5 * dt / m * a.f[i];
-  const Eigen::Vector3d wi = a.w[i] + 0.5 * dt / a.inertia[i] * a.t[i];
+  const Eigen::Vector3d vi = kicked(a.v[i], 0.5 * dt / m, a.f[i]);
+  const Eigen::Vector3d wi = kicked(a.w[i], 0.5 * dt / a.inertia[i], a.t[i]);
   const Eigen::Vector3d dx = dt * vi;
   const Eigen::Vector3d xi = a.x[i] + dx;
   a.v[i] = vi;
@@ -78,8 +88,8 @@ inline void secondKickOne(const Arrays& a, std::size_t i, bool active, const Sec
     a.w[i].setZero();
     return;
   }
-  const Eigen::Vector3d vi = a.v[i] + c.half_dt / a.mass[i] * a.f[i];
-  const Eigen::Vector3d wi = a.w[i] + c.half_dt / a.inertia[i] * a.t[i];
+  const Eigen::Vector3d vi = kicked(a.v[i], c.half_dt / a.mass[i], a.f[i]);
+  const Eigen::Vector3d wi = kicked(a.w[i], c.half_dt / a.inertia[i], a.t[i]);
   a.v[i] = vi;
   a.w[i] = wi;
   const double v2 = vi.squaredNorm(), w2 = wi.squaredNorm();
