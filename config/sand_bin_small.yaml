@@ -48,5 +48,14 @@ terrain:
     # Only the sand from 0.3 m behind to 0.5 m ahead of the wheel centre moves (docs/validation.md:
     # what the region costs against the whole bed moving).
     active_region: {enabled: true, behind_m: 0.3, ahead_m: 0.5}
+    # Two more reductions (docs/benchmark.md, "Where a pass's time goes"; neither moves the slip
+    # sweep's answers beyond the scatter of passes that differ by rounding alone): the neighbour list's
+    # skin is 2 mm, not the engine's 1 mm (under the wheel grains move at up to its rim speed and the
+    # list is rebuilt whenever one has moved half the skin: half as many rebuilds), and the sand at
+    # rest sleeps - held still, costing only its flags - until the
+    # wheel comes within 5 cm of it or a grain faster than 2 cm/s touches it. The bed is made without
+    # either (make_bed consolidates every sphere with the engine's skin).
+    skin_m: 0.002
+    sleep: {enabled: true, speed_m_s: 0.002, wake_speed_m_s: 0.02, rest_steps: 2000, wake_distance_m: 0.05}
 integrator:
   time_step_s: 1.6e-5

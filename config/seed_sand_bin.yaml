@@ -40,5 +40,8 @@ terrain:
     # took 695 grains from under the wheel and let it sink 38 mm).
     guards: {max_overlap_fraction: 0.35, max_surface_overlap_fraction: 0.95, remove_escaped: true}
     active_region: {enabled: true, behind_m: 0.3, ahead_m: 0.5}
+    # The neighbour list's skin and sleeping as in config/sand_bin_small.yaml.
+    skin_m: 0.002
+    sleep: {enabled: true, speed_m_s: 0.002, wake_speed_m_s: 0.02, rest_steps: 2000, wake_distance_m: 0.05}
 integrator:
   time_step_s: 1.6e-5

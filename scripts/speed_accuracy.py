@@ -67,6 +67,10 @@ def no_region(scene):
     dem(scene).setdefault("active_region", {})["enabled"] = False
 
 
+def no_sleep(scene):
+    dem(scene).setdefault("sleep", {})["enabled"] = False
+
+
 def region(scene):
     dem(scene).setdefault("active_region", {})["enabled"] = True
 
@@ -99,13 +103,13 @@ def wong_reece_fitted(scene):
 
 # name: (what it is, changes to the base scene, whether its sand needs its own bed)
 VARIANTS = {
-    "dem_full": ("DEM, every sphere moves (the finest run: the reference)", [no_region], False),
-    "dem_region": ("DEM, active region (the shipped default)", [region], False),
-    "dem_region_sleep": ("DEM, active region, sleeping (below 2 mm/s for 2000 steps, woken at 2 cm/s, 5 cm from the wheel)",
-                         [region, sleep], False),
-    "dem_region_cg1.5": ("DEM, active region, coarse-grained x1.5", [region, coarse(1.5)], True),
-    "dem_region_cg2": ("DEM, active region, coarse-grained x2", [region, coarse(2.0)], True),
-    "dem_region_E5e7": ("DEM, active region, E = 50 MPa (half), dt 2.2e-5 s", [region, softer(5e7, 2.2e-5)], True),
+    "dem_full": ("DEM, every sphere moves (the finest run: the reference)", [no_region, no_sleep], False),
+    "dem_region": ("DEM, active region, no sleeping", [region, no_sleep], False),
+    "dem_region_sleep": ("DEM, active region, sleeping (below 2 mm/s for 2000 steps, woken at 2 cm/s, 5 cm from the "
+                         "wheel: the shipped default)", [region, sleep], False),
+    "dem_region_cg1.5": ("DEM, the shipped reductions, coarse-grained x1.5", [region, coarse(1.5)], True),
+    "dem_region_cg2": ("DEM, the shipped reductions, coarse-grained x2", [region, coarse(2.0)], True),
+    "dem_region_E5e7": ("DEM, the shipped reductions, E = 50 MPa (half), dt 2.2e-5 s", [region, softer(5e7, 2.2e-5)], True),
     "wong_reece_lete": ("Wong-Reece, LETE sand preset (uncalibrated)", [wong_reece("lete_sand")], False),
     "wong_reece_fitted": ("Wong-Reece, soil fitted by the virtual bevameter on this sand (--wong-reece-fit)",
                           [wong_reece_fitted], False),

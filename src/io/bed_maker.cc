@@ -30,6 +30,10 @@ BedJob bedJobFromScene(const core::SceneConfig& scene, const std::string& where)
   BedJob job;
   job.generation = t.generationInBin();
   job.dem = t.demConfig();
+  // The run's reductions are not the bed's: a bed is consolidated with every sphere moving and the
+  // engine's own neighbour-list skin, so that it does not depend on how the runs on it are tuned.
+  job.dem.sleep.enabled = false;
+  job.dem.skin_m = core::DemConfig{}.skin_m;
   job.consolidation = t.consolidation;
   job.method = t.generation_method;
   job.bin_material = t.bin_material;

@@ -55,3 +55,20 @@ TEST(BedMaker, ADivergingConsolidationKeepsItsLastGoodState) {
   EXPECT_FALSE(exists(job.out));
   EXPECT_TRUE(exists(job.out + ".diverged"));
 }
+
+// A scene's reductions are for its runs: its bed is made with every sphere moving and the engine's own
+// skin, so that tuning them does not make another bed.
+TEST(BedMaker, ASceneBedIsMadeWithoutTheRunsReductions) {
+  core::SceneConfig scene;
+  scene.terrain.model = "dem";
+  scene.terrain.dem.bed_file = ::testing::TempDir() + "scene.fedembed";
+  scene.terrain.dem.dem.sleep.enabled = true;
+  scene.terrain.dem.dem.skin_m = 0.003;
+  const io::BedJob job = io::bedJobFromScene(scene, "test");
+  EXPECT_FALSE(job.dem.sleep.enabled);
+  EXPECT_EQ(job.dem.skin_m, core::DemConfig{}.skin_m);
+  core::SceneConfig plain = scene;
+  plain.terrain.dem.dem.sleep.enabled = false;
+  plain.terrain.dem.dem.skin_m = core::DemConfig{}.skin_m;
+  EXPECT_EQ(io::bedJobFromScene(plain, "test").description(), job.description());
+}
