@@ -6,7 +6,8 @@
 
 Each pass is its own roslaunch of launch/sand_bin.launch (its own ROS master on its own port, so passes
 run one after another or J at a time side by side, the slowest (highest slip) first; each gets
-cores / J OpenMP threads). Each loads
+cores / J OpenMP threads, and once none is left to start, those still running share the freed cores
+(node.threads; a pass's results do not depend on its threads). Each loads
 the consolidated bed named by the scene, settles the wheel on the hard strip under its load, drives at
 w and v = (1 - s) r w into the sand until the centre reaches --end-x, and writes DIR/pass_s<slip>.csv
 (and a rosbag with --bags). Then the passes are summarised (fedem_terramechanics.sand_runs): a table here and
@@ -23,6 +24,7 @@ import subprocess
 import sys
 import threading
 import time
+import xmlrpc.client
 
 import rospkg
 import yaml
@@ -97,10 +99,30 @@ def run_pass(job, args, port, threads, lock, results):
         print("  pass %s %s in %.0f s wall" % (tag, "done" if ok else "FAILED (see %s)" % log, wall), flush=True)
 
 
-def report_cost(args, jobs, results, threads, wall):
+def cpu_times():
+    """(busy, total) jiffies of all cores since boot (/proc/stat), or None where there is none."""
+    try:
+        with open("/proc/stat") as f:
+            v = [int(x) for x in f.readline().split()[1:]]
+    except (OSError, ValueError):
+        return None
+    idle = v[3] + (v[4] if len(v) > 4 else 0)  # idle and waiting for I/O
+    return sum(v) - idle, sum(v)
+
+
+def give_threads(port, n):
+    """Asks the pass on this master to run on n threads from now on (node.threads, read once a
+    second); its results do not depend on it."""
+    try:
+        xmlrpc.client.ServerProxy("http://localhost:%d" % port).setParam("/sand_sweep", "/fedem/fedem_sim/node/threads", n)
+        return True
+    except (OSError, xmlrpc.client.Error):
+        return False  # (its master is gone: the pass has just ended)
+
+
+def report_cost(args, jobs, results, busy):
     """Where the passes' wall time went (their nodes' profiles, added up: DIR/cost_profile.csv), and
-    how busy the cores were over the sweep (the passes' wall time times their threads, against the
-    sweep's wall time times the cores)."""
+    how busy the cores were over the sweep (/proc/stat)."""
     profiles = []
     for j in jobs:
         path = results[j][1] + ".profile.csv"
@@ -108,9 +130,8 @@ def report_cost(args, jobs, results, threads, wall):
             profiles.append(cost_profile.read(path))
         except (OSError, ValueError):
             continue  # (a pass kept from before, or one that did not end cleanly, has none)
-    busy = sum(results[j][3] for j in jobs) * threads / max(wall * (os.cpu_count() or 1), 1e-9)
-    print("sand_sweep: the cores were busy %.0f %% of the sweep's %.0f s (%d cores, %d pass(es) at a time, "
-          "%d thread(s) each)" % (100.0 * busy, wall, os.cpu_count() or 1, args.jobs, threads))
+    if busy is not None:
+        print("sand_sweep: the machine's %d cores were busy %.0f %% of the sweep's time" % (os.cpu_count() or 1, 100.0 * busy))
     if not profiles:
         return
     total = cost_profile.add(profiles)
@@ -196,15 +217,21 @@ def main():
     # Longest first (a pass's simulated time grows as 1 / (1 - s), a doubled region's cost with its
     # size), so that the last pass left running alone is a short one.
     pending = sorted(enumerate(jobs), key=lambda kj: -kj[1][1] / (1.0 - kj[1][0]))
-    lock, results, running = threading.Lock(), {}, []
-    start = time.time()
+    lock, results, running = threading.Lock(), {}, {}
+    start, cpu0 = time.time(), cpu_times()
+    cores = os.cpu_count() or 1
     while pending or running:
-        running = [t for t in running if t.is_alive()]
+        running = {t: r for t, r in running.items() if t.is_alive()}
         while pending and len(running) < args.jobs:
             k, job = pending.pop(0)
             t = threading.Thread(target=run_pass, args=(job, args, args.port + k, threads, lock, results))
             t.start()
-            running.append(t)
+            running[t] = [args.port + k, threads]
+        # Nothing left to start: the passes still running share the cores the others have freed.
+        share = max(1, cores // max(1, len(running)))
+        for t, r in running.items():
+            if not pending and r[1] < share and give_threads(r[0], share):
+                r[1] = share
         time.sleep(0.2)
     # Every pass that left samples is summarised, a stopped one marked so (nothing it measured is lost).
     def summaries_at(scale):
@@ -237,8 +264,9 @@ def main():
                 a["slip_cmd"], a["sand_drawbar_pull_n"], d["sand_drawbar_pull_n"], 100 * dp_change,
                 1e3 * a["sand_sinkage_m"], 1e3 * d["sand_sinkage_m"], 100 * z_change))
     failed = [j for j in jobs if not results[j][0]]
-    wall = time.time() - start
-    report_cost(args, jobs, results, threads, wall)
+    wall, cpu1 = time.time() - start, cpu_times()
+    busy = (cpu1[0] - cpu0[0]) / max(cpu1[1] - cpu0[1], 1) if cpu0 and cpu1 else None
+    report_cost(args, jobs, results, busy)
     print("sand_sweep: %d of %d passes done in %.0f s wall; outputs in %s" %
           (len(jobs) - len(failed), len(jobs), wall, args.out))
     if failed:

@@ -10,7 +10,8 @@
 # 0.6 it sinks further in the second half of its way over the sand than in the first. Not checked: 0
 # against 0.3 in sinkage, which this bin does not separate (the same passes started 10 mm earlier or
 # later: 5.5-9.7 mm at s = 0, 7.7-8.4 mm at 0.3, 12.5-16.8 mm at 0.6). Each pass's cost profile
-# (node.profile_file) is checked too: steps in every stage, adding up, parts within the run's time.
+# (node.profile_file) is checked too: steps in every stage, adding up, parts within the run's time; and
+# the last pass left running is given the cores the others freed.
 set -euo pipefail
 root=$1 make_bed=$2
 dir=$(mktemp -d)
@@ -69,6 +70,10 @@ for s in sorted(rows):
           (s, prof["total"]["wall_s"], prof["run"]["wall_s"]))
     check(prof["total"]["particle_steps"] > 0, "s = %.1f: %.3g particle-steps" % (s, prof["total"]["particle_steps"]))
 check(os.path.exists(os.path.join(d, "cost_profile.csv")), "the sweep's cost_profile.csv")
+# The pass left running alone at the end is given the freed cores (node.threads).
+if (os.cpu_count() or 1) >= 2:
+    given = [s for s in sorted(rows) if "runs on %d threads" % (os.cpu_count() or 1) in open(os.path.join(d, "pass_s%.2f.log" % s)).read()]
+    check(len(given) >= 1, "a pass left alone was given every core: %s" % given)
 if fails:
     sys.exit("sand trends: %d check(s) failed" % len(fails))
 print("sand trends: OK")

@@ -29,6 +29,7 @@ void NodeConfig::validate(core::ValidationReport& r) const {
   r.require(core::finiteIn(end_time_s, 0.0, 1e6), "node.end_time_s", end_time_s, "[0, 1e6] (0 = no end)");
   r.require(core::finiteIn(checkpoint_period_s, 0.0, 1e6), "node.checkpoint_period_s", checkpoint_period_s,
             "[0, 1e6] s (0 = none)");
+  r.require(threads >= 0 && threads <= 4096, "node.threads", threads, "[0, 4096] (0 = OpenMP's choice)");
 }
 
 NodeScene nodeSceneFromYaml(const YAML::Node& root, const std::string& source) {

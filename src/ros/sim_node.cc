@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "fedem_terramechanics/WheelState.h"
+#include "fedem_terramechanics/core/dem/dem_system.h"
 #include "fedem_terramechanics/core/engine_build.h"
 #include "fedem_terramechanics/core/rig/state_file.h"
 #include "fedem_terramechanics/core/terrain/terrain_factory.h"
@@ -63,6 +64,8 @@ std::string loadRobotDescription(ros::NodeHandle& pnh) {
 SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), diagnostics_(nh, pnh) {
   NodeScene loaded = loadScene(pnh_);
   node_ = loaded.node;
+  threads_ = node_.threads;
+  core::DemSystem::setThreads(threads_);
   core::SceneConfig& scene = loaded.scene;
   const io::PackageResolver resolve = packageResolver();
   if (scene.terrain.model == "dem")
@@ -81,10 +84,10 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), 
   }
   ROS_INFO(
       "fedem_sim: wheel '%s' r = %.4f m, b = %.4f m, %s; terrain '%s' (%zu particles); dt = %g s "
-      "(stable limit %g s); engine %s",
+      "(stable limit %g s); engine %s on %d thread(s)",
       urdf_.geometry.link_name.c_str(), urdf_.geometry.radius_m, urdf_.geometry.width_m, shape.c_str(),
       sim_->terrain().modelName().c_str(), sim_->terrain().particleCount(), sim_->timeStep(),
-      sim_->stableTimeStep(), core::enginePath());
+      sim_->stableTimeStep(), core::enginePath(), core::DemSystem::threads());
   for (const std::string& w : sim_->terrain().setUpWarnings()) ROS_WARN("fedem_sim: %s", w.c_str());
   // The wheel's radius as loaded (for a mesh wheel, its largest distance from the axle), for
   // controllers that command v = (1 - s) r w; and the frames, for tools that look them up.
@@ -517,6 +520,24 @@ void SimNode::watchMaster() {
   master_lost_ = false;
 }
 
+void SimNode::watchThreads() {
+  const ros::WallTime now = ros::WallTime::now();
+  if ((now - threads_checked_).toSec() < 1.0) return;
+  threads_checked_ = now;
+  int n = threads_;
+  if (!pnh_.getParamCached("node/threads", n) || n == threads_) return;
+  if (n < 1 || n > 4096) {
+    if (threads_throttle_.due())
+      ROS_WARN("fedem_sim: node.threads %d refused (a thread count in [1, 4096]); the engine keeps %d", n,
+               core::DemSystem::threads());
+    return;
+  }
+  threads_ = n;
+  core::DemSystem::setThreads(n);
+  ROS_INFO("fedem_sim: the engine runs on %d threads from t = %.4f s (node.threads)", n,
+           sim_->state().time_s);
+}
+
 bool SimNode::controllerGone() const {
   if (!node_.lock_step || !(node_.lock_step_timeout_s > 0.0) || !waiting_) return false;
   const double silent = (ros::WallTime::now() - waiting_since_).toSec();
@@ -569,6 +590,7 @@ int SimNode::run() {
     ros::spinOnce();
     publishDiagnostics(false);
     watchMaster();
+    watchThreads();
     if (!error_.empty()) {
       if (node_.exit_on_divergence) {
         try {

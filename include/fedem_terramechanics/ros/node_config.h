@@ -55,6 +55,10 @@ struct NodeConfig {
   /// stage of the pass and by part of the step, with the particle-steps each cost, and the node's own
   /// share; relative: under the data directory); empty: the summary is logged only.
   std::string profile_file;
+  /// Threads of the terrain's engine (0: OpenMP's choice, OMP_NUM_THREADS or every core). Read again
+  /// once a second while the node runs (the parameter ~node/threads), so that a sweep can give a pass
+  /// left running alone the cores the others have freed; the results do not depend on it.
+  int threads = 0;
 
   /// Checks every value into `report` (paths "node.<key>").
   void validate(core::ValidationReport& report) const;
@@ -86,6 +90,7 @@ void visitNodeConfig(V& v, NodeConfig& c) {
   v.field("checkpoint_file", c.checkpoint_file);
   v.field("resume", c.resume);
   v.field("profile_file", c.profile_file);
+  v.field("threads", c.threads);
 }
 
 /// What the node runs: its own settings and the simulation's.

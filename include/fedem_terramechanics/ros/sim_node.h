@@ -64,6 +64,8 @@ class SimNode {
   // Once a second of wall time: does the ROS master answer, and is it the one this node registered
   // with (its pid)? Says when it goes and when it (or a new one) comes back.
   void watchMaster();
+  // Once a second of wall time: ~node/threads, applied when it changed (node.threads).
+  void watchThreads();
   std::string fingerprint() const;
   // Checkpoints (node.checkpoint_period_s): the file named by node.checkpoint_file or made from the
   // node's name; restored at start with node.resume.
@@ -106,9 +108,11 @@ class SimNode {
   int master_pid_ = 0;  // of the master this node registered with
   bool master_lost_ = false;
   ros::WallTime master_checked_;
+  ros::WallTime threads_checked_;
+  int threads_ = 0;  // node.threads as last applied
   // The repeated messages, each at most once per its period of wall time.
   WallThrottle reject_throttle_{1.0}, float_throttle_{5.0}, stamp_throttle_{5.0}, waiting_throttle_{5.0},
-      checkpoint_throttle_{60.0};
+      checkpoint_throttle_{60.0}, threads_throttle_{60.0};
 
   ros::Publisher clock_pub_, state_pub_, wrench_pub_, cloud_pub_, joint_pub_;
   ros::Subscriber ang_sub_, lin_sub_, cmd_sub_;

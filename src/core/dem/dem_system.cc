@@ -187,6 +187,12 @@ void DemSystem::setParticleContact(const ContactPairParams& contact) {
 
 int DemSystem::teamSize(std::size_t n) { return n > 4096 ? omp_get_max_threads() : 1; }
 
+void DemSystem::setThreads(int n) {
+  if (n > 0) omp_set_num_threads(n);
+}
+
+int DemSystem::threads() { return omp_get_max_threads(); }
+
 const ThreadPartition& DemSystem::partitionFor(std::size_t n) {
   const int team = teamSize(n);
   if (partition_.parts() != team || partition_.particleCount() != n) partition_.even(n, team);

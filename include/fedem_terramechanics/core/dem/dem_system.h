@@ -123,6 +123,10 @@ class DemSystem {
   /// (guards.remove_escaped), since construction.
   std::size_t removedCount() const { return removed_count_; }
   const DemTimings& timings() const { return timings_; }
+  /// The threads the engine's steps use from the next one on (the process's OpenMP setting; 0 or less
+  /// leaves it). The trajectories do not depend on it.
+  static void setThreads(int n);
+  static int threads();
   /// The particles each step has moved (active ones), summed over the steps since construction: the
   /// work a run has cost in the field's unit, whatever the machine.
   std::uint64_t movedParticleSteps() const { return moved_particle_steps_; }
