@@ -31,9 +31,10 @@ from fedem_terramechanics import sand_runs  # noqa: E402
 
 
 def pass_csvs(directory):
-    """The passes' CSVs in a sweep folder (not the region check's passes, not the cloud files)."""
+    """The passes' CSVs in a sweep folder (not the region check's passes, not the cloud files or the
+    cost profiles beside them)."""
     return [p for p in sorted(glob.glob(os.path.join(directory, "pass_s*.csv")))
-            if "_region_x" not in p and ".cloud_" not in p]
+            if "_region_x" not in p and ".cloud_" not in p and not p.endswith(".profile.csv")]
 
 
 def main():

@@ -29,11 +29,7 @@ BedJob bedJobFromScene(const core::SceneConfig& scene, const std::string& where)
   const core::DemTerrainConfig& t = scene.terrain.dem;
   BedJob job;
   job.generation = t.generationInBin();
-  job.dem = t.demConfig();
-  // The run's reductions are not the bed's: a bed is consolidated with every sphere moving and the
-  // engine's own neighbour-list skin, so that it does not depend on how the runs on it are tuned.
-  job.dem.sleep.enabled = false;
-  job.dem.skin_m = core::DemConfig{}.skin_m;
+  job.dem = core::withoutRunReductions(t.demConfig());  // (a bed does not depend on how its runs are tuned)
   job.consolidation = t.consolidation;
   job.method = t.generation_method;
   job.bin_material = t.bin_material;

@@ -16,6 +16,12 @@
 namespace fedem_terramechanics {
 namespace core {
 
+DemConfig withoutRunReductions(DemConfig c) {
+  c.sleep.enabled = false;
+  c.skin_m = DemConfig{}.skin_m;
+  return c;
+}
+
 void DemSleepConfig::validate(const std::string& path, ValidationReport& r) const {
   r.require(speed_m_s > 0.0 && std::isfinite(speed_m_s), path + ".speed_m_s", speed_m_s, "(0, inf) m/s");
   r.require(wake_speed_m_s >= speed_m_s && std::isfinite(wake_speed_m_s), path + ".wake_speed_m_s",

@@ -93,7 +93,7 @@ DemState loadBedFor(const DemTerrainConfig& c) {
 }
 
 std::unique_ptr<DemSystem> bedInSoilBin(const DemTerrainConfig& c) {
-  auto dem = std::make_unique<DemSystem>(c.demConfig());
+  auto dem = std::make_unique<DemSystem>(withoutRunReductions(c.demConfig()));
   dem->addSurface(std::make_shared<MeshSurface>("soil_bin", makeOpenBoxMesh(c.bin_lo, c.bin_hi, 8), 1),
                   c.bin_material, c.binContact());
   dem->setState(loadBedFor(c));

@@ -65,5 +65,10 @@ struct DemConfig {
   void validate(const std::string& path, ValidationReport& report) const;
 };
 
+/// `c` with the settings that tune a run's cost taken out: every sphere awake, and the engine's own
+/// neighbour-list skin. Making a scene's bed and the lab's tests on its sand (the bevameter) run so,
+/// so that tuning the scene's runs changes neither its bed nor what the lab measures of its sand.
+DemConfig withoutRunReductions(DemConfig c);
+
 }  // namespace core
 }  // namespace fedem_terramechanics

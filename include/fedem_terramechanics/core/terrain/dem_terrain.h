@@ -23,8 +23,9 @@ double meanColumnTop(const Particles& p, const Eigen::Vector3d& lo, const Eigen:
 /// The bed named by `config.bed_file`, refused (ConfigError) when it is missing, empty or made for
 /// another sand or bin.
 DemState loadBedFor(const DemTerrainConfig& config);
-/// That bed in its soil bin (the bin as the DEM's only surface, surface 0), ready to step: for
-/// experiments on the sand other than the wheel's (the virtual bevameter).
+/// That bed in its soil bin (the bin as the DEM's only surface, surface 0), ready to step, without the
+/// run's reductions (withoutRunReductions): for experiments on the sand other than the wheel's (the
+/// virtual bevameter).
 std::unique_ptr<DemSystem> bedInSoilBin(const DemTerrainConfig& config);
 
 class DemTerrain : public Terrain {
