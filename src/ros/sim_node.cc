@@ -155,11 +155,13 @@ void SimNode::checkpoint(bool now) {
 
 namespace {
 // A line to the log, or to stdout once the node has shut down (rosconsole may be gone then).
-void logInfo(const char* line) {
-  if (ros::ok()) {
+void logLine(const char* line, bool warn = false) {
+  if (ros::ok() && warn) {
+    ROS_WARN("%s", line);
+  } else if (ros::ok()) {
     ROS_INFO("%s", line);
   } else {
-    std::printf("[ INFO] %s\n", line);
+    std::printf("[ %s] %s\n", warn ? "WARN" : "INFO", line);
     std::fflush(stdout);
   }
 }
@@ -176,7 +178,7 @@ void SimNode::finishCheckpoints() {
       "s wall time)",
       checkpoint_->written(), checkpoint_->path().c_str(), checkpoint_->lastSimTime(),
       checkpoint_->secondsWriting(), wall > 0.0 ? 100.0 * checkpoint_->secondsWriting() / wall : 0.0, wall);
-  logInfo(line);
+  logLine(line);
 }
 
 std::string SimNode::fingerprint() const {
@@ -369,7 +371,7 @@ void SimNode::reportCost() {
       stage(core::RunStage::kEntering), stage(core::RunStage::kSteady), waited_s_, checkpoints, node,
       sim.terrain.particle_steps,
       sim.terrain.particle_steps > 0.0 ? 1e9 * sim.wall_s / sim.terrain.particle_steps : 0.0);
-  logInfo(line);
+  logLine(line);
   if (node_.profile_file.empty()) return;
   try {
     const std::string path = io::dataPathForWriting(node_.profile_file, packageResolver());
@@ -389,10 +391,10 @@ void SimNode::reportCost() {
     out.close();
     if (!out) throw core::Error("cannot write " + path);
     std::snprintf(line, sizeof line, "fedem_sim: cost profile written to %s", path.c_str());
-    logInfo(line);
+    logLine(line);
   } catch (const core::Error& e) {
     std::snprintf(line, sizeof line, "fedem_sim: cost profile not written: %s", e.what());
-    logInfo(line);
+    logLine(line, true);
   }
 }
 
