@@ -47,9 +47,9 @@ target_include_directories(fuzz_rosparam PRIVATE ${XMLRPCPP_INCLUDE})
 target_link_libraries(fuzz_rosparam ${XMLRPCPP})
 
 if(FEDEM_SANITIZED_TESTS)
-  # The unit tests' copy has no coverage instrumentation and is optimised (-O2, assertions on; the physics
-  # tests step beds for seconds: at -O1 with coverage they ran hundreds of times slower than in the
-  # catkin build), so that the whole suite can run under the sanitizers.
+  # The unit tests' copy has no coverage instrumentation and is optimised (-O2, assertions on): the
+  # physics tests step beds for seconds, and -O1 with coverage makes them hundreds of times slower
+  # than the catkin build, too slow for the whole suite to run under the sanitizers.
   fedem_sanitized_library(fedem_sanitized -O2)
   find_package(GTest REQUIRED)
   foreach(suite core io)
