@@ -135,11 +135,7 @@ def report_cost(args, jobs, results, busy):
     if not profiles:
         return
     total = cost_profile.add(profiles)
-    with open(os.path.join(args.out, "cost_profile.csv"), "w") as f:
-        cols = ("sim_s", "steps", "wall_s", "particle_steps") + cost_profile.PARTS
-        f.write("stage," + ",".join(cols) + "\n")
-        for name, row in total.items():
-            f.write(name + "," + ",".join(repr(row[c]) for c in cols) + "\n")
+    cost_profile.write(os.path.join(args.out, "cost_profile.csv"), total)
     print("Where the %d passes' wall time went (their nodes' profiles, added up; parts in wall s):" % len(profiles))
     print("\n".join(cost_profile.table(total)))
 

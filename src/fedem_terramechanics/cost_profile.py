@@ -42,6 +42,14 @@ def add(profiles):
     return total
 
 
+def write(path, profile):
+    """Writes a sum of profiles (add) as a CSV of its summed columns, a row per stage."""
+    with open(path, "w") as f:
+        f.write("stage," + ",".join(SUMMED) + "\n")
+        for name, row in profile.items():
+            f.write(name + "," + ",".join(repr(row[c]) for c in SUMMED) + "\n")
+
+
 def table(profile):
     """Lines: each stage's simulated time, wall time and share, particle-steps, ns per particle-step,
     and its wall time by part; then the node's own share and the whole run."""

@@ -263,46 +263,43 @@ void secondHalfKick(Particles& p, std::size_t begin, std::size_t end, const std:
   int bad = sums.bad, escaped = sums.escaped;
   std::size_t i = begin;
 #ifdef FEDEM_KICKS_AVX2
-  {
-    double* const v = a.v->data();
-    double* const w = a.w->data();
-    const double* const x = a.x->data();
-    const double* const f = a.f->data();
-    const double* const t = a.t->data();
-    const __m256d h = _mm256_set1_pd(c.half_dt), half = _mm256_set1_pd(0.5);
-    const Spread lo(c.lo.matrix()), hi(c.hi.matrix());
-    __m256d ke4 = _mm256_setzero_pd(), v2max4 = _mm256_set1_pd(v2max);
-    for (; i + 4 <= end; i += 4) {
-      if (!fourActive(active, i)) {
-        for (std::size_t k = i; k < i + 4; ++k)
-          secondKickOne(a, k, active[k] != 0, c, ke, v2max, bad, escaped);
-        continue;
-      }
-      const std::size_t o = 3 * i;
-      const __m256d m = _mm256_loadu_pd(a.mass + i), inertia = _mm256_loadu_pd(a.inertia + i);
-      const __m256d cv = _mm256_div_pd(h, m), cw = _mm256_div_pd(h, inertia);
-      const Three vn = kickFour(cv, f + o, v + o), wn = kickFour(cw, t + o, w + o);
-      const __m256d vv = squaredNorms(vn.r0, vn.r1, vn.r2), ww = squaredNorms(wn.r0, wn.r1, wn.r2);
-      ke4 = _mm256_add_pd(
-          ke4, _mm256_fmadd_pd(_mm256_mul_pd(half, m), vv, _mm256_mul_pd(_mm256_mul_pd(half, inertia), ww)));
-      v2max4 = _mm256_max_pd(v2max4, finiteOrInfinite(vv));
-      if (c.rest) restCountsOfFour(c, a.radius + i, vv, ww, c.rest + i);
-      // The scan: all finite and inside the domain (the usual case), or each sphere looked at.
-      const __m256d finite = finiteMask(_mm256_add_pd(vv, ww));
-      const __m256d x0 = _mm256_loadu_pd(x + o), x1 = _mm256_loadu_pd(x + o + 4),
-                    x2 = _mm256_loadu_pd(x + o + 8);
-      const __m256d in0 = within(x0, lo.r0, hi.r0), in1 = within(x1, lo.r1, hi.r1),
-                    in2 = within(x2, lo.r2, hi.r2);
-      if (_mm256_movemask_pd(_mm256_and_pd(_mm256_and_pd(in0, in1), _mm256_and_pd(in2, finite))) != 15) {
-        alignas(32) double v2s[4], w2s[4];
-        _mm256_store_pd(v2s, vv);
-        _mm256_store_pd(w2s, ww);
-        for (std::size_t k = 0; k < 4; ++k) scanOne(a, i + k, v2s[k], w2s[k], c, bad, escaped);
-      }
+  double* const v = a.v->data();
+  double* const w = a.w->data();
+  const double* const x = a.x->data();
+  const double* const f = a.f->data();
+  const double* const t = a.t->data();
+  const __m256d h = _mm256_set1_pd(c.half_dt), half = _mm256_set1_pd(0.5);
+  const Spread lo(c.lo.matrix()), hi(c.hi.matrix());
+  __m256d ke4 = _mm256_setzero_pd(), v2max4 = _mm256_set1_pd(v2max);
+  for (; i + 4 <= end; i += 4) {
+    if (!fourActive(active, i)) {
+      for (std::size_t k = i; k < i + 4; ++k) secondKickOne(a, k, active[k] != 0, c, ke, v2max, bad, escaped);
+      continue;
     }
-    ke += laneSum(ke4);
-    v2max = std::max(v2max, laneMax(v2max4));
+    const std::size_t o = 3 * i;
+    const __m256d m = _mm256_loadu_pd(a.mass + i), inertia = _mm256_loadu_pd(a.inertia + i);
+    const __m256d cv = _mm256_div_pd(h, m), cw = _mm256_div_pd(h, inertia);
+    const Three vn = kickFour(cv, f + o, v + o), wn = kickFour(cw, t + o, w + o);
+    const __m256d vv = squaredNorms(vn.r0, vn.r1, vn.r2), ww = squaredNorms(wn.r0, wn.r1, wn.r2);
+    ke4 = _mm256_add_pd(
+        ke4, _mm256_fmadd_pd(_mm256_mul_pd(half, m), vv, _mm256_mul_pd(_mm256_mul_pd(half, inertia), ww)));
+    v2max4 = _mm256_max_pd(v2max4, finiteOrInfinite(vv));
+    if (c.rest) restCountsOfFour(c, a.radius + i, vv, ww, c.rest + i);
+    // The scan: all finite and inside the domain (the usual case), or each sphere looked at.
+    const __m256d finite = finiteMask(_mm256_add_pd(vv, ww));
+    const __m256d x0 = _mm256_loadu_pd(x + o), x1 = _mm256_loadu_pd(x + o + 4),
+                  x2 = _mm256_loadu_pd(x + o + 8);
+    const __m256d in0 = within(x0, lo.r0, hi.r0), in1 = within(x1, lo.r1, hi.r1),
+                  in2 = within(x2, lo.r2, hi.r2);
+    if (_mm256_movemask_pd(_mm256_and_pd(_mm256_and_pd(in0, in1), _mm256_and_pd(in2, finite))) != 15) {
+      alignas(32) double v2s[4], w2s[4];
+      _mm256_store_pd(v2s, vv);
+      _mm256_store_pd(w2s, ww);
+      for (std::size_t k = 0; k < 4; ++k) scanOne(a, i + k, v2s[k], w2s[k], c, bad, escaped);
+    }
   }
+  ke += laneSum(ke4);
+  v2max = std::max(v2max, laneMax(v2max4));
 #endif
   for (; i < end; ++i) secondKickOne(a, i, active[i] != 0, c, ke, v2max, bad, escaped);
   sums.ke = ke;
