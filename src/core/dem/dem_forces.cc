@@ -287,15 +287,17 @@ void DemSystem::balanceSlabs() {
   // kicks), and a little for each held one (its kicks only).
   std::vector<double>& slab_work = step_scratch_.slab_work;
   slab_work.assign(std::size_t(std::max(slabs, 0)), 0.0);
-  const bool all_active = active_count_ == n;  // (updateActive's count: no flag to look at)
+  const bool all_active = active_count_ == n;            // (updateActive's count: no flag to look at)
+  const bool counted = resting_.valid(nl.slabStarts());  // (and its count of each slab's)
   for (int s = 0; s < slabs; ++s) {
     const int count = nl.slabBegin(s + 1) - nl.slabBegin(s);
-    int active = all_active ? count : 0;
-    for (int i = nl.slabBegin(s); i < nl.slabBegin(s + 1) && !all_active; ++i) active += act[i];
+    int active = all_active ? count : counted ? int(resting_.slabActive(s)) : 0;
+    for (int i = nl.slabBegin(s); i < nl.slabBegin(s + 1) && !all_active && !counted; ++i) active += act[i];
     slab_active[std::size_t(s)] = active > 0;
     slab_all_active[std::size_t(s)] = active == count;
     const int entries = nl.begin(std::size_t(nl.slabBegin(s + 1))) - nl.begin(std::size_t(nl.slabBegin(s)));
-    slab_work[std::size_t(s)] = (active > 0 ? entries : 0) + 2.0 * active + 0.2 * (count - active);
+    const double held = resting_.heldThroughout(s) ? 0.0 : 0.2 * (count - active);  // their kicks
+    slab_work[std::size_t(s)] = (active > 0 ? entries : 0) + 2.0 * active + held;
   }
   if (slabs > 0)
     partition_.balance(slab_work, nl.slabStarts(), teamSize(n));
@@ -380,7 +382,10 @@ void DemSystem::contactPhases(bool kick, std::chrono::steady_clock::time_point t
     if (wake_speed2 > 0.0) {
 #pragma omp single
       for (auto& scratch : scratch_) {
-        for (int b : scratch.wake) rest_steps_[std::size_t(b)] = 0;
+        for (int b : scratch.wake) {
+          rest_steps_[std::size_t(b)] = 0;
+          resting_.woken(b);
+        }
         scratch.wake.clear();
       }
     }
@@ -394,7 +399,7 @@ void DemSystem::contactPhases(bool kick, std::chrono::steady_clock::time_point t
         // The slab's second kicks, in one pass: a particle's surface forces depend on nothing but
         // itself and the surfaces, so kicking each as soon as its forces were complete (a call per
         // listed particle and per run between them) gave the same numbers, in more pieces.
-        if (kick)
+        if (kick && !resting_.heldThroughout(s))
           secondHalfKick(p, std::size_t(nl.slabBegin(s)), std::size_t(nl.slabBegin(s + 1)), act, kc, mine);
       });
       ke += mine.ke;

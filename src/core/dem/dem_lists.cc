@@ -19,65 +19,126 @@ void DemSystem::updateActive() {
 }
 
 void DemSystem::markActive() {
-  const Particles& p = state_.particles;
-  const std::size_t n = p.size();
+  const std::size_t n = state_.particles.size();
   const DemSleepConfig& sleep = config_.sleep;
   sleeping_count_ = 0;
   if (!region_on_ && !sleep.enabled) {
     if (active_.size() != n || active_count_ != n) active_.assign(n, 1);
     active_count_ = n;
+    resting_.invalidate();
     return;
   }
-  if (sleep.enabled && rest_steps_.size() != n) rest_steps_.assign(n, 0);
-  // Sleeping: the moving surfaces' world boxes, grown by the wake distance and a sphere's radius (the
-  // sand they may touch stays awake: a sphere is tested by its centre, but touched on its rim).
-  std::vector<Eigen::AlignedBox3d> moving;
-  for (std::size_t si = 0; si < surfaces_.size() && sleep.enabled; ++si) {
-    const MeshSurface& m = *surfaces_[si].surface;
+  if (sleep.enabled && rest_steps_.size() != n) {
+    rest_steps_.assign(n, 0);
+    resting_.invalidate();
+  }
+  if (active_.size() != n) resting_.invalidate();
+  active_.resize(n);
+  const ActiveRule rule = activeRule();
+  const NeighborList& nl = state_.neighbors;
+  const int slabs = nl.slabCount();
+  if (slabs <= 0 || nl.slabStarts().size() != std::size_t(slabs) + 1 || nl.slabBegin(slabs) != int(n)) {
+    resting_.invalidate();
+    markEveryActive(rule);
+    return;
+  }
+  if (!skip_resting_) resting_.invalidate();
+  resting_.beginEvaluation(nl.slabStarts(), rule.lo, rule.hi);
+  std::vector<int>& todo = step_scratch_.flag_chunks;
+  todo.clear();
+  for (int c = 0; c < resting_.chunks(); ++c)
+    if (resting_.lookAt(c, rule.moving)) todo.push_back(c);
+  const int team = teamSize(n);
+#pragma omp parallel for schedule(dynamic, 16) num_threads(team) if (team > 1 && todo.size() > 16)
+  for (std::size_t k = 0; k < todo.size(); ++k) {
+    const int c = todo[k];
+    resting_.record(
+        c, markChunk(rule, std::size_t(resting_.chunkBegin(c)), std::size_t(resting_.chunkBegin(c + 1))));
+  }
+  resting_.endEvaluation(active_count_, sleeping_count_);
+}
+
+DemSystem::ActiveRule DemSystem::activeRule() const {
+  const DemSleepConfig& sleep = config_.sleep;
+  ActiveRule rule;
+  rule.lo = region_on_ ? region_.min() : Eigen::Vector3d::Constant(-INFINITY);
+  rule.hi = region_on_ ? region_.max() : Eigen::Vector3d::Constant(INFINITY);
+  if (!sleep.enabled) return rule;
+  rule.asleep_after = std::uint32_t(sleep.rest_steps);
+  // The moving surfaces' world boxes, grown by the wake distance and a sphere's radius (the sand
+  // they may touch stays awake: a sphere is tested by its centre, but touched on its rim).
+  for (const DemSurface& d : surfaces_) {
+    const MeshSurface& m = *d.surface;
     if (m.angularVelocity().squaredNorm() == 0.0 && m.velocityAt(m.pose().translation()).squaredNorm() == 0.0)
       continue;
     Eigen::AlignedBox3d world = m.worldBounds();
     world.min().array() -= sleep.wake_distance_m + max_radius_m_;
     world.max().array() += sleep.wake_distance_m + max_radius_m_;
-    moving.push_back(world);
+    rule.moving.push_back(world);
   }
-  const std::uint32_t asleep_after = std::uint32_t(sleep.rest_steps);
-  std::uint32_t* rest = sleep.enabled ? rest_steps_.data() : nullptr;
-  active_.resize(n);
-  std::uint8_t* act = active_.data();
-  const Eigen::Vector3d lo = region_on_ ? region_.min() : Eigen::Vector3d::Constant(-INFINITY);
-  const Eigen::Vector3d hi = region_on_ ? region_.max() : Eigen::Vector3d::Constant(INFINITY);
-  const auto inside = [](const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-    return (a.x() <= x.x()) & (x.x() <= b.x()) & (a.y() <= x.y()) & (x.y() <= b.y()) & (a.z() <= x.z()) &
-           (x.z() <= b.z());
-  };
+  return rule;
+}
+
+namespace {
+inline bool inside(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return (a.x() <= x.x()) & (x.x() <= b.x()) & (a.y() <= x.y()) & (x.y() <= b.y()) & (a.z() <= x.z()) &
+         (x.z() <= b.z());
+}
+}  // namespace
+
+RestingSlabs::Record DemSystem::markChunk(const ActiveRule& rule, std::size_t begin, std::size_t end) {
+  // (Through local pointers: through the vectors, each flag's store, which may alias anything, made
+  // the compiler reload every array's address.)
+  const Eigen::Vector3d* const x = state_.particles.position.data();
+  std::uint32_t* const rest = config_.sleep.enabled ? rest_steps_.data() : nullptr;
+  std::uint8_t* const act = active_.data();
+  const Eigen::AlignedBox3d* const boxes = rule.moving.data();
+  const std::size_t n_boxes = rule.moving.size();
+  std::uint32_t active = 0, sleeping = 0;
+  Eigen::Array3d lo = Eigen::Array3d::Constant(INFINITY), hi = -lo;
+  for (std::size_t i = begin; i < end; ++i) {
+    const Eigen::Vector3d xi = x[i];
+    const bool in_region = inside(xi, rule.lo, rule.hi);
+    bool asleep = false;
+    if (rest && in_region) {
+      for (std::size_t b = 0; b < n_boxes; ++b)
+        if (inside(xi, boxes[b].min(), boxes[b].max())) rest[i] = 0;
+      asleep = rest[i] >= rule.asleep_after;
+    }
+    const std::uint8_t a = in_region & !asleep;
+    act[i] = a;
+    active += a;
+    sleeping += asleep;
+    lo = lo.min(xi.array());
+    hi = hi.max(xi.array());
+  }
+  RestingSlabs::Record r;
+  r.active = active;
+  r.sleeping = sleeping;
+  r.bounds = Eigen::AlignedBox3d(lo.matrix(), hi.matrix());
+  r.side = RestingSlabs::sideOf(r.bounds, rule.lo, rule.hi);
+  return r;
+}
+
+void DemSystem::markEveryActive(const ActiveRule& rule) {
+  const std::size_t n = state_.particles.size();
   std::size_t count = 0, sleeping = 0;
-  // Every particle costs this loop the same, whatever the threads' shares of the force work (the
-  // partition's, balanced by slab work): it is split evenly by count.
+  // Every particle costs this loop the same: it is split evenly by count.
   const int team = teamSize(n);
 #pragma omp parallel num_threads(team) reduction(+ : count, sleeping) if (team > 1)
   {
     const std::size_t t = std::size_t(omp_get_thread_num()), m = std::size_t(omp_get_num_threads());
-    for (std::size_t i = n * t / m; i < n * (t + 1) / m; ++i) {
-      const Eigen::Vector3d& x = p.position[i];
-      const bool in_region = inside(x, lo, hi);
-      bool asleep = false;
-      if (rest && in_region) {
-        for (const auto& box : moving)
-          if (inside(x, box.min(), box.max())) rest[i] = 0;
-        asleep = rest[i] >= asleep_after;
-      }
-      act[i] = in_region & !asleep;
-      count += act[i];
-      sleeping += asleep;
-    }
+    const RestingSlabs::Record r = markChunk(rule, n * t / m, n * (t + 1) / m);
+    count += r.active;
+    sleeping += r.sleeping;
   }
   active_count_ = count;
   sleeping_count_ = sleeping;
 }
 
 void DemSystem::rebuildNeighbors(const std::vector<std::uint8_t>* keep) {
-  pair_live_.clear();  // the entries change: made again from the springs
+  pair_live_.clear();     // the entries change: made again from the springs
+  resting_.invalidate();  // the slabs hold other spheres
   DemState& s = state_;
   Particles& p = s.particles;
   const std::size_t n = p.size();
@@ -88,11 +149,17 @@ void DemSystem::rebuildNeighbors(const std::vector<std::uint8_t>* keep) {
   };
   const bool has_rolling = s.pair_rolling.size() == s.pair_shear.size() && !s.pair_rolling.empty();
   std::vector<Spring> springs;
-  for (std::size_t i = 0; i < n && !s.pair_shear.empty(); ++i)
+  // The rows the old list has (particles added since it was built have none).
+  const std::size_t old_rows =
+      s.pair_shear.size() == s.neighbors.pairCount() && !s.neighbors.offsets().empty()
+          ? std::min(n, s.neighbors.offsets().size() - 1)
+          : 0;
+  for (std::size_t i = 0; i < old_rows && !s.pair_shear.empty(); ++i)
     for (int k = s.neighbors.begin(i); k < s.neighbors.begin(i + 1); ++k) {
       const Eigen::Vector3d rolling = has_rolling ? s.pair_rolling[k] : Eigen::Vector3d::Zero();
-      if (s.pair_shear[k].squaredNorm() > 0.0 || rolling.squaredNorm() > 0.0)
-        springs.push_back({p.id[i], p.id[s.neighbors.neighbor(k)], s.pair_shear[k], rolling});
+      const std::size_t j = std::size_t(s.neighbors.neighbor(k));
+      if (j < n && (s.pair_shear[k].squaredNorm() > 0.0 || rolling.squaredNorm() > 0.0))
+        springs.push_back({p.id[i], p.id[j], s.pair_shear[k], rolling});
     }
   // Re-sort in cell order, then build the new list on the sorted particles, on a grid over the
   // particles' bounds (within the domain: a stray particle must not blow the grid up).

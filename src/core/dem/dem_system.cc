@@ -147,12 +147,14 @@ void DemSystem::prepare() {
     measure_elastic_ = true;
   }
   prepared_ = true;
+  resting_.invalidate();  // particles may have been added or changed since
   checkpoint_ = state_;
 }
 
 void DemSystem::resetEnergyBudget() {
   state_.energy_in_j = state_.particles.kineticEnergy();
   measure_elastic_ = true;  // counted at the next force evaluation
+  resting_.invalidate();    // held spheres may have been set moving
 }
 
 void DemSystem::setState(DemState s) {
@@ -162,6 +164,7 @@ void DemSystem::setState(DemState s) {
   if (state_.particles.force.size() != n || state_.particles.torque.size() != n) state_.forces_valid = false;
   clearSurfaceLists();  // they follow the particle order: rebuild them
   rest_steps_.clear();  // a restart wakes everyone
+  resting_.invalidate();
   prepared_ = false;
 }
 
@@ -171,6 +174,7 @@ void DemSystem::restoreRunCounters(RunCounters c) {
                 std::to_string(state_.particles.size()) + " particles");
   if (!std::isfinite(c.surface_power_w)) throw Error("a surface power that is not finite");
   rest_steps_ = std::move(c.rest_steps);
+  resting_.invalidate();
   removed_count_ = c.removed;
   surface_power_w_ = c.surface_power_w;
   measure_elastic_ = c.elastic_pending;
@@ -206,12 +210,14 @@ const ThreadPartition& DemSystem::partitionFor(std::size_t n) {
 }
 
 void DemSystem::step() {
-  if (!prepared_) prepare();
+  // (Particles added since the last step are checked, and get their contact history, there.)
+  if (!prepared_ || state_.surface_history.size() != state_.particles.size()) prepare();
   Particles& p = state_.particles;
   const std::size_t n = p.size();
   const double dt = config_.time_step_s;
   if (!state_.forces_valid) computeForces(false, -1.0);
   updateActive();
+  resting_.firstKickFlagsTaken();
   moved_particle_steps_ += active_count_;
   auto t0 = std::chrono::steady_clock::now();
   const Eigen::Vector3d g = config_.gravity_m_s2;
@@ -227,6 +233,9 @@ void DemSystem::step() {
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
   std::vector<double>& gravity_by_block = step_scratch_.gravity_by_block;
   gravity_by_block.assign(blocks, 0.0);
+  // The held spheres at rest: their kick would write what they hold, and add nothing.
+  std::vector<SphereRun>& resting = step_scratch_.resting_runs;
+  resting_.restingRuns(resting);
   const ThreadPartition& part = partitionFor(n);
   const Eigen::Vector3d* const x0 = track ? built_at.data() : nullptr;
 #pragma omp parallel num_threads(part.parts()) reduction(max : max_disp2) if (part.parts() > 1)
@@ -235,7 +244,12 @@ void DemSystem::step() {
          ++b) {
       FirstKickSums sums;
       sums.max_disp2 = max_disp2;
-      firstHalfKickAndDrift(p, b * kBlock, std::min(n, (b + 1) * kBlock), act, dt, g, x0, sums);
+      const std::size_t begin = b * kBlock, end = std::min(n, (b + 1) * kBlock);
+      const auto after = [](std::size_t i, const SphereRun& r) { return i < r.end; };
+      const RestingRuns runs{
+          resting.data() + (std::upper_bound(resting.begin(), resting.end(), begin, after) - resting.begin()),
+          resting.data() + resting.size()};
+      firstHalfKickAndDrift(p, begin, end, act, dt, g, x0, sums, runs);
       gravity_by_block[b] = sums.gravity_work;
       max_disp2 = sums.max_disp2;
     }
@@ -244,6 +258,7 @@ void DemSystem::step() {
   // The forces, each slab's second half kicks following as soon as its forces are complete.
   SecondKickSums sums;
   computeForces(true, track ? max_disp2 : INFINITY, &sums);
+  resting_.forcesDone();
   t0 = std::chrono::steady_clock::now();
   const double ke = sums.ke, v2max = sums.v2max;
   const int bad = sums.bad, escaped = sums.escaped;
@@ -360,6 +375,7 @@ void DemSystem::checkGuards() {
   state_ = checkpoint_;
   pair_live_.clear();
   rest_steps_.clear();
+  resting_.invalidate();
   clearSurfaceLists();  // the checkpoint may be in another particle order
   state_.forces_valid = false;
   s << "; restored the last good state at t = " << t_good << " s";

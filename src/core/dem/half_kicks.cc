@@ -124,6 +124,13 @@ inline bool fourActive(const std::uint8_t* active, std::size_t i) {
   return flags == 0x01010101u;
 }
 
+// The first sphere from i on that no resting run holds (i itself when none does), the runs wholly
+// before i dropped. With i rising from call to call, a pass over a range walks the runs once.
+inline std::size_t pastResting(RestingRuns& r, std::size_t i) {
+  while (r.first != r.last && r.first->end <= i) ++r.first;
+  return r.first != r.last && r.first->begin <= i ? r.first->end : i;
+}
+
 #ifdef FEDEM_KICKS_AVX2
 // Four spheres' Vector3d values lie in three registers: (x0 y0 z0 x1) (y1 z1 x2 y2) (z2 x3 y3 z3). A
 // value per sphere, (c0 c1 c2 c3), spread to match them:
@@ -196,7 +203,7 @@ inline double laneMax(__m256d q) {
 
 void firstHalfKickAndDrift(Particles& p, std::size_t begin, std::size_t end, const std::uint8_t* active,
                            double dt, const Eigen::Vector3d& gravity, const Eigen::Vector3d* built_at,
-                           FirstKickSums& sums) {
+                           FirstKickSums& sums, RestingRuns resting) {
   const Arrays a(p);
   const Eigen::Vector3d g = gravity;
   double work = 0.0, disp2 = sums.max_disp2;
@@ -212,6 +219,12 @@ void firstHalfKickAndDrift(Particles& p, std::size_t begin, std::size_t end, con
   const Spread gs(g);
   __m256d work4 = zero, disp4 = _mm256_set1_pd(disp2);
   for (; i + 4 <= end; i += 4) {
+    // (Passing over whole groups of four at rest keeps the others' lanes, and so the sums' rounding.)
+    const std::size_t awake = pastResting(resting, i);
+    if (awake >= i + 4) {
+      i += 4 * ((awake - i) / 4) - 4;
+      continue;
+    }
     if (!fourActive(active, i)) {
       for (std::size_t k = i; k < i + 4; ++k)
         firstKickOne(a, k, active[k] != 0, dt, g, built_at, work, disp2);
@@ -251,7 +264,14 @@ void firstHalfKickAndDrift(Particles& p, std::size_t begin, std::size_t end, con
   work += laneSum(work4);
   disp2 = std::max(disp2, laneMax(disp4));
 #endif
-  for (; i < end; ++i) firstKickOne(a, i, active[i] != 0, dt, g, built_at, work, disp2);
+  for (; i < end; ++i) {
+    const std::size_t awake = pastResting(resting, i);
+    if (awake > i) {
+      i = awake - 1;
+      continue;
+    }
+    firstKickOne(a, i, active[i] != 0, dt, g, built_at, work, disp2);
+  }
   sums.gravity_work += work;
   sums.max_disp2 = disp2;
 }

@@ -192,6 +192,41 @@ TEST(HalfKicks, KicksAreTheSameWhereverARunStarts) {
   expectIdentical(a.p, b.p, 3);
 }
 
+// Runs of held spheres at rest are passed over with the same results to the bit, the sums included:
+// runs of every length and offset against the groups of four, a group half in a run.
+TEST(HalfKicks, FirstKickPassesOverRestingSpheresWithTheSameResults) {
+  const Eigen::Vector3d g(0.1, -0.2, -9.81);
+  Case a = randomCase(61, false);
+  const std::vector<SphereRun> runs{{2, 3}, {6, 17}, {21, 29}, {40, 41}, {44, 52}, {58, 61}};
+  for (const SphereRun& r : runs)
+    for (std::size_t i = r.begin; i < r.end; ++i) {  // held, at rest
+      a.active[i] = 0;
+      a.p.velocity[i].setZero();
+      a.p.angular_velocity[i].setZero();
+      a.p.force[i] = a.p.mass[i] * g;
+      a.p.torque[i].setZero();
+    }
+  Case c = a, d = a;
+  FirstKickSums sa, sc;
+  firstHalfKickAndDrift(a.p, 0, a.p.size(), a.active.data(), 1e-5, g, a.built_at.data(), sa);
+  firstHalfKickAndDrift(c.p, 0, c.p.size(), c.active.data(), 1e-5, g, c.built_at.data(), sc,
+                        RestingRuns{runs.data(), runs.data() + runs.size()});
+  expectIdentical(a.p, c.p, 0);
+  for (std::size_t i = 0; i < a.p.size(); ++i) {
+    EXPECT_EQ(a.p.force[i], c.p.force[i]) << i;
+    EXPECT_EQ(a.p.torque[i], c.p.torque[i]) << i;
+  }
+  EXPECT_EQ(std::memcmp(&sa.gravity_work, &sc.gravity_work, 8), 0)
+      << sa.gravity_work << " " << sc.gravity_work;
+  EXPECT_EQ(sa.max_disp2, sc.max_disp2);
+  // A run the kick must not pass over (its spheres were moving) shows that it does pass over them.
+  d.p.velocity[10] = Eigen::Vector3d(1, 0, 0);
+  FirstKickSums sd;
+  firstHalfKickAndDrift(d.p, 0, d.p.size(), d.active.data(), 1e-5, g, d.built_at.data(), sd,
+                        RestingRuns{runs.data(), runs.data() + runs.size()});
+  EXPECT_EQ(d.p.velocity[10], Eigen::Vector3d(1, 0, 0));
+}
+
 TEST(HalfKicks, SecondKickCountsRestingSpheres) {
   Case c = randomCase(12, false);
   for (std::size_t i = 0; i < 12; ++i) {

@@ -2,6 +2,8 @@
 // reaches and feels the force it would feel awake; nothing changes while particles move.
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include "fedem_terramechanics/core/bed/bed_generation.h"
 #include "fedem_terramechanics/core/dem/dem_system.h"
 
@@ -175,4 +177,96 @@ TEST(Sleep, ItsSettingsAreValidatedByName) {
   EXPECT_NE(all.find("terrain.dem.sleep.rest_steps"), std::string::npos) << all;
   EXPECT_NE(all.find("terrain.dem.sleep.speed_m_s"), std::string::npos) << all;
   EXPECT_NE(all.find("terrain.dem.sleep.wake_speed_m_s"), std::string::npos) << all;
+}
+
+namespace {
+// Every 100 steps of a run of `steps`: the counts, the energy put in and the state of every sphere
+// with its sleep counter. `scene(k)` sets the surfaces and the region before step k.
+std::vector<double> trace(Bin& bin, int steps, const std::function<void(int)>& scene,
+                          std::size_t& least_active, std::size_t& most_asleep) {
+  std::vector<double> out;
+  least_active = bin.dem.particles().size();
+  most_asleep = 0;
+  for (int k = 0; k < steps; ++k) {
+    scene(k);
+    bin.dem.step();
+    least_active = std::min(least_active, bin.dem.activeCount());
+    most_asleep = std::max(most_asleep, bin.dem.sleepingCount());
+    if (k % 100) continue;
+    const Particles& p = bin.dem.particles();
+    out.insert(out.end(), {double(bin.dem.activeCount()), double(bin.dem.sleepingCount()),
+                           bin.dem.state().energy_in_j, bin.dem.surface(bin.plate).force_n.x()});
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (const auto* a : {&p.position, &p.velocity, &p.angular_velocity, &p.force, &p.torque})
+        out.insert(out.end(), (*a)[i].data(), (*a)[i].data() + 3);
+    for (std::uint32_t r : bin.dem.runCounters().rest_steps) out.push_back(r);
+  }
+  return out;
+}
+
+// The plate dragged 2 mm deep into and through a bed that has fallen asleep, the active region (5 cm
+// either side) following it.
+std::vector<double> dragTrace(bool skip_resting, std::size_t& least_active, std::size_t& most_asleep) {
+  DemConfig c = sand(true);
+  c.sleep.wake_distance_m = 0.001;  // the sand the plate pushes wakes the sleepers it meets
+  Bin bin(c);
+  bin.dem.setSkipRestingSlabs(skip_resting);
+  bin.placePlate(0.2, 0.0);
+  for (int k = 0; k < 400; ++k) bin.dem.step();
+  const double dt = bin.dem.config().time_step_s, v = 0.2, z = bin.top() - 0.002;
+  const auto scene = [&](int k) {
+    const double x = -0.025 + v * dt * k;  // from beside the bed
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = Eigen::Vector3d(x, 0.06, z);
+    bin.dem.surface(bin.plate).surface->setMotion(pose, Eigen::Vector3d(v, 0, 0), Eigen::Vector3d::Zero());
+    bin.dem.setActiveRegion(
+        Eigen::AlignedBox3d(Eigen::Vector3d(x - 0.05, -1, -1), Eigen::Vector3d(x + 0.05, 1, 1)));
+  };
+  return trace(bin, 6000, scene, least_active, most_asleep);
+}
+
+// Three grains dropped onto a bed asleep, 4 cm apart: each wakes the sleepers it hits, with asleep
+// sand between them and on either side; nothing else moves.
+std::vector<double> dropTrace(bool skip_resting, std::size_t& least_active, std::size_t& most_asleep) {
+  Bin bin(sand(true));
+  bin.dem.setSkipRestingSlabs(skip_resting);
+  bin.placePlate(0.2, 0.0);
+  for (int k = 0; k < 400; ++k) bin.dem.step();
+  DemState s = bin.dem.state();
+  DemSystem::RunCounters counters = bin.dem.runCounters();
+  const double top = bin.top();
+  for (int k = 0; k < 3; ++k) {
+    s.particles.add(Eigen::Vector3d(0.02 + 0.04 * k, 0.03 + 0.02 * k, top + 0.02), 0.005, 2400.0);
+    counters.rest_steps.push_back(0);
+  }
+  s.forces_valid = false;
+  bin.dem.setState(s);
+  bin.dem.restoreRunCounters(counters);
+  bin.dem.resetEnergyBudget();
+  return trace(
+      bin, 6000, [](int) {}, least_active, most_asleep);
+}
+}  // namespace
+
+TEST(Sleep, SkippingTheRestingSlabsChangesNothing) {
+  // The region and the plate move across a bed mostly asleep: slabs wake, fall asleep, leave and
+  // enter the region. Looking only where a flag can change gives every step's flags, forces and
+  // states of looking at every sphere, bit for bit.
+  std::size_t least_active = 0, most_asleep = 0, least_active_all = 0, most_asleep_all = 0;
+  const std::vector<double> all = dragTrace(false, least_active_all, most_asleep_all);
+  const std::vector<double> skipping = dragTrace(true, least_active, most_asleep);
+  EXPECT_GT(most_asleep, 0u);  // the run had sleepers, and spheres outside the region
+  EXPECT_GT(least_active, 0u);
+  ASSERT_EQ(skipping.size(), all.size());
+  for (std::size_t k = 0; k < all.size(); ++k) ASSERT_EQ(skipping[k], all[k]) << "entry " << k;
+}
+
+TEST(Sleep, SkippingTheRestingSlabsChangesNothingWhereGrainsWakeTheirNeighbours) {
+  std::size_t least_active = 0, most_asleep = 0, least_active_all = 0, most_asleep_all = 0;
+  const std::vector<double> all = dropTrace(false, least_active_all, most_asleep_all);
+  const std::vector<double> skipping = dropTrace(true, least_active, most_asleep);
+  EXPECT_LT(least_active, 40u);  // the bed asleep but the dropped grains
+  EXPECT_GT(most_asleep, 100u);
+  ASSERT_EQ(skipping.size(), all.size());
+  for (std::size_t k = 0; k < all.size(); ++k) ASSERT_EQ(skipping[k], all[k]) << "entry " << k;
 }

@@ -20,6 +20,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -32,6 +33,7 @@
 #include "fedem_terramechanics/core/dem/neighbor_list.h"
 #include "fedem_terramechanics/core/dem/pair_batch.h"
 #include "fedem_terramechanics/core/dem/particles.h"
+#include "fedem_terramechanics/core/dem/resting_slabs.h"
 #include "fedem_terramechanics/core/dem/slab_claims.h"
 #include "fedem_terramechanics/core/dem/surface_history.h"
 #include "fedem_terramechanics/core/dem/surface_neighbor_list.h"
@@ -176,6 +178,10 @@ class DemSystem {
   std::size_t activeCount() const { return active_count_; }
   /// Particles asleep at the last step (DemConfig::sleep).
   std::size_t sleepingCount() const { return sleeping_count_; }
+  /// Whether the active flags and the half kicks pass over the slabs where no flag and no sphere can
+  /// change (resting_slabs.h; on by default). Off, every sphere is looked at in every step: the same
+  /// results, for tests and measurements.
+  void setSkipRestingSlabs(bool on) { skip_resting_ = on; }
 
  private:
   /// Re-sorts the particles in cell order and rebuilds the neighbour list, keeping contact history;
@@ -272,6 +278,8 @@ class DemSystem {
   // Per-step sums and flags by slab / block, kept so that a step allocates nothing.
   struct StepScratch {
     std::vector<std::uint8_t> slab_active, slab_all_active;
+    std::vector<SphereRun> resting_runs;  // the first kick's (RestingSlabs::restingRuns)
+    std::vector<int> flag_chunks;         // the chunks whose active flags are evaluated (resting_slabs.h)
     std::vector<double> slab_work, elastic_by_slab, gravity_by_block, busy, part_seconds;
     std::vector<SurfaceTally> tally;  // slab-major, one per surface
   };
@@ -312,6 +320,21 @@ class DemSystem {
   double max_radius_m_ = 0.0;  // the largest sphere's, at prepare() (removals only lower it)
   void updateActive();
   void markActive();  // updateActive's work, untimed
+  // What decides a sphere's flag: the region [lo, hi] (infinite without one) and, with sleeping, the
+  // moving surfaces' wake boxes and the steps at rest after which a sphere sleeps.
+  struct ActiveRule {
+    Eigen::Vector3d lo, hi;
+    std::vector<Eigen::AlignedBox3d> moving;
+    std::uint32_t asleep_after = 0;
+  };
+  ActiveRule activeRule() const;
+  // The flags of spheres [begin, end) (a chunk of resting_slabs.h; a sleep counter is reset inside a
+  // wake box), and what they are.
+  RestingSlabs::Record markChunk(const ActiveRule& rule, std::size_t begin, std::size_t end);
+  // Every sphere's flag, without the slabs' records (no neighbour list to say which are which).
+  void markEveryActive(const ActiveRule& rule);
+  RestingSlabs resting_;
+  bool skip_resting_ = true;
   // The threads' shares of the particles (thread_partition.h): balanced by slab work at every force
   // evaluation; partitionFor() splits evenly when the particles or the thread count have changed since.
   ThreadPartition partition_;

@@ -22,13 +22,24 @@ struct FirstKickSums {
   double max_disp2 = 0.0;     ///< largest |x - built_at|^2 (infinite for a non-finite one) [m^2]
 };
 
+/// Spheres [begin, end).
+struct SphereRun {
+  std::size_t begin = 0, end = 0;
+};
+/// Runs of held spheres at rest (v = w = 0, f = m g, t = 0), in order and apart: the first kick would
+/// write what they hold and add nothing to its sums, so it may pass over them.
+struct RestingRuns {
+  const SphereRun* first = nullptr;
+  const SphereRun* last = nullptr;  ///< one past the last
+};
+
 /// v += dt/(2m) f, w += dt/(2I) t, x += dt v for the active spheres of [begin, end), then f = m g and
 /// t = 0 for the next force sum; held ones (active[i] == 0) get v = w = 0 and do not move. Adds to
 /// `sums` (the displacement only where built_at, the positions the neighbour list was built at, is
-/// given).
+/// given). The spheres of `resting` are passed over: the same results, bit for bit, sums included.
 void firstHalfKickAndDrift(Particles& p, std::size_t begin, std::size_t end, const std::uint8_t* active,
                            double dt, const Eigen::Vector3d& gravity, const Eigen::Vector3d* built_at,
-                           FirstKickSums& sums);
+                           FirstKickSums& sums, RestingRuns resting = {});
 
 /// What the second half kick needs, read from the configuration once per step.
 struct SecondKickContext {

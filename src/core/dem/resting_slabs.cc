@@ -1,0 +1,96 @@
+#include "fedem_terramechanics/core/dem/resting_slabs.h"
+
+#include <algorithm>
+
+namespace fedem_terramechanics {
+namespace core {
+
+std::uint8_t RestingSlabs::sideOf(const Eigen::AlignedBox3d& bounds, const Eigen::Vector3d& lo,
+                                  const Eigen::Vector3d& hi) {
+  const Eigen::AlignedBox3d region(lo, hi);
+  if (region.contains(bounds)) return kInside;
+  return region.intersects(bounds) ? kAcross : kOutside;
+}
+
+void RestingSlabs::beginEvaluation(const std::vector<int>& slab_start, const Eigen::Vector3d& lo,
+                                   const Eigen::Vector3d& hi) {
+  evaluating_all_ = !valid(slab_start);
+  if (evaluating_all_) {
+    slab_start_ = slab_start;
+    chunk_start_.clear();
+    chunk_slab_.clear();
+    for (std::size_t s = 0; s + 1 < slab_start.size(); ++s)
+      for (int i = slab_start[s]; i < slab_start[s + 1]; i += kChunk) {
+        chunk_start_.push_back(i);
+        chunk_slab_.push_back(int(s));
+      }
+    chunk_start_.push_back(slab_start.empty() ? 0 : slab_start.back());
+    records_.assign(chunk_slab_.size(), Record{});
+    woken_.assign(records_.size(), 0);
+    slab_active_.assign(slab_start.empty() ? 0 : slab_start.size() - 1, 0);
+    first_kick_valid_ = at_rest_valid_ = false;
+  }
+  region_moved_ = evaluating_all_ || lo != lo_ || hi != hi_;
+  lo_ = lo;
+  hi_ = hi;
+}
+
+bool RestingSlabs::lookAt(int c, const std::vector<Eigen::AlignedBox3d>& moving) const {
+  if (evaluating_all_) return true;
+  const Record& r = records_[std::size_t(c)];
+  if (r.active > 0 || woken_[std::size_t(c)]) return true;
+  for (const auto& box : moving)
+    if (box.intersects(r.bounds)) return true;
+  if (!region_moved_) return false;
+  // A held sphere's flag follows the region only where the region's edge has crossed its chunk; its
+  // sleeping count (of the asleep spheres inside) likewise.
+  const std::uint8_t side = sideOf(r.bounds, lo_, hi_);
+  return side == kAcross || side != r.side;
+}
+
+void RestingSlabs::endEvaluation(std::size_t& active, std::size_t& sleeping) {
+  active = sleeping = 0;
+  std::fill(slab_active_.begin(), slab_active_.end(), 0);
+  for (std::size_t c = 0; c < records_.size(); ++c) {
+    active += records_[c].active;
+    sleeping += records_[c].sleeping;
+    slab_active_[std::size_t(chunk_slab_[c])] += records_[c].active;
+  }
+  std::fill(woken_.begin(), woken_.end(), 0);
+  valid_ = true;
+}
+
+void RestingSlabs::woken(int i) {
+  const auto c = std::upper_bound(chunk_start_.begin(), chunk_start_.end(), i) - chunk_start_.begin() - 1;
+  if (c >= 0 && std::size_t(c) < woken_.size()) woken_[std::size_t(c)] = 1;
+}
+
+void RestingSlabs::firstKickFlagsTaken() {
+  first_kick_active_ = slab_active_;
+  first_kick_valid_ = valid_;
+}
+
+void RestingSlabs::forcesDone() {
+  const std::size_t n = slab_active_.size();
+  at_rest_.assign(n, 0);
+  for (std::size_t s = 0; s < n; ++s)
+    at_rest_[s] = slab_active_[s] == 0 && (s == 0 || slab_active_[s - 1] == 0) &&
+                  (s + 1 == n || slab_active_[s + 1] == 0);
+  at_rest_valid_ = valid_;
+}
+
+void RestingSlabs::restingRuns(std::vector<SphereRun>& runs) const {
+  runs.clear();
+  if (!valid_ || !at_rest_valid_ || at_rest_.size() != slab_active_.size()) return;
+  for (std::size_t s = 0; s < slab_active_.size(); ++s) {
+    const std::size_t begin = std::size_t(slab_start_[s]), end = std::size_t(slab_start_[s + 1]);
+    if (begin >= end || slab_active_[s] != 0 || !at_rest_[s]) continue;
+    if (!runs.empty() && runs.back().end == begin)
+      runs.back().end = end;
+    else
+      runs.push_back({begin, end});
+  }
+}
+
+}  // namespace core
+}  // namespace fedem_terramechanics

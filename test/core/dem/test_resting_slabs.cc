@@ -1,0 +1,124 @@
+// RestingSlabs: which chunks of spheres an evaluation of the active flags looks at, and which spheres
+// the half kicks may pass over.
+#include <gtest/gtest.h>
+
+#include "fedem_terramechanics/core/dem/resting_slabs.h"
+
+using namespace fedem_terramechanics::core;
+
+namespace {
+const Eigen::Vector3d kInfinity = Eigen::Vector3d::Constant(INFINITY);
+
+// Evaluates every chunk of slabs `starts` as a sweep along x would find them: chunk c has centres in
+// [c, c + 1] x [0, 1] x [0, 1] and `active(c)` active spheres.
+template <class Active>
+void evaluate(RestingSlabs& r, const std::vector<int>& starts, const Eigen::Vector3d& lo,
+              const Eigen::Vector3d& hi, Active active) {
+  r.beginEvaluation(starts, lo, hi);
+  for (int c = 0; c < r.chunks(); ++c) {
+    RestingSlabs::Record rec;
+    rec.active = active(c);
+    rec.bounds = Eigen::AlignedBox3d(Eigen::Vector3d(c, 0, 0), Eigen::Vector3d(c + 1, 1, 1));
+    rec.side = RestingSlabs::sideOf(rec.bounds, lo, hi);
+    r.record(c, rec);
+  }
+  std::size_t total = 0, sleeping = 0;
+  r.endEvaluation(total, sleeping);
+}
+}  // namespace
+
+TEST(RestingSlabs, SlabsAreCutIntoChunksAndAFirstEvaluationLooksAtEveryOne) {
+  RestingSlabs r;
+  // Slabs of 10, 150 and 0 spheres: chunks [0, 10), [10, 74), [74, 138), [138, 160).
+  r.beginEvaluation({0, 10, 160, 160}, -kInfinity, kInfinity);
+  ASSERT_EQ(r.chunks(), 4);
+  EXPECT_EQ(r.chunkBegin(2), 74);
+  EXPECT_EQ(r.chunkBegin(4), 160);
+  for (int c = 0; c < 4; ++c) EXPECT_TRUE(r.lookAt(c, {})) << c;
+}
+
+TEST(RestingSlabs, OnlyChunksWhereAFlagCanChangeAreLookedAtAgain) {
+  const std::vector<int> starts{0, 10, 20, 30};
+  const Eigen::Vector3d lo(0.5, -INFINITY, -INFINITY), hi(1.5, INFINITY, INFINITY);
+  RestingSlabs r;
+  evaluate(r, starts, lo, hi, [](int c) { return c == 1 ? 4 : 0; });
+  r.beginEvaluation(starts, lo, hi);  // nothing has moved
+  EXPECT_FALSE(r.lookAt(0, {}));
+  EXPECT_TRUE(r.lookAt(1, {}));  // it has active spheres
+  EXPECT_FALSE(r.lookAt(2, {}));
+  // A wake box over chunk 2, a woken sphere in chunk 0.
+  const Eigen::AlignedBox3d box(Eigen::Vector3d(2.5, 0.5, 0.5), Eigen::Vector3d(4, 2, 2));
+  EXPECT_TRUE(r.lookAt(2, {box}));
+  r.woken(7);
+  EXPECT_TRUE(r.lookAt(0, {}));
+  std::size_t active = 0, sleeping = 0;
+  r.endEvaluation(active, sleeping);
+  EXPECT_EQ(active, 4u);
+  EXPECT_EQ(r.slabActive(1), 4u);
+  // A re-sort: other slabs, every chunk looked at.
+  r.beginEvaluation({0, 15, 30}, lo, hi);
+  EXPECT_TRUE(r.lookAt(0, {}));
+}
+
+TEST(RestingSlabs, ARegionThatMovesIsFollowedWhereItsEdgeCrossesAChunk) {
+  const std::vector<int> starts{0, 10, 20, 30};
+  const Eigen::Vector3d lo = -kInfinity;
+  const auto none = [](int) { return 0; };
+  // The region ends at x = 2.2: chunks 0 and 1 inside, chunk 2 across its edge.
+  RestingSlabs r;
+  evaluate(r, starts, lo, Eigen::Vector3d(2.2, INFINITY, INFINITY), none);
+  r.beginEvaluation(starts, lo, Eigen::Vector3d(2.3, INFINITY, INFINITY));
+  EXPECT_FALSE(r.lookAt(0, {}));
+  EXPECT_FALSE(r.lookAt(1, {}));
+  EXPECT_TRUE(r.lookAt(2, {}));
+  // Its edge moved back across chunk 1.
+  RestingSlabs q;
+  evaluate(q, starts, lo, Eigen::Vector3d(2.2, INFINITY, INFINITY), none);
+  q.beginEvaluation(starts, lo, Eigen::Vector3d(1.5, INFINITY, INFINITY));
+  EXPECT_FALSE(q.lookAt(0, {}));
+  EXPECT_TRUE(q.lookAt(1, {}));
+  // Wholly outside it before and after: not looked at.
+  RestingSlabs o;
+  evaluate(o, starts, lo, Eigen::Vector3d(0.5, INFINITY, INFINITY), none);
+  o.beginEvaluation(starts, lo, Eigen::Vector3d(0.7, INFINITY, INFINITY));
+  EXPECT_TRUE(o.lookAt(0, {}));
+  EXPECT_FALSE(o.lookAt(1, {}));
+  EXPECT_FALSE(o.lookAt(2, {}));
+}
+
+TEST(RestingSlabs, TheKicksPassOverOnlyHeldSpheresNoActiveOneTouches) {
+  // Slabs of spheres [0, 30), [30, 60), [60, 160), [160, 190); one chunk each but slab 2's two.
+  const std::vector<int> starts{0, 30, 60, 160, 190};
+  RestingSlabs r;
+  const auto with_last = [&](std::uint32_t active) {
+    evaluate(r, starts, -kInfinity, kInfinity, [&](int c) { return c == 4 ? active : 0; });
+  };
+  std::vector<SphereRun> runs;
+  const auto ranges = [&runs] {
+    std::vector<std::size_t> out;
+    for (const SphereRun& q : runs) out.insert(out.end(), {q.begin, q.end});
+    return out;
+  };
+  with_last(7);
+  r.firstKickFlagsTaken();
+  r.restingRuns(runs);  // nothing is known at rest yet
+  EXPECT_TRUE(runs.empty());
+  with_last(7);  // the forces' flags
+  EXPECT_TRUE(r.heldThroughout(0));
+  EXPECT_FALSE(r.heldThroughout(3));
+  r.forcesDone();  // slabs 0 and 1 at rest; 2 touches 3's active spheres
+  with_last(7);    // the next step's first kick
+  r.restingRuns(runs);
+  EXPECT_EQ(ranges(), (std::vector<std::size_t>{0, 60}));
+  r.invalidate();
+  r.restingRuns(runs);
+  EXPECT_TRUE(runs.empty());
+  EXPECT_FALSE(r.heldThroughout(0));
+  // Spheres that moved in the first kick and are held for the forces (they drifted out of the
+  // region) get their second kick: it stops them.
+  with_last(7);
+  r.firstKickFlagsTaken();
+  with_last(0);
+  EXPECT_FALSE(r.heldThroughout(3));
+  EXPECT_TRUE(r.heldThroughout(2));
+}
