@@ -246,9 +246,14 @@ void DemSystem::surfacesOfSlab(int s, ThreadScratch& scratch, double& max_surfac
 
 void DemSystem::computeForces(bool initialised, double max_disp2, SecondKickSums* kick) {
   auto t0 = std::chrono::steady_clock::now();
+  const int builds = state_.neighbors.builds();
   updateLists(max_disp2);
   timings_.neighbor_s += seconds(t0);
-  updateActive();  // after a re-sort, and for positions that have just drifted
+  // After a re-sort, and for positions that have just drifted: a step's spheres are within half the
+  // skin of where the list was built at its start and within sqrt(max_disp2) of it now.
+  const bool drifted =
+      kick && state_.neighbors.builds() == builds && max_disp2 >= 0.0 && std::isfinite(max_disp2);
+  updateActive(drifted ? std::sqrt(max_disp2) + 0.5 * config_.skin_m : -1.0);
   t0 = std::chrono::steady_clock::now();
   balanceSlabs();
   if (!initialised) resetForces();

@@ -12,13 +12,13 @@
 namespace fedem_terramechanics {
 namespace core {
 
-void DemSystem::updateActive() {
+void DemSystem::updateActive(double drift) {
   const auto t0 = std::chrono::steady_clock::now();
-  markActive();
+  markActive(drift);
   timings_.active_s += seconds(t0);
 }
 
-void DemSystem::markActive() {
+void DemSystem::markActive(double drift) {
   const std::size_t n = state_.particles.size();
   const DemSleepConfig& sleep = config_.sleep;
   sleeping_count_ = 0;
@@ -43,11 +43,11 @@ void DemSystem::markActive() {
     return;
   }
   if (!skip_resting_) resting_.invalidate();
-  resting_.beginEvaluation(nl.slabStarts(), rule.lo, rule.hi);
+  resting_.beginEvaluation(nl.slabStarts(), rule.lo, rule.hi, rule.moving, drift);
   std::vector<int>& todo = step_scratch_.flag_chunks;
   todo.clear();
   for (int c = 0; c < resting_.chunks(); ++c)
-    if (resting_.lookAt(c, rule.moving)) todo.push_back(c);
+    if (resting_.lookAt(c)) todo.push_back(c);
   const int team = teamSize(n);
 #pragma omp parallel for schedule(dynamic, 16) num_threads(team) if (team > 1 && todo.size() > 16)
   for (std::size_t k = 0; k < todo.size(); ++k) {

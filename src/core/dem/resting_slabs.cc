@@ -13,7 +13,8 @@ std::uint8_t RestingSlabs::sideOf(const Eigen::AlignedBox3d& bounds, const Eigen
 }
 
 void RestingSlabs::beginEvaluation(const std::vector<int>& slab_start, const Eigen::Vector3d& lo,
-                                   const Eigen::Vector3d& hi) {
+                                   const Eigen::Vector3d& hi, const std::vector<Eigen::AlignedBox3d>& moving,
+                                   double drift) {
   evaluating_all_ = !valid(slab_start);
   if (evaluating_all_) {
     slab_start_ = slab_start;
@@ -31,21 +32,42 @@ void RestingSlabs::beginEvaluation(const std::vector<int>& slab_start, const Eig
     first_kick_valid_ = at_rest_valid_ = false;
   }
   region_moved_ = evaluating_all_ || lo != lo_ || hi != hi_;
+  const auto same = [](const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
+    return a.min() == b.min() && a.max() == b.max();
+  };
+  const bool boxes_kept =
+      moving.size() == moving_.size() && std::equal(moving.begin(), moving.end(), moving_.begin(), same);
+  drift_ = !region_moved_ && boxes_kept && drift >= 0.0 ? drift : -1.0;
   lo_ = lo;
   hi_ = hi;
+  moving_ = moving;
 }
 
-bool RestingSlabs::lookAt(int c, const std::vector<Eigen::AlignedBox3d>& moving) const {
+bool RestingSlabs::lookAt(int c) const {
   if (evaluating_all_) return true;
   const Record& r = records_[std::size_t(c)];
+  if (drift_ >= 0.0) return r.active > 0 && mayCross(r.bounds);
   if (r.active > 0 || woken_[std::size_t(c)]) return true;
-  for (const auto& box : moving)
+  for (const auto& box : moving_)
     if (box.intersects(r.bounds)) return true;
   if (!region_moved_) return false;
   // A held sphere's flag follows the region only where the region's edge has crossed its chunk; its
   // sleeping count (of the asleep spheres inside) likewise.
   const std::uint8_t side = sideOf(r.bounds, lo_, hi_);
   return side == kAcross || side != r.side;
+}
+
+bool RestingSlabs::mayCross(const Eigen::AlignedBox3d& bounds) const {
+  // The rules are those of the last evaluation and only the active spheres have moved, each by at
+  // most drift_: their flags change, and their counters are reset, only where they may have crossed
+  // an edge (a chunk wholly inside a box had its counters reset then).
+  Eigen::AlignedBox3d reach = bounds;
+  reach.min().array() -= drift_;
+  reach.max().array() += drift_;
+  if (!Eigen::AlignedBox3d(lo_, hi_).contains(reach)) return true;
+  for (const auto& box : moving_)
+    if (box.intersects(reach) && !box.contains(reach)) return true;
+  return false;
 }
 
 void RestingSlabs::endEvaluation(std::size_t& active, std::size_t& sleeping) {

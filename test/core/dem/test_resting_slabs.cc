@@ -14,7 +14,7 @@ const Eigen::Vector3d kInfinity = Eigen::Vector3d::Constant(INFINITY);
 template <class Active>
 void evaluate(RestingSlabs& r, const std::vector<int>& starts, const Eigen::Vector3d& lo,
               const Eigen::Vector3d& hi, Active active) {
-  r.beginEvaluation(starts, lo, hi);
+  r.beginEvaluation(starts, lo, hi, {});
   for (int c = 0; c < r.chunks(); ++c) {
     RestingSlabs::Record rec;
     rec.active = active(c);
@@ -30,11 +30,11 @@ void evaluate(RestingSlabs& r, const std::vector<int>& starts, const Eigen::Vect
 TEST(RestingSlabs, SlabsAreCutIntoChunksAndAFirstEvaluationLooksAtEveryOne) {
   RestingSlabs r;
   // Slabs of 10, 150 and 0 spheres: chunks [0, 10), [10, 74), [74, 138), [138, 160).
-  r.beginEvaluation({0, 10, 160, 160}, -kInfinity, kInfinity);
+  r.beginEvaluation({0, 10, 160, 160}, -kInfinity, kInfinity, {});
   ASSERT_EQ(r.chunks(), 4);
   EXPECT_EQ(r.chunkBegin(2), 74);
   EXPECT_EQ(r.chunkBegin(4), 160);
-  for (int c = 0; c < 4; ++c) EXPECT_TRUE(r.lookAt(c, {})) << c;
+  for (int c = 0; c < 4; ++c) EXPECT_TRUE(r.lookAt(c)) << c;
 }
 
 TEST(RestingSlabs, OnlyChunksWhereAFlagCanChangeAreLookedAtAgain) {
@@ -42,22 +42,23 @@ TEST(RestingSlabs, OnlyChunksWhereAFlagCanChangeAreLookedAtAgain) {
   const Eigen::Vector3d lo(0.5, -INFINITY, -INFINITY), hi(1.5, INFINITY, INFINITY);
   RestingSlabs r;
   evaluate(r, starts, lo, hi, [](int c) { return c == 1 ? 4 : 0; });
-  r.beginEvaluation(starts, lo, hi);  // nothing has moved
-  EXPECT_FALSE(r.lookAt(0, {}));
-  EXPECT_TRUE(r.lookAt(1, {}));  // it has active spheres
-  EXPECT_FALSE(r.lookAt(2, {}));
+  r.beginEvaluation(starts, lo, hi, {});  // nothing has moved
+  EXPECT_FALSE(r.lookAt(0));
+  EXPECT_TRUE(r.lookAt(1));  // it has active spheres
+  EXPECT_FALSE(r.lookAt(2));
   // A wake box over chunk 2, a woken sphere in chunk 0.
   const Eigen::AlignedBox3d box(Eigen::Vector3d(2.5, 0.5, 0.5), Eigen::Vector3d(4, 2, 2));
-  EXPECT_TRUE(r.lookAt(2, {box}));
   r.woken(7);
-  EXPECT_TRUE(r.lookAt(0, {}));
+  r.beginEvaluation(starts, lo, hi, {box});
+  EXPECT_TRUE(r.lookAt(2));
+  EXPECT_TRUE(r.lookAt(0));
   std::size_t active = 0, sleeping = 0;
   r.endEvaluation(active, sleeping);
   EXPECT_EQ(active, 4u);
   EXPECT_EQ(r.slabActive(1), 4u);
   // A re-sort: other slabs, every chunk looked at.
-  r.beginEvaluation({0, 15, 30}, lo, hi);
-  EXPECT_TRUE(r.lookAt(0, {}));
+  r.beginEvaluation({0, 15, 30}, lo, hi, {});
+  EXPECT_TRUE(r.lookAt(0));
 }
 
 TEST(RestingSlabs, ARegionThatMovesIsFollowedWhereItsEdgeCrossesAChunk) {
@@ -67,23 +68,23 @@ TEST(RestingSlabs, ARegionThatMovesIsFollowedWhereItsEdgeCrossesAChunk) {
   // The region ends at x = 2.2: chunks 0 and 1 inside, chunk 2 across its edge.
   RestingSlabs r;
   evaluate(r, starts, lo, Eigen::Vector3d(2.2, INFINITY, INFINITY), none);
-  r.beginEvaluation(starts, lo, Eigen::Vector3d(2.3, INFINITY, INFINITY));
-  EXPECT_FALSE(r.lookAt(0, {}));
-  EXPECT_FALSE(r.lookAt(1, {}));
-  EXPECT_TRUE(r.lookAt(2, {}));
+  r.beginEvaluation(starts, lo, Eigen::Vector3d(2.3, INFINITY, INFINITY), {});
+  EXPECT_FALSE(r.lookAt(0));
+  EXPECT_FALSE(r.lookAt(1));
+  EXPECT_TRUE(r.lookAt(2));
   // Its edge moved back across chunk 1.
   RestingSlabs q;
   evaluate(q, starts, lo, Eigen::Vector3d(2.2, INFINITY, INFINITY), none);
-  q.beginEvaluation(starts, lo, Eigen::Vector3d(1.5, INFINITY, INFINITY));
-  EXPECT_FALSE(q.lookAt(0, {}));
-  EXPECT_TRUE(q.lookAt(1, {}));
+  q.beginEvaluation(starts, lo, Eigen::Vector3d(1.5, INFINITY, INFINITY), {});
+  EXPECT_FALSE(q.lookAt(0));
+  EXPECT_TRUE(q.lookAt(1));
   // Wholly outside it before and after: not looked at.
   RestingSlabs o;
   evaluate(o, starts, lo, Eigen::Vector3d(0.5, INFINITY, INFINITY), none);
-  o.beginEvaluation(starts, lo, Eigen::Vector3d(0.7, INFINITY, INFINITY));
-  EXPECT_TRUE(o.lookAt(0, {}));
-  EXPECT_FALSE(o.lookAt(1, {}));
-  EXPECT_FALSE(o.lookAt(2, {}));
+  o.beginEvaluation(starts, lo, Eigen::Vector3d(0.7, INFINITY, INFINITY), {});
+  EXPECT_TRUE(o.lookAt(0));
+  EXPECT_FALSE(o.lookAt(1));
+  EXPECT_FALSE(o.lookAt(2));
 }
 
 TEST(RestingSlabs, TheKicksPassOverOnlyHeldSpheresNoActiveOneTouches) {
@@ -121,4 +122,36 @@ TEST(RestingSlabs, TheKicksPassOverOnlyHeldSpheresNoActiveOneTouches) {
   with_last(0);
   EXPECT_FALSE(r.heldThroughout(3));
   EXPECT_TRUE(r.heldThroughout(2));
+}
+
+TEST(RestingSlabs, AfterADriftOnlyActiveChunksNearAnEdgeAreLookedAt) {
+  // Four chunks along x, all but chunk 1 with active spheres; the region [0, 3.5] in x, a wake box
+  // over x in [1.2, 2.5]. After the spheres drifted by 0.1 at most, only the chunks that may have
+  // crossed an edge are looked at again.
+  const std::vector<int> starts{0, 10, 20, 30, 40};
+  const Eigen::Vector3d lo(0, -INFINITY, -INFINITY), hi(3.5, INFINITY, INFINITY);
+  const Eigen::AlignedBox3d box(Eigen::Vector3d(1.2, -1, -1), Eigen::Vector3d(2.5, 2, 2));
+  const Eigen::AlignedBox3d wide(Eigen::Vector3d(0.8, -1, -1), Eigen::Vector3d(2.5, 2, 2));
+  RestingSlabs r;
+  r.beginEvaluation(starts, lo, hi, {box});
+  for (int c = 0; c < r.chunks(); ++c) {
+    RestingSlabs::Record rec;
+    rec.active = c == 1 ? 0 : 5;
+    rec.bounds = Eigen::AlignedBox3d(Eigen::Vector3d(0.2 + c, 0, 0), Eigen::Vector3d(0.8 + c, 1, 1));
+    rec.side = RestingSlabs::sideOf(rec.bounds, lo, hi);
+    r.record(c, rec);
+  }
+  std::size_t active = 0, sleeping = 0;
+  r.endEvaluation(active, sleeping);
+  // Chunk c spans x in [c + 0.2, c + 0.8]; reach 0.1 more. Chunk 1 holds no active sphere.
+  r.beginEvaluation(starts, lo, hi, {box}, 0.1);
+  EXPECT_FALSE(r.lookAt(0));  // inside the region, clear of the box
+  EXPECT_FALSE(r.lookAt(1));  // nobody moved
+  EXPECT_TRUE(r.lookAt(2));   // [2.1, 2.9] across the box's edge at 2.5
+  EXPECT_TRUE(r.lookAt(3));   // [3.1, 3.9] across the region's at 3.5
+  // Further, or with other boxes than the last evaluation's, it looks as without a drift.
+  r.beginEvaluation(starts, lo, hi, {box}, 0.5);
+  EXPECT_TRUE(r.lookAt(0));
+  r.beginEvaluation(starts, lo, hi, {wide}, 0.1);
+  EXPECT_TRUE(r.lookAt(0));
 }

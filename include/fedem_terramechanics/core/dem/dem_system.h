@@ -318,8 +318,9 @@ class DemSystem {
   std::vector<std::uint32_t> rest_steps_;
   std::size_t sleeping_count_ = 0;
   double max_radius_m_ = 0.0;  // the largest sphere's, at prepare() (removals only lower it)
-  void updateActive();
-  void markActive();  // updateActive's work, untimed
+  // The flags; `drift` >= 0: only the spheres have moved since the last flags, by at most that.
+  void updateActive(double drift = -1.0);
+  void markActive(double drift);  // updateActive's work, untimed
   // What decides a sphere's flag: the region [lo, hi] (infinite without one) and, with sleeping, the
   // moving surfaces' wake boxes and the steps at rest after which a sphere sleeps.
   struct ActiveRule {

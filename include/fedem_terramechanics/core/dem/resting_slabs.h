@@ -42,16 +42,20 @@ class RestingSlabs {
   /// Whether the records describe the slabs starting at `slab_start` (slabs + 1 entries).
   bool valid(const std::vector<int>& slab_start) const { return valid_ && slab_start == slab_start_; }
 
-  /// Starts an evaluation with the region [lo, hi] (infinite without one): with valid records,
-  /// lookAt() then says which chunks to evaluate; without, the chunks are made and every one is.
+  /// Starts an evaluation with the region [lo, hi] (infinite without one) and the moving surfaces' wake
+  /// boxes: with valid records, lookAt() then says which chunks to evaluate; without, the chunks are
+  /// made and every one is. `drift` >= 0: no sphere has moved more than that since the last evaluation,
+  /// and no sleep counter has changed (a step's flags for its forces, after its drift).
   void beginEvaluation(const std::vector<int>& slab_start, const Eigen::Vector3d& lo,
-                       const Eigen::Vector3d& hi);
+                       const Eigen::Vector3d& hi, const std::vector<Eigen::AlignedBox3d>& moving,
+                       double drift = -1.0);
   int chunks() const { return int(chunk_start_.size()) - 1; }
   /// Chunk c's spheres: [chunkBegin(c), chunkBegin(c + 1)).
   int chunkBegin(int c) const { return chunk_start_[std::size_t(c)]; }
   /// Whether chunk c's flags may differ from its record: it has active spheres, a sphere of it was
-  /// woken, it meets a moving surface's wake box, or the region has moved across it.
-  bool lookAt(int c, const std::vector<Eigen::AlignedBox3d>& moving) const;
+  /// woken, it meets a moving surface's wake box, or the region has moved across it. After a drift,
+  /// only a chunk with active spheres that may have crossed the region's edge or a box's.
+  bool lookAt(int c) const;
   /// Chunk c as just evaluated.
   void record(int c, const Record& r) { records_[std::size_t(c)] = r; }
   /// The evaluation is complete: the totals over the chunks.
@@ -77,13 +81,18 @@ class RestingSlabs {
   void restingRuns(std::vector<SphereRun>& runs) const;
 
  private:
+  // Whether spheres within `bounds`, moved by at most drift_, may have crossed the region's or a
+  // wake box's edge.
+  bool mayCross(const Eigen::AlignedBox3d& bounds) const;
   std::vector<int> slab_start_, chunk_start_, chunk_slab_;
   std::vector<Record> records_;  // per chunk
   std::vector<std::uint8_t> woken_;
   std::vector<std::uint32_t> slab_active_, first_kick_active_;
   std::vector<std::uint8_t> at_rest_;
   Eigen::Vector3d lo_ = Eigen::Vector3d::Zero(), hi_ = Eigen::Vector3d::Zero();  // the region last evaluated
+  std::vector<Eigen::AlignedBox3d> moving_;                                      // and the wake boxes
   bool region_moved_ = true;
+  double drift_ = -1.0;  // since the last evaluation, when only the spheres have moved
   bool valid_ = false, first_kick_valid_ = false, at_rest_valid_ = false;
   bool evaluating_all_ = true;
 };
