@@ -218,12 +218,17 @@ void firstHalfKickAndDrift(Particles& p, std::size_t begin, std::size_t end, con
   const __m256d h = _mm256_set1_pd(0.5 * dt), step = _mm256_set1_pd(dt), zero = _mm256_setzero_pd();
   const Spread gs(g);
   __m256d work4 = zero, disp4 = _mm256_set1_pd(disp2);
+  // The first sphere of the next resting run (none: past every index).
+  std::size_t next_rest = resting.first != resting.last ? resting.first->begin : SIZE_MAX;
   for (; i + 4 <= end; i += 4) {
     // (Passing over whole groups of four at rest keeps the others' lanes, and so the sums' rounding.)
-    const std::size_t awake = pastResting(resting, i);
-    if (awake >= i + 4) {
-      i += 4 * ((awake - i) / 4) - 4;
-      continue;
+    if (i + 4 > next_rest) {
+      const std::size_t awake = pastResting(resting, i);
+      next_rest = resting.first != resting.last ? resting.first->begin : SIZE_MAX;
+      if (awake >= i + 4) {
+        i += 4 * ((awake - i) / 4) - 4;
+        continue;
+      }
     }
     if (!fourActive(active, i)) {
       for (std::size_t k = i; k < i + 4; ++k)
