@@ -61,30 +61,25 @@ TEST(RestingSlabs, OnlyChunksWhereAFlagCanChangeAreLookedAtAgain) {
   EXPECT_TRUE(r.lookAt(0));
 }
 
-TEST(RestingSlabs, ARegionThatMovesIsFollowedWhereItsEdgeCrossesAChunk) {
+namespace {
+// Three chunks of held spheres along x as evaluate() lays them out, the region x <= from; which of
+// them are looked at once its edge has moved to x = to.
+std::vector<bool> lookedAtAfterTheEdgeMoved(double from, double to) {
   const std::vector<int> starts{0, 10, 20, 30};
-  const Eigen::Vector3d lo = -kInfinity;
-  const auto none = [](int) { return 0; };
-  // The region ends at x = 2.2: chunks 0 and 1 inside, chunk 2 across its edge.
   RestingSlabs r;
-  evaluate(r, starts, lo, Eigen::Vector3d(2.2, INFINITY, INFINITY), none);
-  r.beginEvaluation(starts, lo, Eigen::Vector3d(2.3, INFINITY, INFINITY), {});
-  EXPECT_FALSE(r.lookAt(0));
-  EXPECT_FALSE(r.lookAt(1));
-  EXPECT_TRUE(r.lookAt(2));
-  // Its edge moved back across chunk 1.
-  RestingSlabs q;
-  evaluate(q, starts, lo, Eigen::Vector3d(2.2, INFINITY, INFINITY), none);
-  q.beginEvaluation(starts, lo, Eigen::Vector3d(1.5, INFINITY, INFINITY), {});
-  EXPECT_FALSE(q.lookAt(0));
-  EXPECT_TRUE(q.lookAt(1));
-  // Wholly outside it before and after: not looked at.
-  RestingSlabs o;
-  evaluate(o, starts, lo, Eigen::Vector3d(0.5, INFINITY, INFINITY), none);
-  o.beginEvaluation(starts, lo, Eigen::Vector3d(0.7, INFINITY, INFINITY), {});
-  EXPECT_TRUE(o.lookAt(0));
-  EXPECT_FALSE(o.lookAt(1));
-  EXPECT_FALSE(o.lookAt(2));
+  evaluate(r, starts, -kInfinity, Eigen::Vector3d(from, INFINITY, INFINITY), [](int) { return 0; });
+  r.beginEvaluation(starts, -kInfinity, Eigen::Vector3d(to, INFINITY, INFINITY), {});
+  return {r.lookAt(0), r.lookAt(1), r.lookAt(2)};
+}
+}  // namespace
+
+TEST(RestingSlabs, ARegionThatMovesIsFollowedWhereItsEdgeCrossesAChunk) {
+  // From x = 2.2 (chunks 0 and 1 inside, 2 across the edge) to 2.3: chunk 2 only.
+  EXPECT_EQ(lookedAtAfterTheEdgeMoved(2.2, 2.3), (std::vector<bool>{false, false, true}));
+  // Back across chunk 1, to 1.5: chunk 1, and chunk 2, which is now wholly outside.
+  EXPECT_EQ(lookedAtAfterTheEdgeMoved(2.2, 1.5), (std::vector<bool>{false, true, true}));
+  // From 0.5 to 0.7, within chunk 0: chunks 1 and 2, wholly outside before and after, are not.
+  EXPECT_EQ(lookedAtAfterTheEdgeMoved(0.5, 0.7), (std::vector<bool>{true, false, false}));
 }
 
 TEST(RestingSlabs, TheKicksPassOverOnlyHeldSpheresNoActiveOneTouches) {
