@@ -96,6 +96,8 @@ class DemSystem {
  public:
   explicit DemSystem(const DemConfig& config);
 
+  /// Velocities changed here between steps are to be followed by resetEnergyBudget(): the energy
+  /// guard needs it, and the next step then looks at every particle again (resting_slabs.h).
   Particles& particles() { return state_.particles; }
   const Particles& particles() const { return state_.particles; }
   /// The sphere-sphere contact law built from the configuration.
