@@ -130,6 +130,8 @@ inline std::size_t pastResting(RestingRuns& r, std::size_t i) {
   while (r.first != r.last && r.first->end <= i) ++r.first;
   return r.first != r.last && r.first->begin <= i ? r.first->end : i;
 }
+// The first sphere of the next resting run (none: past every index).
+inline std::size_t nextResting(const RestingRuns& r) { return r.first != r.last ? r.first->begin : SIZE_MAX; }
 
 #ifdef FEDEM_KICKS_AVX2
 // Four spheres' Vector3d values lie in three registers: (x0 y0 z0 x1) (y1 z1 x2 y2) (z2 x3 y3 z3). A
@@ -207,7 +209,7 @@ void firstHalfKickAndDrift(Particles& p, std::size_t begin, std::size_t end, con
   const Arrays a(p);
   const Eigen::Vector3d g = gravity;
   double work = 0.0, disp2 = sums.max_disp2;
-  std::size_t i = begin;
+  std::size_t i = begin, next_rest = nextResting(resting);
 #ifdef FEDEM_KICKS_AVX2
   double* const x = a.x->data();
   double* const v = a.v->data();
@@ -218,13 +220,11 @@ void firstHalfKickAndDrift(Particles& p, std::size_t begin, std::size_t end, con
   const __m256d h = _mm256_set1_pd(0.5 * dt), step = _mm256_set1_pd(dt), zero = _mm256_setzero_pd();
   const Spread gs(g);
   __m256d work4 = zero, disp4 = _mm256_set1_pd(disp2);
-  // The first sphere of the next resting run (none: past every index).
-  std::size_t next_rest = resting.first != resting.last ? resting.first->begin : SIZE_MAX;
   for (; i + 4 <= end; i += 4) {
     // (Passing over whole groups of four at rest keeps the others' lanes, and so the sums' rounding.)
     if (i + 4 > next_rest) {
       const std::size_t awake = pastResting(resting, i);
-      next_rest = resting.first != resting.last ? resting.first->begin : SIZE_MAX;
+      next_rest = nextResting(resting);
       if (awake >= i + 4) {
         i += 4 * ((awake - i) / 4) - 4;
         continue;
@@ -270,10 +270,13 @@ void firstHalfKickAndDrift(Particles& p, std::size_t begin, std::size_t end, con
   disp2 = std::max(disp2, laneMax(disp4));
 #endif
   for (; i < end; ++i) {
-    const std::size_t awake = pastResting(resting, i);
-    if (awake > i) {
-      i = awake - 1;
-      continue;
+    if (i >= next_rest) {
+      const std::size_t awake = pastResting(resting, i);
+      next_rest = nextResting(resting);
+      if (awake > i) {
+        i = awake - 1;
+        continue;
+      }
     }
     firstKickOne(a, i, active[i] != 0, dt, g, built_at, work, disp2);
   }

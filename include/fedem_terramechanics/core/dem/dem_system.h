@@ -20,7 +20,6 @@
 #pragma once
 
 #include <Eigen/Geometry>
-#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <memory>
