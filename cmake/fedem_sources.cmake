@@ -18,6 +18,7 @@ set(FEDEM_CORE_DEM
   src/core/dem/half_kicks.cc
   src/core/dem/pair_batch.cc
   src/core/dem/resting_slabs.cc
+  src/core/dem/wake_zone.cc
   src/core/dem/dem_state_file.cc)
 set(FEDEM_CORE_BED
   src/core/bed/bed_generation.cc
@@ -71,6 +72,7 @@ set(FEDEM_TEST_CORE_SOURCES
   test/core/terrain/test_wong_reece.cc
   test/core/dem/test_pair_batch.cc
   test/core/dem/test_resting_slabs.cc
+  test/core/dem/test_wake_zone.cc
   test/core/contact/test_rolling_resistance.cc
   test/core/contact/test_spin_mode.cc
   test/core/dem/test_sleep.cc

@@ -34,6 +34,7 @@ void DemSystem::markActive(double drift) {
   }
   if (active_.size() != n) resting_.invalidate();
   active_.resize(n);
+  if (sleep.enabled) updateWakeZones();
   const ActiveRule rule = activeRule();
   const NeighborList& nl = state_.neighbors;
   const int slabs = nl.slabCount();
@@ -65,18 +66,29 @@ DemSystem::ActiveRule DemSystem::activeRule() const {
   rule.hi = region_on_ ? region_.max() : Eigen::Vector3d::Constant(INFINITY);
   if (!sleep.enabled) return rule;
   rule.asleep_after = std::uint32_t(sleep.rest_steps);
-  // The moving surfaces' world boxes, grown by the wake distance and a sphere's radius (the sand
-  // they may touch stays awake: a sphere is tested by its centre, but touched on its rim).
-  for (const DemSurface& d : surfaces_) {
-    const MeshSurface& m = *d.surface;
+  // The moving surfaces' wake zones, within the wake distance and a sphere's radius of them (the sand
+  // they may touch stays awake: a sphere is tested by its centre, but touched on its rim), and the
+  // world boxes around them.
+  for (std::size_t si = 0; si < surfaces_.size(); ++si) {
+    const MeshSurface& m = *surfaces_[si].surface;
     if (m.angularVelocity().squaredNorm() == 0.0 && m.velocityAt(m.pose().translation()).squaredNorm() == 0.0)
       continue;
     Eigen::AlignedBox3d world = m.worldBounds();
     world.min().array() -= sleep.wake_distance_m + max_radius_m_;
     world.max().array() += sleep.wake_distance_m + max_radius_m_;
     rule.moving.push_back(world);
+    rule.zones.push_back(&wake_zones_[si]);
+    rule.to_body.push_back(m.pose().inverse());
   }
   return rule;
+}
+
+void DemSystem::updateWakeZones() {
+  const double reach = config_.sleep.wake_distance_m + max_radius_m_;
+  wake_zones_.resize(surfaces_.size());
+  for (std::size_t si = 0; si < surfaces_.size(); ++si)
+    if (wake_zones_[si].surface() != surfaces_[si].surface.get() || wake_zones_[si].reach() != reach)
+      wake_zones_[si] = WakeZone(*surfaces_[si].surface, reach);
 }
 
 namespace {
@@ -93,6 +105,8 @@ RestingSlabs::Record DemSystem::markChunk(const ActiveRule& rule, std::size_t be
   std::uint32_t* const rest = config_.sleep.enabled ? rest_steps_.data() : nullptr;
   std::uint8_t* const act = active_.data();
   const Eigen::AlignedBox3d* const boxes = rule.moving.data();
+  const WakeZone* const* const zones = rule.zones.data();
+  const Eigen::Isometry3d* const to_body = rule.to_body.data();
   const std::size_t n_boxes = rule.moving.size();
   std::uint32_t active = 0, sleeping = 0;
   Eigen::Array3d lo = Eigen::Array3d::Constant(INFINITY), hi = -lo;
@@ -102,7 +116,8 @@ RestingSlabs::Record DemSystem::markChunk(const ActiveRule& rule, std::size_t be
     bool asleep = false;
     if (rest && in_region) {
       for (std::size_t b = 0; b < n_boxes; ++b)
-        if (inside(xi, boxes[b].min(), boxes[b].max())) rest[i] = 0;
+        if (rest[i] != 0 && inside(xi, boxes[b].min(), boxes[b].max()) && zones[b]->contains(to_body[b] * xi))
+          rest[i] = 0;
       asleep = rest[i] >= rule.asleep_after;
     }
     const std::uint8_t a = in_region & !asleep;

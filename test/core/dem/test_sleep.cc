@@ -215,7 +215,7 @@ std::vector<double> dragTrace(bool skip_resting, std::size_t& least_active, std:
   for (int k = 0; k < 400; ++k) bin.dem.step();
   const double dt = bin.dem.config().time_step_s, v = 0.2, z = bin.top() - 0.002;
   const auto scene = [&](int k) {
-    const double x = -0.025 + v * dt * k;  // from beside the bed
+    const double x = -0.02 + v * dt * k;  // from over the bed's edge
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.translation() = Eigen::Vector3d(x, 0.06, z);
     bin.dem.surface(bin.plate).surface->setMotion(pose, Eigen::Vector3d(v, 0, 0), Eigen::Vector3d::Zero());

@@ -37,6 +37,7 @@
 #include "fedem_terramechanics/core/dem/surface_history.h"
 #include "fedem_terramechanics/core/dem/surface_neighbor_list.h"
 #include "fedem_terramechanics/core/dem/thread_partition.h"
+#include "fedem_terramechanics/core/dem/wake_zone.h"
 #include "fedem_terramechanics/core/engine_build.h"
 #include "fedem_terramechanics/core/error.h"
 #include "fedem_terramechanics/core/geometry/mesh_surface.h"
@@ -323,15 +324,22 @@ class DemSystem {
   void updateActive(double drift = -1.0);
   void markActive(double drift);  // updateActive's work, untimed
   // What decides a sphere's flag: the region [lo, hi] (infinite without one) and, with sleeping, the
-  // moving surfaces' wake boxes and the steps at rest after which a sphere sleeps.
+  // moving surfaces' wake zones (each: its world box, the zone, the world-to-body transform) and the
+  // steps at rest after which a sphere sleeps.
   struct ActiveRule {
     Eigen::Vector3d lo, hi;
     std::vector<Eigen::AlignedBox3d> moving;
+    std::vector<const WakeZone*> zones;
+    std::vector<Eigen::Isometry3d> to_body;
     std::uint32_t asleep_after = 0;
   };
   ActiveRule activeRule() const;
+  // Per surface, its wake zone (wake_zone.h) at the reach sleeping needs now, made when the reach or
+  // the surfaces have changed.
+  std::vector<WakeZone> wake_zones_;
+  void updateWakeZones();
   // The flags of spheres [begin, end) (a chunk of resting_slabs.h; a sleep counter is reset inside a
-  // wake box), and what they are.
+  // wake zone), and what they are.
   RestingSlabs::Record markChunk(const ActiveRule& rule, std::size_t begin, std::size_t end);
   // Every sphere's flag, without the slabs' records (no neighbour list to say which are which).
   void markEveryActive(const ActiveRule& rule);
