@@ -6,6 +6,7 @@
 
 #include "fedem_terramechanics/core/bed/bed_generation.h"
 #include "fedem_terramechanics/core/dem/dem_system.h"
+#include "fedem_terramechanics/core/geometry/closest_point.h"
 
 using namespace fedem_terramechanics::core;
 
@@ -141,6 +142,49 @@ TEST(Sleep, APlatePressedIntoASleepingBedWakesItAndFeelsWhatTheAwakeBedGives) {
       f_asleep, f_awake, least_asleep, asleep.dem.particles().size());
   EXPECT_GT(f_awake, 5.0);
   EXPECT_NEAR(f_asleep, f_awake, 0.25 * f_awake) << "asleep " << f_asleep << " N, awake " << f_awake << " N";
+}
+
+TEST(Sleep, AMovingSurfaceKeepsAwakeTheSandNearItNotAllTheSandInItsBox) {
+  // The plate tilted 45 degrees, its low edge just above the bed: its box, grown by the reach, takes
+  // in the top layer all along the plate, but only the sand under the low edge is within the reach.
+  Bin bin(sand(true));
+  bin.placePlate(0.2, 0.0);
+  for (int k = 0; k < 400; ++k) bin.dem.step();
+  ASSERT_EQ(bin.dem.sleepingCount(), bin.dem.particles().size());
+  const Particles& p = bin.dem.particles();
+  double r_max = 0.0;
+  for (double r : p.radius) r_max = std::max(r_max, r);
+  const double reach = bin.dem.config().sleep.wake_distance_m + r_max;
+  const double half = 0.03 * M_SQRT1_2;  // the plate's half height, tilted
+  Eigen::Isometry3d pose(Eigen::AngleAxisd(0.25 * M_PI, Eigen::Vector3d::UnitY()));
+  pose.translation() = Eigen::Vector3d(0.06, 0.06, bin.top() + 0.3 * reach + half);
+  MeshSurface& plate = *bin.dem.surface(bin.plate).surface;
+  plate.setMotion(pose, Eigen::Vector3d(1e-6, 0.0, 0.0), Eigen::Vector3d::Zero());  // moving, barely
+  for (int k = 0; k < 400; ++k) bin.dem.step();
+  Eigen::AlignedBox3d box = plate.worldBounds();
+  box.min().array() -= reach;
+  box.max().array() += reach;
+  const WakeZone zone(plate, reach);
+  const double far = reach + std::sqrt(3.0) * zone.cellSize();
+  const std::vector<std::uint32_t> rest = bin.dem.runCounters().rest_steps;
+  const std::uint32_t asleep = std::uint32_t(bin.dem.config().sleep.rest_steps);
+  int near = 0, far_in_box_asleep = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Eigen::Vector3d q = pose.inverse() * p.position[i];
+    double d = INFINITY;
+    for (const auto& t : plate.mesh().triangles) {
+      const auto& v = plate.mesh().vertices;
+      d = std::min(d, (closestPointOnTriangle(q, v[t[0]], v[t[1]], v[t[2]]).point - q).norm());
+    }
+    if (d <= reach) {
+      ++near;
+      EXPECT_LT(rest[i], asleep) << "sphere " << i << " " << d << " m from the plate sleeps";
+    } else if (d > far && box.contains(p.position[i])) {
+      far_in_box_asleep += rest[i] >= asleep;
+    }
+  }
+  EXPECT_GT(near, 0);
+  EXPECT_GT(far_in_box_asleep, 10);
 }
 
 TEST(Sleep, NothingChangesWhileEveryParticleMoves) {
