@@ -40,8 +40,8 @@ struct DemSleepConfig {
   /// the two thresholds equal that jolt wakes the next grain, and so on through the whole bed.
   double wake_speed_m_s = 0.02;
   int rest_steps = 2000;  ///< steps in a row at rest before it sleeps
-  /// Particles within this distance of a moving surface's bounding box stay awake [m] (the wheel:
-  /// the sand it is about to reach is awake before it touches it).
+  /// Particles whose rims are within this distance of a moving surface stay awake [m] (the wheel:
+  /// the sand it is about to reach is awake before it touches it; wake_zone.h).
   double wake_distance_m = 0.05;
 
   void validate(const std::string& path, ValidationReport& report) const;
