@@ -59,6 +59,13 @@ void DemSystem::markActive(double drift) {
   resting_.endEvaluation(active_count_, sleeping_count_);
 }
 
+namespace {
+bool moving(const MeshSurface& m) {
+  return m.angularVelocity().squaredNorm() != 0.0 ||
+         m.velocityAt(m.pose().translation()).squaredNorm() != 0.0;
+}
+}  // namespace
+
 DemSystem::ActiveRule DemSystem::activeRule() const {
   const DemSleepConfig& sleep = config_.sleep;
   ActiveRule rule;
@@ -71,8 +78,7 @@ DemSystem::ActiveRule DemSystem::activeRule() const {
   // world boxes around them.
   for (std::size_t si = 0; si < surfaces_.size(); ++si) {
     const MeshSurface& m = *surfaces_[si].surface;
-    if (m.angularVelocity().squaredNorm() == 0.0 && m.velocityAt(m.pose().translation()).squaredNorm() == 0.0)
-      continue;
+    if (!moving(m)) continue;
     Eigen::AlignedBox3d world = m.worldBounds();
     world.min().array() -= sleep.wake_distance_m + max_radius_m_;
     world.max().array() += sleep.wake_distance_m + max_radius_m_;
@@ -84,11 +90,14 @@ DemSystem::ActiveRule DemSystem::activeRule() const {
 }
 
 void DemSystem::updateWakeZones() {
+  // Only a moving surface has one (a bin never moves); it is made when the surface first moves.
   const double reach = config_.sleep.wake_distance_m + max_radius_m_;
   wake_zones_.resize(surfaces_.size());
-  for (std::size_t si = 0; si < surfaces_.size(); ++si)
-    if (wake_zones_[si].surface() != surfaces_[si].surface.get() || wake_zones_[si].reach() != reach)
-      wake_zones_[si] = WakeZone(*surfaces_[si].surface, reach);
+  for (std::size_t si = 0; si < surfaces_.size(); ++si) {
+    const MeshSurface& m = *surfaces_[si].surface;
+    if (moving(m) && (wake_zones_[si].surface() != &m || wake_zones_[si].reach() != reach))
+      wake_zones_[si] = WakeZone(m, reach);
+  }
 }
 
 namespace {
