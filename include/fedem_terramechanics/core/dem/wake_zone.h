@@ -1,7 +1,7 @@
 // The space near a moving surface in which the sand is kept awake (sleeping, dem_config.h): every
 // point within a reach of the surface's triangles, held as a grid of cells in the surface's body
 // frame. A box around the surface would do the same work more coarsely: around a wheel, whose box
-// is a square about a circle and turns with it, it takes in sand a wheel radius ahead of the rim.
+// is a square about a circle and turns with it, it takes in sand up to a wheel radius ahead of the rim.
 #pragma once
 
 #include <Eigen/Core>
