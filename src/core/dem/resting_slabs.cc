@@ -60,13 +60,14 @@ bool RestingSlabs::lookAt(int c) const {
 bool RestingSlabs::mayCross(const Eigen::AlignedBox3d& bounds) const {
   // The rules are those of the last evaluation and only the active spheres have moved, each by at
   // most drift_: their flags change, and their counters are reset, only where they may have crossed
-  // an edge (a chunk wholly inside a box had its counters reset then).
+  // the region's edge or a wake zone's. A zone's edge may lie anywhere in its box (wake_zone.h), so
+  // a chunk that meets a box is looked at, even one wholly inside it.
   Eigen::AlignedBox3d reach = bounds;
   reach.min().array() -= drift_;
   reach.max().array() += drift_;
   if (!Eigen::AlignedBox3d(lo_, hi_).contains(reach)) return true;
   for (const auto& box : moving_)
-    if (box.intersects(reach) && !box.contains(reach)) return true;
+    if (box.intersects(reach)) return true;
   return false;
 }
 

@@ -150,3 +150,25 @@ TEST(RestingSlabs, AfterADriftOnlyActiveChunksNearAnEdgeAreLookedAt) {
   r.beginEvaluation(starts, lo, hi, {wide}, 0.1);
   EXPECT_TRUE(r.lookAt(0));
 }
+
+TEST(RestingSlabs, AfterADriftAChunkWhollyInsideAWakeBoxIsLookedAt) {
+  // The wake zone's edge may lie anywhere inside its box: an active sphere there may have drifted
+  // into the zone, where its sleep counter is reset.
+  const std::vector<int> starts{0, 10, 20};
+  const Eigen::Vector3d lo = Eigen::Vector3d::Constant(-INFINITY), hi = -lo;
+  const Eigen::AlignedBox3d box(Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(1.5, 2, 2));
+  RestingSlabs r;
+  r.beginEvaluation(starts, lo, hi, {box});
+  for (int c = 0; c < r.chunks(); ++c) {
+    RestingSlabs::Record rec;
+    rec.active = 5;
+    rec.bounds = Eigen::AlignedBox3d(Eigen::Vector3d(0.2 + 2 * c, 0, 0), Eigen::Vector3d(0.8 + 2 * c, 1, 1));
+    rec.side = RestingSlabs::sideOf(rec.bounds, lo, hi);
+    r.record(c, rec);
+  }
+  std::size_t active = 0, sleeping = 0;
+  r.endEvaluation(active, sleeping);
+  r.beginEvaluation(starts, lo, hi, {box}, 0.1);
+  EXPECT_TRUE(r.lookAt(0));   // [0.1, 0.9]: inside the box
+  EXPECT_FALSE(r.lookAt(1));  // [2.1, 2.9]: clear of it
+}

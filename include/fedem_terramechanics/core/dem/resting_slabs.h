@@ -54,7 +54,8 @@ class RestingSlabs {
   int chunkBegin(int c) const { return chunk_start_[std::size_t(c)]; }
   /// Whether chunk c's flags may differ from its record: it has active spheres, a sphere of it was
   /// woken, it meets a moving surface's wake box, or the region has moved across it. After a drift,
-  /// only a chunk with active spheres that may have crossed the region's edge or a box's.
+  /// only a chunk with active spheres that may have crossed the region's edge or that meets a wake box
+  /// (the edge of the zone within it may be anywhere).
   bool lookAt(int c) const;
   /// Chunk c as just evaluated.
   void record(int c, const Record& r) { records_[std::size_t(c)] = r; }
@@ -81,8 +82,8 @@ class RestingSlabs {
   void restingRuns(std::vector<SphereRun>& runs) const;
 
  private:
-  // Whether spheres within `bounds`, moved by at most drift_, may have crossed the region's or a
-  // wake box's edge.
+  // Whether spheres within `bounds`, moved by at most drift_, may have crossed the region's edge or
+  // met a wake box.
   bool mayCross(const Eigen::AlignedBox3d& bounds) const;
   std::vector<int> slab_start_, chunk_start_, chunk_slab_;
   std::vector<Record> records_;  // per chunk
