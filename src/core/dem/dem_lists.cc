@@ -73,24 +73,25 @@ DemSystem::ActiveRule DemSystem::activeRule() const {
   rule.hi = region_on_ ? region_.max() : Eigen::Vector3d::Constant(INFINITY);
   if (!sleep.enabled) return rule;
   rule.asleep_after = std::uint32_t(sleep.rest_steps);
-  // The moving surfaces' wake zones, within the wake distance and a sphere's radius of them (the sand
-  // they may touch stays awake: a sphere is tested by its centre, but touched on its rim), and the
-  // world boxes around them.
+  // The moving surfaces' wake zones (updateWakeZones) and the world boxes around them.
   for (std::size_t si = 0; si < surfaces_.size(); ++si) {
     const MeshSurface& m = *surfaces_[si].surface;
     if (!moving(m)) continue;
+    const WakeZone& zone = wake_zones_[si];
     Eigen::AlignedBox3d world = m.worldBounds();
-    world.min().array() -= sleep.wake_distance_m + max_radius_m_;
-    world.max().array() += sleep.wake_distance_m + max_radius_m_;
+    world.min().array() -= zone.reach();
+    world.max().array() += zone.reach();
     rule.moving.push_back(world);
-    rule.zones.push_back(&wake_zones_[si]);
+    rule.zones.push_back(&zone);
     rule.to_body.push_back(m.pose().inverse());
   }
   return rule;
 }
 
 void DemSystem::updateWakeZones() {
-  // Only a moving surface has one (a bin never moves); it is made when the surface first moves.
+  // Only a moving surface has one (a bin never moves); it is made when the surface first moves. Its
+  // reach is the wake distance and a sphere's radius: the sand a surface may touch stays awake (a
+  // sphere is tested by its centre, but touched on its rim).
   const double reach = config_.sleep.wake_distance_m + max_radius_m_;
   wake_zones_.resize(surfaces_.size());
   for (std::size_t si = 0; si < surfaces_.size(); ++si) {

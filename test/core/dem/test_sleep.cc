@@ -4,9 +4,9 @@
 
 #include <functional>
 
+#include "../mesh_distance.h"
 #include "fedem_terramechanics/core/bed/bed_generation.h"
 #include "fedem_terramechanics/core/dem/dem_system.h"
-#include "fedem_terramechanics/core/geometry/closest_point.h"
 
 using namespace fedem_terramechanics::core;
 
@@ -170,12 +170,7 @@ TEST(Sleep, AMovingSurfaceKeepsAwakeTheSandNearItNotAllTheSandInItsBox) {
   const std::uint32_t asleep = std::uint32_t(bin.dem.config().sleep.rest_steps);
   int near = 0, far_in_box_asleep = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const Eigen::Vector3d q = pose.inverse() * p.position[i];
-    double d = INFINITY;
-    for (const auto& t : plate.mesh().triangles) {
-      const auto& v = plate.mesh().vertices;
-      d = std::min(d, (closestPointOnTriangle(q, v[t[0]], v[t[1]], v[t[2]]).point - q).norm());
-    }
+    const double d = test_support::distanceToMesh(plate.mesh(), pose.inverse() * p.position[i]);
     if (d <= reach) {
       ++near;
       EXPECT_LT(rest[i], asleep) << "sphere " << i << " " << d << " m from the plate sleeps";

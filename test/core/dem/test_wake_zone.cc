@@ -2,27 +2,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <limits>
 #include <random>
 
+#include "../mesh_distance.h"
 #include "fedem_terramechanics/core/dem/wake_zone.h"
 #include "fedem_terramechanics/core/error.h"
-#include "fedem_terramechanics/core/geometry/closest_point.h"
 #include "fedem_terramechanics/core/geometry/triangle_mesh.h"
 
 using namespace fedem_terramechanics::core;
 
-namespace {
-double distanceToMesh(const TriangleMesh& m, const Eigen::Vector3d& p) {
-  double best = std::numeric_limits<double>::infinity();
-  for (const auto& t : m.triangles) {
-    const Eigen::Vector3d q =
-        closestPointOnTriangle(p, m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]).point;
-    best = std::min(best, (q - p).norm());
-  }
-  return best;
-}
-}  // namespace
+using test_support::distanceToMesh;
 
 TEST(WakeZone, HoldsEveryPointWithinItsReachAndNoneFarBeyond) {
   const double reach = 0.057;
