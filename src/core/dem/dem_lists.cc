@@ -22,7 +22,7 @@ void DemSystem::markActive(double drift) {
   const std::size_t n = state_.particles.size();
   const DemSleepConfig& sleep = config_.sleep;
   sleeping_count_ = 0;
-  if (!region_on_ && !sleep.enabled) {
+  if (regions_.empty() && !sleep.enabled) {
     if (active_.size() != n || active_count_ != n) active_.assign(n, 1);
     active_count_ = n;
     resting_.invalidate();
@@ -44,7 +44,7 @@ void DemSystem::markActive(double drift) {
     return;
   }
   if (!skip_resting_) resting_.invalidate();
-  resting_.beginEvaluation(nl.slabStarts(), rule.lo, rule.hi, rule.moving, drift);
+  resting_.beginEvaluation(nl.slabStarts(), rule.regions, rule.moving, drift);
   std::vector<int>& todo = step_scratch_.flag_chunks;
   todo.clear();
   for (int c = 0; c < resting_.chunks(); ++c)
@@ -69,8 +69,13 @@ bool moving(const MeshSurface& m) {
 DemSystem::ActiveRule DemSystem::activeRule() const {
   const DemSleepConfig& sleep = config_.sleep;
   ActiveRule rule;
-  rule.lo = region_on_ ? region_.min() : Eigen::Vector3d::Constant(-INFINITY);
-  rule.hi = region_on_ ? region_.max() : Eigen::Vector3d::Constant(INFINITY);
+  rule.regions = regions_;
+  if (rule.regions.empty())
+    rule.regions.emplace_back(Eigen::Vector3d::Constant(-INFINITY), Eigen::Vector3d::Constant(INFINITY));
+  Eigen::AlignedBox3d bounds;
+  for (const auto& b : rule.regions) bounds.extend(b);
+  rule.lo = bounds.min();
+  rule.hi = bounds.max();
   if (!sleep.enabled) return rule;
   rule.asleep_after = std::uint32_t(sleep.rest_steps);
   // The moving surfaces' wake zones (updateWakeZones) and the world boxes around them.
@@ -106,6 +111,11 @@ inline bool inside(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eig
   return (a.x() <= x.x()) & (x.x() <= b.x()) & (a.y() <= x.y()) & (x.y() <= b.y()) & (a.z() <= x.z()) &
          (x.z() <= b.z());
 }
+bool insideAny(const Eigen::Vector3d& x, const Eigen::AlignedBox3d* boxes, std::size_t n) {
+  for (std::size_t k = 0; k < n; ++k)
+    if (inside(x, boxes[k].min(), boxes[k].max())) return true;
+  return false;
+}
 }  // namespace
 
 RestingSlabs::Record DemSystem::markChunk(const ActiveRule& rule, std::size_t begin, std::size_t end) {
@@ -118,11 +128,15 @@ RestingSlabs::Record DemSystem::markChunk(const ActiveRule& rule, std::size_t be
   const WakeZone* const* const zones = rule.zones.data();
   const Eigen::Isometry3d* const to_body = rule.to_body.data();
   const std::size_t n_boxes = rule.moving.size();
+  const Eigen::AlignedBox3d* const regions = rule.regions.data();
+  const std::size_t n_regions = rule.regions.size();
   std::uint32_t active = 0, sleeping = 0;
   Eigen::Array3d lo = Eigen::Array3d::Constant(INFINITY), hi = -lo;
   for (std::size_t i = begin; i < end; ++i) {
     const Eigen::Vector3d xi = x[i];
-    const bool in_region = inside(xi, rule.lo, rule.hi);
+    // (Within the region's bounds, and then, for a region of several boxes, within one of them.)
+    bool in_region = inside(xi, rule.lo, rule.hi);
+    if (in_region && n_regions > 1) in_region = insideAny(xi, regions, n_regions);
     bool asleep = false;
     if (rest && in_region) {
       for (std::size_t b = 0; b < n_boxes; ++b)
@@ -141,7 +155,7 @@ RestingSlabs::Record DemSystem::markChunk(const ActiveRule& rule, std::size_t be
   r.active = active;
   r.sleeping = sleeping;
   r.bounds = Eigen::AlignedBox3d(lo.matrix(), hi.matrix());
-  r.side = RestingSlabs::sideOf(r.bounds, rule.lo, rule.hi);
+  r.side = RestingSlabs::sideOf(r.bounds, rule.regions);
   return r;
 }
 

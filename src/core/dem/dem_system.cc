@@ -180,12 +180,15 @@ void DemSystem::restoreRunCounters(RunCounters c) {
   measure_elastic_ = c.elastic_pending;
 }
 
-void DemSystem::setActiveRegion(const Eigen::AlignedBox3d& box) {
-  region_on_ = !box.isEmpty();
-  region_ = box;
+void DemSystem::setActiveRegion(const Eigen::AlignedBox3d& box) { setActiveRegions({box}); }
+
+void DemSystem::setActiveRegions(const std::vector<Eigen::AlignedBox3d>& boxes) {
+  regions_.clear();
+  for (const auto& b : boxes)
+    if (!b.isEmpty()) regions_.push_back(b);
 }
 
-void DemSystem::clearActiveRegion() { region_on_ = false; }
+void DemSystem::clearActiveRegion() { regions_.clear(); }
 
 void DemSystem::setParticleContact(const ContactPairParams& contact) {
   ValidationReport r;

@@ -5,16 +5,17 @@
 namespace fedem_terramechanics {
 namespace core {
 
-std::uint8_t RestingSlabs::sideOf(const Eigen::AlignedBox3d& bounds, const Eigen::Vector3d& lo,
-                                  const Eigen::Vector3d& hi) {
-  const Eigen::AlignedBox3d region(lo, hi);
-  if (region.contains(bounds)) return kInside;
-  return region.intersects(bounds) ? kAcross : kOutside;
+namespace {
+bool sameBoxes(const std::vector<Eigen::AlignedBox3d>& a, const std::vector<Eigen::AlignedBox3d>& b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](const auto& x, const auto& y) {
+           return x.min() == y.min() && x.max() == y.max();
+         });
 }
+}  // namespace
 
-void RestingSlabs::beginEvaluation(const std::vector<int>& slab_start, const Eigen::Vector3d& lo,
-                                   const Eigen::Vector3d& hi, const std::vector<Eigen::AlignedBox3d>& moving,
-                                   double drift) {
+void RestingSlabs::beginEvaluation(const std::vector<int>& slab_start,
+                                   const std::vector<Eigen::AlignedBox3d>& regions,
+                                   const std::vector<Eigen::AlignedBox3d>& moving, double drift) {
   evaluating_all_ = !valid(slab_start);
   if (evaluating_all_) {
     slab_start_ = slab_start;
@@ -31,16 +32,12 @@ void RestingSlabs::beginEvaluation(const std::vector<int>& slab_start, const Eig
     slab_active_.assign(slab_start.empty() ? 0 : slab_start.size() - 1, 0);
     first_kick_valid_ = at_rest_valid_ = false;
   }
-  region_moved_ = evaluating_all_ || lo != lo_ || hi != hi_;
-  const auto same = [](const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
-    return a.min() == b.min() && a.max() == b.max();
-  };
-  const bool boxes_kept =
-      moving.size() == moving_.size() && std::equal(moving.begin(), moving.end(), moving_.begin(), same);
-  drift_ = !region_moved_ && boxes_kept && drift >= 0.0 ? drift : -1.0;
-  lo_ = lo;
-  hi_ = hi;
+  region_moved_ = evaluating_all_ || !sameBoxes(regions, regions_);
+  drift_ = !region_moved_ && sameBoxes(moving, moving_) && drift >= 0.0 ? drift : -1.0;
+  regions_ = regions;
   moving_ = moving;
+  one_region_ = regions_.size() == 1;
+  if (one_region_) region_ = regions_.front();
 }
 
 bool RestingSlabs::lookAt(int c) const {
@@ -53,7 +50,7 @@ bool RestingSlabs::lookAt(int c) const {
   if (!region_moved_) return false;
   // A held sphere's flag follows the region only where the region's edge has crossed its chunk; its
   // sleeping count (of the asleep spheres inside) likewise.
-  const std::uint8_t side = sideOf(r.bounds, lo_, hi_);
+  const std::uint8_t side = one_region_ ? sideOf(r.bounds, region_) : sideOf(r.bounds, regions_);
   return side == kAcross || side != r.side;
 }
 
@@ -61,11 +58,12 @@ bool RestingSlabs::mayCross(const Eigen::AlignedBox3d& bounds) const {
   // The rules are those of the last evaluation and only the active spheres have moved, each by at
   // most drift_: their flags change, and their counters are reset, only where they may have crossed
   // the region's edge or a wake zone's. A zone's edge may lie anywhere in its box (wake_zone.h), so
-  // a chunk that meets a box is looked at, even one wholly inside it.
+  // a chunk that meets a box is looked at, even one wholly inside it. (Reach that no one of the
+  // region's boxes holds is looked at, even where two of them together hold it.)
   Eigen::AlignedBox3d reach = bounds;
   reach.min().array() -= drift_;
   reach.max().array() += drift_;
-  if (!Eigen::AlignedBox3d(lo_, hi_).contains(reach)) return true;
+  if (one_region_ ? !region_.contains(reach) : sideOf(reach, regions_) != kInside) return true;
   for (const auto& box : moving_)
     if (box.intersects(reach)) return true;
   return false;

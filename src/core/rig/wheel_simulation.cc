@@ -49,6 +49,9 @@ WheelSimulation::WheelSimulation(const SceneConfig& scene, const WheelGeometry& 
   scene_.validate();
   wheel_.validate();
   if (!terrain_) throw Error("WheelSimulation: no terrain");
+  if (terrain_->bodyCount() != 1)
+    throw Error("WheelSimulation: the rig drives one wheel; the terrain carries " +
+                std::to_string(terrain_->bodyCount()));
   probe_radius_m_ = scene_.wheel.mesh_probe_radius_m;
   init();
 }
@@ -56,8 +59,7 @@ WheelSimulation::WheelSimulation(const SceneConfig& scene, const WheelGeometry& 
 void WheelSimulation::init() {
   vertical_mass_kg_ = verticalMassOf(scene_);
   carriage_mass_kg_ = scene_.rig.carriage_mass_kg > 0.0 ? scene_.rig.carriage_mass_kg : vertical_mass_kg_;
-  stable_dt_ = terrain_->stableTimeStep(scene_.rig.vertical_load_n, vertical_mass_kg_) *
-               scene_.integrator.max_step_fraction;
+  stable_dt_ = terrain_->stableTimeStep({scene_.rig.vertical_load_n}) * scene_.integrator.max_step_fraction;
   const double dt = scene_.integrator.time_step_s;
   if (dt > stable_dt_ && !scene_.integrator.allow_unstable_time_step) {
     std::ostringstream s;

@@ -125,12 +125,12 @@ double meanColumnTop(const Particles& p, const Eigen::Vector3d& lo, const Eigen:
   return n ? sum / n : NAN;
 }
 
-DemTerrain::DemTerrain(const DemTerrainConfig& c, const RigidTerrainConfig& strip, const WheelGeometry& wheel,
-                       const WheelContactConfig& wheel_contact, double vertical_mass_kg)
+DemTerrain::DemTerrain(const DemTerrainConfig& c, const RigidTerrainConfig& strip,
+                       const std::vector<TerrainBody>& bodies, const WheelContactConfig& wheel_contact)
     : config_(c),
       initial_(loadBedFor(c)),
       bed_top_m_(meanColumnTop(initial_.particles, c.bin_lo, c.bin_hi)),
-      strip_(levelled(strip, c, bed_top_m_), wheel, wheel_contact, vertical_mass_kg),
+      strip_(levelled(strip, c, bed_top_m_), bodies, wheel_contact),
       dem_(c.demConfig()) {
   // Levelled: the bin's front wall (x = bin_lo, where the strip leads in) ends at the sand surface too.
   const double front_top = c.level_strip_with_bed ? std::min(bed_top_m_, c.bin_hi.z()) : NAN;
@@ -155,14 +155,18 @@ DemTerrain::DemTerrain(const DemTerrainConfig& c, const RigidTerrainConfig& stri
                           "lab_floor", makeRectangleMesh(lo.x(), hi.x(), lo.y(), hi.y(), z, 8, 8), 4),
                       c.bin_material, c.binContact());
   }
-  wheel_surface_ = dem_.addSurface(std::make_shared<MeshSurface>("wheel", wheel.mesh, 2),
-                                   wheel_contact.material, c.wheelContact());
+  for (const TerrainBody& b : bodies)
+    wheel_surfaces_.push_back(dem_.addSurface(
+        std::make_shared<MeshSurface>(bodies.size() == 1 ? "wheel" : b.wheel.link_name, b.wheel.mesh, 2),
+        wheel_contact.material, c.wheelContact()));
   dem_.setState(initial_);
 }
 
 BedDescription DemTerrain::expectedBed() const { return bedFor(config_); }
 
-TerrainForces DemTerrain::step(const WheelKinematics& wheel, double dt) {
+void DemTerrain::step(const std::vector<WheelKinematics>& bodies, double dt,
+                      std::vector<TerrainForces>& forces) {
+  checkBodyCount(bodies.size(), "kinematics");
   const double dem_dt = config_.dem.time_step_s;
   const int substeps = int(std::lround(dt / dem_dt));
   if (substeps < 1 || std::abs(substeps * dem_dt - dt) > 1e-9 * dt) {
@@ -170,36 +174,43 @@ TerrainForces DemTerrain::step(const WheelKinematics& wheel, double dt) {
     s << "the rig's step " << dt << " s is not a whole number of DEM steps of " << dem_dt << " s";
     throw ConfigError({s.str()});
   }
-  TerrainForces out = strip_.step(wheel, dt);
-  DemSurface& w = dem_.surface(wheel_surface_);
-  Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
-  double gross = 0.0, resistance = 0.0;
-  int contacts = 0;
+  strip_.step(bodies, dt, forces);
+  const std::size_t n = bodies.size();
+  sums_.assign(n, TerrainForces());
   for (int k = 0; k < substeps; ++k) {
-    // The wheel moves on during the substeps (its velocity held over the rig's step).
-    WheelKinematics kin = wheel;
-    kin.pose.pretranslate(k * dem_dt * wheel.linear_velocity);
-    w.surface->setMotion(kin.pose, wheel.linear_velocity, wheel.angular_velocity);
-    w.reference_point = kin.pose.translation();
-    if (config_.active_region.enabled) {
+    regions_.clear();
+    for (std::size_t b = 0; b < n; ++b) {
+      // The wheels move on during the substeps (their velocities held over the rig's step).
+      WheelKinematics kin = bodies[b];
+      kin.pose.pretranslate(k * dem_dt * bodies[b].linear_velocity);
+      DemSurface& w = dem_.surface(wheel_surfaces_[b]);
+      w.surface->setMotion(kin.pose, bodies[b].linear_velocity, bodies[b].angular_velocity);
+      w.reference_point = kin.pose.translation();
       const double x = w.reference_point.x();
-      dem_.setActiveRegion(
-          Eigen::AlignedBox3d(Eigen::Vector3d(x - config_.active_region.behind_m, -INFINITY, -INFINITY),
-                              Eigen::Vector3d(x + config_.active_region.ahead_m, INFINITY, INFINITY)));
+      regions_.emplace_back(Eigen::Vector3d(x - config_.active_region.behind_m, -INFINITY, -INFINITY),
+                            Eigen::Vector3d(x + config_.active_region.ahead_m, INFINITY, INFINITY));
     }
+    if (config_.active_region.enabled) dem_.setActiveRegions(regions_);
     dem_.step();
-    force += w.force_n;
-    torque += w.torque_nm;
-    gross += w.gross_traction_n;
-    resistance += w.resistance_n;
-    contacts = w.contacts;
+    for (std::size_t b = 0; b < n; ++b) {
+      const DemSurface& w = dem_.surface(wheel_surfaces_[b]);
+      TerrainForces& sum = sums_[b];
+      sum.force_n += w.force_n;
+      sum.torque_nm += w.torque_nm;
+      sum.gross_traction_n += w.gross_traction_n;
+      sum.resistance_n += w.resistance_n;
+      sum.contacts = w.contacts;
+    }
   }
-  out.force_n += force / substeps;
-  out.torque_nm += torque / substeps;
-  out.gross_traction_n += gross / substeps;
-  out.resistance_n += resistance / substeps;
-  out.contacts += contacts;
-  return out;
+  for (std::size_t b = 0; b < n; ++b) {
+    const TerrainForces& sum = sums_[b];
+    TerrainForces& out = forces[b];
+    out.force_n += sum.force_n / substeps;
+    out.torque_nm += sum.torque_nm / substeps;
+    out.gross_traction_n += sum.gross_traction_n / substeps;
+    out.resistance_n += sum.resistance_n / substeps;
+    out.contacts += sum.contacts;
+  }
 }
 
 bool DemTerrain::softGroundAt(double x, double y) const {
@@ -236,8 +247,8 @@ double DemTerrain::highestPointUnder(double x, double y, double hx, double hy) c
   return std::isfinite(top) ? top : surfaceHeight(x, y);
 }
 
-double DemTerrain::stableTimeStep(double load, double mass) const {
-  return std::min(strip_.stableTimeStep(load, mass), dem_.timeScales().max_time_step_s);
+double DemTerrain::stableTimeStep(const std::vector<double>& loads_n) const {
+  return std::min(strip_.stableTimeStep(loads_n), dem_.timeScales().max_time_step_s);
 }
 
 void DemTerrain::samplePoints(std::vector<TerrainPoint>& out) const {

@@ -1,5 +1,8 @@
 #include "fedem_terramechanics/core/terrain/terrain_factory.h"
 
+#include <cmath>
+#include <string>
+
 #include "fedem_terramechanics/core/terrain/dem_terrain.h"
 #include "fedem_terramechanics/core/terrain/rigid_terrain.h"
 #include "fedem_terramechanics/core/terrain/wong_reece_terrain.h"
@@ -8,18 +11,19 @@ namespace fedem_terramechanics {
 namespace core {
 
 namespace {
-using Maker = std::unique_ptr<Terrain> (*)(const SceneConfig&, const WheelGeometry&, double);
+using Bodies = std::vector<TerrainBody>;
+using Maker = std::unique_ptr<Terrain> (*)(const SceneConfig&, const Bodies&);
 
-std::unique_ptr<Terrain> makeRigid(const SceneConfig& s, const WheelGeometry& w, double m) {
-  return std::make_unique<RigidTerrain>(s.terrain.rigid, w, s.wheel, m);
+std::unique_ptr<Terrain> makeRigid(const SceneConfig& s, const Bodies& b) {
+  return std::make_unique<RigidTerrain>(s.terrain.rigid, b, s.wheel);
 }
 
-std::unique_ptr<Terrain> makeDem(const SceneConfig& s, const WheelGeometry& w, double m) {
-  return std::make_unique<DemTerrain>(s.terrain.dem, s.terrain.rigid, w, s.wheel, m);
+std::unique_ptr<Terrain> makeDem(const SceneConfig& s, const Bodies& b) {
+  return std::make_unique<DemTerrain>(s.terrain.dem, s.terrain.rigid, b, s.wheel);
 }
 
-std::unique_ptr<Terrain> makeWongReece(const SceneConfig& s, const WheelGeometry& w, double m) {
-  return std::make_unique<WongReeceTerrain>(s.terrain.wong_reece, s.terrain.rigid, w, s.wheel, m);
+std::unique_ptr<Terrain> makeWongReece(const SceneConfig& s, const Bodies& b) {
+  return std::make_unique<WongReeceTerrain>(s.terrain.wong_reece, s.terrain.rigid, b, s.wheel);
 }
 
 struct Entry {
@@ -50,14 +54,25 @@ double resolvedProbeRadius(const SceneConfig& scene, const WheelGeometry& wheel)
                          scene.wheel.mesh_probe_overlap_fraction);
 }
 
+std::unique_ptr<Terrain> makeTerrain(const SceneConfig& scene, const std::vector<TerrainBody>& bodies) {
+  if (bodies.empty()) throw Error("makeTerrain: a terrain carries at least one body");
+  for (const TerrainBody& b : bodies) {
+    b.wheel.validate();
+    if (!(b.vertical_mass_kg > 0.0) || !std::isfinite(b.vertical_mass_kg))
+      throw Error("makeTerrain: wheel '" + b.wheel.link_name + "' has a vertical mass of " +
+                  std::to_string(b.vertical_mass_kg) + " kg (must be positive and finite)");
+  }
+  for (const auto& e : kTerrains)
+    if (scene.terrain.model == e.name) return e.make(scene, bodies);
+  throw Error("terrain.model = '" + scene.terrain.model +
+              "' is not a terrain model (valid: " + terrainModelList() + ")");
+}
+
 std::unique_ptr<Terrain> makeTerrain(const SceneConfig& given, const WheelGeometry& wheel,
                                      double vertical_mass_kg) {
   SceneConfig scene = given;
   scene.wheel.mesh_probe_radius_m = resolvedProbeRadius(given, wheel);
-  for (const auto& e : kTerrains)
-    if (scene.terrain.model == e.name) return e.make(scene, wheel, vertical_mass_kg);
-  throw Error("terrain.model = '" + scene.terrain.model +
-              "' is not a terrain model (valid: " + terrainModelList() + ")");
+  return makeTerrain(scene, std::vector<TerrainBody>{{wheel, vertical_mass_kg, 0.0}});
 }
 
 }  // namespace core

@@ -32,37 +32,52 @@ void WongReeceConfig::validate(const std::string& path, ValidationReport& r) con
 
 namespace {
 std::unique_ptr<RigidTerrain> stripBefore(const RigidTerrainConfig& strip, double soil_start,
-                                          const WheelGeometry& wheel, const WheelContactConfig& contact,
-                                          double mass) {
+                                          const std::vector<TerrainBody>& bodies,
+                                          const WheelContactConfig& contact) {
   RigidTerrainConfig c = strip;
   c.length_m = std::min(c.length_m, soil_start - c.x_start_m);
   if (!(c.length_m > 0.0)) return nullptr;
   c.cells_x = std::max(1, int(std::lround(strip.cells_x * c.length_m / strip.length_m)));
-  return std::make_unique<RigidTerrain>(c, wheel, contact, mass);
+  return std::make_unique<RigidTerrain>(c, bodies, contact);
+}
+
+// A wheel's axle (+y of its frame) and forward direction (axle x up), world frame: for a wheel whose
+// axle is +y, +y and +x exactly (a unit vector's norm is exact).
+struct Hub {
+  Eigen::Vector3d axle, forward;
+};
+Hub hubOf(const Eigen::Isometry3d& pose, const std::string& link) {
+  const Eigen::Vector3d axle = pose.linear().col(1).normalized();
+  const Eigen::Vector3d ahead = axle.cross(Eigen::Vector3d::UnitZ());
+  if (!(ahead.norm() > 1e-6))
+    throw SimulationError("wong_reece: the axle of wheel '" + link +
+                          "' stands vertical: the rigid-wheel model needs a wheel rolling on the soil");
+  return {axle, ahead.normalized()};
 }
 }  // namespace
 
 WongReeceTerrain::WongReeceTerrain(const WongReeceConfig& c, const RigidTerrainConfig& strip,
-                                   const WheelGeometry& wheel, const WheelContactConfig& contact, double mass)
+                                   const std::vector<TerrainBody>& bodies, const WheelContactConfig& contact)
     : config_(c),
       soil_(c.resolvedSoil()),
-      wheel_(wheel),
-      strip_(stripBefore(strip, c.x_start_m, wheel, contact, mass)),
-      vertical_mass_kg_(mass) {
+      bodies_(bodies),
+      strip_(stripBefore(strip, c.x_start_m, bodies, contact)) {
+  if (bodies_.empty()) throw Error("a Wong-Reece terrain needs at least one body");
+  rut_nx_ = int(std::max(1.0, std::ceil(config_.length_m / config_.rut_cell_m)));
+  rut_ny_ = int(std::max(1.0, std::ceil(config_.width_m / config_.rut_cell_m)));
   reset();
 }
 
 void WongReeceTerrain::reset() {
   if (strip_) strip_->reset();
-  rut_z_.assign(std::size_t(std::max(1.0, std::ceil(config_.length_m / config_.rut_cell_m))),
-                config_.surface_z_m);
-  last_ = WongReeceForces();
+  rut_z_.assign(std::size_t(rut_nx_) * std::size_t(rut_ny_), config_.surface_z_m);
+  last_.assign(bodies_.size(), WongReeceForces());
 }
 
 void WongReeceTerrain::saveState(ByteWriter& w) const {
   if (strip_) strip_->saveState(w);
   writeVector(w, rut_z_);
-  w.raw(&last_, sizeof last_);
+  for (const WongReeceForces& f : last_) w.raw(&f, sizeof f);
 }
 
 void WongReeceTerrain::restoreState(ByteReader& r) {
@@ -72,8 +87,10 @@ void WongReeceTerrain::restoreState(ByteReader& r) {
     throw Error("a rut of " + std::to_string(rut.size()) + " cells, not " + std::to_string(rut_z_.size()));
   for (double z : rut)
     if (!std::isfinite(z)) throw Error("a rut depth that is not finite");
+  std::vector<WongReeceForces> last(bodies_.size());
+  for (WongReeceForces& f : last) r.raw(&f, sizeof f);
   rut_z_ = std::move(rut);
-  r.raw(&last_, sizeof last_);
+  last_ = std::move(last);
 }
 
 bool WongReeceTerrain::overSoil(double x, double y) const {
@@ -86,8 +103,15 @@ double WongReeceTerrain::surfaceHeight(double x, double y) const {
   return strip_ ? strip_->surfaceHeight(x, y) : std::numeric_limits<double>::quiet_NaN();
 }
 
-double WongReeceTerrain::stableTimeStep(double load, double mass) const {
-  const double r = wheel_.radius_m, b = wheel_.width_m;
+double WongReeceTerrain::stableTimeStep(const std::vector<double>& loads_n) const {
+  checkBodyCount(loads_n.size(), "loads");
+  double dt = strip_ ? strip_->stableTimeStep(loads_n) : INFINITY;
+  for (std::size_t k = 0; k < bodies_.size(); ++k) dt = std::min(dt, stableTimeStep(bodies_[k], loads_n[k]));
+  return dt;
+}
+
+double WongReeceTerrain::stableTimeStep(const TerrainBody& body, double load) const {
+  const double r = body.wheel.radius_m, b = body.wheel.width_m, mass = body.vertical_mass_kg;
   double z0 = 0.0;
   try {
     z0 = wongReeceSinkage(soil_, r, b, load, 0.0, false, config_.max_sinkage_fraction,
@@ -97,7 +121,7 @@ double WongReeceTerrain::stableTimeStep(double load, double mass) const {
         {std::string("terrain.wong_reece: ") + e.what() +
          " (raise max_sinkage_fraction, or use a wider or larger wheel, a smaller load, a firmer soil)"});
   }
-  double dt = strip_ ? strip_->stableTimeStep(load, mass) : INFINITY;
+  double dt = INFINITY;
   if (z0 > 0.0 && mass > 0.0) {
     const double dz = 0.01 * z0;
     const double k =
@@ -105,67 +129,93 @@ double WongReeceTerrain::stableTimeStep(double load, double mass) const {
          wongReeceForces(soil_, r, b, z0 - dz, 0.0, false, config_.quadrature_points).vertical_n) /
         (2.0 * dz);
     // Twenty steps per period of the wheel bouncing on the soil's stiffness at its static sinkage.
-    if (k > 0.0) dt = std::min(dt, 2.0 * M_PI * std::sqrt(mass / k) / 20.0);
+    if (k > 0.0) dt = 2.0 * M_PI * std::sqrt(mass / k) / 20.0;
   }
   return dt;
 }
 
-TerrainForces WongReeceTerrain::step(const WheelKinematics& wheel, double dt) {
-  TerrainForces out = strip_ ? strip_->step(wheel, dt) : TerrainForces();
-  last_ = WongReeceForces();
+void WongReeceTerrain::step(const std::vector<WheelKinematics>& bodies, double dt,
+                            std::vector<TerrainForces>& forces) {
+  checkBodyCount(bodies.size(), "kinematics");
+  if (strip_)
+    strip_->step(bodies, dt, forces);
+  else
+    forces.assign(bodies.size(), TerrainForces());
+  for (std::size_t k = 0; k < bodies.size(); ++k) soilContact(k, bodies[k], forces[k]);
+}
+
+void WongReeceTerrain::soilContact(std::size_t k, const WheelKinematics& wheel, TerrainForces& out) {
+  WongReeceForces& last = last_[k];
+  last = WongReeceForces();
   const Eigen::Vector3d c = wheel.pose.translation();
-  if (!overSoil(c.x(), c.y())) return out;
-  const double r = wheel_.radius_m, b = wheel_.width_m;
-  const double lowest = c.z() - r;
+  if (!overSoil(c.x(), c.y())) return;
+  const WheelGeometry& g = bodies_[k].wheel;
+  const Hub hub = hubOf(wheel.pose, g.link_name);
+  const double r = g.radius_m, b = g.width_m;
+  // The rim's lowest point (r below the centre for a level axle).
+  const double lowest = c.z() - r * std::sqrt(std::max(0.0, 1.0 - hub.axle.z() * hub.axle.z()));
   const double z = config_.surface_z_m - lowest;
-  const std::size_t cell =
-      std::min(rut_z_.size() - 1, std::size_t((c.x() - config_.x_start_m) / config_.rut_cell_m));
-  if (z <= 0.0) return out;
+  if (z <= 0.0) return;
   std::ostringstream why;
+  const std::string wheel_name = bodies_.size() > 1 ? " under wheel '" + g.link_name + "'" : "";
   if (z > config_.max_sinkage_fraction * r) {
-    why << "wong_reece: sinkage " << z << " m at x = " << c.x() << " m exceeds max_sinkage_fraction "
-        << config_.max_sinkage_fraction << " of the radius " << r
+    why << "wong_reece: sinkage " << z << " m at x = " << c.x() << " m" << wheel_name
+        << " exceeds max_sinkage_fraction " << config_.max_sinkage_fraction << " of the radius " << r
         << " m: the soil does not carry the load there and the rigid-wheel model stops holding";
     throw SimulationError(why.str());
   }
-  const double u = wheel.angular_velocity.y() * r, v = wheel.linear_velocity.x();
+  const double u = wheel.angular_velocity.dot(hub.axle) * r, v = wheel.linear_velocity.dot(hub.forward);
   const bool moving = std::abs(u) > 1e-9 || std::abs(v) > 1e-9;
   double s = 0.0;
   if (moving) {
     s = u > 0.0 ? 1.0 - v / u : -INFINITY;
     if (!(s >= -1e-9 && s <= 1.0)) {
-      why << "wong_reece: slip " << s << " (r w = " << u << " m/s, v = " << v
+      why << "wong_reece: slip " << s << wheel_name << " (r w = " << u << " m/s, v = " << v
           << " m/s) is outside [0, 1]: this is the driven-wheel model (no braked, towed or reversed wheel)";
       throw SimulationError(why.str());
     }
     s = std::clamp(s, 0.0, 1.0 - 1e-12);
   }
-  last_ = wongReeceForces(soil_, r, b, z, s, moving, config_.quadrature_points);
-  // The soil's reaction, damped against the rig's vertical mass on its local stiffness
-  // (W grows about as z^(n + 1/2)), so the rig settles where W(z) = load.
-  const double k = (soil_.n + 0.5) * last_.vertical_n / z;
-  const double damping = 2.0 * config_.damping_ratio * std::sqrt(std::max(0.0, k) * vertical_mass_kg_);
-  const double fz = std::max(0.0, last_.vertical_n - damping * wheel.linear_velocity.z());
-  out.force_n += Eigen::Vector3d(last_.drawbar_pull_n, 0.0, fz);
-  out.torque_nm.y() -= last_.torque_nm;
-  out.gross_traction_n += last_.gross_traction_n;
-  out.resistance_n += last_.resistance_n;
+  last = wongReeceForces(soil_, r, b, z, s, moving, config_.quadrature_points);
+  // The soil's reaction, damped against the body's vertical mass on its local stiffness
+  // (W grows about as z^(n + 1/2)), so the body settles where W(z) = load.
+  const double k_soil = (soil_.n + 0.5) * last.vertical_n / z;
+  const double damping =
+      2.0 * config_.damping_ratio * std::sqrt(std::max(0.0, k_soil) * bodies_[k].vertical_mass_kg);
+  const double fz = std::max(0.0, last.vertical_n - damping * wheel.linear_velocity.z());
+  out.force_n += last.drawbar_pull_n * hub.forward + Eigen::Vector3d(0.0, 0.0, fz);
+  out.torque_nm -= last.torque_nm * hub.axle;
+  out.gross_traction_n += last.gross_traction_n;
+  out.resistance_n += last.resistance_n;
   out.contacts += 1;
-  rut_z_[cell] = std::min(rut_z_[cell], lowest);
-  return out;
+  cutRut(c, hub.axle, b, lowest);
+}
+
+void WongReeceTerrain::cutRut(const Eigen::Vector3d& centre, const Eigen::Vector3d& axle, double width,
+                              double lowest) {
+  const double cell = config_.rut_cell_m, y0 = -0.5 * config_.width_m;
+  // Points across the width at most half a cell apart (the axle's ends included).
+  const int points = std::max(2, int(std::ceil(2.0 * width / cell)) + 1);
+  for (int k = 0; k < points; ++k) {
+    const Eigen::Vector3d q = centre + (width * (double(k) / (points - 1) - 0.5)) * axle;
+    if (!overSoil(q.x(), q.y())) continue;
+    const int ix = std::min(rut_nx_ - 1, int((q.x() - config_.x_start_m) / cell));
+    const int iy = std::clamp(int((q.y() - y0) / cell), 0, rut_ny_ - 1);
+    double& z = rut_z_[std::size_t(ix) * std::size_t(rut_ny_) + std::size_t(iy)];
+    z = std::min(z, lowest);
+  }
 }
 
 void WongReeceTerrain::samplePoints(std::vector<TerrainPoint>& out) const {
   if (strip_) strip_->samplePoints(out);
-  const int ny = 7;
-  for (std::size_t i = 0; i < rut_z_.size(); ++i) {
-    const double x = config_.x_start_m + (double(i) + 0.5) * config_.rut_cell_m;
-    for (int k = 0; k < ny; ++k) {
-      const double y = config_.width_m * (double(k) / (ny - 1) - 0.5);
-      const double zt = std::abs(y) <= 0.5 * wheel_.width_m ? rut_z_[i] : config_.surface_z_m;
-      out.push_back({Eigen::Vector3f(float(x), float(y), float(zt)), 0.0f, Eigen::Vector3f::Zero()});
+  const double cell = config_.rut_cell_m;
+  for (int ix = 0; ix < rut_nx_; ++ix)
+    for (int iy = 0; iy < rut_ny_; ++iy) {
+      const double x = config_.x_start_m + (ix + 0.5) * cell;
+      const double y = std::min(-0.5 * config_.width_m + (iy + 0.5) * cell, 0.5 * config_.width_m);
+      const double z = rut_z_[std::size_t(ix) * std::size_t(rut_ny_) + std::size_t(iy)];
+      out.push_back({Eigen::Vector3f(float(x), float(y), float(z)), 0.0f, Eigen::Vector3f::Zero()});
     }
-  }
 }
 
 }  // namespace core

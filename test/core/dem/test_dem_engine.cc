@@ -462,6 +462,43 @@ TEST(DemEngine, AnActiveRegionOverEverythingChangesNothing) {
   for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], c[i]) << "sphere " << i;
 }
 
+TEST(DemEngine, ARegionOfTwoBoxesMovesTheSandInEitherAndHoldsTheSandBetween) {
+  const Bed b = makeBed(12, 8, 8, 5);
+  auto dem = build(b);
+  for (int s = 0; s < 2000; ++s) dem->step();
+  // The bed spans x in about [0, 0.19]: a box over each end, none over the middle.
+  const Eigen::AlignedBox3d front(Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(0.05, 1, 2)),
+      back(Eigen::Vector3d(0.14, -1, -1), Eigen::Vector3d(1, 1, 2));
+  dem->setActiveRegions({front, Eigen::AlignedBox3d(), back});  // (an empty box is left out)
+  dem->step();
+  const Particles& p = dem->particles();
+  std::size_t inside = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    inside += front.contains(p.position[i]) || back.contains(p.position[i]);
+  EXPECT_EQ(dem->activeCount(), inside);
+  EXPECT_GT(inside, 100u);
+  EXPECT_LT(inside, p.size() - 100);
+  const std::vector<Eigen::Vector3d> before = positionsByInput(*dem, {});
+  for (int s = 0; s < 300; ++s) dem->step();
+  const std::vector<Eigen::Vector3d> after = positionsByInput(*dem, {});
+  int held = 0, moved = 0;
+  for (std::size_t k = 0; k < before.size(); ++k) {
+    const bool between = before[k].x() > 0.05 && before[k].x() < 0.14;
+    if (between) {
+      ++held;
+      EXPECT_EQ(after[k], before[k]) << "a sphere between the boxes moved";
+    } else if (after[k] != before[k]) {
+      ++moved;
+    }
+  }
+  EXPECT_GT(held, 100);
+  EXPECT_GT(moved, 100);
+  // No box left: every sphere moves.
+  dem->setActiveRegions({Eigen::AlignedBox3d()});
+  dem->step();
+  EXPECT_EQ(dem->activeCount(), p.size());
+}
+
 TEST(DemEngine, FrozenParticlesHoldStillAndCarryOnWhenTheRegionReachesThem) {
   const Bed b = makeBed(12, 8, 8, 5);
   auto dem = build(b);

@@ -9,17 +9,22 @@ using namespace fedem_terramechanics::core;
 namespace {
 const Eigen::Vector3d kInfinity = Eigen::Vector3d::Constant(INFINITY);
 
+// The region [lo, hi], as one box.
+std::vector<Eigen::AlignedBox3d> region(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  return {Eigen::AlignedBox3d(lo, hi)};
+}
+
 // Evaluates every chunk of slabs `starts` as a sweep along x would find them: chunk c has centres in
 // [c, c + 1] x [0, 1] x [0, 1] and `active(c)` active spheres.
 template <class Active>
 void evaluate(RestingSlabs& r, const std::vector<int>& starts, const Eigen::Vector3d& lo,
               const Eigen::Vector3d& hi, Active active) {
-  r.beginEvaluation(starts, lo, hi, {});
+  r.beginEvaluation(starts, region(lo, hi), {});
   for (int c = 0; c < r.chunks(); ++c) {
     RestingSlabs::Record rec;
     rec.active = active(c);
     rec.bounds = Eigen::AlignedBox3d(Eigen::Vector3d(c, 0, 0), Eigen::Vector3d(c + 1, 1, 1));
-    rec.side = RestingSlabs::sideOf(rec.bounds, lo, hi);
+    rec.side = RestingSlabs::sideOf(rec.bounds, region(lo, hi));
     r.record(c, rec);
   }
   std::size_t total = 0, sleeping = 0;
@@ -30,7 +35,7 @@ void evaluate(RestingSlabs& r, const std::vector<int>& starts, const Eigen::Vect
 TEST(RestingSlabs, SlabsAreCutIntoChunksAndAFirstEvaluationLooksAtEveryOne) {
   RestingSlabs r;
   // Slabs of 10, 150 and 0 spheres: chunks [0, 10), [10, 74), [74, 138), [138, 160).
-  r.beginEvaluation({0, 10, 160, 160}, -kInfinity, kInfinity, {});
+  r.beginEvaluation({0, 10, 160, 160}, region(-kInfinity, kInfinity), {});
   ASSERT_EQ(r.chunks(), 4);
   EXPECT_EQ(r.chunkBegin(2), 74);
   EXPECT_EQ(r.chunkBegin(4), 160);
@@ -42,14 +47,14 @@ TEST(RestingSlabs, OnlyChunksWhereAFlagCanChangeAreLookedAtAgain) {
   const Eigen::Vector3d lo(0.5, -INFINITY, -INFINITY), hi(1.5, INFINITY, INFINITY);
   RestingSlabs r;
   evaluate(r, starts, lo, hi, [](int c) { return c == 1 ? 4 : 0; });
-  r.beginEvaluation(starts, lo, hi, {});  // nothing has moved
+  r.beginEvaluation(starts, region(lo, hi), {});  // nothing has moved
   EXPECT_FALSE(r.lookAt(0));
   EXPECT_TRUE(r.lookAt(1));  // it has active spheres
   EXPECT_FALSE(r.lookAt(2));
   // A wake box over chunk 2, a woken sphere in chunk 0.
   const Eigen::AlignedBox3d box(Eigen::Vector3d(2.5, 0.5, 0.5), Eigen::Vector3d(4, 2, 2));
   r.woken(7);
-  r.beginEvaluation(starts, lo, hi, {box});
+  r.beginEvaluation(starts, region(lo, hi), {box});
   EXPECT_TRUE(r.lookAt(2));
   EXPECT_TRUE(r.lookAt(0));
   std::size_t active = 0, sleeping = 0;
@@ -57,7 +62,7 @@ TEST(RestingSlabs, OnlyChunksWhereAFlagCanChangeAreLookedAtAgain) {
   EXPECT_EQ(active, 4u);
   EXPECT_EQ(r.slabActive(1), 4u);
   // A re-sort: other slabs, every chunk looked at.
-  r.beginEvaluation({0, 15, 30}, lo, hi, {});
+  r.beginEvaluation({0, 15, 30}, region(lo, hi), {});
   EXPECT_TRUE(r.lookAt(0));
 }
 
@@ -68,7 +73,7 @@ std::vector<bool> lookedAtAfterTheEdgeMoved(double from, double to) {
   const std::vector<int> starts{0, 10, 20, 30};
   RestingSlabs r;
   evaluate(r, starts, -kInfinity, Eigen::Vector3d(from, INFINITY, INFINITY), [](int) { return 0; });
-  r.beginEvaluation(starts, -kInfinity, Eigen::Vector3d(to, INFINITY, INFINITY), {});
+  r.beginEvaluation(starts, region(-kInfinity, Eigen::Vector3d(to, INFINITY, INFINITY)), {});
   return {r.lookAt(0), r.lookAt(1), r.lookAt(2)};
 }
 }  // namespace
@@ -128,26 +133,26 @@ TEST(RestingSlabs, AfterADriftOnlyActiveChunksNearAnEdgeAreLookedAt) {
   const Eigen::AlignedBox3d box(Eigen::Vector3d(1.2, -1, -1), Eigen::Vector3d(2.5, 2, 2));
   const Eigen::AlignedBox3d wide(Eigen::Vector3d(0.8, -1, -1), Eigen::Vector3d(2.5, 2, 2));
   RestingSlabs r;
-  r.beginEvaluation(starts, lo, hi, {box});
+  r.beginEvaluation(starts, region(lo, hi), {box});
   for (int c = 0; c < r.chunks(); ++c) {
     RestingSlabs::Record rec;
     rec.active = c == 1 ? 0 : 5;
     rec.bounds = Eigen::AlignedBox3d(Eigen::Vector3d(0.2 + c, 0, 0), Eigen::Vector3d(0.8 + c, 1, 1));
-    rec.side = RestingSlabs::sideOf(rec.bounds, lo, hi);
+    rec.side = RestingSlabs::sideOf(rec.bounds, region(lo, hi));
     r.record(c, rec);
   }
   std::size_t active = 0, sleeping = 0;
   r.endEvaluation(active, sleeping);
   // Chunk c spans x in [c + 0.2, c + 0.8]; reach 0.1 more. Chunk 1 holds no active sphere.
-  r.beginEvaluation(starts, lo, hi, {box}, 0.1);
+  r.beginEvaluation(starts, region(lo, hi), {box}, 0.1);
   EXPECT_FALSE(r.lookAt(0));  // inside the region, clear of the box
   EXPECT_FALSE(r.lookAt(1));  // nobody moved
   EXPECT_TRUE(r.lookAt(2));   // [2.1, 2.9] across the box's edge at 2.5
   EXPECT_TRUE(r.lookAt(3));   // [3.1, 3.9] across the region's at 3.5
   // Further, or with other boxes than the last evaluation's, it looks as without a drift.
-  r.beginEvaluation(starts, lo, hi, {box}, 0.5);
+  r.beginEvaluation(starts, region(lo, hi), {box}, 0.5);
   EXPECT_TRUE(r.lookAt(0));
-  r.beginEvaluation(starts, lo, hi, {wide}, 0.1);
+  r.beginEvaluation(starts, region(lo, hi), {wide}, 0.1);
   EXPECT_TRUE(r.lookAt(0));
 }
 
@@ -158,17 +163,59 @@ TEST(RestingSlabs, AfterADriftAChunkWhollyInsideAWakeBoxIsLookedAt) {
   const Eigen::Vector3d lo = Eigen::Vector3d::Constant(-INFINITY), hi = -lo;
   const Eigen::AlignedBox3d box(Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(1.5, 2, 2));
   RestingSlabs r;
-  r.beginEvaluation(starts, lo, hi, {box});
+  r.beginEvaluation(starts, region(lo, hi), {box});
   for (int c = 0; c < r.chunks(); ++c) {
     RestingSlabs::Record rec;
     rec.active = 5;
     rec.bounds = Eigen::AlignedBox3d(Eigen::Vector3d(0.2 + 2 * c, 0, 0), Eigen::Vector3d(0.8 + 2 * c, 1, 1));
-    rec.side = RestingSlabs::sideOf(rec.bounds, lo, hi);
+    rec.side = RestingSlabs::sideOf(rec.bounds, region(lo, hi));
     r.record(c, rec);
   }
   std::size_t active = 0, sleeping = 0;
   r.endEvaluation(active, sleeping);
-  r.beginEvaluation(starts, lo, hi, {box}, 0.1);
+  r.beginEvaluation(starts, region(lo, hi), {box}, 0.1);
   EXPECT_TRUE(r.lookAt(0));   // [0.1, 0.9]: inside the box
   EXPECT_FALSE(r.lookAt(1));  // [2.1, 2.9]: clear of it
+}
+
+TEST(RestingSlabs, AChunkIsInsideARegionOfSeveralBoxesWithinOneOfThem) {
+  const Eigen::Vector3d lo(0, -INFINITY, -INFINITY), hi(2, INFINITY, INFINITY);
+  const Eigen::Vector3d lo2(2, -INFINITY, -INFINITY), hi2(5, INFINITY, INFINITY);
+  const std::vector<Eigen::AlignedBox3d> two{Eigen::AlignedBox3d(lo, hi), Eigen::AlignedBox3d(lo2, hi2)};
+  const auto at = [](double a, double b) {
+    return Eigen::AlignedBox3d(Eigen::Vector3d(a, 0, 0), Eigen::Vector3d(b, 1, 1));
+  };
+  EXPECT_EQ(RestingSlabs::sideOf(at(0.5, 1.5), two), RestingSlabs::kInside);
+  EXPECT_EQ(RestingSlabs::sideOf(at(3, 4), two), RestingSlabs::kInside);
+  EXPECT_EQ(RestingSlabs::sideOf(at(1.5, 2.5), two), RestingSlabs::kAcross);  // in the union, in neither
+  EXPECT_EQ(RestingSlabs::sideOf(at(4.5, 5.5), two), RestingSlabs::kAcross);
+  EXPECT_EQ(RestingSlabs::sideOf(at(6, 7), two), RestingSlabs::kOutside);
+  EXPECT_EQ(RestingSlabs::sideOf(at(6, 7), std::vector<Eigen::AlignedBox3d>{}), RestingSlabs::kOutside);
+}
+
+TEST(RestingSlabs, WhenOneBoxOfTheRegionMovesOnlyTheChunksItsEdgeCrossedAreLookedAt) {
+  // Five chunks of held spheres, chunk c over x in [c, c + 1]; the region [0, 1.5] and [3.5, 5]; then
+  // the second box grows to [2.5, 5]. Chunks 0 and 4 stay inside and are left alone; chunk 1 lies
+  // across the first box's edge, chunk 2 was outside and chunk 3 across: all three are looked at.
+  const std::vector<int> starts{0, 10, 20, 30, 40, 50};
+  const auto box = [](double a, double b) {
+    return Eigen::AlignedBox3d(Eigen::Vector3d(a, -INFINITY, -INFINITY),
+                               Eigen::Vector3d(b, INFINITY, INFINITY));
+  };
+  const std::vector<Eigen::AlignedBox3d> before{box(0, 1.5), box(3.5, 5)}, after{box(0, 1.5), box(2.5, 5)};
+  RestingSlabs r;
+  r.beginEvaluation(starts, before, {});
+  for (int c = 0; c < r.chunks(); ++c) {
+    RestingSlabs::Record rec;
+    rec.bounds = Eigen::AlignedBox3d(Eigen::Vector3d(c, 0, 0), Eigen::Vector3d(c + 1, 1, 1));
+    rec.side = RestingSlabs::sideOf(rec.bounds, before);
+    r.record(c, rec);
+  }
+  std::size_t active = 0, sleeping = 0;
+  r.endEvaluation(active, sleeping);
+  r.beginEvaluation(starts, before, {});
+  for (int c = 0; c < 5; ++c) EXPECT_FALSE(r.lookAt(c)) << c;  // nothing moved
+  r.beginEvaluation(starts, after, {});
+  EXPECT_EQ((std::vector<bool>{r.lookAt(0), r.lookAt(1), r.lookAt(2), r.lookAt(3), r.lookAt(4)}),
+            (std::vector<bool>{false, true, true, true, false}));
 }

@@ -244,8 +244,10 @@ std::vector<double> trace(Bin& bin, int steps, const std::function<void(int)>& s
 }
 
 // The plate dragged 2 mm deep into and through a bed that has fallen asleep, the active region (5 cm
-// either side) following it.
-std::vector<double> dragTrace(bool skip_resting, std::size_t& least_active, std::size_t& most_asleep) {
+// either side) following it; with `second_box`, the region is also a box 3 cm long that comes the
+// other way at half the plate's speed (the two meet and part).
+std::vector<double> dragTrace(bool skip_resting, std::size_t& least_active, std::size_t& most_asleep,
+                              bool second_box = false) {
   DemConfig c = sand(true);
   c.sleep.wake_distance_m = 0.001;  // the sand the plate pushes wakes the sleepers it meets
   Bin bin(c);
@@ -258,8 +260,13 @@ std::vector<double> dragTrace(bool skip_resting, std::size_t& least_active, std:
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.translation() = Eigen::Vector3d(x, 0.06, z);
     bin.dem.surface(bin.plate).surface->setMotion(pose, Eigen::Vector3d(v, 0, 0), Eigen::Vector3d::Zero());
-    bin.dem.setActiveRegion(
-        Eigen::AlignedBox3d(Eigen::Vector3d(x - 0.05, -1, -1), Eigen::Vector3d(x + 0.05, 1, 1)));
+    const Eigen::AlignedBox3d near(Eigen::Vector3d(x - 0.05, -1, -1), Eigen::Vector3d(x + 0.05, 1, 1));
+    const double x2 = 0.2 - 0.5 * v * dt * k;
+    const Eigen::AlignedBox3d other(Eigen::Vector3d(x2 - 0.015, -1, -1), Eigen::Vector3d(x2 + 0.015, 1, 1));
+    if (second_box)
+      bin.dem.setActiveRegions({near, other});
+    else
+      bin.dem.setActiveRegion(near);
   };
   return trace(bin, 6000, scene, least_active, most_asleep);
 }
@@ -295,6 +302,16 @@ TEST(Sleep, SkippingTheRestingSlabsChangesNothing) {
   const std::vector<double> all = dragTrace(false, least_active_all, most_asleep_all);
   const std::vector<double> skipping = dragTrace(true, least_active, most_asleep);
   EXPECT_GT(most_asleep, 0u);  // the run had sleepers, and spheres outside the region
+  EXPECT_GT(least_active, 0u);
+  ASSERT_EQ(skipping.size(), all.size());
+  for (std::size_t k = 0; k < all.size(); ++k) ASSERT_EQ(skipping[k], all[k]) << "entry " << k;
+}
+
+TEST(Sleep, SkippingTheRestingSlabsChangesNothingWithARegionOfTwoBoxes) {
+  std::size_t least_active = 0, most_asleep = 0, least_active_all = 0, most_asleep_all = 0;
+  const std::vector<double> all = dragTrace(false, least_active_all, most_asleep_all, true);
+  const std::vector<double> skipping = dragTrace(true, least_active, most_asleep, true);
+  EXPECT_GT(most_asleep, 0u);
   EXPECT_GT(least_active, 0u);
   ASSERT_EQ(skipping.size(), all.size());
   for (std::size_t k = 0; k < all.size(); ++k) ASSERT_EQ(skipping[k], all[k]) << "entry " << k;

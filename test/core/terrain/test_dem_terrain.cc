@@ -65,7 +65,8 @@ TEST(DemTerrain, TheWheelComesToRestWithTheSandCarryingItsLoad) {
   scene.terrain.rigid.x_start_m = -0.6;  // the hard strip lies before the bin
   scene.terrain.rigid.length_m = 0.45;
   const double mass = scene.rig.vertical_load_n / 9.81;
-  auto terrain = std::make_unique<DemTerrain>(bin.terrain, scene.terrain.rigid, wheel(), scene.wheel, mass);
+  auto terrain = std::make_unique<DemTerrain>(bin.terrain, scene.terrain.rigid,
+                                              std::vector<TerrainBody>{{wheel(), mass}}, scene.wheel);
   const double datum = terrain->bedSurfaceHeight();
   EXPECT_GT(datum, -0.03);
   EXPECT_LT(datum, 0.0);
@@ -74,7 +75,7 @@ TEST(DemTerrain, TheWheelComesToRestWithTheSandCarryingItsLoad) {
   {
     DemTerrainConfig unlevelled = bin.terrain;
     unlevelled.level_strip_with_bed = false;
-    const DemTerrain t(unlevelled, scene.terrain.rigid, wheel(), scene.wheel, mass);
+    const DemTerrain t(unlevelled, scene.terrain.rigid, {{wheel(), mass}}, scene.wheel);
     EXPECT_EQ(t.surfaceHeight(-0.5, 0.0), scene.terrain.rigid.surface_z_m);
   }
   EXPECT_TRUE(std::isnan(terrain->surfaceHeight(1.0, 0.0)));
@@ -122,7 +123,8 @@ struct DrivenRun {
     const double mass = scene.rig.vertical_load_n / 9.81;
     return std::make_unique<WheelSimulation>(
         scene, wheel(),
-        std::make_unique<DemTerrain>(terrain, scene.terrain.rigid, wheel(), scene.wheel, mass));
+        std::make_unique<DemTerrain>(terrain, scene.terrain.rigid, std::vector<TerrainBody>{{wheel(), mass}},
+                                     scene.wheel));
   }
 };
 
@@ -204,7 +206,7 @@ TEST(DemTerrain, ABedMadeForAnotherSandIsRefused) {
   bin.terrain.dem.particle_contact.friction = 0.3;
   SceneConfig scene;
   try {
-    DemTerrain t(bin.terrain, scene.terrain.rigid, wheel(), scene.wheel, 100.0);
+    DemTerrain t(bin.terrain, scene.terrain.rigid, {{wheel(), 100.0}}, scene.wheel);
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("sand_sand.friction: file 0.5, scene 0.29999999999999999"),
@@ -288,4 +290,109 @@ TEST(DemTerrain, TheFactoryBuildsItByNameAndItsSettingsAreValidated) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("terrain.dem.bed_file"), std::string::npos) << e.what();
   }
+}
+
+namespace {
+// A small wheel (r = 5 cm, 4 cm wide) rolling along +x at 5 cm/s and slip 0.3, and sinking at `sink`
+// m/s, its centre at (x, y, z) at t = 0 and at time t.
+struct SmallWheel {
+  double x, y, z, sink;
+  WheelKinematics at(double t) const {
+    const double r = 0.05, v = 0.05;
+    WheelKinematics k;
+    k.pose = Eigen::Translation3d(x + v * t, y, z - sink * t) *
+             Eigen::AngleAxisd(v * t / (0.7 * r), Eigen::Vector3d::UnitY());
+    k.linear_velocity = Eigen::Vector3d(v, 0.0, -sink);
+    k.angular_velocity = Eigen::Vector3d(0.0, v / (0.7 * r), 0.0);
+    return k;
+  }
+};
+
+// Just touching the highest grain under it at (x, y).
+SmallWheel touching(const DemTerrain& t, double x, double y, double sink) {
+  return {x, y, t.highestPointUnder(x, y, 0.05, 0.02) + 0.05, sink};
+}
+
+TerrainBody smallWheel(const std::string& link) {
+  TerrainBody b;
+  b.wheel.link_name = link;
+  b.wheel.radius_m = 0.05;
+  b.wheel.width_m = 0.04;
+  b.wheel.mass_kg = 1.0;
+  b.wheel.mesh = makeCylinderMesh(0.05, 0.04, 48, 2);
+  b.vertical_mass_kg = 3.0;
+  return b;
+}
+
+// A scene whose hard strip lies before the bin.
+SceneConfig stripBeforeTheBin() {
+  SceneConfig scene;
+  scene.terrain.rigid.x_start_m = -0.6;
+  scene.terrain.rigid.length_m = 0.45;
+  return scene;
+}
+
+// The bin's sand with the region (2 cm behind, 3 cm ahead of each wheel) and sleeping on.
+DemTerrainConfig reducedSand() {
+  DemTerrainConfig c = sandBin().terrain;
+  c.active_region = {true, 0.02, 0.03};
+  c.dem.sleep.enabled = true;
+  c.dem.sleep.rest_steps = 50;
+  return c;
+}
+}  // namespace
+
+TEST(DemTerrain, ASecondWheelOutOfTheSandLeavesTheFirstsRunBitForBit) {
+  // One wheel alone, and the same wheel beside a second one held 10 cm above the sand at the same x
+  // (its region the same, its wake zone holding no grain): the same forces and sand at every step.
+  const SceneConfig scene = stripBeforeTheBin();
+  const DemTerrainConfig sand = reducedSand();
+  DemTerrain alone(sand, scene.terrain.rigid, {smallWheel("a")}, scene.wheel);
+  DemTerrain pair(sand, scene.terrain.rigid, {smallWheel("a"), smallWheel("b")}, scene.wheel);
+  const SmallWheel a = touching(alone, -0.08, 0.0, 0.1);
+  const SmallWheel b{a.x, 0.05, a.z + 0.1, 0.0};
+  std::vector<TerrainForces> f;
+  double most_fz = 0.0;
+  for (int k = 0; k < 300; ++k) {
+    const TerrainForces one = alone.step(a.at(1e-4 * k), 1e-4);
+    pair.step({a.at(1e-4 * k), b.at(1e-4 * k)}, 1e-4, f);
+    ASSERT_EQ(f[0].force_n, one.force_n) << "step " << k;
+    ASSERT_EQ(f[0].torque_nm, one.torque_nm) << "step " << k;
+    ASSERT_EQ(f[0].contacts, one.contacts) << "step " << k;
+    ASSERT_EQ(f[1].contacts, 0);
+    ASSERT_EQ(f[1].force_n, Eigen::Vector3d::Zero());
+    most_fz = std::max(most_fz, one.force_n.z());
+  }
+  EXPECT_GT(most_fz, 1.0);  // it went 3 mm below the highest grain
+  EXPECT_EQ(pair.movingParticles(), alone.movingParticles());
+  const Particles &pa = alone.dem().particles(), &pb = pair.dem().particles();
+  for (std::size_t i = 0; i < pa.size(); ++i) ASSERT_EQ(pa.position[i], pb.position[i]) << i;
+}
+
+TEST(DemTerrain, TwoWheelsInOneBedEachFeelTheirSandAndTheRegionIsTheUnionOfTheirs) {
+  const SceneConfig scene = stripBeforeTheBin();
+  DemTerrainConfig sand = reducedSand();
+  sand.dem.sleep.enabled = false;  // (the moving sand is then exactly the region's)
+  DemTerrain front(sand, scene.terrain.rigid, {smallWheel("front")}, scene.wheel);
+  DemTerrain back(sand, scene.terrain.rigid, {smallWheel("back")}, scene.wheel);
+  DemTerrain both(sand, scene.terrain.rigid, {smallWheel("front"), smallWheel("back")}, scene.wheel);
+  // The back wheel sinks twice as fast.
+  const SmallWheel f0 = touching(both, 0.07, -0.04, 0.1), b0 = touching(both, -0.07, 0.04, 0.2);
+  std::vector<TerrainForces> f;
+  both.step({f0.at(0.0), b0.at(0.0)}, 1e-4, f);
+  front.step(f0.at(0.0), 1e-4);
+  back.step(b0.at(0.0), 1e-4);
+  // The regions [x - 2 cm, x + 3 cm] around x = -0.07 and 0.07 are apart: the sand moving is theirs.
+  EXPECT_EQ(both.movingParticles(), front.movingParticles() + back.movingParticles());
+  EXPECT_GT(front.movingParticles(), 50u);
+  EXPECT_LT(both.movingParticles(), both.particleCount() / 2);
+  // Over the last 10 ms of 40 (the front 4 mm into the sand, the back 8), the mean vertical forces.
+  Eigen::Vector2d mean_fz = Eigen::Vector2d::Zero();
+  for (int k = 1; k < 400; ++k) {
+    both.step({f0.at(1e-4 * k), b0.at(1e-4 * k)}, 1e-4, f);
+    if (k >= 300) mean_fz += 0.01 * Eigen::Vector2d(f[0].force_n.z(), f[1].force_n.z());
+  }
+  EXPECT_GT(mean_fz[0], 1.0);
+  EXPECT_GT(mean_fz[1], 1.2 * mean_fz[0]);           // deeper
+  EXPECT_THROW(both.step(f0.at(0.0), 1e-4), Error);  // two bodies, one kinematics
 }

@@ -172,6 +172,10 @@ class DemSystem {
   /// history is kept, so a particle that re-enters the region carries on. An empty (default) box
   /// region means every particle is active.
   void setActiveRegion(const Eigen::AlignedBox3d& box);
+  /// The active region as the union of `boxes` (each body's region, for several bodies in one bed):
+  /// a particle is active inside any of them. The empty boxes are left out; none left: every particle
+  /// is active.
+  void setActiveRegions(const std::vector<Eigen::AlignedBox3d>& boxes);
   void clearActiveRegion();
   /// Replaces the sand-sand contact parameters from the next step on (e.g. frictionless packing, then
   /// the sand's own friction). Throws ConfigError for invalid parameters.
@@ -311,8 +315,7 @@ class DemSystem {
   DemTimings timings_;
   std::uint64_t moved_particle_steps_ = 0;
   // Active region: flags in particle order (recomputed after every re-sort), 1 = active.
-  bool region_on_ = false;
-  Eigen::AlignedBox3d region_;
+  std::vector<Eigen::AlignedBox3d> regions_;  // the active region's boxes (none: no region)
   std::vector<std::uint8_t> active_;
   std::size_t active_count_ = 0;
   // Sleeping: steps each particle has been at rest (in particle order, re-sorted with the particles;
@@ -327,7 +330,8 @@ class DemSystem {
   // moving surfaces' wake zones (each: its world box, the zone, the world-to-body transform) and the
   // steps at rest after which a sphere sleeps.
   struct ActiveRule {
-    Eigen::Vector3d lo, hi;
+    Eigen::Vector3d lo, hi;                    // the bounds of the region
+    std::vector<Eigen::AlignedBox3d> regions;  // the region, their union (one infinite box without)
     std::vector<Eigen::AlignedBox3d> moving;
     std::vector<const WakeZone*> zones;
     std::vector<Eigen::Isometry3d> to_body;

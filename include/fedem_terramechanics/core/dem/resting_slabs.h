@@ -33,22 +33,37 @@ class RestingSlabs {
     std::uint8_t side = 0;       ///< those bounds against the region: kOutside, kInside or kAcross
   };
   static constexpr std::uint8_t kOutside = 0, kInside = 1, kAcross = 2;
-  /// Where `bounds` lies against the region [lo, hi].
-  static std::uint8_t sideOf(const Eigen::AlignedBox3d& bounds, const Eigen::Vector3d& lo,
-                             const Eigen::Vector3d& hi);
+  /// Where `bounds` lies against the region, the union of `regions`: kInside within one of them,
+  /// kOutside meeting none, kAcross otherwise (also when it spans two that together hold it: its
+  /// chunk is then looked at whenever the region moves, which is never wrong).
+  static std::uint8_t sideOf(const Eigen::AlignedBox3d& bounds,
+                             const std::vector<Eigen::AlignedBox3d>& regions) {
+    if (regions.size() == 1) return sideOf(bounds, regions.front());  // (every chunk, every evaluation)
+    bool meets = false;
+    for (const auto& region : regions) {
+      if (region.contains(bounds)) return kInside;
+      meets = meets || region.intersects(bounds);
+    }
+    return meets ? kAcross : kOutside;
+  }
+  /// The same against one box.
+  static std::uint8_t sideOf(const Eigen::AlignedBox3d& bounds, const Eigen::AlignedBox3d& region) {
+    if (region.contains(bounds)) return kInside;
+    return region.intersects(bounds) ? kAcross : kOutside;
+  }
 
   /// Forgets every record (a re-sort, a restored state, particles changed from outside).
   void invalidate() { valid_ = first_kick_valid_ = at_rest_valid_ = false; }
   /// Whether the records describe the slabs starting at `slab_start` (slabs + 1 entries).
   bool valid(const std::vector<int>& slab_start) const { return valid_ && slab_start == slab_start_; }
 
-  /// Starts an evaluation with the region [lo, hi] (infinite without one) and the moving surfaces' wake
-  /// boxes: with valid records, lookAt() then says which chunks to evaluate; without, the chunks are
-  /// made and every one is. `drift` >= 0: no sphere has moved more than that since the last evaluation,
-  /// and no sleep counter has changed (a step's flags for its forces, after its drift).
-  void beginEvaluation(const std::vector<int>& slab_start, const Eigen::Vector3d& lo,
-                       const Eigen::Vector3d& hi, const std::vector<Eigen::AlignedBox3d>& moving,
-                       double drift = -1.0);
+  /// Starts an evaluation with the region, the union of `regions` (one infinite box without a region),
+  /// and the moving surfaces' wake boxes: with valid records, lookAt() then says which chunks to
+  /// evaluate; without, the chunks are made and every one is. `drift` >= 0: no sphere has moved more
+  /// than that since the last evaluation, and no sleep counter has changed (a step's flags for its
+  /// forces, after its drift).
+  void beginEvaluation(const std::vector<int>& slab_start, const std::vector<Eigen::AlignedBox3d>& regions,
+                       const std::vector<Eigen::AlignedBox3d>& moving, double drift = -1.0);
   int chunks() const { return int(chunk_start_.size()) - 1; }
   /// Chunk c's spheres: [chunkBegin(c), chunkBegin(c + 1)).
   int chunkBegin(int c) const { return chunk_start_[std::size_t(c)]; }
@@ -90,8 +105,9 @@ class RestingSlabs {
   std::vector<std::uint8_t> woken_;
   std::vector<std::uint32_t> slab_active_, first_kick_active_;
   std::vector<std::uint8_t> at_rest_;
-  Eigen::Vector3d lo_ = Eigen::Vector3d::Zero(), hi_ = Eigen::Vector3d::Zero();  // the region last evaluated
-  std::vector<Eigen::AlignedBox3d> moving_;                                      // and the wake boxes
+  std::vector<Eigen::AlignedBox3d> regions_, moving_;  // the region last evaluated, and the wake boxes
+  bool one_region_ = false;                            // of one box (the common case, tested directly),
+  Eigen::AlignedBox3d region_;                         // that box
   bool region_moved_ = true;
   double drift_ = -1.0;  // since the last evaluation, when only the spheres have moved
   bool valid_ = false, first_kick_valid_ = false, at_rest_valid_ = false;

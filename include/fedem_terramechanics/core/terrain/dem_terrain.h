@@ -1,6 +1,7 @@
 // The FE-DEM terrain: a consolidated sand bed in its soil bin (DEM spheres, the bin as a finite-element
-// surface), the hard-terrain strip (rigid surface), and the wheel as a moving finite-element surface.
-// The wheel's force is what the sand does to its mesh plus what the strip does to its probes.
+// surface), the hard-terrain strip (rigid surface), and each wheel as a moving finite-element surface,
+// all in the one bed. A wheel's force is what the sand does to its mesh plus what the strip does to its
+// probes. With the active region on, the sand that moves is the union of the wheels' regions.
 #pragma once
 
 #include <memory>
@@ -31,16 +32,19 @@ std::unique_ptr<DemSystem> bedInSoilBin(const DemTerrainConfig& config);
 class DemTerrain : public Terrain {
  public:
   /// Loads the bed (refused when it was made for another sand or bin). `strip` is the hard terrain.
-  DemTerrain(const DemTerrainConfig& config, const RigidTerrainConfig& strip, const WheelGeometry& wheel,
-             const WheelContactConfig& wheel_contact, double vertical_mass_kg);
+  DemTerrain(const DemTerrainConfig& config, const RigidTerrainConfig& strip,
+             const std::vector<TerrainBody>& bodies, const WheelContactConfig& wheel_contact);
 
   std::string modelName() const override { return "dem"; }
-  TerrainForces step(const WheelKinematics& wheel, double dt_s) override;
+  std::size_t bodyCount() const override { return wheel_surfaces_.size(); }
+  using Terrain::step;
+  void step(const std::vector<WheelKinematics>& bodies, double dt_s,
+            std::vector<TerrainForces>& forces) override;
   /// The strip's surface over the strip; over the bin, the consolidated bed's surface (the mean of its
   /// column tops at load, the sinkage datum); NaN elsewhere.
   double surfaceHeight(double x_m, double y_m) const override;
   double highestPointUnder(double x_m, double y_m, double hx_m, double hy_m) const override;
-  double stableTimeStep(double vertical_load_n, double vertical_mass_kg) const override;
+  double stableTimeStep(const std::vector<double>& vertical_loads_n) const override;
   double kineticEnergy() const override { return dem_.particles().kineticEnergy(); }
   std::size_t removedParticles() const override { return dem_.removedCount(); }
   std::size_t particleCount() const override { return dem_.particles().size(); }
@@ -66,7 +70,10 @@ class DemTerrain : public Terrain {
   double bed_top_m_ = 0.0;
   RigidTerrain strip_;  // levelled with the bed when config_.level_strip_with_bed
   DemSystem dem_;
-  int wheel_surface_ = -1;
+  std::vector<int> wheel_surfaces_;  // body k's surface in dem_
+  // A step's sums over its substeps, per body; the region's boxes.
+  std::vector<TerrainForces> sums_;
+  std::vector<Eigen::AlignedBox3d> regions_;
 };
 
 }  // namespace core

@@ -21,7 +21,7 @@ struct WheelKinematics {
   Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  ///< [rad/s]
 };
 
-/// What the terrain does to the wheel over one step, world frame.
+/// What the terrain does to one wheel over one step, world frame.
 struct TerrainForces {
   Eigen::Vector3d force_n = Eigen::Vector3d::Zero();    ///< total force on the wheel [N]
   Eigen::Vector3d torque_nm = Eigen::Vector3d::Zero();  ///< about the wheel centre [N m]
@@ -51,12 +51,21 @@ struct TerrainCost {
   double guards_s = 0.0;        ///< the divergence guards and checkpoints [s]
 };
 
+/// A terrain carries one or more bodies (wheels), fixed when it is made, numbered in the order it was
+/// made with; each step takes every body's kinematics and answers every body's forces.
 class Terrain {
  public:
   virtual ~Terrain() = default;
   virtual std::string modelName() const = 0;
-  /// Forces on the wheel at its current kinematics; advances the terrain's own state by dt.
-  virtual TerrainForces step(const WheelKinematics& wheel, double dt_s) = 0;
+  /// The bodies the terrain carries.
+  virtual std::size_t bodyCount() const = 0;
+  /// The forces on each body at its current kinematics (`bodies[k]` for body k) into `forces` (one per
+  /// body); advances the terrain's own state by dt. Throws Error when `bodies` does not hold one
+  /// kinematics per body.
+  virtual void step(const std::vector<WheelKinematics>& bodies, double dt_s,
+                    std::vector<TerrainForces>& forces) = 0;
+  /// The one-body case: the forces on a terrain's only body (Error on a terrain of several).
+  TerrainForces step(const WheelKinematics& wheel, double dt_s);
   /// Height of the undisturbed surface at (x, y) [m]: the sinkage datum. NaN where there is no terrain.
   virtual double surfaceHeight(double x_m, double y_m) const = 0;
   /// Top of anything under the box [x - hx, x + hx] x [y - hy, y + hy] (where a wheel may be lowered
@@ -66,8 +75,9 @@ class Terrain {
     (void)hy_m;
     return surfaceHeight(x_m, y_m);
   }
-  /// Largest stable time step for this terrain under the given vertical load [s].
-  virtual double stableTimeStep(double vertical_load_n, double vertical_mass_kg) const = 0;
+  /// Largest stable time step for this terrain with body k under `vertical_loads_n[k]` (each moving the
+  /// vertical mass it was made with) [s]. Throws Error when there is not one load per body.
+  virtual double stableTimeStep(const std::vector<double>& vertical_loads_n) const = 0;
   /// Kinetic energy of the terrain's own bodies [J] (0 for rigid models).
   virtual double kineticEnergy() const { return 0.0; }
   /// What the terrain's set-up allowed but doubts (e.g. a DEM step above the force-chain spin limit),
@@ -99,6 +109,10 @@ class Terrain {
   /// Reads what saveState wrote, into a terrain built from the same scene; the run then continues
   /// bit for bit. Throws Error on contents that do not fit this terrain.
   virtual void restoreState(ByteReader& r) = 0;
+
+ protected:
+  /// Throws Error naming the model unless `given` (kinematics or loads) is one per body.
+  void checkBodyCount(std::size_t given, const char* what) const;
 };
 
 }  // namespace core

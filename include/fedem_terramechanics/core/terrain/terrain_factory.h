@@ -6,6 +6,7 @@
 #include "fedem_terramechanics/core/rig/scene_config.h"
 #include "fedem_terramechanics/core/rig/wheel.h"
 #include "fedem_terramechanics/core/terrain/terrain.h"
+#include "fedem_terramechanics/core/terrain/terrain_body.h"
 
 namespace fedem_terramechanics {
 namespace core {
@@ -14,7 +15,10 @@ namespace core {
 /// from the mesh for the rig's load (meshProbeRadius, wheel.mesh_probe_overlap_fraction).
 double resolvedProbeRadius(const SceneConfig& scene, const WheelGeometry& wheel);
 
-/// Builds scene.terrain.model; an unknown name throws Error listing the valid ones.
+/// Builds scene.terrain.model carrying `bodies` (at least one); an unknown name throws Error listing the
+/// valid ones. Each body's mesh_probe_radius_m is taken as given (0: scene.wheel.mesh_probe_radius_m).
+std::unique_ptr<Terrain> makeTerrain(const SceneConfig& scene, const std::vector<TerrainBody>& bodies);
+/// The one-wheel case, for the rig: its probe radius resolved from the rig's load (resolvedProbeRadius).
 std::unique_ptr<Terrain> makeTerrain(const SceneConfig& scene, const WheelGeometry& wheel,
                                      double vertical_mass_kg);
 
