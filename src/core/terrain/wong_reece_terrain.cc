@@ -8,6 +8,10 @@
 namespace fedem_terramechanics {
 namespace core {
 
+namespace {
+constexpr double kMaxRutCells = 4e6;  // 32 MB of rut
+}  // namespace
+
 void WongReeceConfig::validate(const std::string& path, ValidationReport& r) const {
   if (soil == "custom") {
     custom.validate(path + ".custom", r);
@@ -27,7 +31,11 @@ void WongReeceConfig::validate(const std::string& path, ValidationReport& r) con
   r.require(max_sinkage_fraction > 0.0 && max_sinkage_fraction <= 1.0, path + ".max_sinkage_fraction",
             max_sinkage_fraction, "(0, 1]");
   r.require(damping_ratio >= 0.0 && damping_ratio <= 10.0, path + ".damping_ratio", damping_ratio, "[0, 10]");
-  r.require(rut_cell_m > 0.0 && rut_cell_m <= length_m, path + ".rut_cell_m", rut_cell_m, "(0, length_m]");
+  // (The rut is a field of square cells over the soil: a cell far finer than a wheel is refused before
+  // it takes the memory.)
+  const double cells = std::ceil(length_m / rut_cell_m) * std::ceil(width_m / rut_cell_m);
+  r.require(rut_cell_m > 0.0 && rut_cell_m <= length_m && cells <= kMaxRutCells, path + ".rut_cell_m",
+            rut_cell_m, "(0, length_m], at most 4e6 cells over length_m x width_m");
 }
 
 namespace {

@@ -152,3 +152,16 @@ TEST(TerrainBodies, TheWongReeceRutFieldShowsEachWheelsTrack) {
   EXPECT_EQ(left, right);
   EXPECT_GT(between, 100);  // the soil between them untouched
 }
+
+TEST(TerrainBodies, ARutFieldOfTooManyCellsIsRefusedByName) {
+  WongReeceConfig c;
+  c.rut_cell_m = 1e-4;  // 60,000 x 4,800 cells over the default soil
+  ValidationReport r;
+  c.validate("terrain.wong_reece", r);
+  ASSERT_EQ(r.problems().size(), 1u);
+  EXPECT_NE(r.problems()[0].find("terrain.wong_reece.rut_cell_m"), std::string::npos) << r.problems()[0];
+  c.rut_cell_m = 0.002;  // 3,000 x 240
+  ValidationReport fine;
+  c.validate("terrain.wong_reece", fine);
+  EXPECT_TRUE(fine.problems().empty());
+}

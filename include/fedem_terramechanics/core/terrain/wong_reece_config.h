@@ -18,7 +18,7 @@ struct WongReeceConfig {
   int quadrature_points = 100;  ///< Simpson points over the contact angle
   /// Beyond this sinkage / radius the model stops (the soil does not carry the load there) [-].
   double max_sinkage_fraction = 0.5;
-  double damping_ratio = 1.0;  ///< of the soil's vertical reaction, against the rig's vertical mass [-]
+  double damping_ratio = 1.0;  ///< of the soil's vertical reaction, against the wheel's vertical mass [-]
   double rut_cell_m = 0.01;    ///< resolution of the rut height field (the terrain's cloud) [m]
 
   /// The soil in force: the preset named by `soil`, or `custom`. Throws Error for an unknown name.
