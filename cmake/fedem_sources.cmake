@@ -27,6 +27,7 @@ set(FEDEM_CORE_BED
 set(FEDEM_CORE_TERRAIN
   src/core/terrain/terrain.cc
   src/core/terrain/terrain_factory.cc
+  src/core/terrain/terrain_exchange.cc
   src/core/terrain/rigid_terrain.cc
   src/core/terrain/wong_reece.cc
   src/core/terrain/wong_reece_terrain.cc
@@ -72,6 +73,7 @@ set(FEDEM_TEST_CORE_SOURCES
   test/core/terrain/test_dem_terrain.cc
   test/core/terrain/test_wong_reece.cc
   test/core/terrain/test_terrain_bodies.cc
+  test/core/terrain/test_terrain_exchange.cc
   test/core/dem/test_pair_batch.cc
   test/core/dem/test_resting_slabs.cc
   test/core/dem/test_wake_zone.cc

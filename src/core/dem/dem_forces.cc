@@ -133,10 +133,11 @@ __attribute__((always_inline)) inline void DemSystem::tallySurfaceContact(
   SurfaceTally& t = step_scratch_.tally[std::size_t(s) * surfaces_.size() + std::size_t(si)];
   t.force -= force_on_sphere;
   t.torque -= (h.point - surf.reference_point).cross(force_on_sphere);
-  if (-force_on_sphere.x() > 0.0)
-    t.gross -= force_on_sphere.x();
+  const double along = -force_on_sphere.dot(surf.traction_direction);  // on the surface
+  if (along > 0.0)
+    t.gross += along;
   else
-    t.resistance -= force_on_sphere.x();
+    t.resistance += along;
   t.power += force_on_sphere.dot(v_surf);  // work the moving surface does on the sand
   ++t.contacts;
   max_surface_overlap = std::max(max_surface_overlap, h.overlap_m / p.radius[i]);

@@ -1,5 +1,6 @@
 #include "fedem_terramechanics/core/rig/wheel.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
@@ -76,6 +77,15 @@ double meshProbeRadius(const WheelGeometry& wheel, double load_n, double e_star_
   const double f = load_n / standing;
   const double r = std::pow(std::pow(3.0 * f / (4.0 * e_star_pa), 2.0 / 3.0) / overlap_fraction, 0.75);
   return std::min(r, 0.5 * wheel.radius_m);
+}
+
+WheelHeading wheelHeading(const Eigen::Matrix3d& rotation) {
+  WheelHeading h;
+  h.axle = rotation.col(1).normalized();  // (a unit vector's norm is exact: +y stays +y)
+  const Eigen::Vector3d ahead = h.axle.cross(Eigen::Vector3d::UnitZ());
+  h.upright = ahead.norm() > 1e-3;
+  h.forward = h.upright ? Eigen::Vector3d(ahead.normalized()) : Eigen::Vector3d(rotation.col(0).normalized());
+  return h;
 }
 
 }  // namespace core

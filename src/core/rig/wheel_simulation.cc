@@ -222,8 +222,7 @@ void WheelSimulation::updateReport(const TerrainForces& f) {
   r.position_m = Eigen::Vector3d(state_.x_m, 0.0, state_.z_m);
   r.force_n = f.force_n;
   r.torque_nm = f.torque_nm;
-  const double h = terrain_->surfaceHeight(state_.x_m, 0.0);
-  r.sinkage_m = std::isfinite(h) ? h - (state_.z_m - wheel_.radius_m) : 0.0;
+  r.sinkage_m = wheelSinkage(terrain_->surfaceHeight(state_.x_m, 0.0), wheel_.radius_m, kinematicsOf(state_));
 }
 
 double WheelSimulation::kineticEnergy() const {

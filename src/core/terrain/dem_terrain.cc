@@ -155,10 +155,12 @@ DemTerrain::DemTerrain(const DemTerrainConfig& c, const RigidTerrainConfig& stri
                           "lab_floor", makeRectangleMesh(lo.x(), hi.x(), lo.y(), hi.y(), z, 8, 8), 4),
                       c.bin_material, c.binContact());
   }
-  for (const TerrainBody& b : bodies)
+  for (const TerrainBody& b : bodies) {
+    wheel_radii_.push_back(b.wheel.radius_m);
     wheel_surfaces_.push_back(dem_.addSurface(
         std::make_shared<MeshSurface>(bodies.size() == 1 ? "wheel" : b.wheel.link_name, b.wheel.mesh, 2),
         wheel_contact.material, c.wheelContact()));
+  }
   dem_.setState(initial_);
 }
 
@@ -186,6 +188,7 @@ void DemTerrain::step(const std::vector<WheelKinematics>& bodies, double dt,
       DemSurface& w = dem_.surface(wheel_surfaces_[b]);
       w.surface->setMotion(kin.pose, bodies[b].linear_velocity, bodies[b].angular_velocity);
       w.reference_point = kin.pose.translation();
+      w.traction_direction = wheelHeading(kin.pose.linear()).forward;
       const double x = w.reference_point.x();
       regions_.emplace_back(Eigen::Vector3d(x - config_.active_region.behind_m, -INFINITY, -INFINITY),
                             Eigen::Vector3d(x + config_.active_region.ahead_m, INFINITY, INFINITY));
@@ -210,6 +213,8 @@ void DemTerrain::step(const std::vector<WheelKinematics>& bodies, double dt,
     out.gross_traction_n += sum.gross_traction_n / substeps;
     out.resistance_n += sum.resistance_n / substeps;
     out.contacts += sum.contacts;
+    const Eigen::Vector3d c = bodies[b].pose.translation();
+    out.sinkage_m = wheelSinkage(surfaceHeight(c.x(), c.y()), wheel_radii_[b], bodies[b]);
   }
 }
 

@@ -18,7 +18,10 @@ RigidTerrain::RigidTerrain(const RigidTerrainConfig& c, const std::vector<Terrai
   if (bodies.empty()) throw Error("a rigid terrain needs at least one body");
   for (const TerrainBody& b : bodies) {
     const double probe_r = b.mesh_probe_radius_m > 0.0 ? b.mesh_probe_radius_m : contact.mesh_probe_radius_m;
-    bodies_.push_back({makeWheelProbes(b.wheel, contact.contact_slices, probe_r), b.vertical_mass_kg, {}});
+    bodies_.push_back({makeWheelProbes(b.wheel, contact.contact_slices, probe_r),
+                       b.vertical_mass_kg,
+                       b.wheel.radius_m,
+                       {}});
     bodies_.back().history.resize(bodies_.back().probes.size());
   }
 }
@@ -57,7 +60,11 @@ void RigidTerrain::step(const std::vector<WheelKinematics>& bodies, double dt,
                         std::vector<TerrainForces>& forces) {
   checkBodyCount(bodies.size(), "kinematics");
   forces.resize(bodies_.size());
-  for (std::size_t k = 0; k < bodies_.size(); ++k) forces[k] = stepBody(bodies_[k], bodies[k], dt);
+  for (std::size_t k = 0; k < bodies_.size(); ++k) {
+    forces[k] = stepBody(bodies_[k], bodies[k], dt);
+    const Eigen::Vector3d c = bodies[k].pose.translation();
+    forces[k].sinkage_m = wheelSinkage(surfaceHeight(c.x(), c.y()), bodies_[k].radius_m, bodies[k]);
+  }
 }
 
 TerrainForces RigidTerrain::stepBody(Body& body, const WheelKinematics& wheel, double dt) {
@@ -78,6 +85,7 @@ TerrainForces RigidTerrain::stepBody(Body& body, const WheelKinematics& wheel, d
     for (const auto& h : hits_) pending.push_back({p, h});
   }
   const double mass = body.vertical_mass_kg;
+  const Eigen::Vector3d ahead = wheelHeading(wheel.pose.linear()).forward;
   const double m_eff = pending.empty() ? mass : mass / double(pending.size());
   thread_local std::vector<SurfaceContactState> current;
   std::size_t k = 0;
@@ -93,10 +101,11 @@ TerrainForces RigidTerrain::stepBody(Body& body, const WheelKinematics& wheel, d
       current.push_back({h.point, shear, Eigen::Vector3d::Zero(), 0});
       out.force_n += cf.force_on_j;
       out.torque_nm += (h.point - centre).cross(cf.force_on_j);
-      if (cf.force_on_j.x() > 0.0)
-        out.gross_traction_n += cf.force_on_j.x();
+      const double along = cf.force_on_j.dot(ahead);
+      if (along > 0.0)
+        out.gross_traction_n += along;
       else
-        out.resistance_n += cf.force_on_j.x();
+        out.resistance_n += along;
       out.max_overlap_fraction = std::max(out.max_overlap_fraction, h.overlap_m / r);
       ++out.contacts;
     }

@@ -1,9 +1,19 @@
 #include "fedem_terramechanics/core/terrain/terrain.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "fedem_terramechanics/core/error.h"
 
 namespace fedem_terramechanics {
 namespace core {
+
+double wheelSinkage(double surface_z, double radius, const WheelKinematics& wheel) {
+  if (!std::isfinite(surface_z)) return 0.0;
+  const double axle_z = wheel.pose.linear().col(1).normalized().z();
+  return surface_z -
+         (wheel.pose.translation().z() - radius * std::sqrt(std::max(0.0, 1.0 - axle_z * axle_z)));
+}
 
 TerrainForces Terrain::step(const WheelKinematics& wheel, double dt_s) {
   std::vector<TerrainForces> forces;

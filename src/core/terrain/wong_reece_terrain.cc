@@ -49,19 +49,6 @@ std::unique_ptr<RigidTerrain> stripBefore(const RigidTerrainConfig& strip, doubl
   return std::make_unique<RigidTerrain>(c, bodies, contact);
 }
 
-// A wheel's axle (+y of its frame) and forward direction (axle x up), world frame: for a wheel whose
-// axle is +y, +y and +x exactly (a unit vector's norm is exact).
-struct Hub {
-  Eigen::Vector3d axle, forward;
-};
-Hub hubOf(const Eigen::Isometry3d& pose, const std::string& link) {
-  const Eigen::Vector3d axle = pose.linear().col(1).normalized();
-  const Eigen::Vector3d ahead = axle.cross(Eigen::Vector3d::UnitZ());
-  if (!(ahead.norm() > 1e-6))
-    throw SimulationError("wong_reece: the axle of wheel '" + link +
-                          "' stands vertical: the rigid-wheel model needs a wheel rolling on the soil");
-  return {axle, ahead.normalized()};
-}
 }  // namespace
 
 WongReeceTerrain::WongReeceTerrain(const WongReeceConfig& c, const RigidTerrainConfig& strip,
@@ -149,7 +136,11 @@ void WongReeceTerrain::step(const std::vector<WheelKinematics>& bodies, double d
     strip_->step(bodies, dt, forces);
   else
     forces.assign(bodies.size(), TerrainForces());
-  for (std::size_t k = 0; k < bodies.size(); ++k) soilContact(k, bodies[k], forces[k]);
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    const Eigen::Vector3d c = bodies[k].pose.translation();
+    soilContact(k, bodies[k], forces[k]);
+    forces[k].sinkage_m = wheelSinkage(surfaceHeight(c.x(), c.y()), bodies_[k].wheel.radius_m, bodies[k]);
+  }
 }
 
 void WongReeceTerrain::soilContact(std::size_t k, const WheelKinematics& wheel, TerrainForces& out) {
@@ -158,7 +149,10 @@ void WongReeceTerrain::soilContact(std::size_t k, const WheelKinematics& wheel, 
   const Eigen::Vector3d c = wheel.pose.translation();
   if (!overSoil(c.x(), c.y())) return;
   const WheelGeometry& g = bodies_[k].wheel;
-  const Hub hub = hubOf(wheel.pose, g.link_name);
+  const WheelHeading hub = wheelHeading(wheel.pose.linear());
+  if (!hub.upright)
+    throw SimulationError("wong_reece: the axle of wheel '" + g.link_name +
+                          "' stands vertical: the rigid-wheel model needs a wheel rolling on the soil");
   const double r = g.radius_m, b = g.width_m;
   // The rim's lowest point (r below the centre for a level axle).
   const double lowest = c.z() - r * std::sqrt(std::max(0.0, 1.0 - hub.axle.z() * hub.axle.z()));

@@ -293,17 +293,19 @@ TEST(DemTerrain, TheFactoryBuildsItByNameAndItsSettingsAreValidated) {
 }
 
 namespace {
-// A small wheel (r = 5 cm, 4 cm wide) rolling along +x at 5 cm/s and slip 0.3, and sinking at `sink`
-// m/s, its centre at (x, y, z) at t = 0 and at time t.
+// A small wheel (r = 5 cm, 4 cm wide) rolling at 5 cm/s and slip 0.3 along +x turned by `yaw` about
+// z, and sinking at `sink` m/s, its centre at (x, y, z) at t = 0 and at time t.
 struct SmallWheel {
-  double x, y, z, sink;
+  double x, y, z, sink, yaw = 0.0;
   WheelKinematics at(double t) const {
     const double r = 0.05, v = 0.05;
+    const Eigen::AngleAxisd turn(yaw, Eigen::Vector3d::UnitZ());
+    const Eigen::Vector3d ahead = turn * Eigen::Vector3d::UnitX();
     WheelKinematics k;
-    k.pose = Eigen::Translation3d(x + v * t, y, z - sink * t) *
+    k.pose = Eigen::Translation3d(Eigen::Vector3d(x, y, z - sink * t) + v * t * ahead) * turn *
              Eigen::AngleAxisd(v * t / (0.7 * r), Eigen::Vector3d::UnitY());
-    k.linear_velocity = Eigen::Vector3d(v, 0.0, -sink);
-    k.angular_velocity = Eigen::Vector3d(0.0, v / (0.7 * r), 0.0);
+    k.linear_velocity = v * ahead - Eigen::Vector3d(0.0, 0.0, sink);
+    k.angular_velocity = turn * Eigen::Vector3d(0.0, v / (0.7 * r), 0.0);
     return k;
   }
 };
@@ -376,8 +378,10 @@ TEST(DemTerrain, TwoWheelsInOneBedEachFeelTheirSandAndTheRegionIsTheUnionOfTheir
   DemTerrain front(sand, scene.terrain.rigid, {smallWheel("front")}, scene.wheel);
   DemTerrain back(sand, scene.terrain.rigid, {smallWheel("back")}, scene.wheel);
   DemTerrain both(sand, scene.terrain.rigid, {smallWheel("front"), smallWheel("back")}, scene.wheel);
-  // The back wheel sinks twice as fast.
-  const SmallWheel f0 = touching(both, 0.07, -0.04, 0.1), b0 = touching(both, -0.07, 0.04, 0.2);
+  // The back wheel sinks twice as fast, rolling along +y.
+  const SmallWheel f0 = touching(both, 0.07, -0.04, 0.1);
+  SmallWheel b0 = touching(both, -0.07, 0.04, 0.2);
+  b0.yaw = 0.5 * M_PI;
   std::vector<TerrainForces> f;
   both.step({f0.at(0.0), b0.at(0.0)}, 1e-4, f);
   front.step(f0.at(0.0), 1e-4);
@@ -391,7 +395,19 @@ TEST(DemTerrain, TwoWheelsInOneBedEachFeelTheirSandAndTheRegionIsTheUnionOfTheir
   for (int k = 1; k < 400; ++k) {
     both.step({f0.at(1e-4 * k), b0.at(1e-4 * k)}, 1e-4, f);
     if (k >= 300) mean_fz += 0.01 * Eigen::Vector2d(f[0].force_n.z(), f[1].force_n.z());
+    // G and R sum the contact forces along each wheel's heading: +x for the front, +y for the back.
+    ASSERT_NEAR(f[0].gross_traction_n + f[0].resistance_n, f[0].force_n.x(),
+                1e-9 + 1e-9 * f[0].force_n.norm());
+    ASSERT_NEAR(f[1].gross_traction_n + f[1].resistance_n, f[1].force_n.y(),
+                1e-9 + 1e-9 * f[1].force_n.norm());
   }
+  EXPECT_GT(f[1].gross_traction_n - f[1].resistance_n, 0.1);  // (the back wheel's sums are not both 0)
+  // Each wheel's sinkage below the bed's datum, where it is at the last step's start.
+  for (std::size_t k = 0; k < 2; ++k) {
+    const WheelKinematics w = (k == 0 ? f0 : b0).at(1e-4 * 399);
+    EXPECT_NEAR(f[k].sinkage_m, both.bedSurfaceHeight() - (w.pose.translation().z() - 0.05), 1e-15) << k;
+  }
+  EXPECT_GT(f[1].sinkage_m, f[0].sinkage_m);
   EXPECT_GT(mean_fz[0], 1.0);
   EXPECT_GT(mean_fz[1], 1.2 * mean_fz[0]);           // deeper
   EXPECT_THROW(both.step(f0.at(0.0), 1e-4), Error);  // two bodies, one kinematics

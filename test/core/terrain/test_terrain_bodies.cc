@@ -63,6 +63,8 @@ void expectEachAsAlone(const std::string& model, double x, int steps) {
     expectSame(f[1], right->step(kin[1], 1e-4), model + " right, step " + std::to_string(k));
     ASSERT_GT(f[0].force_n.z(), 0.0);
     ASSERT_GT(f[1].force_n.z(), f[0].force_n.z());  // deeper
+    ASSERT_NEAR(f[0].sinkage_m, 0.003, 1e-12);      // below the surface at z = 0
+    ASSERT_NEAR(f[1].sinkage_m, 0.006, 1e-12);
   }
 }
 }  // namespace
@@ -119,6 +121,28 @@ TEST(TerrainBodies, AWongReeceWheelDrivesAlongItsOwnHeading) {
   EXPECT_NEAR(b.force_n.z(), a.force_n.z(), tol);
   EXPECT_NEAR(b.torque_nm.x(), -a.torque_nm.y(), 1e-9 * a.torque_nm.norm());  // the axle is -x there
   EXPECT_NEAR(b.torque_nm.y(), 0.0, 1e-9 * a.torque_nm.norm());
+}
+
+TEST(TerrainBodies, TractionSumsAreAlongEachWheelsHeading) {
+  // G and R sum the contact forces' components along the heading: turned with the wheel, they stay.
+  for (const std::string model : {"rigid", "wong_reece"}) {
+    const SceneConfig s = scene(model);
+    const double x = model == "rigid" ? 0.0 : 1.0;
+    auto along_x = makeTerrain(s, wheels(1)), along_y = makeTerrain(s, wheels(1));
+    TerrainForces a, b;
+    for (int k = 0; k < 20; ++k) {
+      a = along_x->step(rolling(x, 0.0, 0.002 + 1e-4 * k), 1e-4);
+      b = along_y->step(rolling(x, 0.0, 0.002 + 1e-4 * k, 0.5 * M_PI), 1e-4);
+    }
+    ASSERT_GT(a.gross_traction_n, 1.0) << model;
+    if (model == "wong_reece") {
+      EXPECT_LT(a.resistance_n, 0.0);  // (a driven wheel on hard ground has none)
+    }
+    EXPECT_NEAR(b.gross_traction_n, a.gross_traction_n, 1e-9 * a.gross_traction_n) << model;
+    EXPECT_NEAR(b.resistance_n, a.resistance_n, 1e-9 * std::abs(a.resistance_n)) << model;
+    EXPECT_NEAR(a.gross_traction_n + a.resistance_n, a.force_n.x(), 1e-9 * a.gross_traction_n) << model;
+    EXPECT_NEAR(b.gross_traction_n + b.resistance_n, b.force_n.y(), 1e-9 * a.gross_traction_n) << model;
+  }
 }
 
 TEST(TerrainBodies, TheWongReeceRutFieldShowsEachWheelsTrack) {

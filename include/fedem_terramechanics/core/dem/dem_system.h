@@ -63,8 +63,11 @@ struct DemSurface {
   Eigen::Vector3d reference_point = Eigen::Vector3d::Zero();  ///< torque reference [m]
   Eigen::Vector3d force_n = Eigen::Vector3d::Zero();          ///< force of the particles on it [N]
   Eigen::Vector3d torque_nm = Eigen::Vector3d::Zero();        ///< about reference_point [N m]
-  double gross_traction_n = 0.0;  ///< G: sum of the positive x components of its contact forces [N]
-  double resistance_n = 0.0;      ///< R: sum of the negative ones [N]
+  /// G and R: the sums of the positive and of the negative components of its contact forces along
+  /// traction_direction (a unit vector; +x unless its owner sets it, e.g. to a wheel's heading) [N].
+  double gross_traction_n = 0.0;
+  double resistance_n = 0.0;
+  Eigen::Vector3d traction_direction = Eigen::Vector3d::UnitX();
   int contacts = 0;
 };
 

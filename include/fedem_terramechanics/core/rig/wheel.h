@@ -28,6 +28,16 @@ struct WheelGeometry {
   void validate() const;
 };
 
+/// A wheel's directions in the world, from its pose: the axle (+y of the wheel frame) and its heading,
+/// the axle crossed with the vertical (the direction it rolls in on level ground). For a wheel whose
+/// axle is +y they are +y and +x exactly. `upright` is false for an axle within about 0.06 degrees of
+/// the vertical, where the heading is taken as the wheel frame's +x.
+struct WheelHeading {
+  Eigen::Vector3d axle, forward;
+  bool upright = true;
+};
+WheelHeading wheelHeading(const Eigen::Matrix3d& wheel_rotation);
+
 /// A sphere rigidly attached to the wheel, used for the wheel's contact with rigid surfaces
 /// (the surface is the sphere of infinite radius; the probe is the wheel's local curvature).
 struct ContactProbe {

@@ -71,6 +71,7 @@ class DemTerrain : public Terrain {
   RigidTerrain strip_;  // levelled with the bed when config_.level_strip_with_bed
   DemSystem dem_;
   std::vector<int> wheel_surfaces_;  // body k's surface in dem_
+  std::vector<double> wheel_radii_;  // and its wheel's radius
   // A step's sums over its substeps, per body; the region's boxes.
   std::vector<TerrainForces> sums_;
   std::vector<Eigen::AlignedBox3d> regions_;

@@ -42,7 +42,7 @@ class RigidTerrain : public Terrain {
  private:
   struct Body {
     std::vector<ContactProbe> probes;
-    double vertical_mass_kg;
+    double vertical_mass_kg, radius_m;
     SurfaceHistory history;  // a probe's contacts with the strip
   };
   TerrainForces stepBody(Body& body, const WheelKinematics& wheel, double dt);

@@ -25,11 +25,19 @@ struct WheelKinematics {
 struct TerrainForces {
   Eigen::Vector3d force_n = Eigen::Vector3d::Zero();    ///< total force on the wheel [N]
   Eigen::Vector3d torque_nm = Eigen::Vector3d::Zero();  ///< about the wheel centre [N m]
-  double gross_traction_n = 0.0;                        ///< G = sum of positive contact F_x [N]
-  double resistance_n = 0.0;                            ///< R = sum of negative contact F_x [N] (<= 0)
+  /// G and R: the sums of the contact forces' positive and negative components along the wheel's
+  /// heading (wheelHeading: +x for the rig's wheel) [N].
+  double gross_traction_n = 0.0;
+  double resistance_n = 0.0;  ///< (<= 0)
   int contacts = 0;
   double max_overlap_fraction = 0.0;  ///< largest overlap / radius among the wheel's contacts [-]
+  double sinkage_m = 0.0;             ///< at the step's start (wheelSinkage) [m]
 };
+
+/// A wheel of radius r's sinkage at `wheel`, on ground whose undisturbed surface under its centre is at
+/// `surface_z_m`: that height less the rim's lowest point (r below the centre for a level axle) [m]; 0
+/// where there is no ground (a NaN height).
+double wheelSinkage(double surface_z_m, double radius_m, const WheelKinematics& wheel);
 
 /// One point of the terrain's visual cloud (a particle, or a vertex of a surface).
 struct TerrainPoint {

@@ -1,0 +1,89 @@
+#include "fedem_terramechanics/core/terrain/terrain_exchange.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "fedem_terramechanics/core/error.h"
+
+namespace fedem_terramechanics {
+namespace core {
+
+TerrainExchange::TerrainExchange(std::unique_ptr<Terrain> terrain, double step_s, double period_s)
+    : terrain_(std::move(terrain)), step_s_(step_s), period_s_(period_s) {
+  if (!terrain_) throw ConfigError({"TerrainExchange: no terrain"});
+  const double steps = std::round(period_s / step_s);
+  if (!(step_s > 0.0) || !std::isfinite(period_s) || steps < 1.0 ||
+      std::abs(steps * step_s - period_s) > 1e-9 * period_s) {
+    std::ostringstream s;
+    s << "the exchange period " << period_s << " s is not a whole number of the terrain's steps of " << step_s
+      << " s";
+    throw ConfigError({s.str()});
+  }
+  steps_ = int(steps);
+}
+
+WheelKinematics movedOn(const WheelKinematics& body, double t) {
+  WheelKinematics k = body;
+  const double angle = body.angular_velocity.norm() * t;
+  if (angle > 0.0)
+    k.pose.linear() =
+        Eigen::AngleAxisd(angle, body.angular_velocity.normalized()).toRotationMatrix() * body.pose.linear();
+  k.pose.translation() += t * body.linear_velocity;
+  return k;
+}
+
+namespace {
+bool finite(const WheelKinematics& k) {
+  return k.pose.matrix().allFinite() && k.linear_velocity.allFinite() && k.angular_velocity.allFinite();
+}
+}  // namespace
+
+const std::vector<TerrainForces>& TerrainExchange::exchange(double stamp_s,
+                                                            const std::vector<WheelKinematics>& bodies) {
+  std::ostringstream why;
+  if (std::abs(stamp_s - time()) > 1e-9 * std::max(period_s_, std::abs(time())) || !std::isfinite(stamp_s)) {
+    why << "an exchange stamped t = " << stamp_s << " s; the terrain is at t = " << time()
+        << " s (exchanges come in order, one period of " << period_s_ << " s apart)";
+    throw Error(why.str());
+  }
+  if (bodies.size() != terrain_->bodyCount()) {
+    why << "an exchange of " << bodies.size() << " bodies; the terrain carries " << terrain_->bodyCount();
+    throw Error(why.str());
+  }
+  for (std::size_t b = 0; b < bodies.size(); ++b)
+    if (!finite(bodies[b])) {
+      why << "body " << b << " of the exchange at t = " << stamp_s
+          << " s has a pose or twist that is not finite";
+      throw Error(why.str());
+    }
+  means_.assign(bodies.size(), TerrainForces());
+  for (int k = 0; k < steps_; ++k) {
+    moved_.clear();
+    for (const WheelKinematics& b : bodies) moved_.push_back(k == 0 ? b : movedOn(b, k * step_s_));
+    terrain_->step(moved_, step_s_, step_forces_);
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      TerrainForces& m = means_[b];
+      const TerrainForces& f = step_forces_[b];
+      m.force_n += f.force_n;
+      m.torque_nm += f.torque_nm;
+      m.gross_traction_n += f.gross_traction_n;
+      m.resistance_n += f.resistance_n;
+      m.contacts = f.contacts;
+      m.max_overlap_fraction = f.max_overlap_fraction;
+      if (k == 0) m.sinkage_m = f.sinkage_m;
+    }
+  }
+  if (steps_ > 1)
+    for (TerrainForces& m : means_) {
+      m.force_n /= steps_;
+      m.torque_nm /= steps_;
+      m.gross_traction_n /= steps_;
+      m.resistance_n /= steps_;
+    }
+  ++exchanges_;
+  return means_;
+}
+
+}  // namespace core
+}  // namespace fedem_terramechanics
