@@ -48,7 +48,6 @@ std::unique_ptr<RigidTerrain> stripBefore(const RigidTerrainConfig& strip, doubl
   c.cells_x = std::max(1, int(std::lround(strip.cells_x * c.length_m / strip.length_m)));
   return std::make_unique<RigidTerrain>(c, bodies, contact);
 }
-
 }  // namespace
 
 WongReeceTerrain::WongReeceTerrain(const WongReeceConfig& c, const RigidTerrainConfig& strip,

@@ -120,3 +120,18 @@ TEST(TerrainExchange, ExchangesOutOfOrderMiscountedOrNotFiniteAreRefusedByName) 
   EXPECT_NEAR(x.time(), 2 * dt, 1e-18);  // nothing refused was stepped
   x.exchange(2 * dt, {k});
 }
+
+TEST(TerrainExchange, ABodyMovesOnWithItsTwistHeld) {
+  WheelKinematics k;
+  k.pose = Eigen::Translation3d(1.0, 2.0, 3.0) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ());
+  k.linear_velocity = Eigen::Vector3d(0.5, -0.2, 0.1);
+  k.angular_velocity = Eigen::Vector3d(0.0, 2.0, 0.0);  // 2 rad/s about world +y
+  const WheelKinematics m = movedOn(k, 0.25);
+  EXPECT_TRUE(m.pose.translation().isApprox(Eigen::Vector3d(1.125, 1.95, 3.025), 1e-15));
+  const Eigen::Matrix3d turned =
+      Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitY()).toRotationMatrix() * k.pose.linear();
+  EXPECT_TRUE(m.pose.linear().isApprox(turned, 1e-15));
+  EXPECT_EQ(m.linear_velocity, k.linear_velocity);
+  EXPECT_EQ(m.angular_velocity, k.angular_velocity);
+  EXPECT_TRUE(movedOn(k, 0.0).pose.isApprox(k.pose, 0.0));
+}
