@@ -329,9 +329,9 @@ class DemSystem {
   // The flags; `drift` >= 0: only the spheres have moved since the last flags, by at most that.
   void updateActive(double drift = -1.0);
   void markActive(double drift);  // updateActive's work, untimed
-  // What decides a sphere's flag: the region [lo, hi] (infinite without one) and, with sleeping, the
-  // moving surfaces' wake zones (each: its world box, the zone, the world-to-body transform) and the
-  // steps at rest after which a sphere sleeps.
+  // What decides a sphere's flag: the region, a union of boxes within [lo, hi] (one infinite box
+  // without a region), and, with sleeping, the moving surfaces' wake zones (each: its world box, the
+  // zone, the world-to-body transform) and the steps at rest after which a sphere sleeps.
   struct ActiveRule {
     Eigen::Vector3d lo, hi;                    // the bounds of the region
     std::vector<Eigen::AlignedBox3d> regions;  // the region, their union (one infinite box without)
