@@ -208,10 +208,7 @@ void DemTerrain::step(const std::vector<WheelKinematics>& bodies, double dt,
   for (std::size_t b = 0; b < n; ++b) {
     const TerrainForces& sum = sums_[b];
     TerrainForces& out = forces[b];
-    out.force_n += sum.force_n / substeps;
-    out.torque_nm += sum.torque_nm / substeps;
-    out.gross_traction_n += sum.gross_traction_n / substeps;
-    out.resistance_n += sum.resistance_n / substeps;
+    addMean(out, sum, substeps);
     out.contacts += sum.contacts;
     const Eigen::Vector3d c = bodies[b].pose.translation();
     out.sinkage_m = wheelSinkage(surfaceHeight(c.x(), c.y()), wheel_radii_[b], bodies[b]);

@@ -57,30 +57,25 @@ const std::vector<TerrainForces>& TerrainExchange::exchange(double stamp_s,
           << " s has a pose or twist that is not finite";
       throw Error(why.str());
     }
+  sums_.assign(bodies.size(), TerrainForces());
   means_.assign(bodies.size(), TerrainForces());
   for (int k = 0; k < steps_; ++k) {
     moved_.clear();
     for (const WheelKinematics& b : bodies) moved_.push_back(k == 0 ? b : movedOn(b, k * step_s_));
     terrain_->step(moved_, step_s_, step_forces_);
     for (std::size_t b = 0; b < bodies.size(); ++b) {
-      TerrainForces& m = means_[b];
+      TerrainForces& sum = sums_[b];
       const TerrainForces& f = step_forces_[b];
-      m.force_n += f.force_n;
-      m.torque_nm += f.torque_nm;
-      m.gross_traction_n += f.gross_traction_n;
-      m.resistance_n += f.resistance_n;
-      m.contacts = f.contacts;
-      m.max_overlap_fraction = f.max_overlap_fraction;
-      if (k == 0) m.sinkage_m = f.sinkage_m;
+      sum.force_n += f.force_n;
+      sum.torque_nm += f.torque_nm;
+      sum.gross_traction_n += f.gross_traction_n;
+      sum.resistance_n += f.resistance_n;
+      means_[b].contacts = f.contacts;
+      means_[b].max_overlap_fraction = f.max_overlap_fraction;
+      if (k == 0) means_[b].sinkage_m = f.sinkage_m;
     }
   }
-  if (steps_ > 1)
-    for (TerrainForces& m : means_) {
-      m.force_n /= steps_;
-      m.torque_nm /= steps_;
-      m.gross_traction_n /= steps_;
-      m.resistance_n /= steps_;
-    }
+  for (std::size_t b = 0; b < bodies.size(); ++b) addMean(means_[b], sums_[b], steps_);
   ++exchanges_;
   return means_;
 }

@@ -153,8 +153,7 @@ void WongReeceTerrain::soilContact(std::size_t k, const WheelKinematics& wheel, 
     throw SimulationError("wong_reece: the axle of wheel '" + g.link_name +
                           "' stands vertical: the rigid-wheel model needs a wheel rolling on the soil");
   const double r = g.radius_m, b = g.width_m;
-  // The rim's lowest point (r below the centre for a level axle).
-  const double lowest = c.z() - r * std::sqrt(std::max(0.0, 1.0 - hub.axle.z() * hub.axle.z()));
+  const double lowest = lowestRimZ(r, wheel);
   const double z = config_.surface_z_m - lowest;
   if (z <= 0.0) return;
   std::ostringstream why;

@@ -34,10 +34,15 @@ struct TerrainForces {
   double sinkage_m = 0.0;             ///< at the step's start (wheelSinkage) [m]
 };
 
+/// The height of the lowest point of the rim of a wheel of radius r at `wheel`: r below the centre for a
+/// level axle [m].
+double lowestRimZ(double radius_m, const WheelKinematics& wheel);
 /// A wheel of radius r's sinkage at `wheel`, on ground whose undisturbed surface under its centre is at
-/// `surface_z_m`: that height less the rim's lowest point (r below the centre for a level axle) [m]; 0
-/// where there is no ground (a NaN height).
+/// `surface_z_m`: that height less the rim's lowest point [m]; 0 where there is no ground (a NaN
+/// height).
 double wheelSinkage(double surface_z_m, double radius_m, const WheelKinematics& wheel);
+/// Adds to `out` the means over `steps` steps of the force, torque, G and R summed in `sum`.
+void addMean(TerrainForces& out, const TerrainForces& sum, int steps);
 
 /// One point of the terrain's visual cloud (a particle, or a vertex of a surface).
 struct TerrainPoint {

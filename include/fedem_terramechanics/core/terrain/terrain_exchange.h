@@ -40,7 +40,7 @@ class TerrainExchange {
   int steps_ = 1;
   long exchanges_ = 0;
   std::vector<WheelKinematics> moved_;
-  std::vector<TerrainForces> step_forces_, means_;
+  std::vector<TerrainForces> step_forces_, sums_, means_;
 };
 
 /// `body` at its pose and twist moved on for t seconds with the twist held: the centre by v t, the

@@ -55,7 +55,6 @@ class WongReeceTerrain : public Terrain {
   int rut_nx_ = 1, rut_ny_ = 1;          // the rut field's cells along x and across y
   std::vector<double> rut_z_;            // cell (ix, iy) at ix * rut_ny_ + iy
   std::vector<WongReeceForces> last_;    // per body
-  std::vector<TerrainForces> strip_forces_;
 };
 
 }  // namespace core
