@@ -34,8 +34,8 @@ set(EIGEN3_INCLUDE_DIRS ${EIGEN3_INCLUDE_DIR})
 set(YAML_CPP_INCLUDE_DIRS ${YAML_CPP_INCLUDE_DIR})
 
 catkin_python_setup()
-add_message_files(FILES WheelCommand.msg WheelState.msg)
-add_service_files(FILES SaveState.srv MakeBed.srv)
+add_message_files(FILES WheelCommand.msg WheelState.msg BodyStates.msg BodyWrenches.msg)
+add_service_files(FILES SaveState.srv MakeBed.srv TerrainHeight.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 # Every target is named after the package, so that the package builds beside any other in one
@@ -93,9 +93,13 @@ target_link_libraries(${IO} PUBLIC ${CORE} yaml-cpp ${urdfdom_LIBRARIES} console
 # ---- ROS layer: the node, message conversions ----
 add_library(${ROSLAYER}
   src/ros/conversions.cc
+  src/ros/body_conversions.cc
   src/ros/node_config.cc
+  src/ros/node_support.cc
+  src/ros/terrain_node_config.cc
   src/ros/xmlrpc_yaml.cc
   src/ros/sim_node.cc
+  src/ros/terrain_node.cc
   src/ros/bed_maker_node.cc)
 target_include_directories(${ROSLAYER} PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(${ROSLAYER} PUBLIC ${IO} ${catkin_LIBRARIES})
@@ -111,6 +115,7 @@ function(fedem_executable name source library)
 endfunction()
 
 fedem_executable(sim_node src/nodes/sim_node_main.cc ${ROSLAYER})
+fedem_executable(terrain_node src/nodes/terrain_node_main.cc ${ROSLAYER})
 fedem_executable(bed_maker src/nodes/bed_maker_main.cc ${ROSLAYER})
 # The command-line tools: CLI11 for their arguments (tools/tool_args.h).
 foreach(tool dem_benchmark make_bed bed_study angle_of_repose stability_map wong_reece_table bevameter)
@@ -131,7 +136,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 install(DIRECTORY launch config urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 catkin_install_python(PROGRAMS
     scripts/slip_sweep_controller.py scripts/pass_controller.py scripts/summarize_bag.py
-    scripts/sand_sweep.py scripts/plot_sand_sweep.py scripts/soak.py
+    scripts/sand_sweep.py scripts/plot_sand_sweep.py scripts/soak.py scripts/cosim_rig_client.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---- tests ----

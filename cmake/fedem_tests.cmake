@@ -21,7 +21,8 @@ endfunction()
 
 fedem_add_gtest(test_core LIBRARY ${CORE} SOURCES ${FEDEM_TEST_CORE_SOURCES})
 fedem_add_gtest(test_io LIBRARY ${IO} SOURCES ${FEDEM_TEST_IO_SOURCES})
-fedem_add_gtest(test_ros_layer LIBRARY ${ROSLAYER} SOURCES test/ros/test_conversions.cc test/ros/test_node_config.cc)
+fedem_add_gtest(test_ros_layer LIBRARY ${ROSLAYER} SOURCES test/ros/test_conversions.cc test/ros/test_body_conversions.cc
+  test/ros/test_node_config.cc)
 
 set(T ${PROJECT_NAME})
 fedem_add_check(core_has_no_ros_headers DEPENDENCIES ${CORE}
@@ -68,6 +69,7 @@ add_rostest(test/ros/bad_input.test DEPENDENCIES ${SIM})
 add_rostest(test/ros/record_bag.test DEPENDENCIES ${SIM})
 add_rostest(test/ros/two_namespaces.test DEPENDENCIES ${SIM})
 add_rostest(test/ros/relaunch.test DEPENDENCIES ${SIM})
+add_rostest(test/ros/cosim.test DEPENDENCIES ${SIM} ${T}_terrain_node)
 add_rostest(test/ros/bed_maker.test DEPENDENCIES ${T}_bed_maker)
 # The sand-pass rostest's bed: made (or found up to date) by make_bed when the tests are built.
 set(PASS_BED ${CMAKE_CURRENT_BINARY_DIR}/test_beds/pass_bin.fedembed)

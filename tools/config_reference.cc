@@ -1,5 +1,5 @@
 // config_reference: prints the configuration reference (docs/configuration.md) generated from the
-// schemas of the node's settings and of the scene. Exit codes: 0 done, 1 bad input.
+// schemas of the nodes' settings and of the scene. Exit codes: 0 done, 1 bad input.
 #include "fedem_terramechanics/io/config_reference.h"
 
 #include <cstdio>
@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "fedem_terramechanics/ros/node_config.h"
+#include "fedem_terramechanics/ros/terrain_node_config.h"
 #include "tool_args.h"
 
 int main(int argc, char** argv) {
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "write it to this file instead of standard output");
   FEDEM_PARSE_ARGS(app, argc, argv);
   std::vector<fedem::io::SceneKey> keys = fedem::nodeConfigKeys();
+  for (const auto& k : fedem::terrainNodeConfigKeys()) keys.push_back(k);
   for (const auto& k : fedem::io::sceneReferenceKeys()) keys.push_back(k);
   const std::string text = fedem::io::configurationReference(keys);
   if (out.empty()) {

@@ -87,13 +87,16 @@ std::string configurationReference(const std::vector<SceneKey>& keys) {
      << "in `src/io/scene_yaml.cc`, the node's in `include/fedem_terramechanics/ros/node_config.h`) and\n"
      << "the checks they run (their `validate()`); the test `configuration_reference_up_to_date` fails\n"
      << "when this file differs from its output. What each key means is documented beside its field in\n"
-     << "`include/fedem_terramechanics/core/` (the `node` section's in `ros/node_config.h`). The `node`\n"
-     << "section is the simulator node's own: the tools read the same files and leave it alone.\n\n"
+     << "`include/fedem_terramechanics/core/` (the `node` section's in `ros/node_config.h`, the `cosim`\n"
+     << "section's in `ros/terrain_node_config.h`). The `node` section is the simulator node's own, the\n"
+     << "`cosim` section the co-simulation terrain node's: each node and the tools leave the other's\n"
+     << "alone, so one file serves them all.\n\n"
      << "Absent keys keep their defaults; unknown keys are errors; every problem is reported at once\n"
      << "with its key path, e.g. `rig.vertical_load_n = -5 not in (0, 1e7]`. The `terrain.dem` and\n"
      << "`terrain.wong_reece` sections are checked only when `terrain.model` selects them. Relative\n"
-     << "file paths (`terrain.dem.bed_file`, `node.state_file`) are under the data directory\n"
-     << "(`$FEDEM_DATA_DIR`, else `$ROS_HOME/fedem_terramechanics`); `package://` URIs are resolved.\n";
+     << "file paths (`terrain.dem.bed_file`, `node.state_file`, `cosim.state_file`) are under the data\n"
+     << "directory (`$FEDEM_DATA_DIR`, else `$ROS_HOME/fedem_terramechanics`); `package://` URIs are "
+        "resolved.\n";
   std::string section;
   for (const SceneKey& k : keys) {
     const auto dot = k.path.find('.');

@@ -188,6 +188,7 @@ SceneConfig sceneFromYaml(const YAML::Node& root, const std::string& source) {
   {
     Reader reader(root, "", report);
     reader.leave(kNodeSection);
+    reader.leave(kCosimSection);
     visitScene(reader, scene);
   }  // unknown keys are reported when the readers close
   // Range checks run too (on the defaults where a value could not be read): one report for all.

@@ -114,7 +114,9 @@ UrdfWheel wheelFromUrdf(const std::string& xml, const UrdfWheelOptions& opt, con
     for (const auto& l : links) names += (names.empty() ? "" : ", ") + l->name;
     fail(ln, "no such link in robot '" + model->getName() + "' (links: " + names + ")");
   }
-  urdf::JointConstSharedPtr joint = model->getJoint(opt.wheel_joint);
+  urdf::JointConstSharedPtr joint = opt.wheel_joint.empty() ? urdf::JointConstSharedPtr(link->parent_joint)
+                                                            : model->getJoint(opt.wheel_joint);
+  if (!joint && opt.wheel_joint.empty()) fail(ln, "is the root link: no joint drives it");
   if (!joint) fail(ln, "no joint named '" + opt.wheel_joint + "'");
   if (joint->child_link_name != ln)
     fail(ln, "joint '" + joint->name + "' moves link '" + joint->child_link_name + "', not the wheel");

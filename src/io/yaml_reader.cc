@@ -98,6 +98,34 @@ void YamlMap::get(const char* key, Eigen::Vector3d& value) {
   }
 }
 
+template <typename T>
+void YamlMap::getList(const char* key, const char* expected, std::vector<T>& value) {
+  used_.insert(key);
+  if (!node_ || !node_.IsMap()) return;
+  const YAML::Node n = node_[key];
+  if (!n) return;
+  std::vector<T> items;
+  bool ok = n.IsSequence();
+  for (std::size_t k = 0; ok && k < n.size(); ++k) {
+    ok = n[k].IsScalar();
+    try {
+      if (ok) items.push_back(n[k].as<T>());
+    } catch (const YAML::Exception&) {
+      ok = false;
+    }
+  }
+  if (ok)
+    value = items;
+  else
+    report_.add(keyPath(key) + ": expected " + expected + yamlWhere(n));
+}
+
+void YamlMap::get(const char* key, std::vector<std::string>& value) {
+  getList(key, "a list of strings", value);
+}
+
+void YamlMap::get(const char* key, std::vector<double>& value) { getList(key, "a list of numbers", value); }
+
 YAML::Node YamlMap::childNode(const char* key) {
   used_.insert(key);
   if (!node_ || !node_.IsMap()) return YAML::Node();

@@ -1,7 +1,6 @@
 #include "fedem_terramechanics/ros/node_config.h"
 
-#include "fedem_terramechanics/io/config_reference.h"
-#include "fedem_terramechanics/io/scene_yaml.h"
+#include "fedem_terramechanics/ros/settings_section.h"
 
 namespace fedem_terramechanics {
 void NodeConfig::validate(core::ValidationReport& r) const {
@@ -34,23 +33,9 @@ void NodeConfig::validate(core::ValidationReport& r) const {
 
 NodeScene nodeSceneFromYaml(const YAML::Node& root, const std::string& source) {
   NodeScene out;
-  core::ValidationReport report;
-  if (root.IsMap()) {  // (a document that is not a map is the scene reader's to report)
-    const YAML::Node& map = root;
-    {
-      io::Reader reader(map[io::kNodeSection], io::kNodeSection, report);
-      visitNodeConfig(reader, out.node);
-    }  // unknown keys are reported when the reader closes
-    out.node.validate(report);
-  }
-  std::vector<std::string> problems;
-  for (const auto& s : report.problems()) problems.push_back(source + ": " + s);
-  try {
-    out.scene = io::sceneFromYaml(root, source);
-  } catch (const core::ConfigError& e) {
-    problems.insert(problems.end(), e.problems().begin(), e.problems().end());
-  }
-  if (!problems.empty()) throw core::ConfigError(problems);
+  readSettingsAndScene(
+      root, source, io::kNodeSection, [](auto& v, NodeConfig& c) { visitNodeConfig(v, c); }, out.node,
+      out.scene);
   return out;
 }
 
@@ -67,15 +52,7 @@ YAML::Node nodeConfigToYaml(const NodeConfig& config) {
 }
 
 std::vector<io::SceneKey> nodeConfigKeys() {
-  NodeConfig defaults;
-  std::vector<io::SceneKey> keys;
-  io::Documenter d(io::kNodeSection, keys);
-  visitNodeConfig(d, defaults);
-  core::ValidationReport ranges;
-  ranges.recordRanges();
-  defaults.validate(ranges);
-  io::addRanges(keys, ranges.ranges());
-  return keys;
+  return settingsKeys<NodeConfig>(io::kNodeSection, [](auto& v, NodeConfig& c) { visitNodeConfig(v, c); });
 }
 
 }  // namespace fedem_terramechanics

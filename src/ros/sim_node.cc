@@ -22,7 +22,7 @@
 #include "fedem_terramechanics/io/data_paths.h"
 #include "fedem_terramechanics/io/scene_yaml.h"
 #include "fedem_terramechanics/ros/conversions.h"
-#include "fedem_terramechanics/ros/xmlrpc_yaml.h"
+#include "fedem_terramechanics/ros/node_support.h"
 
 namespace fedem_terramechanics {
 namespace {
@@ -35,28 +35,8 @@ constexpr double kLockStepSilenceS = 5.0;
 // (wall time: a controller without use_sim_time) [s].
 constexpr double kStampToleranceS = 1.0;
 
-// Keys under ~ that are not the scene: what the node writes there itself (~loaded/...), and
-// diagnostic_updater's own ~diagnostic_period. A respawned node finds them and must not refuse them.
-const char* const kNotScene[] = {"loaded", "diagnostic_period"};
-
 NodeScene loadScene(ros::NodeHandle& pnh) {
-  XmlRpc::XmlRpcValue params;
-  YAML::Node root(YAML::NodeType::Map);
-  if (pnh.getParam(pnh.getNamespace(), params)) root = ros_conv::toYaml(params);
-  for (const char* key : kNotScene)
-    if (root.IsMap()) root.remove(key);
-  return nodeSceneFromYaml(root, "parameters " + pnh.getNamespace());
-}
-
-io::PackageResolver packageResolver() {
-  return [](const std::string& pkg) { return ros::package::getPath(pkg); };
-}
-
-std::string loadRobotDescription(ros::NodeHandle& pnh) {
-  std::string key, xml;
-  if (!pnh.searchParam("robot_description", key) || !pnh.getParam(key, xml))
-    throw core::Error("no robot_description parameter: load the wheel URDF (see launch/sim.launch)");
-  return xml;
+  return nodeSceneFromYaml(privateParameters(pnh), "parameters " + pnh.getNamespace());
 }
 
 }  // namespace

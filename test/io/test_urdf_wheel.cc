@@ -165,3 +165,39 @@ TEST(UrdfWheel, PackageUriNeedsAKnownPackage) {
   EXPECT_THROW(io::resolveMeshPath("package://unknown_pkg/x.stl", resolver()), core::Error);
   EXPECT_THROW(io::resolveMeshPath("http://example/x.stl", resolver()), core::Error);
 }
+
+TEST(UrdfWheel, AWheelLinkTurnedOnItsJointHasItsWheelFrameTurnedBack) {
+  // A rover's wheel: the link's z is the axle, the joint origin turns it onto the parent's -y; the
+  // joint is found from the link.
+  const std::string xml = R"(<robot name="r">
+    <link name="base"><inertial><mass value="20"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+    <link name="wheel_fl"><inertial><mass value="2"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.2"/></inertial>
+      <collision><geometry><cylinder radius="0.12" length="0.08"/></geometry></collision></link>
+    <joint name="fl_joint" type="continuous"><parent link="base"/><child link="wheel_fl"/>
+      <origin xyz="0.2 0.25 0" rpy="1.5707963267948966 0 0"/><axis xyz="0 0 1"/></joint></robot>)";
+  io::UrdfWheelOptions opt;
+  opt.wheel_link = "wheel_fl";
+  opt.wheel_joint = "";
+  const io::UrdfWheel w = io::wheelFromUrdf(xml, opt, resolver());
+  EXPECT_EQ(w.joint_name, "fl_joint");
+  EXPECT_DOUBLE_EQ(w.geometry.radius_m, 0.12);
+  EXPECT_EQ(w.geometry.joint_axis_sign, -1.0);
+  const Eigen::Matrix3d joint_rot = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  for (double angle : {0.0, 0.7, -2.0}) {
+    // The link turned by the joint angle about its axis: the wheel frame spins about its own -y.
+    const Eigen::Matrix3d link =
+        joint_rot * Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Matrix3d wheel = link * w.wheelFrameInLink();
+    EXPECT_TRUE(wheel.isApprox(Eigen::AngleAxisd(-angle, Eigen::Vector3d::UnitY()).toRotationMatrix(), 1e-12))
+        << angle << "\n"
+        << wheel;
+  }
+  opt.wheel_link = "base";
+  try {
+    io::wheelFromUrdf(xml, opt, resolver());
+    ADD_FAILURE() << "the root link taken as a wheel";
+  } catch (const core::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'base': is the root link: no joint drives it"), std::string::npos)
+        << e.what();
+  }
+}

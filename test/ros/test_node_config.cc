@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "fedem_terramechanics/ros/node_config.h"
+#include "fedem_terramechanics/ros/terrain_node_config.h"
 
 using namespace fedem_terramechanics;
 
@@ -64,4 +65,33 @@ TEST(NodeConfig, ItsKeysAreDocumentedWithTheirRanges) {
   }
   EXPECT_TRUE(stride);
   EXPECT_TRUE(prefix);
+}
+
+TEST(TerrainNodeConfig, ReadsItsListsBesideTheSceneAndReportsItsProblemsWithTheScenes) {
+  const TerrainNodeScene s = terrainNodeSceneFromYaml(
+      YAML::Load("cosim: {body_links: [wheel_fl, wheel_fr], vertical_masses_kg: [10.0, 12.5], "
+                 "exchange_period_s: 0.001}\nnode: {lock_step: true}\nrig: {vertical_load_n: 100.0}"),
+      "t");
+  EXPECT_EQ(s.cosim.body_links, (std::vector<std::string>{"wheel_fl", "wheel_fr"}));
+  EXPECT_EQ(s.cosim.verticalMass(1), 12.5);
+  EXPECT_EQ(s.cosim.exchange_period_s, 0.001);
+  EXPECT_EQ(s.scene.rig.vertical_load_n, 100.0);  // (the node section is the simulator's: left alone)
+  std::string problems;
+  try {
+    terrainNodeSceneFromYaml(
+        YAML::Load("cosim: {body_links: wheel, vertical_masses_kg: [1, 2, 3], timeout_s: -1, "
+                   "bogus: 1}\nrig: {vertical_load_n: -5}"),
+        "t");
+  } catch (const core::ConfigError& e) {
+    problems = e.what();
+  }
+  for (const char* says :
+       {"cosim.body_links: expected a list of strings", "cosim.vertical_masses_kg = 3 masses",
+        "cosim.timeout_s = -1", "cosim.bogus is not a known parameter", "rig.vertical_load_n"})
+    EXPECT_NE(problems.find(says), std::string::npos) << says << " in\n" << problems;
+  const std::vector<io::SceneKey> keys = terrainNodeConfigKeys();
+  ASSERT_FALSE(keys.empty());
+  EXPECT_EQ(keys[0].path, "cosim.body_links");
+  EXPECT_EQ(keys[0].type, "list of strings");
+  EXPECT_EQ(keys[0].default_value, "[wheel]");
 }

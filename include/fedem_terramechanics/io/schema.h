@@ -115,6 +115,8 @@ class Documenter {
   static const char* typeName(unsigned) { return "integer"; }
   static const char* typeName(bool) { return "bool"; }
   static const char* typeName(const std::string&) { return "string"; }
+  static const char* typeName(const std::vector<std::string>&) { return "list of strings"; }
+  static const char* typeName(const std::vector<double>&) { return "list of numbers"; }
   static std::string text(double v) {
     std::ostringstream s;
     s.precision(10);
@@ -125,6 +127,12 @@ class Documenter {
     return "[" + text(v.x()) + ", " + text(v.y()) + ", " + text(v.z()) + "]";
   }
   static std::string text(const std::string& v) { return v.empty() ? "\"\"" : v; }
+  template <typename T>
+  static std::string text(const std::vector<T>& v) {
+    std::string s;
+    for (const T& x : v) s += (s.empty() ? "" : ", ") + text(x);
+    return "[" + s + "]";
+  }
   static std::string text(bool v) { return v ? "true" : "false"; }
   static std::string text(int v) { return std::to_string(v); }
   static std::string text(unsigned v) { return std::to_string(v); }

@@ -17,8 +17,8 @@ using PackageResolver = std::function<std::string(const std::string& package)>;
 
 struct UrdfWheelOptions {
   std::string wheel_link = "wheel";
-  std::string wheel_joint = "wheel_joint";
-  int cylinder_segments_around = 96;  ///< tessellation of a cylinder collision geometry
+  std::string wheel_joint = "wheel_joint";  ///< empty: the joint the wheel link hangs from
+  int cylinder_segments_around = 96;        ///< tessellation of a cylinder collision geometry
   int cylinder_segments_across = 4;
 };
 
@@ -29,6 +29,10 @@ struct UrdfWheel {
   std::string joint_name;
   Eigen::Isometry3d joint_origin = Eigen::Isometry3d::Identity();  ///< wheel link in the parent at angle 0
   Eigen::Vector3d joint_axis = Eigen::Vector3d::UnitY();           ///< in the wheel link frame, unit
+  /// The wheel frame's axes in the wheel link's (the same origin): the wheel frame has the parent's
+  /// orientation at joint angle 0, so it is the link frame turned back by the joint origin's rotation.
+  /// A link at orientation R in the world has its wheel frame at R * wheelFrameInLink().
+  Eigen::Matrix3d wheelFrameInLink() const { return joint_origin.linear().transpose(); }
 };
 
 /// Parses the URDF text. Throws core::Error naming the link or joint and the problem: a malformed

@@ -8,6 +8,7 @@
 #include <functional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "fedem_terramechanics/core/error.h"
 
@@ -30,6 +31,9 @@ class YamlMap {
   void get(const char* key, std::string& value);
   /// A sequence of three numbers, e.g. [1.5, 0.48, 0.28].
   void get(const char* key, Eigen::Vector3d& value);
+  /// A sequence of strings, e.g. [wheel_fl, wheel_fr]; of numbers, e.g. [12.5, 12.5].
+  void get(const char* key, std::vector<std::string>& value);
+  void get(const char* key, std::vector<double>& value);
   /// A string key turned into an enum by `parse`, which throws core::Error on an unknown name.
   template <typename E>
   void getEnum(const char* key, E& value, E (*parse)(const std::string&)) {
@@ -52,6 +56,8 @@ class YamlMap {
 
  private:
   bool getScalar(const char* key, const char* expected, const std::function<void(const YAML::Node&)>& read);
+  template <typename T>
+  void getList(const char* key, const char* expected, std::vector<T>& value);
 
   YAML::Node node_;
   std::string path_;

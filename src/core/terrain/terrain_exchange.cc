@@ -9,8 +9,12 @@
 namespace fedem_terramechanics {
 namespace core {
 
-TerrainExchange::TerrainExchange(std::unique_ptr<Terrain> terrain, double step_s, double period_s)
-    : terrain_(std::move(terrain)), step_s_(step_s), period_s_(period_s) {
+TerrainExchange::TerrainExchange(std::unique_ptr<Terrain> terrain, double step_s, double period_s,
+                                 double max_overlap_fraction)
+    : terrain_(std::move(terrain)),
+      step_s_(step_s),
+      period_s_(period_s),
+      max_overlap_fraction_(max_overlap_fraction) {
   if (!terrain_) throw ConfigError({"TerrainExchange: no terrain"});
   const double steps = std::round(period_s / step_s);
   if (!(step_s > 0.0) || !std::isfinite(period_s) || steps < 1.0 ||
@@ -39,6 +43,21 @@ bool finite(const WheelKinematics& k) {
 }
 }  // namespace
 
+void TerrainExchange::check(double t, const std::vector<TerrainForces>& forces) const {
+  for (std::size_t b = 0; b < forces.size(); ++b) {
+    const TerrainForces& f = forces[b];
+    std::ostringstream s;
+    s << "at t = " << t << " s: body " << b << ": ";
+    if (!f.force_n.allFinite() || !f.torque_nm.allFinite())
+      throw SimulationError(s.str() + "non-finite terrain force (diverged)");
+    if (f.max_overlap_fraction > max_overlap_fraction_) {
+      s << "contact overlap " << f.max_overlap_fraction
+        << " of the radius exceeds guards.max_overlap_fraction = " << max_overlap_fraction_;
+      throw SimulationError(s.str());
+    }
+  }
+}
+
 const std::vector<TerrainForces>& TerrainExchange::exchange(double stamp_s,
                                                             const std::vector<WheelKinematics>& bodies) {
   std::ostringstream why;
@@ -63,6 +82,7 @@ const std::vector<TerrainForces>& TerrainExchange::exchange(double stamp_s,
     moved_.clear();
     for (const WheelKinematics& b : bodies) moved_.push_back(k == 0 ? b : movedOn(b, k * step_s_));
     terrain_->step(moved_, step_s_, step_forces_);
+    check(stamp_s + k * step_s_, step_forces_);
     for (std::size_t b = 0; b < bodies.size(); ++b) {
       TerrainForces& sum = sums_[b];
       const TerrainForces& f = step_forces_[b];
@@ -78,6 +98,36 @@ const std::vector<TerrainForces>& TerrainExchange::exchange(double stamp_s,
   for (std::size_t b = 0; b < bodies.size(); ++b) addMean(means_[b], sums_[b], steps_);
   ++exchanges_;
   return means_;
+}
+
+void TerrainExchange::saveState(ByteWriter& w) const {
+  w.str(terrain_->modelName());
+  w.i64(exchanges_);
+  w.i64(steps_);
+  terrain_->saveState(w);
+}
+
+void TerrainExchange::restoreState(ByteReader& r) {
+  const std::string model = r.str();
+  if (model != terrain_->modelName())
+    throw Error("an exchange state of a '" + model + "' terrain; this exchange's is '" +
+                terrain_->modelName() + "'");
+  const std::int64_t exchanges = r.i64(), steps = r.i64();
+  if (exchanges < 0 || steps != steps_) {
+    std::ostringstream why;
+    why << "an exchange state of " << steps << " steps per exchange; this exchange takes " << steps_;
+    throw Error(why.str());
+  }
+  ByteWriter before;
+  terrain_->saveState(before);
+  try {
+    terrain_->restoreState(r);
+  } catch (const Error&) {
+    ByteReader back(before.bytes(), "the terrain's state before the restore");
+    terrain_->restoreState(back);
+    throw;
+  }
+  exchanges_ = exchanges;
 }
 
 }  // namespace core

@@ -46,12 +46,15 @@ std::string terrainModelList() {
   return names;
 }
 
-double resolvedProbeRadius(const SceneConfig& scene, const WheelGeometry& wheel) {
+double resolvedProbeRadius(const SceneConfig& scene, const WheelGeometry& wheel, double load_n) {
   if (scene.wheel.mesh_probe_radius_m > 0.0 || !wheel.from_mesh) return scene.wheel.mesh_probe_radius_m;
   const ContactLaw law =
       ContactLaw::make(scene.wheel.material, scene.terrain.rigid.material, scene.wheel.terrain_contact);
-  return meshProbeRadius(wheel, scene.rig.vertical_load_n, law.e_star_pa,
-                         scene.wheel.mesh_probe_overlap_fraction);
+  return meshProbeRadius(wheel, load_n, law.e_star_pa, scene.wheel.mesh_probe_overlap_fraction);
+}
+
+double resolvedProbeRadius(const SceneConfig& scene, const WheelGeometry& wheel) {
+  return resolvedProbeRadius(scene, wheel, scene.rig.vertical_load_n);
 }
 
 std::unique_ptr<Terrain> makeTerrain(const SceneConfig& scene, const std::vector<TerrainBody>& bodies) {

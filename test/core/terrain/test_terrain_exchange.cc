@@ -135,3 +135,48 @@ TEST(TerrainExchange, ABodyMovesOnWithItsTwistHeld) {
   EXPECT_EQ(m.angular_velocity, k.angular_velocity);
   EXPECT_TRUE(movedOn(k, 0.0).pose.isApprox(k.pose, 0.0));
 }
+
+TEST(TerrainExchange, ARestoredExchangeGoesOnBitForBitAndAMisfitIsRefused) {
+  // Two wheels rolling into the Wong-Reece soil (a rut that evolves), saved after 30 exchanges: a
+  // second exchange restored from it answers the next 30 as the first does.
+  const SceneConfig s = scene("wong_reece");
+  const double dt = s.integrator.time_step_s;
+  const std::vector<TerrainBody> two{{test_support::rigWheel(), 20.0, 0.0},
+                                     {test_support::rigWheel(), 30.0, 0.0}};
+  TerrainExchange first(makeTerrain(s, two), dt, 4 * dt), second(makeTerrain(s, two), dt, 4 * dt);
+  std::vector<WheelKinematics> bodies(2);
+  for (int b = 0; b < 2; ++b) {
+    bodies[b].pose = Eigen::Translation3d(0.45, b ? 0.2 : -0.2, 0.15);
+    bodies[b].linear_velocity = Eigen::Vector3d(0.3, 0.0, -0.01);
+    bodies[b].angular_velocity = Eigen::Vector3d(0.0, 2.5, 0.0);
+  }
+  const auto at = [&](double t) {
+    return std::vector<WheelKinematics>{movedOn(bodies[0], t), movedOn(bodies[1], t)};
+  };
+  for (int e = 0; e < 30; ++e) first.exchange(first.time(), at(first.time()));
+  ByteWriter w;
+  first.saveState(w);
+  ByteReader r(w.bytes(), "test");
+  second.restoreState(r);
+  EXPECT_TRUE(r.atEnd());
+  EXPECT_EQ(second.time(), first.time());
+  for (int e = 0; e < 30; ++e) {
+    const std::vector<TerrainForces> a = first.exchange(first.time(), at(first.time()));
+    const std::vector<TerrainForces>& b = second.exchange(second.time(), at(second.time()));
+    for (int k = 0; k < 2; ++k) {
+      ASSERT_EQ(a[k].force_n, b[k].force_n) << e;
+      ASSERT_EQ(a[k].sinkage_m, b[k].sinkage_m) << e;
+    }
+  }
+  EXPECT_GT(first.exchange(first.time(), at(first.time()))[0].force_n.z(), 10.0);  // in the soil
+  // Another period, or another terrain's state: refused, and the exchange is as it was.
+  TerrainExchange other(makeTerrain(s, two), dt, 2 * dt);
+  ByteReader again(w.bytes(), "test");
+  EXPECT_THROW(other.restoreState(again), Error);
+  EXPECT_EQ(other.time(), 0.0);
+  SceneConfig rigid = scene("rigid");
+  TerrainExchange hard(makeTerrain(rigid, two), dt, 4 * dt);
+  ByteReader third(w.bytes(), "test");
+  EXPECT_THROW(hard.restoreState(third), Error);
+  EXPECT_EQ(hard.time(), 0.0);
+}

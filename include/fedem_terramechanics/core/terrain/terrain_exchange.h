@@ -7,6 +7,7 @@
 // bit.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -18,15 +19,25 @@ namespace core {
 class TerrainExchange {
  public:
   /// `step_s`: the terrain's own step (the scene's integrator step); `period_s`: the exchange period, a
-  /// whole number of steps. Throws ConfigError otherwise, or without a terrain.
-  TerrainExchange(std::unique_ptr<Terrain> terrain, double step_s, double period_s);
+  /// whole number of steps. Throws ConfigError otherwise, or without a terrain. A step at which a body's
+  /// contact overlap exceeds `max_overlap_fraction` of the radius (the scene's
+  /// guards.max_overlap_fraction, which the rig applies to its wheel) or its force is not finite stops
+  /// the run (SimulationError).
+  TerrainExchange(std::unique_ptr<Terrain> terrain, double step_s, double period_s,
+                  double max_overlap_fraction = std::numeric_limits<double>::infinity());
 
   /// The exchange that starts at `stamp_s` (which must be time()) with `bodies` (one per body of the
   /// terrain: pose and twist, world frame); afterwards time() is stamp_s + period(). Throws Error for
   /// a stamp out of order, a count that is not the terrain's, or a pose or twist that is not finite
-  /// (nothing stepped then); the terrain's SimulationError when it stops (a guard, a model's domain):
+  /// (nothing stepped then); SimulationError when the terrain stops (a guard, a model's domain):
   /// time() is then not advanced and the run ends there, the terrain holding what its guard kept.
   const std::vector<TerrainForces>& exchange(double stamp_s, const std::vector<WheelKinematics>& bodies);
+
+  /// The exchange's evolving state (the exchanges taken and the terrain's own state), for a state
+  /// file; restored into an exchange made the same way, it goes on bit for bit. restoreState throws
+  /// Error on contents that do not fit (the exchange is then as it was).
+  void saveState(ByteWriter& w) const;
+  void restoreState(ByteReader& r);
 
   double time() const { return double(exchanges_) * period_s_; }
   double period() const { return period_s_; }
@@ -35,8 +46,10 @@ class TerrainExchange {
   Terrain& terrain() { return *terrain_; }
 
  private:
+  void check(double t, const std::vector<TerrainForces>& forces) const;
+
   std::unique_ptr<Terrain> terrain_;
-  double step_s_, period_s_;
+  double step_s_, period_s_, max_overlap_fraction_;
   int steps_ = 1;
   long exchanges_ = 0;
   std::vector<WheelKinematics> moved_;

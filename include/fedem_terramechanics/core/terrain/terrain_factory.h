@@ -14,6 +14,8 @@ namespace core {
 /// The mesh wheel's probe radius the terrain uses: wheel.mesh_probe_radius_m, or with 0 the one derived
 /// from the mesh for the rig's load (meshProbeRadius, wheel.mesh_probe_overlap_fraction).
 double resolvedProbeRadius(const SceneConfig& scene, const WheelGeometry& wheel);
+/// The same for a wheel carrying `load_n` (a vehicle's wheel: its share of the weight).
+double resolvedProbeRadius(const SceneConfig& scene, const WheelGeometry& wheel, double load_n);
 
 /// Builds scene.terrain.model carrying `bodies` (at least one); an unknown name throws Error listing the
 /// valid ones. Each body's mesh_probe_radius_m is taken as given (0: scene.wheel.mesh_probe_radius_m).
