@@ -22,6 +22,7 @@
   <arg name="slip" default="0.3"/>
   <arg name="csv" default=""/>
   <arg name="end_x" default="0.4"/>
+  <arg name="max_time" default="30.0"/>
 
   <group ns="$(arg ns)">
     <param name="robot_description" textfile="$(arg urdf)"/>
@@ -40,6 +41,7 @@
       <param name="slip" value="$(arg slip)"/>
       <param name="csv" value="$(arg csv)"/>
       <param name="end_x_m" value="$(arg end_x)"/>
+      <param name="max_time_s" value="$(arg max_time)"/>
     </node>
   </group>
 </launch>

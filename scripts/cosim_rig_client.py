@@ -5,8 +5,8 @@ single-wheel rig simulated here and the terrain in terrain_node (fedem_terramech
 It reads the rig's settings from the terrain node's scene (fedem_terrain/rig/...), places the wheel
 with the node's ~height service, and steps the rig one exchange period at a time: lowered, loaded,
 then driven at w = ~angular_velocity and v = (1 - ~slip) r w until the wheel centre reaches ~end_x_m
-(exit 0) or ~max_time_s of driving pass (exit 1, stuck). The rows, from the start of the drive and at
-most one per ~sample_period_s of simulated time, go to ~csv in scripts/pass_controller.py's format,
+(exit 0) or ~max_time_s of driving pass (exit 1, stuck). The rows, from the start of the drive, one at
+the first exchange past each multiple of ~sample_period_s of simulated time and one at the end, go to ~csv in scripts/pass_controller.py's format,
 so that the same summaries (fedem_terramechanics.sand_runs) read both. A refused exchange, a terrain
 that stopped or one that does not answer within ~timeout_s: exit 2, with the reason.
 """
@@ -49,7 +49,7 @@ def main():
         rospy.logfatal("cosim_rig_client: %s", e)
         return 2
     v = (1.0 - slip) * rig.radius * w
-    rows, start_t, last_sample, result = [], None, -math.inf, None
+    rows, start_t, next_sample, result, next_report = [], None, 0.0, None, 0.1
     try:
         while result is None and not rospy.is_shutdown():
             rig.step()
@@ -60,10 +60,18 @@ def main():
                               rig.px, slip, w, v)
             if start_t is None:
                 continue
-            if rig.t - last_sample >= period - 1e-9:
-                last_sample = rig.t
+            ended = rig.px >= end_x
+            if rig.t >= next_sample - 1e-9 or ended:  # on the grid of ~sample_period_s, and the last
+                next_sample = (math.floor(rig.t / period + 1e-9) + 1.0) * period if period > 0.0 else rig.t
                 rows.append(rig.row())
-            if rig.px >= end_x:
+            frac = (rig.px - rows[0][1]) / (end_x - rows[0][1]) if rows and end_x > rows[0][1] else 0.0
+            if frac >= next_report:  # (as scripts/pass_controller.py reports, for scripts/sand_sweep.py)
+                a = rig.last
+                print("pass s=%.2f: %3.0f %% x %.3f m  t %.2f s  P %.0f N  N %.0f N  sinkage %.1f mm" %
+                      (slip, 100 * min(frac, 1.0), rig.px, rig.t, a.wrenches[0].force.z,
+                       a.gross_traction[0] - abs(a.resistance[0]), 1e3 * a.sinkage[0]), flush=True)
+                next_report = math.floor(frac * 10 + 1e-9) / 10 + 0.1
+            if ended:
                 result = 0
             elif rig.t - start_t > max_time:
                 rospy.logerr("cosim_rig_client: the wheel is stuck: x = %.3f m after %.1f s", rig.px, max_time)

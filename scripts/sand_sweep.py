@@ -2,7 +2,7 @@
 """The seed's slip sweep on a sand-bin scene: one independent pass per slip, all from the same bed.
 
   sand_sweep.py [--config SCENE.yaml] [--slips 0,0.1,...] [--jobs J] [--end-x X] [--out DIR] [--bags]
-                [--resume] [--checkpoint-period S]
+                [--resume] [--checkpoint-period S] [--cosim PERIOD]
 
 Each pass is its own roslaunch of launch/sand_bin.launch (its own ROS master on its own port, so passes
 run one after another or J at a time side by side, the slowest (highest slip) first; each gets
@@ -14,7 +14,9 @@ w and v = (1 - s) r w into the sand until the centre reaches --end-x, and writes
 DIR/sweep.csv. Exit 0 when every pass finished, 1 otherwise (naming the failed passes and their logs).
 Each pass checkpoints its simulator (DIR/pass_<slip>_checkpoint.bin) and journals its rows
 (<csv>.partial); --resume, after a sweep was killed, keeps the passes that finished and continues the
-others from their checkpoints, with the results an uninterrupted sweep gives.
+others from their checkpoints, with the results an uninterrupted sweep gives. With --cosim PERIOD
+each pass runs through the co-simulation interface instead (launch/cosim.launch: terrain_node and the
+reference client's rig, docs/cosim.md), writing the same CSV.
 Needs the ROS environment (scripts/setup.sh).
 """
 import argparse
@@ -67,6 +69,10 @@ def run_pass(job, args, port, threads, lock, results):
            "slip:=%r" % slip, "end_x:=%r" % args.end_x, "max_time:=%r" % args.max_time, "csv:=" + csv,
            "state_file:=" + os.path.join(args.out, "pass_%s_state.bin" % tag), "checkpoint_file:=" + checkpoint,
            "resume:=%s" % ("true" if args.resume else "false")]
+    if args.cosim:  # the same pass, the rig outside the terrain node (docs/cosim.md)
+        cmd = ["roslaunch", "-p", str(port), "fedem_terramechanics", "cosim.launch", "config:=" + args.config,
+               "client:=true", "slip:=%r" % slip, "end_x:=%r" % args.end_x, "max_time:=%r" % args.max_time,
+               "csv:=" + csv, "period:=%r" % args.cosim]
     if args.checkpoint_period is not None:
         cmd.append("checkpoint_period:=%r" % args.checkpoint_period)
     if args.urdf:
@@ -93,7 +99,8 @@ def run_pass(job, args, port, threads, lock, results):
                     print("  " + line.rstrip(), flush=True)
         proc.wait()
     wall = time.time() - start
-    ok = os.path.exists(csv) and "pass_controller-" in open(log).read() and _finished(csv, args.end_x)
+    client = "cosim_rig_client-" if args.cosim else "pass_controller-"
+    ok = os.path.exists(csv) and client in open(log).read() and _finished(csv, args.end_x)
     with lock:
         results[job] = (ok, csv, log, wall)
         print("  pass %s %s in %.0f s wall" % (tag, "done" if ok else "FAILED (see %s)" % log, wall), flush=True)
@@ -172,7 +179,21 @@ def main():
                     "wheel centre moves (the active-region reduction) [m]")
     ap.add_argument("--region-check", action="store_true", help="run every slip again with the region doubled "
                     "and report how far the answer moved")
+    ap.add_argument("--cosim", type=float, default=None, metavar="PERIOD",
+                    help="run each pass through the co-simulation interface instead: terrain_node with the "
+                    "reference client's rig (scripts/cosim_rig_client.py), exchanging every PERIOD seconds "
+                    "(a whole number of the scene's DEM steps)")
     args = ap.parse_args()
+    if args.cosim is not None:
+        if not 0.0 < args.cosim < float("inf"):
+            raise SystemExit("sand_sweep: --cosim needs an exchange period in seconds > 0")
+        unsupported = [name for name, given in (("--bags", args.bags), ("--resume", args.resume),
+                                                 ("--region", args.region), ("--checkpoint-period",
+                                                                             args.checkpoint_period is not None))
+                       if given]
+        if unsupported:
+            raise SystemExit("sand_sweep: --cosim passes have no %s (terrain_node records, checkpoints and "
+                             "regions nothing of its own); leave it out" % ", ".join(unsupported))
     args.config = os.path.abspath(args.config)
     args.out = os.path.abspath(args.out)
     try:
@@ -226,7 +247,7 @@ def main():
         # Nothing left to start: the passes still running share the cores the others have freed.
         share = max(1, cores // max(1, len(running)))
         for t, r in running.items():
-            if not pending and r[1] < share and give_threads(r[0], share):
+            if not pending and not args.cosim and r[1] < share and give_threads(r[0], share):
                 r[1] = share
         time.sleep(0.2)
     # Every pass that left samples is summarised, a stopped one marked so (nothing it measured is lost).

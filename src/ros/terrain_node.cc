@@ -73,9 +73,9 @@ TerrainNode::TerrainNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   names_ = cosim_.body_links;
   std::unique_ptr<core::Terrain> terrain = core::makeTerrain(scene_, bodies);
   checkTimeStep(*terrain, scene_, bodies);
-  exchange_ =
-      std::make_unique<core::TerrainExchange>(std::move(terrain), scene_.integrator.time_step_s,
-                                              cosim_.exchange_period_s, scene_.guards.max_overlap_fraction);
+  exchange_ = std::make_unique<core::TerrainExchange>(
+      std::move(terrain), scene_.integrator.time_step_s, cosim_.exchange_period_s,
+      scene_.guards.max_overlap_fraction, scene_.guards.max_speed_m_s);
   ROS_INFO(
       "fedem_terrain: terrain '%s' (%zu particles) carrying %zu bodies; each exchange %g s = %d steps of "
       "%g s; engine %s on %d thread(s)",

@@ -10,11 +10,12 @@ namespace fedem_terramechanics {
 namespace core {
 
 TerrainExchange::TerrainExchange(std::unique_ptr<Terrain> terrain, double step_s, double period_s,
-                                 double max_overlap_fraction)
+                                 double max_overlap_fraction, double max_speed_m_s)
     : terrain_(std::move(terrain)),
       step_s_(step_s),
       period_s_(period_s),
-      max_overlap_fraction_(max_overlap_fraction) {
+      max_overlap_fraction_(max_overlap_fraction),
+      max_speed_m_s_(max_speed_m_s) {
   if (!terrain_) throw ConfigError({"TerrainExchange: no terrain"});
   const double steps = std::round(period_s / step_s);
   if (!(step_s > 0.0) || !std::isfinite(period_s) || steps < 1.0 ||
@@ -70,12 +71,16 @@ const std::vector<TerrainForces>& TerrainExchange::exchange(double stamp_s,
     why << "an exchange of " << bodies.size() << " bodies; the terrain carries " << terrain_->bodyCount();
     throw Error(why.str());
   }
-  for (std::size_t b = 0; b < bodies.size(); ++b)
-    if (!finite(bodies[b])) {
-      why << "body " << b << " of the exchange at t = " << stamp_s
-          << " s has a pose or twist that is not finite";
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    why << "body " << b << " of the exchange at t = " << stamp_s << " s ";
+    if (!finite(bodies[b])) throw Error(why.str() + "has a pose or twist that is not finite");
+    const double speed = bodies[b].linear_velocity.norm();
+    if (speed > max_speed_m_s_) {
+      why << "moves at " << speed << " m/s, faster than guards.max_speed_m_s = " << max_speed_m_s_;
       throw Error(why.str());
     }
+    why.str("");
+  }
   sums_.assign(bodies.size(), TerrainForces());
   means_.assign(bodies.size(), TerrainForces());
   for (int k = 0; k < steps_; ++k) {

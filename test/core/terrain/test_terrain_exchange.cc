@@ -100,7 +100,7 @@ TEST(TerrainExchange, ExchangesOutOfOrderMiscountedOrNotFiniteAreRefusedByName) 
   EXPECT_THROW(TerrainExchange(makeTerrain(s, {{test_support::rigWheel(), 20.0, 0.0}}), dt, 2.5 * dt),
                ConfigError);
   EXPECT_THROW(TerrainExchange(nullptr, dt, dt), ConfigError);
-  TerrainExchange x(makeTerrain(s, {{test_support::rigWheel(), 20.0, 0.0}}), dt, 2 * dt);
+  TerrainExchange x(makeTerrain(s, {{test_support::rigWheel(), 20.0, 0.0}}), dt, 2 * dt, 0.25, 20.0);
   WheelKinematics k;
   k.pose.translation() = Eigen::Vector3d(0.0, 0.0, 0.159);
   x.exchange(0.0, {k});
@@ -117,6 +117,11 @@ TEST(TerrainExchange, ExchangesOutOfOrderMiscountedOrNotFiniteAreRefusedByName) 
   WheelKinematics bad = k;
   bad.linear_velocity.x() = NAN;
   refused(2 * dt, {bad}, "body 0 of the exchange at t = 0.0002 s has a pose or twist that is not finite");
+  WheelKinematics fast = k;
+  fast.linear_velocity = Eigen::Vector3d(16.001, 0.0, -12.0);
+  refused(
+      2 * dt, {fast},
+      "body 0 of the exchange at t = 0.0002 s moves at 20.0008 m/s, faster than guards.max_speed_m_s = 20");
   EXPECT_NEAR(x.time(), 2 * dt, 1e-18);  // nothing refused was stepped
   x.exchange(2 * dt, {k});
 }

@@ -19,18 +19,20 @@ namespace core {
 class TerrainExchange {
  public:
   /// `step_s`: the terrain's own step (the scene's integrator step); `period_s`: the exchange period, a
-  /// whole number of steps. Throws ConfigError otherwise, or without a terrain. A step at which a body's
-  /// contact overlap exceeds `max_overlap_fraction` of the radius (the scene's
-  /// guards.max_overlap_fraction, which the rig applies to its wheel) or its force is not finite stops
-  /// the run (SimulationError).
+  /// whole number of steps. Throws ConfigError otherwise, or without a terrain. The scene's guards, as
+  /// the rig applies them to its wheel: a step at which a body's contact overlap exceeds
+  /// `max_overlap_fraction` of the radius or its force is not finite stops the run (SimulationError);
+  /// an exchange in which a body's centre moves faster than `max_speed_m_s` is refused.
   TerrainExchange(std::unique_ptr<Terrain> terrain, double step_s, double period_s,
-                  double max_overlap_fraction = std::numeric_limits<double>::infinity());
+                  double max_overlap_fraction = std::numeric_limits<double>::infinity(),
+                  double max_speed_m_s = std::numeric_limits<double>::infinity());
 
   /// The exchange that starts at `stamp_s` (which must be time()) with `bodies` (one per body of the
   /// terrain: pose and twist, world frame); afterwards time() is stamp_s + period(). Throws Error for
-  /// a stamp out of order, a count that is not the terrain's, or a pose or twist that is not finite
-  /// (nothing stepped then); SimulationError when the terrain stops (a guard, a model's domain):
-  /// time() is then not advanced and the run ends there, the terrain holding what its guard kept.
+  /// a stamp out of order, a count that is not the terrain's, a pose or twist that is not finite or a
+  /// body faster than the guard (nothing stepped then); SimulationError when the terrain stops (a guard, a
+  /// model's domain): time() is then not advanced and the run ends there, the terrain holding what its guard
+  /// kept.
   const std::vector<TerrainForces>& exchange(double stamp_s, const std::vector<WheelKinematics>& bodies);
 
   /// The exchange's evolving state (the exchanges taken and the terrain's own state), for a state
@@ -49,7 +51,7 @@ class TerrainExchange {
   void check(double t, const std::vector<TerrainForces>& forces) const;
 
   std::unique_ptr<Terrain> terrain_;
-  double step_s_, period_s_, max_overlap_fraction_;
+  double step_s_, period_s_, max_overlap_fraction_, max_speed_m_s_;
   int steps_ = 1;
   long exchanges_ = 0;
   std::vector<WheelKinematics> moved_;
