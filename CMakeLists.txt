@@ -46,7 +46,7 @@ set(ROSLAYER ${PROJECT_NAME}_ros)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${CORE} ${IO} ${ROSLAYER}
+  LIBRARIES ${CORE} ${IO} ${PROJECT_NAME}_vehicle ${ROSLAYER}
   CATKIN_DEPENDS message_runtime roscpp std_msgs std_srvs geometry_msgs sensor_msgs diagnostic_msgs
                  diagnostic_updater rosgraph_msgs tf2_ros
   DEPENDS EIGEN3 YAML_CPP
@@ -90,6 +90,13 @@ add_library(${IO} ${FEDEM_IO_SOURCES})
 target_include_directories(${IO} PUBLIC include)
 target_link_libraries(${IO} PUBLIC ${CORE} yaml-cpp ${urdfdom_LIBRARIES} console_bridge::console_bridge)
 
+# ---- vehicles: multibody rovers over the terrains (DART), no ROS ----
+find_package(DART 6 REQUIRED COMPONENTS utils-urdf CONFIG)
+set(VEHICLE ${PROJECT_NAME}_vehicle)
+add_library(${VEHICLE} src/vehicle/rover_simulation.cc)
+target_include_directories(${VEHICLE} PUBLIC include)
+target_link_libraries(${VEHICLE} PUBLIC ${IO} PRIVATE dart dart-utils-urdf)
+
 # ---- ROS layer: the node, message conversions ----
 add_library(${ROSLAYER}
   src/ros/conversions.cc
@@ -122,11 +129,13 @@ foreach(tool dem_benchmark make_bed bed_study angle_of_repose stability_map wong
   fedem_executable(${tool} tools/${tool}.cc ${IO})
   target_link_libraries(${PROJECT_NAME}_${tool} CLI11::CLI11)
 endforeach()
+fedem_executable(rover_coupling tools/rover_coupling.cc ${VEHICLE})
+target_link_libraries(${PROJECT_NAME}_rover_coupling CLI11::CLI11)
 # (The reference documents the node's settings too, which the ROS layer owns.)
 fedem_executable(config_reference tools/config_reference.cc ${ROSLAYER})
 target_link_libraries(${PROJECT_NAME}_config_reference CLI11::CLI11)
 
-install(TARGETS ${CORE} ${IO} ${ROSLAYER} ${FEDEM_EXECUTABLES}
+install(TARGETS ${CORE} ${IO} ${VEHICLE} ${ROSLAYER} ${FEDEM_EXECUTABLES}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

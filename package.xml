@@ -21,6 +21,7 @@
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>urdfdom</depend>
+  <depend>dartsim</depend>
   <depend>libconsole-bridge-dev</depend>
   <depend>roscpp</depend>
   <depend>roslib</depend>

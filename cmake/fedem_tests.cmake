@@ -21,6 +21,7 @@ endfunction()
 
 fedem_add_gtest(test_core LIBRARY ${CORE} SOURCES ${FEDEM_TEST_CORE_SOURCES})
 fedem_add_gtest(test_io LIBRARY ${IO} SOURCES ${FEDEM_TEST_IO_SOURCES})
+fedem_add_gtest(test_vehicle LIBRARY ${VEHICLE} SOURCES test/vehicle/test_rover.cc)
 fedem_add_gtest(test_ros_layer LIBRARY ${ROSLAYER} SOURCES test/ros/test_conversions.cc test/ros/test_body_conversions.cc
   test/ros/test_node_config.cc)
 
@@ -50,6 +51,9 @@ fedem_add_check(engine_levels DEPENDENCIES ${T}_dem_benchmark ${T}_test_core
 # Every executable's exit codes: 0 done, 1 bad input (2 is a diverged run, tested with the node).
 fedem_add_check(tool_exit_codes DEPENDENCIES ${FEDEM_EXECUTABLES}
   COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_tool_exit_codes.sh ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
+fedem_add_check(rover_coupling_end_to_end DEPENDENCIES ${T}_rover_coupling
+  COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_rover_coupling.sh $<TARGET_FILE:${T}_rover_coupling>
+          ${PROJECT_SOURCE_DIR})
 # docs/configuration.md is what config_reference prints from the scene's schema.
 fedem_add_check(configuration_reference_up_to_date DEPENDENCIES ${T}_config_reference
   COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_config_reference.sh $<TARGET_FILE:${T}_config_reference>

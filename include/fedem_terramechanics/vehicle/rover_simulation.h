@@ -1,0 +1,82 @@
+// A rover on a terrain: its multibody dynamics from its URDF, in DART (a floating chassis, the
+// URDF's joints with their damping, friction and limits, the wheels spun at commanded rates), its
+// wheels the bodies of one terrain of the scene. The two are coupled at the exchange period: each
+// period the terrain steps through it with the wheels moving on as they were at its start
+// (core/terrain/terrain_exchange.h) and its mean wrench on each wheel is applied over DART's step of
+// that period. No ROS here: the library links the core, the loaders and DART.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fedem_terramechanics/core/engine_build.h"
+#include "fedem_terramechanics/core/rig/scene_config.h"
+#include "fedem_terramechanics/core/terrain/terrain.h"
+#include "fedem_terramechanics/io/urdf_wheel.h"
+
+namespace fedem_terramechanics {
+namespace vehicle {
+
+struct RoverConfig {
+  /// The URDF links the terrain carries, each on a continuous or revolute joint whose axle is the y
+  /// axis of its parent link; the order of every per-wheel list.
+  std::vector<std::string> wheel_links;
+  double initial_x_m = 0.0;  ///< the chassis origin's start over the ground [m]
+  double initial_y_m = 0.0;
+  double initial_yaw_rad = 0.0;
+  double initial_clearance_m = 0.005;  ///< between the lowest rim and the ground under it at start [m]
+  /// The coupling period (a whole number of the terrain's steps, integrator.time_step_s); 0: one step.
+  double exchange_period_s = 0.0;
+};
+
+/// One wheel's state after a period.
+struct RoverWheelState {
+  core::TerrainForces forces;  ///< the terrain's mean wrench on the wheel over the period, world frame
+  double spin_rad_s = 0.0;     ///< about the wheel frame's +y (the rig's sign)
+  core::WheelKinematics kinematics;
+};
+
+class RoverSimulation {
+ public:
+  /// Loads the URDF (package:// through `resolve`), builds the scene's terrain carrying the wheels (each
+  /// with an equal share of the rover's mass as its vertical mass) and places the rover at rest with
+  /// its lowest rim `initial_clearance_m` above the ground. Throws core::ConfigError or core::Error
+  /// naming what is wrong: a link that is not a wheel, a period that is not a whole number of steps or
+  /// that is longer than the coupling's stability limit (unless integrator.allow_unstable_time_step).
+  RoverSimulation(const core::SceneConfig& scene, const std::string& urdf_xml, const RoverConfig& config,
+                  const io::PackageResolver& resolve = nullptr);
+  ~RoverSimulation();
+
+  /// Advances one exchange period. On divergence throws core::SimulationError, the rover and the
+  /// terrain's exchange count kept as they were before the period.
+  void step();
+  /// Whole periods until the time reaches at least `time_s`.
+  void advanceTo(double time_s);
+  /// Wheel spin rates about each wheel frame's +y, in the order of wheel_links [rad/s].
+  void setWheelSpeeds(const std::vector<double>& rad_s);
+
+  double time() const;
+  double period() const;
+  /// The largest period the coupling's stability estimate allows (the terrain's stable step for every
+  /// wheel under its share of the weight) [s].
+  double stablePeriod() const;
+  std::size_t wheelCount() const;
+  const std::vector<std::string>& wheelLinks() const;
+  const std::vector<io::UrdfWheel>& wheels() const;
+  const std::vector<RoverWheelState>& wheelStates() const;
+  double mass() const;  ///< the whole rover [kg]
+  Eigen::Vector3d centreOfMass() const;
+  Eigen::Isometry3d chassisPose() const;  ///< the root link's frame in the world
+  Eigen::Vector3d chassisLinearVelocity() const;
+  Eigen::Vector3d chassisAngularVelocity() const;
+  const core::Terrain& terrain() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vehicle
+}  // namespace fedem_terramechanics

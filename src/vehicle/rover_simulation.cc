@@ -1,0 +1,241 @@
+#include "fedem_terramechanics/vehicle/rover_simulation.h"
+
+#include <cmath>
+#include <dart/dynamics/BodyNode.hpp>
+#include <dart/dynamics/FreeJoint.hpp>
+#include <dart/dynamics/Joint.hpp>
+#include <dart/dynamics/ShapeNode.hpp>
+#include <dart/dynamics/Skeleton.hpp>
+#include <dart/simulation/World.hpp>
+#include <dart/utils/urdf/DartLoader.hpp>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "fedem_terramechanics/core/error.h"
+#include "fedem_terramechanics/core/terrain/terrain_exchange.h"
+#include "fedem_terramechanics/core/terrain/terrain_factory.h"
+
+namespace fedem_terramechanics {
+namespace vehicle {
+
+namespace {
+constexpr double kGravity = 9.81;
+
+// The URDF as a DART skeleton on a floating root, its package:// URIs resolved.
+dart::dynamics::SkeletonPtr loadSkeleton(const std::string& xml, const io::PackageResolver& resolve) {
+  dart::utils::DartLoader loader;
+  std::set<std::string> packages;
+  const std::regex uri("package://([^/\"']+)/");
+  for (auto m = std::sregex_iterator(xml.begin(), xml.end(), uri); m != std::sregex_iterator(); ++m)
+    packages.insert((*m)[1].str());
+  for (const std::string& p : packages) {
+    const std::string dir = resolve ? resolve(p) : io::packagePathFromEnvironment(p);
+    if (dir.empty()) throw core::Error("rover URDF: package '" + p + "' cannot be found");
+    loader.addPackageDirectory(p, dir);
+  }
+  dart::dynamics::SkeletonPtr skel = loader.parseSkeletonString(xml, dart::common::Uri::createFromPath("/"));
+  if (!skel) throw core::Error("rover URDF: DART could not build a skeleton from it");
+  // The terrain is the only contact: DART's own collision shapes go.
+  for (std::size_t k = 0; k < skel->getNumBodyNodes(); ++k)
+    skel->getBodyNode(k)->removeAllShapeNodesWith<dart::dynamics::CollisionAspect>();
+  return skel;
+}
+}  // namespace
+
+struct RoverSimulation::Impl {
+  core::SceneConfig scene;
+  RoverConfig config;
+  dart::simulation::WorldPtr world;
+  dart::dynamics::SkeletonPtr skel;
+  std::vector<io::UrdfWheel> wheels;
+  std::vector<dart::dynamics::BodyNode*> bodies;
+  std::vector<dart::dynamics::Joint*> joints;
+  std::vector<double> speeds;
+  std::unique_ptr<core::TerrainExchange> exchange;
+  std::vector<RoverWheelState> states;
+  std::vector<core::WheelKinematics> kinematics;
+  double stable_period = 0.0;
+
+  void loadWheels(const std::string& xml, const io::PackageResolver& resolve);
+  void buildTerrain();
+  void place();
+  void updateKinematics();
+  void check(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
+};
+
+void RoverSimulation::Impl::loadWheels(const std::string& xml, const io::PackageResolver& resolve) {
+  if (config.wheel_links.empty()) throw core::ConfigError({"rover: no wheel links given"});
+  for (const std::string& link : config.wheel_links) {
+    io::UrdfWheelOptions opt;
+    opt.wheel_link = link;
+    opt.wheel_joint = "";  // the joint it hangs from
+    wheels.push_back(io::wheelFromUrdf(xml, opt, resolve));
+    dart::dynamics::BodyNode* body = skel->getBodyNode(link);
+    if (!body || body->getParentJoint()->getNumDofs() != 1)
+      throw core::Error("rover URDF wheel link '" + link +
+                        "': DART did not make it a body on a one-axis joint");
+    bodies.push_back(body);
+    joints.push_back(body->getParentJoint());
+    joints.back()->setActuatorType(dart::dynamics::Joint::VELOCITY);  // the spin is commanded
+  }
+  speeds.assign(wheels.size(), 0.0);
+  states.resize(wheels.size());
+}
+
+void RoverSimulation::Impl::buildTerrain() {
+  const double share = skel->getMass() / double(wheels.size());
+  std::vector<core::TerrainBody> tb;
+  std::vector<double> loads;
+  for (const io::UrdfWheel& w : wheels) {
+    tb.push_back({w.geometry, share, core::resolvedProbeRadius(scene, w.geometry, share * kGravity)});
+    loads.push_back(share * kGravity);
+  }
+  std::unique_ptr<core::Terrain> terrain = core::makeTerrain(scene, tb);
+  const double dt = scene.integrator.time_step_s;
+  const double period = config.exchange_period_s > 0.0 ? config.exchange_period_s : dt;
+  stable_period = terrain->stableTimeStep(loads) * scene.integrator.max_step_fraction;
+  if (period > stable_period && !scene.integrator.allow_unstable_time_step) {
+    std::ostringstream s;
+    s << "rover: the coupling period " << period << " s exceeds the stability limit of the '"
+      << terrain->modelName() << "' terrain for wheels carrying " << share << " kg each: largest allowed "
+      << stable_period << " s; set integrator.allow_unstable_time_step: true to run past it anyway";
+    throw core::ConfigError({s.str()});
+  }
+  exchange = std::make_unique<core::TerrainExchange>(
+      std::move(terrain), dt, period, scene.guards.max_overlap_fraction, scene.guards.max_speed_m_s);
+  world->setTimeStep(period);
+}
+
+void RoverSimulation::Impl::updateKinematics() {
+  kinematics.resize(bodies.size());
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    const Eigen::Isometry3d link = bodies[k]->getWorldTransform();
+    kinematics[k].pose = link;
+    kinematics[k].pose.linear() = link.linear() * wheels[k].wheelFrameInLink();
+    kinematics[k].linear_velocity = bodies[k]->getLinearVelocity();
+    kinematics[k].angular_velocity = bodies[k]->getAngularVelocity();
+    states[k].kinematics = kinematics[k];
+    states[k].spin_rad_s = wheels[k].geometry.joint_axis_sign * joints[k]->getVelocity(0);
+  }
+}
+
+void RoverSimulation::Impl::place() {
+  const core::Terrain& terrain = exchange->terrain();
+  const Eigen::Isometry3d level = Eigen::Translation3d(config.initial_x_m, config.initial_y_m, 0.0) *
+                                  Eigen::AngleAxisd(config.initial_yaw_rad, Eigen::Vector3d::UnitZ());
+  dart::dynamics::FreeJoint::setTransformOf(skel->getRootJoint(), level);
+  updateKinematics();
+  double lift = -INFINITY;  // how far up the chassis must go for every rim to clear its ground
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    const Eigen::Vector3d c = kinematics[k].pose.translation();
+    const double r = wheels[k].geometry.radius_m;
+    const double ground = terrain.highestPointUnder(c.x(), c.y(), r, 0.5 * wheels[k].geometry.width_m);
+    if (!std::isfinite(ground)) {
+      std::ostringstream s;
+      s << "rover: wheel '" << config.wheel_links[k] << "' starts at (" << c.x() << ", " << c.y()
+        << ") m, not over the terrain (rover.initial_x_m, initial_y_m)";
+      throw core::ConfigError({s.str()});
+    }
+    lift = std::max(lift, ground + config.initial_clearance_m - core::lowestRimZ(r, kinematics[k]));
+  }
+  dart::dynamics::FreeJoint::setTransformOf(skel->getRootJoint(),
+                                            Eigen::Translation3d(0.0, 0.0, lift) * level);
+  updateKinematics();
+}
+
+void RoverSimulation::Impl::check(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const {
+  std::ostringstream s;
+  s << "rover at t = " << exchange->time() << " s: ";
+  if (!q.allFinite() || !v.allFinite())
+    throw core::SimulationError(s.str() + "a non-finite state (diverged)");
+  const double speed = skel->getRootBodyNode()->getLinearVelocity().norm();
+  if (speed > scene.guards.max_speed_m_s) {
+    s << "chassis speed " << speed << " m/s exceeds guards.max_speed_m_s = " << scene.guards.max_speed_m_s;
+    throw core::SimulationError(s.str());
+  }
+}
+
+RoverSimulation::RoverSimulation(const core::SceneConfig& scene, const std::string& urdf_xml,
+                                 const RoverConfig& config, const io::PackageResolver& resolve)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  scene.validate();
+  m.scene = scene;
+  m.config = config;
+  m.skel = loadSkeleton(urdf_xml, resolve);
+  m.world = std::make_shared<dart::simulation::World>();
+  m.world->setGravity(Eigen::Vector3d(0.0, 0.0, -kGravity));
+  m.world->addSkeleton(m.skel);
+  m.loadWheels(urdf_xml, resolve);
+  m.buildTerrain();
+  m.place();
+}
+
+RoverSimulation::~RoverSimulation() = default;
+
+void RoverSimulation::step() {
+  Impl& m = *impl_;
+  const Eigen::VectorXd q0 = m.skel->getPositions(), v0 = m.skel->getVelocities();
+  const std::vector<core::TerrainForces>& f = m.exchange->exchange(m.exchange->time(), m.kinematics);
+  for (std::size_t k = 0; k < m.bodies.size(); ++k) {
+    m.bodies[k]->addExtForce(f[k].force_n, Eigen::Vector3d::Zero(), /*isForceLocal=*/false,
+                             /*isOffsetLocal=*/true);
+    m.bodies[k]->addExtTorque(f[k].torque_nm, /*isLocal=*/false);
+    m.joints[k]->setCommand(0, m.wheels[k].geometry.joint_axis_sign * m.speeds[k]);
+    m.states[k].forces = f[k];
+  }
+  m.world->step();  // (and clears the commands and external forces)
+  try {
+    m.check(m.skel->getPositions(), m.skel->getVelocities());
+  } catch (const core::SimulationError&) {
+    m.skel->setPositions(q0);
+    m.skel->setVelocities(v0);
+    throw;
+  }
+  m.updateKinematics();
+}
+
+void RoverSimulation::advanceTo(double time_s) {
+  while (time() + 0.5 * period() < time_s) step();
+}
+
+void RoverSimulation::setWheelSpeeds(const std::vector<double>& rad_s) {
+  Impl& m = *impl_;
+  if (rad_s.size() != m.wheels.size()) {
+    std::ostringstream s;
+    s << "rover: " << rad_s.size() << " wheel speeds for " << m.wheels.size() << " wheels";
+    throw core::Error(s.str());
+  }
+  for (double w : rad_s)
+    if (!std::isfinite(w) || std::abs(w) > m.scene.rig.max_angular_velocity_rad_s) {
+      std::ostringstream s;
+      s << "rover: wheel speed " << w << " rad/s not in [-" << m.scene.rig.max_angular_velocity_rad_s << ", "
+        << m.scene.rig.max_angular_velocity_rad_s << "]";
+      throw core::Error(s.str());
+    }
+  m.speeds = rad_s;
+}
+
+double RoverSimulation::time() const { return impl_->exchange->time(); }
+double RoverSimulation::period() const { return impl_->exchange->period(); }
+double RoverSimulation::stablePeriod() const { return impl_->stable_period; }
+std::size_t RoverSimulation::wheelCount() const { return impl_->wheels.size(); }
+const std::vector<std::string>& RoverSimulation::wheelLinks() const { return impl_->config.wheel_links; }
+const std::vector<io::UrdfWheel>& RoverSimulation::wheels() const { return impl_->wheels; }
+const std::vector<RoverWheelState>& RoverSimulation::wheelStates() const { return impl_->states; }
+double RoverSimulation::mass() const { return impl_->skel->getMass(); }
+Eigen::Vector3d RoverSimulation::centreOfMass() const { return impl_->skel->getCOM(); }
+Eigen::Isometry3d RoverSimulation::chassisPose() const {
+  return impl_->skel->getRootBodyNode()->getWorldTransform();
+}
+Eigen::Vector3d RoverSimulation::chassisLinearVelocity() const {
+  return impl_->skel->getRootBodyNode()->getLinearVelocity();
+}
+Eigen::Vector3d RoverSimulation::chassisAngularVelocity() const {
+  return impl_->skel->getRootBodyNode()->getAngularVelocity();
+}
+const core::Terrain& RoverSimulation::terrain() const { return impl_->exchange->terrain(); }
+
+}  // namespace vehicle
+}  // namespace fedem_terramechanics

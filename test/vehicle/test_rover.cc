@@ -1,0 +1,114 @@
+// The rover from its URDF on a terrain: at rest its wheels carry its weight, split between the axles
+// as the statics of its centre of mass say; driven straight it does not yaw; bad set-ups are refused.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "fedem_terramechanics/core/error.h"
+#include "fedem_terramechanics/vehicle/rover_simulation.h"
+
+using namespace fedem_terramechanics;
+
+namespace {
+std::string read(const std::string& rel) {
+  std::ifstream in(std::string(FEDEM_SOURCE_DIR) + "/" + rel);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+const std::vector<std::string> kWheels{"wheel_fl", "wheel_fr", "wheel_rl", "wheel_rr"};
+
+core::SceneConfig hardGround() {
+  core::SceneConfig s;
+  s.terrain.model = "rigid";
+  s.terrain.rigid.x_start_m = -1.0;
+  s.terrain.rigid.length_m = 4.0;
+  s.terrain.rigid.width_m = 1.2;
+  s.integrator.time_step_s = 1e-4;
+  return s;
+}
+
+vehicle::RoverConfig rover() {
+  vehicle::RoverConfig c;
+  c.wheel_links = kWheels;
+  return c;
+}
+
+// Each wheel's mean vertical force over `seconds` of the rover's run.
+std::vector<double> meanVerticalForces(vehicle::RoverSimulation& sim, double seconds) {
+  std::vector<double> sum(sim.wheelCount(), 0.0);
+  int n = 0;
+  for (const double end = sim.time() + seconds; sim.time() + 0.5 * sim.period() < end; ++n) {
+    sim.step();
+    for (std::size_t k = 0; k < sum.size(); ++k) sum[k] += sim.wheelStates()[k].forces.force_n.z();
+  }
+  for (double& s : sum) s /= n;
+  return sum;
+}
+}  // namespace
+
+TEST(Rover, AtRestItsWheelsCarryItsWeightSplitAsItsCentreOfMassSays) {
+  vehicle::RoverSimulation sim(hardGround(), read("urdf/rover_4w.urdf"), rover());
+  EXPECT_NEAR(sim.mass(), 40.0, 1e-12);
+  sim.advanceTo(1.0);  // dropped 5 mm, settled
+  const std::vector<double> fz = meanVerticalForces(sim, 0.5);
+  const double weight = sim.mass() * 9.81, total = fz[0] + fz[1] + fz[2] + fz[3];
+  EXPECT_NEAR(total, weight, 0.01 * weight);
+  // Statics: the front axle (x = +0.25 m) carries (x_com - x_rear) / (x_front - x_rear) of the weight.
+  const Eigen::Isometry3d base = sim.chassisPose();
+  const double x_com = (base.inverse() * sim.centreOfMass()).x();
+  EXPECT_NEAR(x_com, 28.0 * 0.04 / 40.0, 1e-9);
+  const double front = (x_com + 0.25) / 0.5;
+  EXPECT_NEAR((fz[0] + fz[1]) / total, front, 0.02 * front);
+  EXPECT_NEAR(fz[0], fz[1], 1e-6 * weight);  // left and right alike
+  for (const vehicle::RoverWheelState& w : sim.wheelStates()) {
+    EXPECT_GT(w.forces.contacts, 0);
+    EXPECT_LT(w.kinematics.linear_velocity.norm(), 1e-4);  // at rest
+  }
+}
+
+TEST(Rover, DrivenStraightOnHardGroundItDoesNotYawAndRollsAtItsWheelsSpeed) {
+  vehicle::RoverSimulation sim(hardGround(), read("urdf/rover_4w.urdf"), rover());
+  sim.advanceTo(0.5);
+  const double w = 3.0, r = 0.13;
+  sim.setWheelSpeeds({w, w, w, w});
+  sim.advanceTo(2.5);
+  const Eigen::Isometry3d pose = sim.chassisPose();
+  const double yaw = std::atan2(pose.linear()(1, 0), pose.linear()(0, 0));
+  EXPECT_LT(std::abs(yaw), 1e-9);
+  EXPECT_LT(std::abs(pose.translation().y()), 1e-9);
+  EXPECT_GT(pose.translation().x(), 0.5 * w * r);  // rolled forward
+  // At steady speed on the strip, the rover moves at r w less the strip's creep (within 2 %).
+  EXPECT_NEAR(sim.chassisLinearVelocity().x(), w * r, 0.02 * w * r);
+  for (const vehicle::RoverWheelState& s : sim.wheelStates()) EXPECT_NEAR(s.spin_rad_s, w, 1e-9);
+}
+
+TEST(Rover, BadSetUpsAreRefusedByName) {
+  const std::string urdf = read("urdf/rover_4w.urdf");
+  const auto refused = [&](const core::SceneConfig& scene, const vehicle::RoverConfig& c,
+                           const std::string& says) {
+    try {
+      vehicle::RoverSimulation sim(scene, urdf, c);
+      ADD_FAILURE() << "accepted: " << says;
+    } catch (const core::Error& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+  };
+  vehicle::RoverConfig c = rover();
+  c.wheel_links[2] = "wheel_xx";
+  refused(hardGround(), c, "'wheel_xx': no such link");
+  c = rover();
+  c.wheel_links[0] = "base_link";
+  refused(hardGround(), c, "'base_link': is the root link");
+  c = rover();
+  c.initial_x_m = 10.0;
+  refused(hardGround(), c, "not over the terrain");
+  c = rover();
+  c.exchange_period_s = 0.05;  // 500 steps: past the coupling's stability estimate
+  refused(hardGround(), c, "exceeds the stability limit");
+  vehicle::RoverSimulation sim(hardGround(), urdf, rover());
+  EXPECT_THROW(sim.setWheelSpeeds({1.0, 1.0}), core::Error);
+  EXPECT_THROW(sim.setWheelSpeeds({1.0, 1.0, NAN, 1.0}), core::Error);
+}
