@@ -21,7 +21,7 @@ add_compile_definitions(EIGEN_MAX_STATIC_ALIGN_BYTES=16)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp roslib std_msgs std_srvs geometry_msgs sensor_msgs diagnostic_msgs diagnostic_updater
-  rosgraph_msgs tf2_ros message_generation)
+  rosgraph_msgs tf2_ros nav_msgs message_generation)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(OpenMP REQUIRED)
@@ -34,7 +34,8 @@ set(EIGEN3_INCLUDE_DIRS ${EIGEN3_INCLUDE_DIR})
 set(YAML_CPP_INCLUDE_DIRS ${YAML_CPP_INCLUDE_DIR})
 
 catkin_python_setup()
-add_message_files(FILES WheelCommand.msg WheelState.msg BodyStates.msg BodyWrenches.msg)
+add_message_files(FILES WheelCommand.msg WheelState.msg BodyStates.msg BodyWrenches.msg RoverCommand.msg
+  RoverState.msg)
 add_service_files(FILES SaveState.srv MakeBed.srv TerrainHeight.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
@@ -48,7 +49,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${CORE} ${IO} ${PROJECT_NAME}_vehicle ${ROSLAYER}
   CATKIN_DEPENDS message_runtime roscpp std_msgs std_srvs geometry_msgs sensor_msgs diagnostic_msgs
-                 diagnostic_updater rosgraph_msgs tf2_ros
+                 diagnostic_updater rosgraph_msgs tf2_ros nav_msgs
   DEPENDS EIGEN3 YAML_CPP
   CFG_EXTRAS fedem_terramechanics-extras.cmake)
 
@@ -93,7 +94,7 @@ target_link_libraries(${IO} PUBLIC ${CORE} yaml-cpp ${urdfdom_LIBRARIES} console
 # ---- vehicles: multibody rovers over the terrains (DART), no ROS ----
 find_package(DART 6 REQUIRED COMPONENTS utils-urdf CONFIG)
 set(VEHICLE ${PROJECT_NAME}_vehicle)
-add_library(${VEHICLE} src/vehicle/rover_simulation.cc)
+add_library(${VEHICLE} src/vehicle/rover_config.cc src/vehicle/rover_simulation.cc src/vehicle/skid_steer.cc)
 target_include_directories(${VEHICLE} PUBLIC include)
 target_link_libraries(${VEHICLE} PUBLIC ${IO} PRIVATE dart dart-utils-urdf)
 
@@ -103,13 +104,16 @@ add_library(${ROSLAYER}
   src/ros/body_conversions.cc
   src/ros/node_config.cc
   src/ros/node_support.cc
+  src/ros/settings_section.cc
   src/ros/terrain_node_config.cc
   src/ros/xmlrpc_yaml.cc
   src/ros/sim_node.cc
   src/ros/terrain_node.cc
+  src/ros/rover_node_config.cc
+  src/ros/rover_node.cc
   src/ros/bed_maker_node.cc)
 target_include_directories(${ROSLAYER} PUBLIC include ${catkin_INCLUDE_DIRS})
-target_link_libraries(${ROSLAYER} PUBLIC ${IO} ${catkin_LIBRARIES})
+target_link_libraries(${ROSLAYER} PUBLIC ${IO} ${VEHICLE} ${catkin_LIBRARIES})
 add_dependencies(${ROSLAYER} ${PROJECT_NAME}_generate_messages_cpp)
 
 # fedem_executable(NAME SOURCE LIBRARY): target ${PROJECT_NAME}_NAME, file NAME.
@@ -123,6 +127,7 @@ endfunction()
 
 fedem_executable(sim_node src/nodes/sim_node_main.cc ${ROSLAYER})
 fedem_executable(terrain_node src/nodes/terrain_node_main.cc ${ROSLAYER})
+fedem_executable(rover_node src/nodes/rover_node_main.cc ${ROSLAYER})
 fedem_executable(bed_maker src/nodes/bed_maker_main.cc ${ROSLAYER})
 # The command-line tools: CLI11 for their arguments (tools/tool_args.h).
 foreach(tool dem_benchmark make_bed bed_study angle_of_repose stability_map wong_reece_table bevameter)

@@ -34,6 +34,7 @@
   <depend>diagnostic_updater</depend>
   <depend>rosgraph_msgs</depend>
   <depend>tf2_ros</depend>
+  <depend>nav_msgs</depend>
   <exec_depend>message_runtime</exec_depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>rosbag</exec_depend>

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "fedem_terramechanics/ros/node_config.h"
+#include "fedem_terramechanics/ros/rover_node_config.h"
 #include "fedem_terramechanics/ros/terrain_node_config.h"
 #include "tool_args.h"
 
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   FEDEM_PARSE_ARGS(app, argc, argv);
   std::vector<fedem::io::SceneKey> keys = fedem::nodeConfigKeys();
   for (const auto& k : fedem::terrainNodeConfigKeys()) keys.push_back(k);
+  for (const auto& k : fedem::roverNodeConfigKeys()) keys.push_back(k);
   for (const auto& k : fedem::io::sceneReferenceKeys()) keys.push_back(k);
   const std::string text = fedem::io::configurationReference(keys);
   if (out.empty()) {

@@ -56,7 +56,7 @@ std::string unitOfKey(const std::string& key) {
   static const std::vector<std::pair<std::string, std::string>> kSuffixes = {
       {"_rad_s", "rad/s"}, {"_kg_m3", "kg/m^3"}, {"_per_s", "1/s"}, {"_m_s", "m/s"}, {"_hz", "Hz"},
       {"_deg", "deg"},     {"_pa", "Pa"},        {"_kg", "kg"},     {"_nm", "N m"},  {"_n", "N"},
-      {"_s", "s"},         {"_m", "m"},          {"_j", "J"}};
+      {"_s", "s"},         {"_m", "m"},          {"_j", "J"},       {"_rad", "rad"}};
   for (const auto& [suffix, unit] : kSuffixes)
     if (key.size() > suffix.size() && key.compare(key.size() - suffix.size(), suffix.size(), suffix) == 0)
       return unit;
@@ -88,9 +88,10 @@ std::string configurationReference(const std::vector<SceneKey>& keys) {
      << "the checks they run (their `validate()`); the test `configuration_reference_up_to_date` fails\n"
      << "when this file differs from its output. What each key means is documented beside its field in\n"
      << "`include/fedem_terramechanics/core/` (the `node` section's in `ros/node_config.h`, the `cosim`\n"
-     << "section's in `ros/terrain_node_config.h`). The `node` section is the simulator node's own, the\n"
-     << "`cosim` section the co-simulation terrain node's: each node and the tools leave the other's\n"
-     << "alone, so one file serves them all.\n\n"
+     << "section's in `ros/terrain_node_config.h`, the `rover_node` section's in `ros/rover_node_config.h`,\n"
+     << "the `rover` section's in `vehicle/rover_config.h`). The `node` section is the simulator node's\n"
+     << "own, `cosim` the co-simulation terrain node's, `rover_node` and `rover` the rover node's: each\n"
+     << "node and the tools leave the others' alone, so one file serves them all.\n\n"
      << "Absent keys keep their defaults; unknown keys are errors; every problem is reported at once\n"
      << "with its key path, e.g. `rig.vertical_load_n = -5 not in (0, 1e7]`. The `terrain.dem` and\n"
      << "`terrain.wong_reece` sections are checked only when `terrain.model` selects them. Relative\n"

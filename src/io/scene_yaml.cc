@@ -187,8 +187,8 @@ SceneConfig sceneFromYaml(const YAML::Node& root, const std::string& source) {
   ValidationReport report;
   {
     Reader reader(root, "", report);
-    reader.leave(kNodeSection);
-    reader.leave(kCosimSection);
+    for (const char* section : {kNodeSection, kCosimSection, kRoverSection, kRoverNodeSection})
+      reader.leave(section);
     visitScene(reader, scene);
   }  // unknown keys are reported when the readers close
   // Range checks run too (on the defaults where a value could not be read): one report for all.

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "fedem_terramechanics/core/error.h"
+#include "fedem_terramechanics/core/rig/wheel_metrics.h"
 #include "fedem_terramechanics/core/terrain/terrain_exchange.h"
 #include "fedem_terramechanics/core/terrain/terrain_factory.h"
 
@@ -65,7 +66,9 @@ struct RoverSimulation::Impl {
 };
 
 void RoverSimulation::Impl::loadWheels(const std::string& xml, const io::PackageResolver& resolve) {
-  if (config.wheel_links.empty()) throw core::ConfigError({"rover: no wheel links given"});
+  core::ValidationReport report;
+  config.validate(report);
+  if (!report.problems().empty()) throw core::ConfigError(report.problems());
   for (const std::string& link : config.wheel_links) {
     io::UrdfWheelOptions opt;
     opt.wheel_link = link;
@@ -115,8 +118,14 @@ void RoverSimulation::Impl::updateKinematics() {
     kinematics[k].pose.linear() = link.linear() * wheels[k].wheelFrameInLink();
     kinematics[k].linear_velocity = bodies[k]->getLinearVelocity();
     kinematics[k].angular_velocity = bodies[k]->getAngularVelocity();
-    states[k].kinematics = kinematics[k];
-    states[k].spin_rad_s = wheels[k].geometry.joint_axis_sign * joints[k]->getVelocity(0);
+    RoverWheelState& w = states[k];
+    w.kinematics = kinematics[k];
+    w.joint_angle_rad = joints[k]->getPosition(0);
+    w.joint_velocity_rad_s = joints[k]->getVelocity(0);
+    w.spin_rad_s = wheels[k].geometry.joint_axis_sign * w.joint_velocity_rad_s;
+    const double along =
+        kinematics[k].linear_velocity.dot(core::wheelHeading(kinematics[k].pose.linear()).forward);
+    w.slip = core::slipRatio(wheels[k].geometry.radius_m, w.spin_rad_s, along);
   }
 }
 
@@ -226,6 +235,7 @@ const std::vector<io::UrdfWheel>& RoverSimulation::wheels() const { return impl_
 const std::vector<RoverWheelState>& RoverSimulation::wheelStates() const { return impl_->states; }
 double RoverSimulation::mass() const { return impl_->skel->getMass(); }
 Eigen::Vector3d RoverSimulation::centreOfMass() const { return impl_->skel->getCOM(); }
+std::string RoverSimulation::rootLink() const { return impl_->skel->getRootBodyNode()->getName(); }
 Eigen::Isometry3d RoverSimulation::chassisPose() const {
   return impl_->skel->getRootBodyNode()->getWorldTransform();
 }

@@ -8,6 +8,7 @@
 
 #include "fedem_terramechanics/core/error.h"
 #include "fedem_terramechanics/vehicle/rover_simulation.h"
+#include "fedem_terramechanics/vehicle/skid_steer.h"
 
 using namespace fedem_terramechanics;
 
@@ -111,4 +112,26 @@ TEST(Rover, BadSetUpsAreRefusedByName) {
   vehicle::RoverSimulation sim(hardGround(), urdf, rover());
   EXPECT_THROW(sim.setWheelSpeeds({1.0, 1.0}), core::Error);
   EXPECT_THROW(sim.setWheelSpeeds({1.0, 1.0, NAN, 1.0}), core::Error);
+}
+
+TEST(Rover, ItsSkidSteerComesFromItsWheelsAndTurnsItTheWayItSays) {
+  vehicle::RoverSimulation sim(hardGround(), read("urdf/rover_4w.urdf"), rover());
+  const vehicle::SkidSteer drive = vehicle::skidSteerOf(sim);
+  EXPECT_NEAR(drive.track_m, 0.5, 1e-12);
+  EXPECT_NEAR(drive.radius_m, 0.13, 1e-12);
+  EXPECT_EQ(drive.side, (std::vector<int>{1, -1, 1, -1}));
+  const std::vector<double> w = drive.wheelSpeeds(0.4, 0.5);  // left (v - w t/2)/r, right (v + w t/2)/r
+  EXPECT_NEAR(w[0], (0.4 - 0.125) / 0.13, 1e-12);
+  EXPECT_NEAR(w[1], (0.4 + 0.125) / 0.13, 1e-12);
+  // Turning on the spot at +0.5 rad/s: it yaws counter-clockwise, slower than commanded (the wheels
+  // skid sideways), and stays where it was.
+  sim.advanceTo(0.5);
+  sim.setWheelSpeeds(drive.wheelSpeeds(0.0, 0.5));
+  sim.advanceTo(1.5);
+  const Eigen::Matrix3d r = sim.chassisPose().linear();
+  const double yaw = std::atan2(r(1, 0), r(0, 0));
+  EXPECT_GT(yaw, 0.05);
+  EXPECT_LT(yaw, 0.5);
+  EXPECT_LT(sim.chassisPose().translation().head<2>().norm(), 0.02);
+  for (const vehicle::RoverWheelState& s : sim.wheelStates()) EXPECT_GT(std::abs(s.slip), 0.1);
 }

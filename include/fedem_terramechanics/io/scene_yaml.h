@@ -21,11 +21,14 @@ core::SceneConfig sceneFromYaml(const YAML::Node& root, const std::string& sourc
 core::SceneConfig loadSceneFile(const std::string& path);
 /// A scene file's YAML, unread; an unreadable or unparsable file is a ConfigError naming it.
 YAML::Node loadSceneYaml(const std::string& path);
-/// The top-level sections of a scene file that hold the nodes' own settings, which the scene reader
-/// leaves to them: the simulator node's (ros/node_config.h) and the co-simulation terrain node's
-/// (ros/terrain_node_config.h). One file serves either node.
+/// The top-level sections of a scene file that hold others' settings, which the scene reader leaves to
+/// them: the simulator node's (ros/node_config.h), the co-simulation terrain node's
+/// (ros/terrain_node_config.h), the rover's (vehicle/rover_config.h) and the rover node's
+/// (ros/rover_node_config.h). One file serves every node.
 constexpr const char* kNodeSection = "node";
 constexpr const char* kCosimSection = "cosim";
+constexpr const char* kRoverSection = "rover";
+constexpr const char* kRoverNodeSection = "rover_node";
 
 /// Every key the scene reader accepts, in the schema's order, with its default (and for a name, the
 /// valid names).

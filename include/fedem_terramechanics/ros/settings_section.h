@@ -15,29 +15,32 @@
 
 namespace fedem_terramechanics {
 
-/// Reads `section` of `root` into `settings` (visit(reader, settings), then settings.validate) and the
-/// scene from the rest into `scene`; throws one core::ConfigError, prefixed with `source`, listing the
-/// problems of both.
+/// Reads `section` of `root` into `settings` (visit(reader, settings), then settings.validate), its
+/// problems into `report`.
+template <class Settings, class Visit>
+void readSettingsSection(const YAML::Node& root, const char* section, Visit visit, Settings& settings,
+                         core::ValidationReport& report) {
+  if (!root.IsMap()) return;  // (a document that is not a map is the scene reader's to report)
+  const YAML::Node& map = root;
+  {
+    io::Reader reader(map[section], section, report);
+    visit(reader, settings);
+  }  // unknown keys are reported when the reader closes
+  settings.validate(report);
+}
+
+/// Reads the scene from `root` into `scene`; throws one core::ConfigError, prefixed with `source`,
+/// listing the problems of `report` (the node's own sections) and of the scene.
+void readSceneAfterSections(const YAML::Node& root, const std::string& source,
+                            const core::ValidationReport& report, core::SceneConfig& scene);
+
+/// A node's one section and the scene (readSettingsSection, readSceneAfterSections).
 template <class Settings, class Visit>
 void readSettingsAndScene(const YAML::Node& root, const std::string& source, const char* section, Visit visit,
                           Settings& settings, core::SceneConfig& scene) {
   core::ValidationReport report;
-  if (root.IsMap()) {  // (a document that is not a map is the scene reader's to report)
-    const YAML::Node& map = root;
-    {
-      io::Reader reader(map[section], section, report);
-      visit(reader, settings);
-    }  // unknown keys are reported when the reader closes
-    settings.validate(report);
-  }
-  std::vector<std::string> problems;
-  for (const auto& s : report.problems()) problems.push_back(source + ": " + s);
-  try {
-    scene = io::sceneFromYaml(root, source);
-  } catch (const core::ConfigError& e) {
-    problems.insert(problems.end(), e.problems().begin(), e.problems().end());
-  }
-  if (!problems.empty()) throw core::ConfigError(problems);
+  readSettingsSection(root, section, visit, settings, report);
+  readSceneAfterSections(root, source, report, scene);
 }
 
 /// The keys of `section` with their types, defaults (those of a default Settings) and valid ranges.

@@ -15,27 +15,19 @@
 #include "fedem_terramechanics/core/rig/scene_config.h"
 #include "fedem_terramechanics/core/terrain/terrain.h"
 #include "fedem_terramechanics/io/urdf_wheel.h"
+#include "fedem_terramechanics/vehicle/rover_config.h"
 
 namespace fedem_terramechanics {
 namespace vehicle {
-
-struct RoverConfig {
-  /// The URDF links the terrain carries, each on a continuous or revolute joint whose axle is the y
-  /// axis of its parent link; the order of every per-wheel list.
-  std::vector<std::string> wheel_links;
-  double initial_x_m = 0.0;  ///< the chassis origin's start over the ground [m]
-  double initial_y_m = 0.0;
-  double initial_yaw_rad = 0.0;
-  double initial_clearance_m = 0.005;  ///< between the lowest rim and the ground under it at start [m]
-  /// The coupling period (a whole number of the terrain's steps, integrator.time_step_s); 0: one step.
-  double exchange_period_s = 0.0;
-};
 
 /// One wheel's state after a period.
 struct RoverWheelState {
   core::TerrainForces forces;  ///< the terrain's mean wrench on the wheel over the period, world frame
   double spin_rad_s = 0.0;     ///< about the wheel frame's +y (the rig's sign)
-  core::WheelKinematics kinematics;
+  double joint_angle_rad = 0.0, joint_velocity_rad_s = 0.0;  ///< the URDF joint's own (its axis's sign)
+  /// (r w - v) / max(|r w|, |v|), v the centre's speed along the wheel's heading (the rig's slip) [-]
+  double slip = 0.0;
+  core::WheelKinematics kinematics;  ///< the wheel frame's, at the period's end
 };
 
 class RoverSimulation {
@@ -68,6 +60,7 @@ class RoverSimulation {
   const std::vector<RoverWheelState>& wheelStates() const;
   double mass() const;  ///< the whole rover [kg]
   Eigen::Vector3d centreOfMass() const;
+  std::string rootLink() const;           ///< the URDF's root link, the chassis
   Eigen::Isometry3d chassisPose() const;  ///< the root link's frame in the world
   Eigen::Vector3d chassisLinearVelocity() const;
   Eigen::Vector3d chassisAngularVelocity() const;
