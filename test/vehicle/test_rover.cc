@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "fedem_terramechanics/core/error.h"
+#include "fedem_terramechanics/core/terrain/wong_reece.h"
 #include "fedem_terramechanics/vehicle/rover_simulation.h"
 #include "fedem_terramechanics/vehicle/skid_steer.h"
 
@@ -134,4 +135,52 @@ TEST(Rover, ItsSkidSteerComesFromItsWheelsAndTurnsItTheWayItSays) {
   EXPECT_LT(yaw, 0.5);
   EXPECT_LT(sim.chassisPose().translation().head<2>().norm(), 0.02);
   for (const vehicle::RoverWheelState& s : sim.wheelStates()) EXPECT_GT(std::abs(s.slip), 0.1);
+}
+
+TEST(Rover, OnWongReeceSoilEachWheelIsTheSingleWheelModelAtItsLoadAndSlip) {
+  // The rover set down on LETE sand with its wheels turning at 3 rad/s: at its steady speed each
+  // wheel's mean sinkage, drawbar pull and torque are those of the one-wheel model (wong_reece_table's)
+  // at the wheel's mean load and slip, within 2 %. (The Wong-Reece terrain is the driven wheel's model:
+  // every wheel on the soil from the start and driven from the first step, none is pushed past its
+  // rolling speed, as one still on the strip would push those on the soil, or shoved while at rest
+  // as the chassis pitches into the soil.)
+  core::SceneConfig s = hardGround();
+  s.terrain.model = "wong_reece";
+  s.terrain.rigid.length_m = 1.5;  // the strip up to the soil at x = 0.5
+  s.terrain.wong_reece.soil = "lete_sand";
+  s.terrain.wong_reece.x_start_m = 0.5;
+  s.terrain.wong_reece.length_m = 3.0;
+  s.terrain.wong_reece.width_m = 1.2;
+  vehicle::RoverConfig c = rover();
+  c.exchange_period_s = 1e-3;
+  c.initial_x_m = 1.0;
+  c.initial_clearance_m = 0.0;  // set down touching
+  vehicle::RoverSimulation sim(s, read("urdf/rover_4w.urdf"), c);
+  sim.setWheelSpeeds({3.0, 3.0, 3.0, 3.0});
+  sim.advanceTo(2.0);
+  const std::size_t n = sim.wheelCount();
+  std::vector<double> load(n, 0.0), slip(n, 0.0), sinkage(n, 0.0), pull(n, 0.0), torque(n, 0.0);
+  int samples = 0;
+  for (; samples < 500; ++samples) {
+    sim.step();
+    for (std::size_t k = 0; k < n; ++k) {
+      const vehicle::RoverWheelState& w = sim.wheelStates()[k];
+      load[k] += w.forces.force_n.z();
+      slip[k] += w.slip;
+      sinkage[k] += w.forces.sinkage_m;
+      pull[k] += w.forces.gross_traction_n + w.forces.resistance_n;
+      torque[k] += -w.forces.torque_nm.dot(w.kinematics.pose.linear().col(1));  // resisting the spin
+    }
+  }
+  const core::WongReeceSoil soil = core::wongReeceSoilPreset("lete_sand");
+  for (std::size_t k = 0; k < n; ++k) {
+    const double fz = load[k] / samples, sk = slip[k] / samples;
+    const double z = core::wongReeceSinkage(soil, 0.13, 0.10, fz, sk);
+    const core::WongReeceForces f = core::wongReeceForces(soil, 0.13, 0.10, z, sk);
+    SCOPED_TRACE(kWheels[k]);
+    EXPECT_GT(sk, 0.0);  // driven
+    EXPECT_NEAR(sinkage[k] / samples, z, 0.02 * z);
+    EXPECT_NEAR(pull[k] / samples, f.drawbar_pull_n, 0.02 * std::abs(f.drawbar_pull_n) + 0.02 * 0.02 * fz);
+    EXPECT_NEAR(torque[k] / samples, f.torque_nm, 0.02 * f.torque_nm);
+  }
 }
