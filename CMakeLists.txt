@@ -94,7 +94,8 @@ target_link_libraries(${IO} PUBLIC ${CORE} yaml-cpp ${urdfdom_LIBRARIES} console
 # ---- vehicles: multibody rovers over the terrains (DART), no ROS ----
 find_package(DART 6 REQUIRED COMPONENTS utils-urdf CONFIG)
 set(VEHICLE ${PROJECT_NAME}_vehicle)
-add_library(${VEHICLE} src/vehicle/rover_config.cc src/vehicle/rover_simulation.cc src/vehicle/skid_steer.cc)
+add_library(${VEHICLE} src/vehicle/rover_config.cc src/vehicle/rover_scene.cc src/vehicle/rover_simulation.cc
+  src/vehicle/skid_steer.cc)
 target_include_directories(${VEHICLE} PUBLIC include)
 target_link_libraries(${VEHICLE} PUBLIC ${IO} PRIVATE dart dart-utils-urdf)
 
@@ -104,7 +105,6 @@ add_library(${ROSLAYER}
   src/ros/body_conversions.cc
   src/ros/node_config.cc
   src/ros/node_support.cc
-  src/ros/settings_section.cc
   src/ros/terrain_node_config.cc
   src/ros/xmlrpc_yaml.cc
   src/ros/sim_node.cc
@@ -134,8 +134,10 @@ foreach(tool dem_benchmark make_bed bed_study angle_of_repose stability_map wong
   fedem_executable(${tool} tools/${tool}.cc ${IO})
   target_link_libraries(${PROJECT_NAME}_${tool} CLI11::CLI11)
 endforeach()
-fedem_executable(rover_coupling tools/rover_coupling.cc ${VEHICLE})
-target_link_libraries(${PROJECT_NAME}_rover_coupling CLI11::CLI11)
+foreach(tool rover_coupling rover_drive)
+  fedem_executable(${tool} tools/${tool}.cc ${VEHICLE})
+  target_link_libraries(${PROJECT_NAME}_${tool} CLI11::CLI11)
+endforeach()
 # (The reference documents the node's settings too, which the ROS layer owns.)
 fedem_executable(config_reference tools/config_reference.cc ${ROSLAYER})
 target_link_libraries(${PROJECT_NAME}_config_reference CLI11::CLI11)

@@ -49,6 +49,7 @@ set(FEDEM_CORE_SOURCES src/core/error.cc src/core/engine_build.cc src/core/read_
 set(FEDEM_IO_SOURCES
   src/io/yaml_reader.cc
   src/io/scene_yaml.cc
+  src/io/settings_section.cc
   src/io/config_reference.cc
   src/io/data_paths.cc
   src/io/stl_reader.cc

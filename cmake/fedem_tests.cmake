@@ -54,6 +54,8 @@ fedem_add_check(tool_exit_codes DEPENDENCIES ${FEDEM_EXECUTABLES}
 fedem_add_check(rover_coupling_end_to_end DEPENDENCIES ${T}_rover_coupling
   COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_rover_coupling.sh $<TARGET_FILE:${T}_rover_coupling>
           ${PROJECT_SOURCE_DIR})
+fedem_add_check(rover_drive_end_to_end DEPENDENCIES ${T}_rover_drive
+  COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_rover_drive.sh $<TARGET_FILE:${T}_rover_drive> ${PROJECT_SOURCE_DIR})
 # docs/configuration.md is what config_reference prints from the scene's schema.
 fedem_add_check(configuration_reference_up_to_date DEPENDENCIES ${T}_config_reference
   COMMAND bash ${PROJECT_SOURCE_DIR}/test/check_config_reference.sh $<TARGET_FILE:${T}_config_reference>

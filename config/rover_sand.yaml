@@ -5,7 +5,7 @@
 #   rosrun fedem_terramechanics make_bed --config config/rover_sand.yaml
 rover:
   wheel_links: [wheel_fl, wheel_fr, wheel_rl, wheel_rr]
-  initial_x_m: -0.1
+  initial_x_m: 0.0          # the front wheels 5 cm before the sand, the rear ones 0.55 m
   exchange_period_s: 1.6e-4   # 10 terrain steps
 terrain:
   model: dem

@@ -6,7 +6,7 @@ set -uo pipefail
 bin=$1
 fail=0
 for tool in make_bed bed_study angle_of_repose stability_map wong_reece_table bevameter dem_benchmark \
-            config_reference rover_coupling; do
+            config_reference rover_coupling rover_drive; do
   exe=$bin/$tool
   [[ -x $exe ]] || { echo "FAIL: $exe missing"; fail=1; continue; }
   "$exe" --help > /dev/null 2>&1
@@ -18,7 +18,8 @@ for tool in make_bed bed_study angle_of_repose stability_map wong_reece_table be
     { echo "FAIL: $tool --no-such-option exited $code: $err"; fail=1; }
 done
 for bad in "make_bed --count x" "wong_reece_table --radius" "stability_map --dt 1e-6,-1" \
-           "dem_benchmark --threads 0" "bevameter --plates 0.1,abc" "rover_coupling --periods 1e-3,-2"; do
+           "dem_benchmark --threads 0" "bevameter --plates 0.1,abc" "rover_coupling --periods 1e-3,-2" \
+           "rover_drive --speed abc"; do
   read -r tool opt _ <<<"$bad"
   err=$("$bin/"$bad 2>&1)
   code=$?

@@ -8,16 +8,30 @@
 namespace fedem_terramechanics {
 namespace ros_conv {
 
-namespace {
-Eigen::Vector3d vec(const geometry_msgs::Vector3& v) { return {v.x, v.y, v.z}; }
-Eigen::Vector3d vec(const geometry_msgs::Point& v) { return {v.x, v.y, v.z}; }
-geometry_msgs::Vector3 msgVec(const Eigen::Vector3d& v) {
+geometry_msgs::Vector3 toVector3Msg(const Eigen::Vector3d& v) {
   geometry_msgs::Vector3 m;
   m.x = v.x();
   m.y = v.y();
   m.z = v.z();
   return m;
 }
+
+Eigen::Vector3d fromVector3Msg(const geometry_msgs::Vector3& v) { return {v.x, v.y, v.z}; }
+
+geometry_msgs::Quaternion toQuaternionMsg(const Eigen::Matrix3d& rotation) {
+  const Eigen::Quaterniond q(rotation);
+  geometry_msgs::Quaternion m;
+  m.w = q.w();
+  m.x = q.x();
+  m.y = q.y();
+  m.z = q.z();
+  return m;
+}
+
+namespace {
+Eigen::Vector3d vec(const geometry_msgs::Vector3& v) { return fromVector3Msg(v); }
+Eigen::Vector3d vec(const geometry_msgs::Point& v) { return {v.x, v.y, v.z}; }
+geometry_msgs::Vector3 msgVec(const Eigen::Vector3d& v) { return toVector3Msg(v); }
 }  // namespace
 
 core::WheelKinematics fromPoseTwist(const geometry_msgs::Pose& pose, const geometry_msgs::Twist& twist,
@@ -41,14 +55,10 @@ core::WheelKinematics fromPoseTwist(const geometry_msgs::Pose& pose, const geome
 
 void toPoseTwist(const core::WheelKinematics& wheel, const Eigen::Matrix3d& wheel_in_link,
                  geometry_msgs::Pose& pose, geometry_msgs::Twist& twist) {
-  const Eigen::Quaterniond q(Eigen::Matrix3d(wheel.pose.linear() * wheel_in_link.transpose()));
   pose.position.x = wheel.pose.translation().x();
   pose.position.y = wheel.pose.translation().y();
   pose.position.z = wheel.pose.translation().z();
-  pose.orientation.w = q.w();
-  pose.orientation.x = q.x();
-  pose.orientation.y = q.y();
-  pose.orientation.z = q.z();
+  pose.orientation = toQuaternionMsg(wheel.pose.linear() * wheel_in_link.transpose());
   twist.linear = msgVec(wheel.linear_velocity);
   twist.angular = msgVec(wheel.angular_velocity);
 }

@@ -1,6 +1,6 @@
 #include "fedem_terramechanics/ros/node_config.h"
 
-#include "fedem_terramechanics/ros/settings_section.h"
+#include "fedem_terramechanics/io/settings_section.h"
 
 namespace fedem_terramechanics {
 void NodeConfig::validate(core::ValidationReport& r) const {
@@ -33,7 +33,7 @@ void NodeConfig::validate(core::ValidationReport& r) const {
 
 NodeScene nodeSceneFromYaml(const YAML::Node& root, const std::string& source) {
   NodeScene out;
-  readSettingsAndScene(
+  io::readSettingsAndScene(
       root, source, io::kNodeSection, [](auto& v, NodeConfig& c) { visitNodeConfig(v, c); }, out.node,
       out.scene);
   return out;
@@ -52,7 +52,8 @@ YAML::Node nodeConfigToYaml(const NodeConfig& config) {
 }
 
 std::vector<io::SceneKey> nodeConfigKeys() {
-  return settingsKeys<NodeConfig>(io::kNodeSection, [](auto& v, NodeConfig& c) { visitNodeConfig(v, c); });
+  return io::settingsKeys<NodeConfig>(io::kNodeSection,
+                                      [](auto& v, NodeConfig& c) { visitNodeConfig(v, c); });
 }
 
 }  // namespace fedem_terramechanics

@@ -12,6 +12,7 @@
 #include "fedem_terramechanics/RoverState.h"
 #include "fedem_terramechanics/core/dem/dem_system.h"
 #include "fedem_terramechanics/io/data_paths.h"
+#include "fedem_terramechanics/ros/body_conversions.h"
 #include "fedem_terramechanics/ros/conversions.h"
 #include "fedem_terramechanics/ros/node_support.h"
 
@@ -21,23 +22,8 @@ namespace {
 // Lock-step: how long the node waits for a command before it publishes its last state again [s, wall].
 constexpr double kLockStepRepeatS = 0.5;
 
-geometry_msgs::Vector3 vec(const Eigen::Vector3d& v) {
-  geometry_msgs::Vector3 m;
-  m.x = v.x();
-  m.y = v.y();
-  m.z = v.z();
-  return m;
-}
-
-geometry_msgs::Quaternion quat(const Eigen::Matrix3d& r) {
-  const Eigen::Quaterniond q(r);
-  geometry_msgs::Quaternion m;
-  m.w = q.w();
-  m.x = q.x();
-  m.y = q.y();
-  m.z = q.z();
-  return m;
-}
+geometry_msgs::Vector3 vec(const Eigen::Vector3d& v) { return ros_conv::toVector3Msg(v); }
+geometry_msgs::Quaternion quat(const Eigen::Matrix3d& r) { return ros_conv::toQuaternionMsg(r); }
 
 }  // namespace
 

@@ -1,6 +1,6 @@
 #include "fedem_terramechanics/ros/rover_node_config.h"
 
-#include "fedem_terramechanics/ros/settings_section.h"
+#include "fedem_terramechanics/io/settings_section.h"
 
 namespace fedem_terramechanics {
 
@@ -37,15 +37,15 @@ void documentRover(io::Documenter& v, vehicle::RoverConfig& c) { vehicle::visitR
 RoverNodeScene roverNodeSceneFromYaml(const YAML::Node& root, const std::string& source) {
   RoverNodeScene out;
   core::ValidationReport report;
-  readSettingsSection(root, io::kRoverNodeSection, visitNode, out.node, report);
-  readSettingsSection(root, io::kRoverSection, visitRover, out.rover, report);
-  readSceneAfterSections(root, source, report, out.scene);
+  io::readSettingsSection(root, io::kRoverNodeSection, visitNode, out.node, report);
+  io::readSettingsSection(root, io::kRoverSection, visitRover, out.rover, report);
+  io::readSceneAfterSections(root, source, report, out.scene);
   return out;
 }
 
 std::vector<io::SceneKey> roverNodeConfigKeys() {
-  std::vector<io::SceneKey> keys = settingsKeys<RoverNodeConfig>(io::kRoverNodeSection, documentNode);
-  for (const io::SceneKey& k : settingsKeys<vehicle::RoverConfig>(io::kRoverSection, documentRover))
+  std::vector<io::SceneKey> keys = io::settingsKeys<RoverNodeConfig>(io::kRoverNodeSection, documentNode);
+  for (const io::SceneKey& k : io::settingsKeys<vehicle::RoverConfig>(io::kRoverSection, documentRover))
     keys.push_back(k);
   return keys;
 }

@@ -140,7 +140,8 @@ void TerrainNode::onBodies(const fedem_terramechanics::BodyStates::ConstPtr& msg
   }
   if (!refused.empty()) {
     ++refused_;
-    ROS_ERROR_THROTTLE(1.0, "fedem_terrain: exchange refused, nothing stepped: %s", refused.c_str());
+    if (refuse_throttle_.due())
+      ROS_ERROR("fedem_terrain: exchange refused, nothing stepped: %s", refused.c_str());
     return answer(msg->header.stamp, refused, {});
   }
   try {

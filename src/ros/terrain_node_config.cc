@@ -3,7 +3,7 @@
 #include <cmath>
 #include <set>
 
-#include "fedem_terramechanics/ros/settings_section.h"
+#include "fedem_terramechanics/io/settings_section.h"
 
 namespace fedem_terramechanics {
 
@@ -43,12 +43,12 @@ void document(io::Documenter& v, TerrainNodeConfig& c) { visitTerrainNodeConfig(
 
 TerrainNodeScene terrainNodeSceneFromYaml(const YAML::Node& root, const std::string& source) {
   TerrainNodeScene out;
-  readSettingsAndScene(root, source, io::kCosimSection, visit, out.cosim, out.scene);
+  io::readSettingsAndScene(root, source, io::kCosimSection, visit, out.cosim, out.scene);
   return out;
 }
 
 std::vector<io::SceneKey> terrainNodeConfigKeys() {
-  return settingsKeys<TerrainNodeConfig>(io::kCosimSection, document);
+  return io::settingsKeys<TerrainNodeConfig>(io::kCosimSection, document);
 }
 
 }  // namespace fedem_terramechanics

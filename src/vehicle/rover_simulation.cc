@@ -97,13 +97,18 @@ void RoverSimulation::Impl::buildTerrain() {
   std::unique_ptr<core::Terrain> terrain = core::makeTerrain(scene, tb);
   const double dt = scene.integrator.time_step_s;
   const double period = config.exchange_period_s > 0.0 ? config.exchange_period_s : dt;
-  stable_period = terrain->stableTimeStep(loads) * scene.integrator.max_step_fraction;
-  if (period > stable_period && !scene.integrator.allow_unstable_time_step) {
+  const double stable_step = terrain->stableTimeStep(loads) * scene.integrator.max_step_fraction;
+  stable_period = terrain->couplingTimeStep(loads) * scene.integrator.max_step_fraction;
+  const auto refuse = [&](const char* what, double value, double limit) {
     std::ostringstream s;
-    s << "rover: the coupling period " << period << " s exceeds the stability limit of the '"
+    s << "rover: " << what << " " << value << " s exceeds the stability limit of the '"
       << terrain->modelName() << "' terrain for wheels carrying " << share << " kg each: largest allowed "
-      << stable_period << " s; set integrator.allow_unstable_time_step: true to run past it anyway";
+      << limit << " s; set integrator.allow_unstable_time_step: true to run past it anyway";
     throw core::ConfigError({s.str()});
+  };
+  if (!scene.integrator.allow_unstable_time_step) {
+    if (dt > stable_step) refuse("integrator.time_step_s =", dt, stable_step);
+    if (period > stable_period) refuse("the coupling period", period, stable_period);
   }
   exchange = std::make_unique<core::TerrainExchange>(
       std::move(terrain), dt, period, scene.guards.max_overlap_fraction, scene.guards.max_speed_m_s);

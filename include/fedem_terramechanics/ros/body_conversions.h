@@ -17,6 +17,11 @@
 namespace fedem_terramechanics {
 namespace ros_conv {
 
+geometry_msgs::Vector3 toVector3Msg(const Eigen::Vector3d& v);
+Eigen::Vector3d fromVector3Msg(const geometry_msgs::Vector3& v);
+/// A rotation as a unit quaternion message.
+geometry_msgs::Quaternion toQuaternionMsg(const Eigen::Matrix3d& rotation);
+
 /// A link's pose and twist (world frame) as its wheel frame's kinematics: the wheel frame is the link
 /// frame turned by `wheel_in_link` (the wheel frame's axes in the link's; the same origin), so the
 /// twist is the link's. Throws core::Error for a value that is not finite or a quaternion whose norm is

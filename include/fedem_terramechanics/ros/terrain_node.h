@@ -27,6 +27,7 @@
 #include "fedem_terramechanics/core/engine_build.h"
 #include "fedem_terramechanics/core/terrain/terrain_exchange.h"
 #include "fedem_terramechanics/ros/terrain_node_config.h"
+#include "fedem_terramechanics/ros/wall_throttle.h"
 
 namespace fedem_terramechanics {
 
@@ -58,6 +59,7 @@ class TerrainNode {
   long refused_ = 0;
   double next_cloud_s_ = 0.0;
   ros::WallTime last_exchange_wall_;
+  WallThrottle refuse_throttle_{1.0};  // (wall time: the terrain's time stands still while refusing)
   std::vector<core::TerrainForces> last_;
   fedem_terramechanics::BodyWrenches last_answer_;  // the last exchange answered (names empty: none)
   ros::Publisher answer_pub_, cloud_pub_;

@@ -253,6 +253,10 @@ double DemTerrain::stableTimeStep(const std::vector<double>& loads_n) const {
   return std::min(strip_.stableTimeStep(loads_n), dem_.timeScales().max_time_step_s);
 }
 
+double DemTerrain::couplingTimeStep(const std::vector<double>& loads_n) const {
+  return strip_.stableTimeStep(loads_n);
+}
+
 void DemTerrain::samplePoints(std::vector<TerrainPoint>& out) const {
   const Particles& p = dem_.particles();
   for (std::size_t i = 0; i < p.size(); ++i)

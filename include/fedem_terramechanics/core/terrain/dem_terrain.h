@@ -45,6 +45,9 @@ class DemTerrain : public Terrain {
   double surfaceHeight(double x_m, double y_m) const override;
   double highestPointUnder(double x_m, double y_m, double hx_m, double hy_m) const override;
   double stableTimeStep(const std::vector<double>& vertical_loads_n) const override;
+  /// The wheels' contacts with the strip: the stiffest a wheel meets (the sand's grains are the softer
+  /// support); the grains' own limit bounds the terrain's step, not the coupling's.
+  double couplingTimeStep(const std::vector<double>& loads_n) const override;
   double kineticEnergy() const override { return dem_.particles().kineticEnergy(); }
   std::size_t removedParticles() const override { return dem_.removedCount(); }
   std::size_t particleCount() const override { return dem_.particles().size(); }

@@ -91,6 +91,12 @@ class Terrain {
   /// Largest stable time step for this terrain with body k under `vertical_loads_n[k]` (each moving the
   /// vertical mass it was made with) [s]. Throws Error when there is not one load per body.
   virtual double stableTimeStep(const std::vector<double>& vertical_loads_n) const = 0;
+  /// Largest period over which a vehicle coupled to the terrain may hold its bodies' motion (their
+  /// contacts' stability; the terrain's own steps inside the period are its stable step's business)
+  /// [s]. The stable step itself for terrains without dynamics of their own.
+  virtual double couplingTimeStep(const std::vector<double>& vertical_loads_n) const {
+    return stableTimeStep(vertical_loads_n);
+  }
   /// Kinetic energy of the terrain's own bodies [J] (0 for rigid models).
   virtual double kineticEnergy() const { return 0.0; }
   /// What the terrain's set-up allowed but doubts (e.g. a DEM step above the force-chain spin limit),

@@ -1,6 +1,6 @@
-// A node's own settings section of a scene file (`node`, `cosim`), read beside the scene: one schema
-// visitor and one validate() per settings struct, every problem of the section and of the scene
-// reported at once.
+// A settings section of a scene file that is not the scene's (a node's `node`, `cosim`, `rover_node`,
+// the vehicle's `rover`), read beside the scene: one schema visitor and one validate() per settings
+// struct, every problem of the sections and of the scene reported at once.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -14,6 +14,7 @@
 #include "fedem_terramechanics/io/schema.h"
 
 namespace fedem_terramechanics {
+namespace io {
 
 /// Reads `section` of `root` into `settings` (visit(reader, settings), then settings.validate), its
 /// problems into `report`.
@@ -23,7 +24,7 @@ void readSettingsSection(const YAML::Node& root, const char* section, Visit visi
   if (!root.IsMap()) return;  // (a document that is not a map is the scene reader's to report)
   const YAML::Node& map = root;
   {
-    io::Reader reader(map[section], section, report);
+    Reader reader(map[section], section, report);
     visit(reader, settings);
   }  // unknown keys are reported when the reader closes
   settings.validate(report);
@@ -45,16 +46,17 @@ void readSettingsAndScene(const YAML::Node& root, const std::string& source, con
 
 /// The keys of `section` with their types, defaults (those of a default Settings) and valid ranges.
 template <class Settings, class Visit>
-std::vector<io::SceneKey> settingsKeys(const char* section, Visit visit) {
+std::vector<SceneKey> settingsKeys(const char* section, Visit visit) {
   Settings defaults;
-  std::vector<io::SceneKey> keys;
-  io::Documenter d(section, keys);
+  std::vector<SceneKey> keys;
+  Documenter d(section, keys);
   visit(d, defaults);
   core::ValidationReport ranges;
   ranges.recordRanges();
   defaults.validate(ranges);
-  io::addRanges(keys, ranges.ranges());
+  addRanges(keys, ranges.ranges());
   return keys;
 }
 
+}  // namespace io
 }  // namespace fedem_terramechanics
