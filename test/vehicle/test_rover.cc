@@ -184,3 +184,20 @@ TEST(Rover, OnWongReeceSoilEachWheelIsTheSingleWheelModelAtItsLoadAndSlip) {
     EXPECT_NEAR(torque[k] / samples, f.torque_nm, 0.02 * f.torque_nm);
   }
 }
+
+TEST(Rover, TheGrouseredRoverLoadsItsMeshWheelsAndCarriesItsWeight) {
+  const io::PackageResolver resolve = [](const std::string& p) {
+    return p == "fedem_terramechanics" ? std::string(FEDEM_SOURCE_DIR) : std::string();
+  };
+  vehicle::RoverSimulation sim(hardGround(), read("urdf/rover_4w_grousered.urdf"), rover(), resolve);
+  for (const io::UrdfWheel& w : sim.wheels()) {
+    EXPECT_TRUE(w.geometry.from_mesh);
+    EXPECT_NEAR(w.geometry.radius_m, 0.13, 1e-6);  // the grouser tips
+    EXPECT_NEAR(w.geometry.width_m, 0.121875, 1e-6);
+  }
+  sim.advanceTo(0.7);  // (a probe behind every rim vertex: a slower rover than the cylinders')
+  const std::vector<double> fz = meanVerticalForces(sim, 0.3);
+  const double weight = sim.mass() * 9.81, total = fz[0] + fz[1] + fz[2] + fz[3];
+  EXPECT_NEAR(total, weight, 0.01 * weight);
+  EXPECT_NEAR((fz[0] + fz[1]) / total, (28.0 * 0.04 / 40.0 + 0.25) / 0.5, 0.02 * 0.556);
+}
