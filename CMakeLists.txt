@@ -153,7 +153,7 @@ install(DIRECTORY launch config urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINAT
 catkin_install_python(PROGRAMS
     scripts/slip_sweep_controller.py scripts/pass_controller.py scripts/summarize_bag.py
     scripts/sand_sweep.py scripts/plot_sand_sweep.py scripts/soak.py scripts/cosim_rig_client.py
-    scripts/compare_sweeps.py
+    scripts/compare_sweeps.py scripts/rover_controller.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---- tests ----
