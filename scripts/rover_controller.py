@@ -6,8 +6,8 @@ simulated time pass first (exit 1).
 Slip-aware with ~slip_limit > 0: each period it reads the wheels' slip (RoverState) and, while
 their mean exceeds the limit, takes the commanded speed down by ~slow_down (a fraction), to no less
 than ~min_fraction of ~speed; below the limit it brings it back up at the same rate. A rover that
-digs in on soft ground so spins its wheels less. Each period it logs nothing; every tenth of the way
-a line: x, speed commanded and measured, mean slip.
+digs in on soft ground so spins its wheels less. Every tenth of the way it prints a line: x, the speed
+measured and commanded, the mean slip.
 """
 import math
 import sys

@@ -34,7 +34,7 @@ def slip_ratio(radius, omega, v):
 
 
 class Exchanger:
-    """Sends BodyStates to a terrain node (namespace `terrain_ns`) and waits for each answer; an
+    """Sends BodyStates to the terrain node in namespace `ns` and waits for each answer; an
     exchange not answered within `resend_s` is sent again (the node answers a repeated exchange from
     its last answer), and one not answered within `timeout_s` raises ExchangeError."""
 
@@ -87,6 +87,8 @@ class Exchanger:
                 self.pub.publish(msg)
                 self.cv.wait(self.resend_s)
             answer = self.answers.pop(msg.header.stamp)
+            for stale in [k for k in self.answers if k <= msg.header.stamp]:  # (answers to a resend)
+                del self.answers[stale]
         if answer.error:
             raise ExchangeError(answer.error)
         self.count += 1
