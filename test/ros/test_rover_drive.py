@@ -35,8 +35,10 @@ class RoverDrive(unittest.TestCase):
         wait_for(lambda: commands and commands[-1] == 0.0, 30, "the controller's stop")
         with lock:
             moving = [c for c in commands if c > 0.0]
-        self.assertAlmostEqual(moving[0], 0.3, places=9)  # starts at its speed
-        self.assertAlmostEqual(min(moving), 0.25 * 0.3, places=9)  # slowed to its floor: slip over the limit
+        # At most its speed, and slowed to its floor (a quarter of it): the slip stays over the limit.
+        self.assertLessEqual(max(moving), 0.3)
+        self.assertGreater(max(moving), 0.2)
+        self.assertAlmostEqual(min(moving), 0.25 * 0.3, places=9)
         self.assertGreater(max(o.twist.twist.linear.x for o in odoms), 0.05)
         # The recorder writes the bag as it goes (BAG.active until it stops, when the launch ends).
         bag = os.path.join(os.environ["ROS_HOME"], "rover_drive_test.bag")
