@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The example rover controller: it drives the rover to its end, slowing down while the wheels' mean
-slip is above its limit (here below the hard strip's creep, so it slows down to its floor), and the
-run is recorded to a bag as it goes."""
+slip is above its limit (here below the hard strip's creep), never below its floor, and the run is
+recorded to a bag as it goes."""
 import os
 import threading
 import unittest
@@ -35,10 +35,14 @@ class RoverDrive(unittest.TestCase):
         wait_for(lambda: commands and commands[-1] == 0.0, 30, "the controller's stop")
         with lock:
             moving = [c for c in commands if c > 0.0]
-        # At most its speed, and slowed to its floor (a quarter of it): the slip stays over the limit.
+        # Never above its speed nor below its floor (a quarter of it), and slowed down (at least twice
+        # by 5 %) while the slip was over the limit. How far depends on when, in wall time, the
+        # controller reads the slip that swings about the limit as the rover speeds up and slows
+        # down: from 0.19 to the floor of 0.075 m/s on runs of this test.
         self.assertLessEqual(max(moving), 0.3)
         self.assertGreater(max(moving), 0.2)
-        self.assertAlmostEqual(min(moving), 0.25 * 0.3, places=9)
+        self.assertGreaterEqual(min(moving), 0.25 * 0.3 - 1e-12)
+        self.assertLess(min(moving), 0.3 * 0.95 * 0.95 + 1e-12)
         self.assertGreater(max(o.twist.twist.linear.x for o in odoms), 0.05)
         # The recorder writes the bag as it goes (BAG.active until it stops, when the launch ends).
         bag = os.path.join(os.environ["ROS_HOME"], "rover_drive_test.bag")
