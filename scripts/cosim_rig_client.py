@@ -16,10 +16,10 @@ import sys
 
 import rospy
 
+from fedem_terramechanics import sand_runs
 from fedem_terramechanics.cosim_rig import ExchangeError, Exchanger, RigClient
 
-COLUMNS = ("time_s,x_m,z_m,phase,slip,angular_velocity_rad_s,linear_velocity_m_s,normal_force_n,"
-           "drawbar_pull_n,gross_traction_n,resistance_n,driving_torque_nm,sinkage_m,contacts")
+COLUMNS = sand_runs.PASS_COLUMNS
 
 
 def write_csv(path, header, rows):

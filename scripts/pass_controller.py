@@ -28,12 +28,11 @@ from fedem_terramechanics.msg import WheelCommand, WheelState
 from diagnostic_msgs.msg import DiagnosticArray
 from sensor_msgs.msg import PointCloud2
 
-from fedem_terramechanics import rig_params  # noqa: E402
+from fedem_terramechanics import rig_params, sand_runs  # noqa: E402
 from fedem_terramechanics.lock_step_gate import StateGate  # noqa: E402
 from fedem_terramechanics.pass_journal import JournalError, PassJournal  # noqa: E402
 
-COLUMNS = ("time_s,x_m,z_m,phase,slip,angular_velocity_rad_s,linear_velocity_m_s,normal_force_n,"
-           "drawbar_pull_n,gross_traction_n,resistance_n,driving_torque_nm,sinkage_m,contacts")
+COLUMNS = sand_runs.PASS_COLUMNS
 
 
 class Pass:

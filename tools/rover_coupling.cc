@@ -1,8 +1,9 @@
 // rover_coupling: where the coupling of a rover's multibody dynamics to the terrain stops being
 // stable. For each exchange period of a list, the rover (e.g. urdf/rover_4w.urdf) is dropped
-// onto the scene's ground where its rover section puts it and left at rest; a period is stable when the rover comes to rest carrying
-// its weight, unstable when the run diverges (a guard trips) or the chassis still bounces. Each row
-// gives the coupling's stability estimate beside it (the period the rover refuses to run past).
+// onto the scene's ground where its rover section puts it and left at rest; a period is stable when the rover
+// comes to rest carrying its weight, unstable when the run diverges (a guard trips) or the chassis still
+// bounces. Each row gives the coupling's stability estimate beside it (the period the rover refuses to run
+// past).
 //
 //   rover_coupling --config SCENE.yaml --urdf ROVER.urdf [--wheels LIST] [--periods LIST]
 //                  [--seconds S] [--csv FILE]
@@ -14,7 +15,8 @@
 #include <sstream>
 
 #include "fedem_terramechanics/core/error.h"
-#include "fedem_terramechanics/io/data_paths.h"
+#include "fedem_terramechanics/core/read_file.h"
+#include "fedem_terramechanics/io/scene_yaml.h"
 #include "fedem_terramechanics/vehicle/rover_scene.h"
 #include "fedem_terramechanics/vehicle/rover_simulation.h"
 #include "tool_args.h"
@@ -69,7 +71,8 @@ int main(int argc, char** argv) {
   double seconds = 1.5;
   app.add_option("--config", config, "the scene (terrain, integrator, guards); needed");
   app.add_option("--urdf", urdf_path, "the rover; needed");
-  app.add_option("--wheels", wheels, "its wheel links, comma-separated (default: the scene's rover.wheel_links)");
+  app.add_option("--wheels", wheels,
+                 "its wheel links, comma-separated (default: the scene's rover.wheel_links)");
   app.add_option("--periods", periods, "the coupling periods to try [s], comma-separated");
   app.add_option("--seconds", seconds, "how long each run lasts [s]")->check(CLI::Range(0.5, 100.0));
   app.add_option("--csv", csv, "also write the rows to this file");
@@ -82,14 +85,10 @@ int main(int argc, char** argv) {
           tools::parseNumber("--periods", p, "a positive period", [](double v) { return v > 0.0; }));
     if (config.empty() || urdf_path.empty()) throw fedem::core::Error("--config and --urdf are needed");
     fedem::vehicle::RoverScene rs = fedem::vehicle::loadRoverSceneFile(config);
-    if (rs.scene.terrain.model == "dem")
-      rs.scene.terrain.dem.bed_file = fedem::io::dataPath(rs.scene.terrain.dem.bed_file, nullptr);
-    std::ifstream in(urdf_path);
-    std::stringstream text;
-    text << in.rdbuf();
-    if (!in) throw fedem::core::Error("--urdf " + urdf_path + ": cannot be read");
+    fedem::io::resolveDataPaths(rs.scene, &fedem::io::packagePathFromEnvironment);
+    const std::string urdf = fedem::core::readRegularFile(urdf_path, "--urdf file");
     if (!wheels.empty()) rs.rover.wheel_links = tools::splitList(wheels);
-    for (double p : list) rows.push_back(runAtRest(rs.scene, text.str(), rs.rover, p, seconds));
+    for (double p : list) rows.push_back(runAtRest(rs.scene, urdf, rs.rover, p, seconds));
   } catch (const fedem::core::Error& e) {
     std::fprintf(stderr, "rover_coupling: %s\n", e.what());
     return tools::kExitBadInput;

@@ -16,7 +16,8 @@
 
 #include "fedem_terramechanics/core/dem/dem_system.h"
 #include "fedem_terramechanics/core/error.h"
-#include "fedem_terramechanics/io/data_paths.h"
+#include "fedem_terramechanics/core/read_file.h"
+#include "fedem_terramechanics/io/scene_yaml.h"
 #include "fedem_terramechanics/vehicle/rover_scene.h"
 #include "fedem_terramechanics/vehicle/rover_simulation.h"
 #include "fedem_terramechanics/vehicle/skid_steer.h"
@@ -54,14 +55,10 @@ std::string row(const fedem::vehicle::RoverSimulation& sim, double wall) {
 
 int drive(const Options& o) {
   fedem::vehicle::RoverScene rs = fedem::vehicle::loadRoverSceneFile(o.config);
-  if (rs.scene.terrain.model == "dem")
-    rs.scene.terrain.dem.bed_file = fedem::io::dataPath(rs.scene.terrain.dem.bed_file, nullptr);
-  std::ifstream in(o.urdf);
-  std::stringstream text;
-  text << in.rdbuf();
-  if (!in) throw fedem::core::Error("--urdf " + o.urdf + ": cannot be read");
+  fedem::io::resolveDataPaths(rs.scene, &fedem::io::packagePathFromEnvironment);
+  const std::string urdf = fedem::core::readRegularFile(o.urdf, "--urdf file");
   fedem::core::DemSystem::setThreads(o.threads);
-  fedem::vehicle::RoverSimulation sim(rs.scene, text.str(), rs.rover);
+  fedem::vehicle::RoverSimulation sim(rs.scene, urdf, rs.rover);
   const fedem::vehicle::SkidSteer mixer = fedem::vehicle::skidSteerOf(sim);
   std::ostringstream out;
   out << header(sim) << "\n";

@@ -9,6 +9,11 @@ terrain.dem.bin_lo_m[0]). Its samples split into
 import csv
 import math
 
+# A pass CSV's columns, after its '# slip_cmd=...' line: scripts/pass_controller.py and
+# scripts/cosim_rig_client.py write them, load_pass reads them.
+PASS_COLUMNS = ("time_s,x_m,z_m,phase,slip,angular_velocity_rad_s,linear_velocity_m_s,normal_force_n,"
+                "drawbar_pull_n,gross_traction_n,resistance_n,driving_torque_nm,sinkage_m,contacts")
+
 
 def load_pass(path):
     """Returns (meta, rows): meta from the '# key=value ...' line, rows as dicts of floats."""

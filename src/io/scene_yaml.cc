@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "fedem_terramechanics/core/read_file.h"
+#include "fedem_terramechanics/io/data_paths.h"
 #include "fedem_terramechanics/io/schema.h"
 
 namespace fedem_terramechanics {
@@ -236,6 +237,11 @@ YAML::Node sceneToYaml(const SceneConfig& scene) {
   Writer w(root);
   visitScene(w, copy);
   return root;
+}
+
+void resolveDataPaths(SceneConfig& scene, const PackageResolver& resolve_package) {
+  if (scene.terrain.model == "dem")
+    scene.terrain.dem.bed_file = dataPath(scene.terrain.dem.bed_file, resolve_package);
 }
 
 }  // namespace io

@@ -28,19 +28,13 @@ geometry_msgs::Quaternion toQuaternionMsg(const Eigen::Matrix3d& rotation) {
   return m;
 }
 
-namespace {
-Eigen::Vector3d vec(const geometry_msgs::Vector3& v) { return fromVector3Msg(v); }
-Eigen::Vector3d vec(const geometry_msgs::Point& v) { return {v.x, v.y, v.z}; }
-geometry_msgs::Vector3 msgVec(const Eigen::Vector3d& v) { return toVector3Msg(v); }
-}  // namespace
-
 core::WheelKinematics fromPoseTwist(const geometry_msgs::Pose& pose, const geometry_msgs::Twist& twist,
                                     const Eigen::Matrix3d& wheel_in_link) {
   const Eigen::Quaterniond q(pose.orientation.w, pose.orientation.x, pose.orientation.y, pose.orientation.z);
   core::WheelKinematics k;
-  k.pose.translation() = vec(pose.position);
-  k.linear_velocity = vec(twist.linear);
-  k.angular_velocity = vec(twist.angular);
+  k.pose.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  k.linear_velocity = fromVector3Msg(twist.linear);
+  k.angular_velocity = fromVector3Msg(twist.angular);
   if (!q.coeffs().allFinite() || !k.pose.translation().allFinite() || !k.linear_velocity.allFinite() ||
       !k.angular_velocity.allFinite())
     throw core::Error("a pose or twist that is not finite");
@@ -59,8 +53,8 @@ void toPoseTwist(const core::WheelKinematics& wheel, const Eigen::Matrix3d& whee
   pose.position.y = wheel.pose.translation().y();
   pose.position.z = wheel.pose.translation().z();
   pose.orientation = toQuaternionMsg(wheel.pose.linear() * wheel_in_link.transpose());
-  twist.linear = msgVec(wheel.linear_velocity);
-  twist.angular = msgVec(wheel.angular_velocity);
+  twist.linear = toVector3Msg(wheel.linear_velocity);
+  twist.angular = toVector3Msg(wheel.angular_velocity);
 }
 
 std::vector<core::WheelKinematics> fromBodyStatesMsg(const fedem_terramechanics::BodyStates& msg,
@@ -107,8 +101,8 @@ fedem_terramechanics::BodyWrenches toBodyWrenchesMsg(const std::vector<core::Ter
   m.names = names;
   for (const core::TerrainForces& f : forces) {
     geometry_msgs::Wrench w;
-    w.force = msgVec(f.force_n);
-    w.torque = msgVec(f.torque_nm);
+    w.force = toVector3Msg(f.force_n);
+    w.torque = toVector3Msg(f.torque_nm);
     m.wrenches.push_back(w);
     m.gross_traction.push_back(f.gross_traction_n);
     m.resistance.push_back(f.resistance_n);
@@ -125,8 +119,8 @@ std::vector<core::TerrainForces> fromBodyWrenchesMsg(const fedem_terramechanics:
     throw core::Error("BodyWrenches: its lists are not all of one length");
   std::vector<core::TerrainForces> out(n);
   for (std::size_t k = 0; k < n; ++k) {
-    out[k].force_n = vec(msg.wrenches[k].force);
-    out[k].torque_nm = vec(msg.wrenches[k].torque);
+    out[k].force_n = fromVector3Msg(msg.wrenches[k].force);
+    out[k].torque_nm = fromVector3Msg(msg.wrenches[k].torque);
     out[k].gross_traction_n = msg.gross_traction[k];
     out[k].resistance_n = msg.resistance[k];
     out[k].sinkage_m = msg.sinkage[k];

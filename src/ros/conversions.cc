@@ -131,5 +131,14 @@ std::vector<core::TerrainPoint> fromPointCloud(const sensor_msgs::PointCloud2& c
   return out;
 }
 
+sensor_msgs::PointCloud2 terrainCloud(const core::Terrain& terrain, const std::string& frame_id, int stride,
+                                      double time_s, const Eigen::Vector3f& lo, const Eigen::Vector3f& hi) {
+  std::vector<core::TerrainPoint> points;
+  terrain.samplePoints(points);
+  sensor_msgs::PointCloud2 cloud = toPointCloud(points, frame_id, stride, lo, hi);
+  cloud.header.stamp = toRosTime(time_s);
+  return cloud;
+}
+
 }  // namespace ros_conv
 }  // namespace fedem_terramechanics

@@ -11,7 +11,7 @@
 
 #include "fedem_terramechanics/RoverState.h"
 #include "fedem_terramechanics/core/dem/dem_system.h"
-#include "fedem_terramechanics/io/data_paths.h"
+#include "fedem_terramechanics/io/scene_yaml.h"
 #include "fedem_terramechanics/ros/body_conversions.h"
 #include "fedem_terramechanics/ros/conversions.h"
 #include "fedem_terramechanics/ros/node_support.h"
@@ -22,9 +22,6 @@ namespace {
 // Lock-step: how long the node waits for a command before it publishes its last state again [s, wall].
 constexpr double kLockStepRepeatS = 0.5;
 
-geometry_msgs::Vector3 vec(const Eigen::Vector3d& v) { return ros_conv::toVector3Msg(v); }
-geometry_msgs::Quaternion quat(const Eigen::Matrix3d& r) { return ros_conv::toQuaternionMsg(r); }
-
 }  // namespace
 
 RoverNode::RoverNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), diagnostics_(nh, pnh) {
@@ -32,8 +29,7 @@ RoverNode::RoverNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
       roverNodeSceneFromYaml(privateParameters(pnh_), "parameters " + pnh_.getNamespace());
   node_ = loaded.node;
   core::DemSystem::setThreads(node_.threads);
-  if (loaded.scene.terrain.model == "dem")
-    loaded.scene.terrain.dem.bed_file = io::dataPath(loaded.scene.terrain.dem.bed_file, packageResolver());
+  io::resolveDataPaths(loaded.scene, packageResolver());
   sim_ = std::make_unique<vehicle::RoverSimulation>(loaded.scene, loadRobotDescription(pnh_), loaded.rover,
                                                     packageResolver());
   drive_ = vehicle::skidSteerOf(*sim_);
@@ -104,14 +100,15 @@ void RoverNode::publishState() {
   odom.pose.pose.position.x = pose.translation().x();
   odom.pose.pose.position.y = pose.translation().y();
   odom.pose.pose.position.z = pose.translation().z();
-  odom.pose.pose.orientation = quat(pose.linear());
-  odom.twist.twist.linear = vec(pose.linear().transpose() * sim_->chassisLinearVelocity());
-  odom.twist.twist.angular = vec(pose.linear().transpose() * sim_->chassisAngularVelocity());
+  odom.pose.pose.orientation = ros_conv::toQuaternionMsg(pose.linear());
+  odom.twist.twist.linear = ros_conv::toVector3Msg(pose.linear().transpose() * sim_->chassisLinearVelocity());
+  odom.twist.twist.angular =
+      ros_conv::toVector3Msg(pose.linear().transpose() * sim_->chassisAngularVelocity());
   odom_pub_.publish(odom);
   geometry_msgs::TransformStamped t;
   t.header = odom.header;
   t.child_frame_id = odom.child_frame_id;
-  t.transform.translation = vec(pose.translation());
+  t.transform.translation = ros_conv::toVector3Msg(pose.translation());
   t.transform.rotation = odom.pose.pose.orientation;
   tf_.sendTransform(t);
   sensor_msgs::JointState js;
@@ -130,8 +127,8 @@ void RoverNode::publishState() {
     st.resistance.push_back(w.forces.resistance_n);
     st.contact_count.push_back(std::uint32_t(std::max(0, w.forces.contacts)));
     geometry_msgs::Wrench wrench;
-    wrench.force = vec(w.forces.force_n);
-    wrench.torque = vec(w.forces.torque_nm);
+    wrench.force = ros_conv::toVector3Msg(w.forces.force_n);
+    wrench.torque = ros_conv::toVector3Msg(w.forces.torque_nm);
     st.wrenches.push_back(wrench);
   }
   joint_pub_.publish(js);
@@ -141,14 +138,8 @@ void RoverNode::publishState() {
 
 void RoverNode::publishCloud() {
   if (cloud_pub_.getNumSubscribers() == 0) return;
-  std::vector<core::TerrainPoint> points;
-  sim_->terrain().samplePoints(points);
-  const float inf = std::numeric_limits<float>::infinity();
-  sensor_msgs::PointCloud2 cloud =
-      ros_conv::toPointCloud(points, frame(node_.odom_frame), node_.cloud_stride,
-                             Eigen::Vector3f::Constant(-inf), Eigen::Vector3f::Constant(inf));
-  cloud.header.stamp = ros_conv::toRosTime(sim_->time());
-  cloud_pub_.publish(cloud);
+  cloud_pub_.publish(
+      ros_conv::terrainCloud(sim_->terrain(), frame(node_.odom_frame), node_.cloud_stride, sim_->time()));
 }
 
 void RoverNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {

@@ -48,8 +48,7 @@ SimNode::SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), 
   core::DemSystem::setThreads(threads_);
   core::SceneConfig& scene = loaded.scene;
   const io::PackageResolver resolve = packageResolver();
-  if (scene.terrain.model == "dem")
-    scene.terrain.dem.bed_file = io::dataPath(scene.terrain.dem.bed_file, resolve);
+  io::resolveDataPaths(scene, resolve);
   io::UrdfWheelOptions opt;
   opt.wheel_link = node_.wheel_link;
   opt.wheel_joint = node_.wheel_joint;
@@ -380,16 +379,12 @@ void SimNode::reportCost() {
 
 void SimNode::publishCloud() {
   if (cloud_pub_.getNumSubscribers() == 0) return;
-  std::vector<core::TerrainPoint> points;
-  sim_->terrain().samplePoints(points);
-  const int stride = node_.cloud_stride;
   Eigen::Vector3f lo = Eigen::Vector3f::Constant(-INFINITY), hi = Eigen::Vector3f::Constant(INFINITY);
   const double x = sim_->state().x_m;
   if (node_.cloud_behind_m > 0.0) lo.x() = float(x - node_.cloud_behind_m);
   if (node_.cloud_ahead_m > 0.0) hi.x() = float(x + node_.cloud_ahead_m);
-  sensor_msgs::PointCloud2 cloud = ros_conv::toPointCloud(points, node_.world_frame, stride, lo, hi);
-  cloud.header.stamp = ros_conv::toRosTime(sim_->state().time_s);
-  cloud_pub_.publish(cloud);
+  cloud_pub_.publish(ros_conv::terrainCloud(sim_->terrain(), node_.world_frame, node_.cloud_stride,
+                                            sim_->state().time_s, lo, hi));
 }
 
 void SimNode::publishDiagnostics(bool force) {

@@ -19,8 +19,6 @@
 namespace fedem_terramechanics {
 namespace {
 
-constexpr double kGravity = 9.81;
-
 // The bodies of cosim.body_links, each from its link in the URDF and its joint; the wheel frame's axes
 // in the link's into `wheel_in_link`.
 std::vector<core::TerrainBody> loadBodies(const std::string& urdf, const TerrainNodeConfig& cosim,
@@ -34,27 +32,10 @@ std::vector<core::TerrainBody> loadBodies(const std::string& urdf, const Terrain
     const io::UrdfWheel wheel = io::wheelFromUrdf(urdf, opt, packageResolver());
     const double mass = cosim.verticalMass(k);
     bodies.push_back(
-        {wheel.geometry, mass, core::resolvedProbeRadius(scene, wheel.geometry, mass * kGravity)});
+        {wheel.geometry, mass, core::resolvedProbeRadius(scene, wheel.geometry, mass * core::kGravity_m_s2)});
     wheel_in_link.push_back(wheel.wheelFrameInLink());
   }
   return bodies;
-}
-
-// The step the scene's integrator takes, checked against the terrain's stable step for every body's
-// weight (as the rig checks its own).
-void checkTimeStep(const core::Terrain& terrain, const core::SceneConfig& scene,
-                   const std::vector<core::TerrainBody>& bodies) {
-  std::vector<double> loads;
-  for (const core::TerrainBody& b : bodies) loads.push_back(b.vertical_mass_kg * kGravity);
-  const double stable = terrain.stableTimeStep(loads) * scene.integrator.max_step_fraction;
-  const double dt = scene.integrator.time_step_s;
-  if (dt > stable && !scene.integrator.allow_unstable_time_step) {
-    std::ostringstream s;
-    s << "integrator.time_step_s = " << dt << " exceeds the stability limit of the '" << terrain.modelName()
-      << "' terrain for these bodies: largest allowed step " << stable
-      << " s; set integrator.allow_unstable_time_step: true to run past it anyway";
-    throw core::ConfigError({s.str()});
-  }
 }
 
 }  // namespace
@@ -66,13 +47,12 @@ TerrainNode::TerrainNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   cosim_ = loaded.cosim;
   scene_ = loaded.scene;
   core::DemSystem::setThreads(cosim_.threads);
-  if (scene_.terrain.model == "dem")
-    scene_.terrain.dem.bed_file = io::dataPath(scene_.terrain.dem.bed_file, packageResolver());
+  io::resolveDataPaths(scene_, packageResolver());
   const std::vector<core::TerrainBody> bodies =
       loadBodies(loadRobotDescription(pnh_), cosim_, scene_, wheel_in_link_);
   names_ = cosim_.body_links;
   std::unique_ptr<core::Terrain> terrain = core::makeTerrain(scene_, bodies);
-  checkTimeStep(*terrain, scene_, bodies);
+  core::checkedStableTimeStep(*terrain, scene_, core::bodyWeights(bodies));
   exchange_ = std::make_unique<core::TerrainExchange>(
       std::move(terrain), scene_.integrator.time_step_s, cosim_.exchange_period_s,
       scene_.guards.max_overlap_fraction, scene_.guards.max_speed_m_s);
@@ -167,22 +147,15 @@ bool TerrainNode::onHeight(TerrainHeight::Request& req, TerrainHeight::Response&
     return true;
   }
   res.surface_z = terrain.surfaceHeight(req.x, req.y);
-  const double under = terrain.highestPointUnder(req.x, req.y, req.half_x, req.half_y);
-  res.highest_z = std::isfinite(under) ? std::max(under, res.surface_z) : res.surface_z;
+  res.highest_z = terrain.highestPointUnder(req.x, req.y, req.half_x, req.half_y);  // (the surface at least)
   res.soft = terrain.softGroundAt(req.x, req.y);
   return true;
 }
 
 void TerrainNode::publishCloud() {
   if (cloud_pub_.getNumSubscribers() == 0) return;
-  std::vector<core::TerrainPoint> points;
-  exchange_->terrain().samplePoints(points);
-  const float inf = std::numeric_limits<float>::infinity();
-  sensor_msgs::PointCloud2 cloud =
-      ros_conv::toPointCloud(points, cosim_.world_frame, cosim_.cloud_stride, Eigen::Vector3f::Constant(-inf),
-                             Eigen::Vector3f::Constant(inf));
-  cloud.header.stamp = ros_conv::toRosTime(exchange_->time());
-  cloud_pub_.publish(cloud);
+  cloud_pub_.publish(ros_conv::terrainCloud(exchange_->terrain(), cosim_.world_frame, cosim_.cloud_stride,
+                                            exchange_->time()));
 }
 
 void TerrainNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {

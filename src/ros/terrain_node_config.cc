@@ -1,22 +1,13 @@
 #include "fedem_terramechanics/ros/terrain_node_config.h"
 
 #include <cmath>
-#include <set>
 
 #include "fedem_terramechanics/io/settings_section.h"
 
 namespace fedem_terramechanics {
 
 void TerrainNodeConfig::validate(core::ValidationReport& r) const {
-  std::set<std::string> distinct;
-  std::string list;
-  bool named = true;
-  for (const std::string& link : body_links) {
-    named = named && !link.empty() && distinct.insert(link).second;
-    list += (list.empty() ? "'" : ", '") + link + "'";
-  }
-  r.require(named && !body_links.empty() && body_links.size() <= 64, "cosim.body_links", "[" + list + "]",
-            "1 to 64 distinct, non-empty link names");
+  r.requireNames("cosim.body_links", body_links, 64, "link");
   r.require(vertical_masses_kg.size() == 1 || vertical_masses_kg.size() == body_links.size(),
             "cosim.vertical_masses_kg", std::to_string(vertical_masses_kg.size()) + " masses",
             "one, or one per link of cosim.body_links");

@@ -1,20 +1,10 @@
 #include "fedem_terramechanics/vehicle/rover_config.h"
 
-#include <set>
-
 namespace fedem_terramechanics {
 namespace vehicle {
 
 void RoverConfig::validate(core::ValidationReport& r) const {
-  std::set<std::string> distinct;
-  std::string list;
-  bool named = true;
-  for (const std::string& link : wheel_links) {
-    named = named && !link.empty() && distinct.insert(link).second;
-    list += (list.empty() ? "'" : ", '") + link + "'";
-  }
-  r.require(named && !wheel_links.empty() && wheel_links.size() <= 64, "rover.wheel_links", "[" + list + "]",
-            "1 to 64 distinct, non-empty link names");
+  r.requireNames("rover.wheel_links", wheel_links, 64, "link");
   r.require(core::finiteIn(initial_x_m, -1e4, 1e4), "rover.initial_x_m", initial_x_m, "[-1e4, 1e4]");
   r.require(core::finiteIn(initial_y_m, -1e4, 1e4), "rover.initial_y_m", initial_y_m, "[-1e4, 1e4]");
   r.require(core::finiteIn(initial_yaw_rad, -10.0, 10.0), "rover.initial_yaw_rad", initial_yaw_rad,

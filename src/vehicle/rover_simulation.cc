@@ -21,7 +21,6 @@ namespace fedem_terramechanics {
 namespace vehicle {
 
 namespace {
-constexpr double kGravity = 9.81;
 
 // The URDF as a DART skeleton on a floating root, its package:// URIs resolved.
 dart::dynamics::SkeletonPtr loadSkeleton(const std::string& xml, const io::PackageResolver& resolve) {
@@ -68,7 +67,7 @@ struct RoverSimulation::Impl {
 void RoverSimulation::Impl::loadWheels(const std::string& xml, const io::PackageResolver& resolve) {
   core::ValidationReport report;
   config.validate(report);
-  if (!report.problems().empty()) throw core::ConfigError(report.problems());
+  report.throwIfAny();
   for (const std::string& link : config.wheel_links) {
     io::UrdfWheelOptions opt;
     opt.wheel_link = link;
@@ -89,26 +88,21 @@ void RoverSimulation::Impl::loadWheels(const std::string& xml, const io::Package
 void RoverSimulation::Impl::buildTerrain() {
   const double share = skel->getMass() / double(wheels.size());
   std::vector<core::TerrainBody> tb;
-  std::vector<double> loads;
-  for (const io::UrdfWheel& w : wheels) {
-    tb.push_back({w.geometry, share, core::resolvedProbeRadius(scene, w.geometry, share * kGravity)});
-    loads.push_back(share * kGravity);
-  }
+  for (const io::UrdfWheel& w : wheels)
+    tb.push_back(
+        {w.geometry, share, core::resolvedProbeRadius(scene, w.geometry, share * core::kGravity_m_s2)});
   std::unique_ptr<core::Terrain> terrain = core::makeTerrain(scene, tb);
+  const std::vector<double> loads = core::bodyWeights(tb);
+  core::checkedStableTimeStep(*terrain, scene, loads);
   const double dt = scene.integrator.time_step_s;
   const double period = config.exchange_period_s > 0.0 ? config.exchange_period_s : dt;
-  const double stable_step = terrain->stableTimeStep(loads) * scene.integrator.max_step_fraction;
   stable_period = terrain->couplingTimeStep(loads) * scene.integrator.max_step_fraction;
-  const auto refuse = [&](const char* what, double value, double limit) {
+  if (period > stable_period && !scene.integrator.allow_unstable_time_step) {
     std::ostringstream s;
-    s << "rover: " << what << " " << value << " s exceeds the stability limit of the '"
+    s << "rover: the coupling period " << period << " s exceeds the stability limit of the '"
       << terrain->modelName() << "' terrain for wheels carrying " << share << " kg each: largest allowed "
-      << limit << " s; set integrator.allow_unstable_time_step: true to run past it anyway";
+      << stable_period << " s; set integrator.allow_unstable_time_step: true to run past it anyway";
     throw core::ConfigError({s.str()});
-  };
-  if (!scene.integrator.allow_unstable_time_step) {
-    if (dt > stable_step) refuse("integrator.time_step_s =", dt, stable_step);
-    if (period > stable_period) refuse("the coupling period", period, stable_period);
   }
   exchange = std::make_unique<core::TerrainExchange>(
       std::move(terrain), dt, period, scene.guards.max_overlap_fraction, scene.guards.max_speed_m_s);
@@ -179,7 +173,7 @@ RoverSimulation::RoverSimulation(const core::SceneConfig& scene, const std::stri
   m.config = config;
   m.skel = loadSkeleton(urdf_xml, resolve);
   m.world = std::make_shared<dart::simulation::World>();
-  m.world->setGravity(Eigen::Vector3d(0.0, 0.0, -kGravity));
+  m.world->setGravity(Eigen::Vector3d(0.0, 0.0, -core::kGravity_m_s2));
   m.world->addSkeleton(m.skel);
   m.loadWheels(urdf_xml, resolve);
   m.buildTerrain();

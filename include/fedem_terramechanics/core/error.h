@@ -58,6 +58,10 @@ class ValidationReport {
     problems_.push_back(s.str());
   }
   void add(const std::string& problem) { problems_.push_back(problem); }
+  /// require() that `names` are 1 to `most` distinct, non-empty names of `kind` ("link"), the value
+  /// written as the list ['a', 'b'].
+  void requireNames(const std::string& path, const std::vector<std::string>& names, std::size_t most,
+                    const std::string& kind);
   bool ok() const { return problems_.empty(); }
   const std::vector<std::string>& problems() const { return problems_; }
   /// Throws ConfigError listing every problem, if any were recorded.

@@ -11,6 +11,7 @@
 
 #include "fedem_terramechanics/core/rig/scene_config.h"
 #include "fedem_terramechanics/io/schema.h"
+#include "fedem_terramechanics/io/urdf_wheel.h"
 
 namespace fedem_terramechanics {
 namespace io {
@@ -29,6 +30,11 @@ constexpr const char* kNodeSection = "node";
 constexpr const char* kCosimSection = "cosim";
 constexpr const char* kRoverSection = "rover";
 constexpr const char* kRoverNodeSection = "rover_node";
+
+/// The scene's file paths as the package uses them (dataPath: a relative one under the data
+/// directory): terrain.dem.bed_file when the terrain is the DEM's. Throws core::Error naming a path
+/// that cannot be resolved.
+void resolveDataPaths(core::SceneConfig& scene, const PackageResolver& resolve_package);
 
 /// Every key the scene reader accepts, in the schema's order, with its default (and for a name, the
 /// valid names).

@@ -5,6 +5,7 @@
 #include <ros/time.h>
 #include <sensor_msgs/PointCloud2.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,11 @@ sensor_msgs::PointCloud2 toPointCloud(const std::vector<core::TerrainPoint>& poi
                                       const std::string& frame_id, int stride, const Eigen::Vector3f& lo,
                                       const Eigen::Vector3f& hi);
 std::vector<core::TerrainPoint> fromPointCloud(const sensor_msgs::PointCloud2& cloud);
+/// The terrain's points (Terrain::samplePoints) as such a cloud, stamped with the simulated time.
+sensor_msgs::PointCloud2 terrainCloud(const core::Terrain& terrain, const std::string& frame_id, int stride,
+                                      double time_s,
+                                      const Eigen::Vector3f& lo = Eigen::Vector3f::Constant(-INFINITY),
+                                      const Eigen::Vector3f& hi = Eigen::Vector3f::Constant(INFINITY));
 
 }  // namespace ros_conv
 }  // namespace fedem_terramechanics

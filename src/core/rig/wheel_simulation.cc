@@ -9,10 +9,6 @@
 namespace fedem_terramechanics {
 namespace core {
 
-namespace {
-constexpr double kGravity = 9.81;
-}
-
 const char* rigPhaseName(RigPhase phase) {
   switch (phase) {
     case RigPhase::kLowering:
@@ -27,7 +23,7 @@ const char* rigPhaseName(RigPhase phase) {
 
 namespace {
 double verticalMassOf(const SceneConfig& s) {
-  return s.rig.vertical_mass_kg > 0.0 ? s.rig.vertical_mass_kg : s.rig.vertical_load_n / kGravity;
+  return s.rig.vertical_mass_kg > 0.0 ? s.rig.vertical_mass_kg : s.rig.vertical_load_n / kGravity_m_s2;
 }
 }  // namespace
 
@@ -59,16 +55,7 @@ WheelSimulation::WheelSimulation(const SceneConfig& scene, const WheelGeometry& 
 void WheelSimulation::init() {
   vertical_mass_kg_ = verticalMassOf(scene_);
   carriage_mass_kg_ = scene_.rig.carriage_mass_kg > 0.0 ? scene_.rig.carriage_mass_kg : vertical_mass_kg_;
-  stable_dt_ = terrain_->stableTimeStep({scene_.rig.vertical_load_n}) * scene_.integrator.max_step_fraction;
-  const double dt = scene_.integrator.time_step_s;
-  if (dt > stable_dt_ && !scene_.integrator.allow_unstable_time_step) {
-    std::ostringstream s;
-    s << "integrator.time_step_s = " << dt << " exceeds the stability limit of the '" << terrain_->modelName()
-      << "' terrain: largest allowed step " << stable_dt_
-      << " s (integrator.max_step_fraction = " << scene_.integrator.max_step_fraction
-      << "); set integrator.allow_unstable_time_step: true to run past it anyway";
-    throw ConfigError({s.str()});
-  }
+  stable_dt_ = checkedStableTimeStep(*terrain_, scene_, {scene_.rig.vertical_load_n});
   reset();
 }
 

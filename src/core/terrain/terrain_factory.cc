@@ -1,6 +1,7 @@
 #include "fedem_terramechanics/core/terrain/terrain_factory.h"
 
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "fedem_terramechanics/core/terrain/dem_terrain.h"
@@ -55,6 +56,22 @@ double resolvedProbeRadius(const SceneConfig& scene, const WheelGeometry& wheel,
 
 double resolvedProbeRadius(const SceneConfig& scene, const WheelGeometry& wheel) {
   return resolvedProbeRadius(scene, wheel, scene.rig.vertical_load_n);
+}
+
+double checkedStableTimeStep(const Terrain& terrain, const SceneConfig& scene,
+                             const std::vector<double>& loads_n) {
+  const double stable = terrain.stableTimeStep(loads_n) * scene.integrator.max_step_fraction;
+  const double dt = scene.integrator.time_step_s;
+  if (dt > stable && !scene.integrator.allow_unstable_time_step) {
+    std::ostringstream s;
+    s << "integrator.time_step_s = " << dt << " exceeds the stability limit of the '" << terrain.modelName()
+      << "' terrain: largest allowed step " << stable
+      << " s (integrator.max_step_fraction = " << scene.integrator.max_step_fraction
+      << "); set integrator.allow_unstable_time_step: true to run past it "
+      << "anyway";
+    throw ConfigError({s.str()});
+  }
+  return stable;
 }
 
 std::unique_ptr<Terrain> makeTerrain(const SceneConfig& scene, const std::vector<TerrainBody>& bodies) {

@@ -1,10 +1,15 @@
 // A body that a terrain carries: a wheel, with what the terrain needs of the vehicle it belongs to.
 #pragma once
 
+#include <vector>
+
 #include "fedem_terramechanics/core/rig/wheel.h"
 
 namespace fedem_terramechanics {
 namespace core {
+
+/// The gravity a body's vertical mass weighs under, the rig's and the vehicles' [m/s^2].
+constexpr double kGravity_m_s2 = 9.81;
 
 struct TerrainBody {
   WheelGeometry wheel;
@@ -15,6 +20,14 @@ struct TerrainBody {
   /// wheel.mesh_probe_radius_m (as the terrain factory resolves it) [m].
   double mesh_probe_radius_m = 0.0;
 };
+
+/// Each body's weight, its vertical mass under kGravity_m_s2: the loads a terrain's stable step is
+/// found for [N].
+inline std::vector<double> bodyWeights(const std::vector<TerrainBody>& bodies) {
+  std::vector<double> w;
+  for (const TerrainBody& b : bodies) w.push_back(b.vertical_mass_kg * kGravity_m_s2);
+  return w;
+}
 
 }  // namespace core
 }  // namespace fedem_terramechanics

@@ -17,6 +17,11 @@ double resolvedProbeRadius(const SceneConfig& scene, const WheelGeometry& wheel)
 /// The same for a wheel carrying `load_n` (a vehicle's wheel: its share of the weight).
 double resolvedProbeRadius(const SceneConfig& scene, const WheelGeometry& wheel, double load_n);
 
+/// The terrain's stable step under `loads_n` times integrator.max_step_fraction. Throws ConfigError
+/// naming both when integrator.time_step_s exceeds it, unless integrator.allow_unstable_time_step.
+double checkedStableTimeStep(const Terrain& terrain, const SceneConfig& scene,
+                             const std::vector<double>& loads_n);
+
 /// Builds scene.terrain.model carrying `bodies` (at least one); an unknown name throws Error listing the
 /// valid ones. Each body's mesh_probe_radius_m is taken as given (0: scene.wheel.mesh_probe_radius_m).
 std::unique_ptr<Terrain> makeTerrain(const SceneConfig& scene, const std::vector<TerrainBody>& bodies);
