@@ -94,7 +94,7 @@ target_link_libraries(${IO} PUBLIC ${CORE} yaml-cpp ${urdfdom_LIBRARIES} console
 # ---- vehicles: multibody rovers over the terrains (DART), no ROS ----
 find_package(DART 6 REQUIRED COMPONENTS utils-urdf CONFIG)
 set(VEHICLE ${PROJECT_NAME}_vehicle)
-add_library(${VEHICLE} src/vehicle/rover_config.cc src/vehicle/rover_scene.cc src/vehicle/rover_simulation.cc
+add_library(${VEHICLE} src/vehicle/rover_config.cc src/vehicle/rover_scene.cc src/vehicle/rover_simulation.cc src/vehicle/terrain_link.cc
   src/vehicle/skid_steer.cc)
 target_include_directories(${VEHICLE} PUBLIC include)
 target_link_libraries(${VEHICLE} PUBLIC ${IO} PRIVATE dart dart-utils-urdf)
@@ -111,6 +111,7 @@ add_library(${ROSLAYER}
   src/ros/terrain_node.cc
   src/ros/rover_node_config.cc
   src/ros/rover_node.cc
+  src/ros/remote_terrain_link.cc
   src/ros/bed_maker_node.cc)
 target_include_directories(${ROSLAYER} PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(${ROSLAYER} PUBLIC ${IO} ${VEHICLE} ${catkin_LIBRARIES})

@@ -78,6 +78,7 @@ add_rostest(test/ros/relaunch.test DEPENDENCIES ${SIM})
 add_rostest(test/ros/cosim.test DEPENDENCIES ${SIM} ${T}_terrain_node)
 add_rostest(test/ros/rover.test DEPENDENCIES ${T}_rover_node)
 add_rostest(test/ros/rover_drive.test DEPENDENCIES ${T}_rover_node)
+add_rostest(test/ros/rover_cosim.test DEPENDENCIES ${T}_rover_node ${T}_terrain_node)
 add_rostest(test/ros/bed_maker.test DEPENDENCIES ${T}_bed_maker)
 # The sand-pass rostest's bed: made (or found up to date) by make_bed when the tests are built.
 set(PASS_BED ${CMAKE_CURRENT_BINARY_DIR}/test_beds/pass_bin.fedembed)

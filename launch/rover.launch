@@ -3,7 +3,8 @@
        roslaunch fedem_terramechanics rover.launch [config:=SCENE.yaml] [urdf:=ROVER.urdf] [ns:=fedem]
      Drive it with geometry_msgs/Twist on /<ns>/cmd_vel (free-running) or
      fedem_terramechanics/RoverCommand on /<ns>/cmd (either mode; in lock-step each advances one
-     control period); read /<ns>/odom, tf odom -> base_link, /<ns>/joint_states and /<ns>/rover_state. -->
+     control period); read /<ns>/odom, tf odom -> base_link, /<ns>/joint_states and /<ns>/rover_state.
+     terrain_node:=/NS/fedem_terrain drives it on a terrain node's terrain (docs/cosim.md). -->
 <launch>
   <arg name="ns" default="fedem"/>
   <arg name="frame_prefix" default="$(eval ns + '/' if ns else '')"/>
@@ -17,6 +18,9 @@
   <arg name="bed" default=""/>
   <arg name="engine" default="$(optenv FEDEM_ENGINE auto)"/>
   <arg name="required" default="false"/>
+  <!-- a terrain node's full name: drive on its terrain, through the co-simulation interface
+       (docs/cosim.md); empty: the scene's terrain, in this node -->
+  <arg name="terrain_node" default=""/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
   <group ns="$(arg ns)">
@@ -31,6 +35,7 @@
       <param name="rover_node/real_time_factor_cap" value="$(arg real_time_factor)"/>
       <param name="rover_node/frame_prefix" value="$(arg frame_prefix)"/>
       <param if="$(eval bed != '')" name="terrain/dem/bed_file" value="$(arg bed)"/>
+      <param name="rover_node/terrain_node" value="$(arg terrain_node)"/>
     </node>
   </group>
 </launch>

@@ -49,7 +49,7 @@ std::string row(const fedem::vehicle::RoverSimulation& sim, double wall) {
   for (const fedem::vehicle::RoverWheelState& w : sim.wheelStates())
     s << "," << w.forces.force_n.z() << "," << w.slip << "," << w.forces.sinkage_m << ","
       << w.forces.contacts;
-  s << "," << sim.terrain().movingParticles() << "," << wall;
+  s << "," << sim.localTerrain()->movingParticles() << "," << wall;  // (this tool's terrain is local)
   return s.str();
 }
 
@@ -87,9 +87,8 @@ int drive(const Options& o) {
     std::fprintf(stderr, "rover_drive: the run stopped: %s\n", e.what());
     code = fedem::tools::kExitDiverged;
   }
-  std::printf("rover_drive: %s, %.2f kg on %zu wheels, terrain '%s' (%zu particles), coupled every %g s\n",
-              sim.rootLink().c_str(), sim.mass(), sim.wheelCount(), sim.terrain().modelName().c_str(),
-              sim.terrain().particleCount(), sim.period());
+  std::printf("rover_drive: %s, %.2f kg on %zu wheels, %s, coupled every %g s\n", sim.rootLink().c_str(),
+              sim.mass(), sim.wheelCount(), sim.terrainDescription().c_str(), sim.period());
   if (rest_samples > 0)
     std::printf("rover_drive: at rest (the second half of settling) the wheels carried %.4f of its weight\n",
                 carried / rest_samples / (sim.mass() * 9.81));

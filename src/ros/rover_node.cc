@@ -15,6 +15,7 @@
 #include "fedem_terramechanics/ros/body_conversions.h"
 #include "fedem_terramechanics/ros/conversions.h"
 #include "fedem_terramechanics/ros/node_support.h"
+#include "fedem_terramechanics/ros/remote_terrain_link.h"
 
 namespace fedem_terramechanics {
 namespace {
@@ -30,17 +31,28 @@ RoverNode::RoverNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
   node_ = loaded.node;
   core::DemSystem::setThreads(node_.threads);
   io::resolveDataPaths(loaded.scene, packageResolver());
-  sim_ = std::make_unique<vehicle::RoverSimulation>(loaded.scene, loadRobotDescription(pnh_), loaded.rover,
-                                                    packageResolver());
+  const std::string urdf = loadRobotDescription(pnh_);
+  if (node_.terrain_node.empty()) {
+    sim_ = std::make_unique<vehicle::RoverSimulation>(loaded.scene, urdf, loaded.rover, packageResolver());
+  } else {
+    const RoverNodeConfig& c = node_;
+    sim_ = std::make_unique<vehicle::RoverSimulation>(
+        loaded.scene, urdf, loaded.rover,
+        [&c](const std::vector<vehicle::LinkedWheel>& wheels, double period_s) {
+          return std::make_unique<RemoteTerrainLink>(c.terrain_node, wheels, period_s, c.terrain_timeout_s);
+        },
+        packageResolver());
+  }
   drive_ = vehicle::skidSteerOf(*sim_);
   base_link_ = sim_->rootLink();
   for (const io::UrdfWheel& w : sim_->wheels()) joint_names_.push_back(w.joint_name);
   ROS_INFO(
-      "fedem_rover: rover '%s' of %.2f kg on %zu wheels (track %.3f m, radius %.3f m); terrain '%s' (%zu "
-      "particles); coupled every %g s (stable estimate %g s); engine %s on %d thread(s)",
+      "fedem_rover: rover '%s' of %.2f kg on %zu wheels (track %.3f m, radius %.3f m); %s; coupled every %g "
+      "s "
+      "(stable estimate %g s); engine %s on %d thread(s)",
       base_link_.c_str(), sim_->mass(), sim_->wheelCount(), drive_.track_m, drive_.radius_m,
-      sim_->terrain().modelName().c_str(), sim_->terrain().particleCount(), sim_->period(),
-      sim_->stablePeriod(), core::enginePath(), core::DemSystem::threads());
+      sim_->terrainDescription().c_str(), sim_->period(), sim_->stablePeriod(), core::enginePath(),
+      core::DemSystem::threads());
   pnh_.setParam("loaded/wheel_links", sim_->wheelLinks());
   pnh_.setParam("loaded/track_m", drive_.track_m);
   pnh_.setParam("loaded/wheel_radius_m", drive_.radius_m);
@@ -49,7 +61,7 @@ RoverNode::RoverNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
   joint_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 100);
   state_pub_ = nh_.advertise<fedem_terramechanics::RoverState>("rover_state", 100);
   cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("terrain_cloud", 2);
-  diagnostics_.setHardwareID(sim_->terrain().modelName() + " terrain");
+  diagnostics_.setHardwareID(sim_->terrainDescription());
   diagnostics_.add("rover", this, &RoverNode::diagnose);
   twist_sub_ = nh_.subscribe("cmd_vel", 10, &RoverNode::onTwist, this);
   cmd_sub_ = nh_.subscribe("cmd", 100, &RoverNode::onCommand, this);
@@ -137,9 +149,10 @@ void RoverNode::publishState() {
 }
 
 void RoverNode::publishCloud() {
-  if (cloud_pub_.getNumSubscribers() == 0) return;
-  cloud_pub_.publish(
-      ros_conv::terrainCloud(sim_->terrain(), frame(node_.odom_frame), node_.cloud_stride, sim_->time()));
+  // (A remote terrain publishes its own cloud, in its terrain node's namespace.)
+  if (cloud_pub_.getNumSubscribers() == 0 || !sim_->localTerrain()) return;
+  cloud_pub_.publish(ros_conv::terrainCloud(*sim_->localTerrain(), frame(node_.odom_frame),
+                                            node_.cloud_stride, sim_->time()));
 }
 
 void RoverNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
@@ -151,9 +164,12 @@ void RoverNode::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
     status.summary(diagnostic_msgs::DiagnosticStatus::OK, "running");
   status.add("time_s", sim_->time());
   status.add("rejected_commands", rejected_commands_);
-  status.add("particles", sim_->terrain().particleCount());
-  status.add("moving_particles", sim_->terrain().movingParticles());
-  status.add("removed_particles", sim_->terrain().removedParticles());
+  status.add("terrain", sim_->terrainDescription());
+  if (const core::Terrain* terrain = sim_->localTerrain()) {
+    status.add("particles", terrain->particleCount());
+    status.add("moving_particles", terrain->movingParticles());
+    status.add("removed_particles", terrain->removedParticles());
+  }
 }
 
 void RoverNode::advance(double until_s, bool publish) {

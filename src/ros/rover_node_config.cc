@@ -25,6 +25,10 @@ void RoverNodeConfig::validate(core::ValidationReport& r) const {
             "[0, 1e6] (0 = no end)");
   r.require(threads >= 0 && threads <= 4096, "rover_node.threads", threads,
             "[0, 4096] (0 = OpenMP's choice)");
+  r.require(core::finitePositive(terrain_timeout_s, 1e6), "rover_node.terrain_timeout_s", terrain_timeout_s,
+            "(0, 1e6] s");
+  r.require(terrain_node.empty() || terrain_node[0] == '/', "rover_node.terrain_node",
+            "'" + terrain_node + "'", "empty, or a node's full name (/namespace/name)");
 }
 
 namespace {

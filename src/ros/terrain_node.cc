@@ -66,13 +66,20 @@ TerrainNode::TerrainNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   pnh_.setParam("loaded/exchange_period_s", exchange_->period());
   pnh_.setParam("loaded/time_step_s", scene_.integrator.time_step_s);
   pnh_.setParam("loaded/body_links", names_);
-  std::vector<double> radii, widths;
+  pnh_.setParam("loaded/terrain_model", exchange_->terrain().modelName());
+  std::vector<double> radii, widths, masses;
   for (const core::TerrainBody& b : bodies) {
     radii.push_back(b.wheel.radius_m);
     widths.push_back(b.wheel.width_m);
+    masses.push_back(b.vertical_mass_kg);
   }
+  pnh_.setParam("loaded/vertical_masses_kg", masses);
+  // The coupling's stability estimate for these bodies (a partner refuses a longer period of its own).
+  pnh_.setParam(
+      "loaded/coupling_period_limit_s",
+      exchange_->terrain().couplingTimeStep(core::bodyWeights(bodies)) * scene_.integrator.max_step_fraction);
   pnh_.setParam("loaded/body_radii_m", radii);
-  pnh_.setParam("loaded/body_widths_m", widths);
+  pnh_.setParam("loaded/body_widths_m", widths);  // (the last written: a partner waits for it)
   answer_pub_ = nh_.advertise<fedem_terramechanics::BodyWrenches>("body_wrenches", 100);
   cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("terrain_cloud", 2);
   diagnostics_.setHardwareID(exchange_->terrain().modelName() + " terrain");

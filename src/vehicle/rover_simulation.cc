@@ -14,7 +14,6 @@
 
 #include "fedem_terramechanics/core/error.h"
 #include "fedem_terramechanics/core/rig/wheel_metrics.h"
-#include "fedem_terramechanics/core/terrain/terrain_exchange.h"
 #include "fedem_terramechanics/core/terrain/terrain_factory.h"
 
 namespace fedem_terramechanics {
@@ -41,6 +40,18 @@ dart::dynamics::SkeletonPtr loadSkeleton(const std::string& xml, const io::Packa
     skel->getBodyNode(k)->removeAllShapeNodesWith<dart::dynamics::CollisionAspect>();
   return skel;
 }
+// The link's exchange; a refusal of the wheels' motion (they move too fast, or not finitely: the rover
+// is diverging) ends the run as a stop does.
+const std::vector<core::TerrainForces>& exchangeWith(TerrainLink& link,
+                                                     const std::vector<core::WheelKinematics>& wheels) {
+  try {
+    return link.exchange(wheels);
+  } catch (const core::SimulationError&) {
+    throw;
+  } catch (const core::Error& e) {
+    throw core::SimulationError(std::string("the terrain refused the wheels' motion: ") + e.what());
+  }
+}
 }  // namespace
 
 struct RoverSimulation::Impl {
@@ -52,13 +63,13 @@ struct RoverSimulation::Impl {
   std::vector<dart::dynamics::BodyNode*> bodies;
   std::vector<dart::dynamics::Joint*> joints;
   std::vector<double> speeds;
-  std::unique_ptr<core::TerrainExchange> exchange;
+  std::unique_ptr<TerrainLink> link;
   std::vector<RoverWheelState> states;
   std::vector<core::WheelKinematics> kinematics;
   double stable_period = 0.0;
 
   void loadWheels(const std::string& xml, const io::PackageResolver& resolve);
-  void buildTerrain();
+  void linkTerrain(const TerrainLinkFactory& make_link);
   void place();
   void updateKinematics();
   void check(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
@@ -85,28 +96,27 @@ void RoverSimulation::Impl::loadWheels(const std::string& xml, const io::Package
   states.resize(wheels.size());
 }
 
-void RoverSimulation::Impl::buildTerrain() {
+void RoverSimulation::Impl::linkTerrain(const TerrainLinkFactory& make_link) {
   const double share = skel->getMass() / double(wheels.size());
-  std::vector<core::TerrainBody> tb;
-  for (const io::UrdfWheel& w : wheels)
-    tb.push_back(
-        {w.geometry, share, core::resolvedProbeRadius(scene, w.geometry, share * core::kGravity_m_s2)});
-  std::unique_ptr<core::Terrain> terrain = core::makeTerrain(scene, tb);
-  const std::vector<double> loads = core::bodyWeights(tb);
-  core::checkedStableTimeStep(*terrain, scene, loads);
-  const double dt = scene.integrator.time_step_s;
-  const double period = config.exchange_period_s > 0.0 ? config.exchange_period_s : dt;
-  stable_period = terrain->couplingTimeStep(loads) * scene.integrator.max_step_fraction;
-  if (period > stable_period && !scene.integrator.allow_unstable_time_step) {
+  std::vector<LinkedWheel> linked;
+  for (std::size_t k = 0; k < wheels.size(); ++k) {
+    const io::UrdfWheel& w = wheels[k];
+    linked.push_back(
+        {config.wheel_links[k],
+         {w.geometry, share, core::resolvedProbeRadius(scene, w.geometry, share * core::kGravity_m_s2)},
+         w.wheelFrameInLink()});
+  }
+  link = make_link(linked, config.exchange_period_s);
+  if (!link) throw core::Error("rover: no terrain to couple to");
+  stable_period = link->stablePeriod();
+  if (link->period() > stable_period && !scene.integrator.allow_unstable_time_step) {
     std::ostringstream s;
-    s << "rover: the coupling period " << period << " s exceeds the stability limit of the '"
-      << terrain->modelName() << "' terrain for wheels carrying " << share << " kg each: largest allowed "
+    s << "rover: the coupling period " << link->period() << " s exceeds the stability limit of the "
+      << link->description() << " for wheels carrying " << share << " kg each: largest allowed "
       << stable_period << " s; set integrator.allow_unstable_time_step: true to run past it anyway";
     throw core::ConfigError({s.str()});
   }
-  exchange = std::make_unique<core::TerrainExchange>(
-      std::move(terrain), dt, period, scene.guards.max_overlap_fraction, scene.guards.max_speed_m_s);
-  world->setTimeStep(period);
+  world->setTimeStep(link->period());
 }
 
 void RoverSimulation::Impl::updateKinematics() {
@@ -129,7 +139,6 @@ void RoverSimulation::Impl::updateKinematics() {
 }
 
 void RoverSimulation::Impl::place() {
-  const core::Terrain& terrain = exchange->terrain();
   const Eigen::Isometry3d level = Eigen::Translation3d(config.initial_x_m, config.initial_y_m, 0.0) *
                                   Eigen::AngleAxisd(config.initial_yaw_rad, Eigen::Vector3d::UnitZ());
   dart::dynamics::FreeJoint::setTransformOf(skel->getRootJoint(), level);
@@ -138,7 +147,7 @@ void RoverSimulation::Impl::place() {
   for (std::size_t k = 0; k < bodies.size(); ++k) {
     const Eigen::Vector3d c = kinematics[k].pose.translation();
     const double r = wheels[k].geometry.radius_m;
-    const double ground = terrain.highestPointUnder(c.x(), c.y(), r, 0.5 * wheels[k].geometry.width_m);
+    const double ground = link->highestPointUnder(c.x(), c.y(), r, 0.5 * wheels[k].geometry.width_m);
     if (!std::isfinite(ground)) {
       std::ostringstream s;
       s << "rover: wheel '" << config.wheel_links[k] << "' starts at (" << c.x() << ", " << c.y()
@@ -154,7 +163,7 @@ void RoverSimulation::Impl::place() {
 
 void RoverSimulation::Impl::check(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const {
   std::ostringstream s;
-  s << "rover at t = " << exchange->time() << " s: ";
+  s << "rover at t = " << link->time() << " s: ";
   if (!q.allFinite() || !v.allFinite())
     throw core::SimulationError(s.str() + "a non-finite state (diverged)");
   const double speed = skel->getRootBodyNode()->getLinearVelocity().norm();
@@ -166,6 +175,16 @@ void RoverSimulation::Impl::check(const Eigen::VectorXd& q, const Eigen::VectorX
 
 RoverSimulation::RoverSimulation(const core::SceneConfig& scene, const std::string& urdf_xml,
                                  const RoverConfig& config, const io::PackageResolver& resolve)
+    : RoverSimulation(
+          scene, urdf_xml, config,
+          [&scene](const std::vector<LinkedWheel>& wheels, double period_s) {
+            return makeLocalTerrainLink(scene, wheels, period_s);
+          },
+          resolve) {}
+
+RoverSimulation::RoverSimulation(const core::SceneConfig& scene, const std::string& urdf_xml,
+                                 const RoverConfig& config, const TerrainLinkFactory& make_link,
+                                 const io::PackageResolver& resolve)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   scene.validate();
@@ -176,7 +195,7 @@ RoverSimulation::RoverSimulation(const core::SceneConfig& scene, const std::stri
   m.world->setGravity(Eigen::Vector3d(0.0, 0.0, -core::kGravity_m_s2));
   m.world->addSkeleton(m.skel);
   m.loadWheels(urdf_xml, resolve);
-  m.buildTerrain();
+  m.linkTerrain(make_link);
   m.place();
 }
 
@@ -185,7 +204,7 @@ RoverSimulation::~RoverSimulation() = default;
 void RoverSimulation::step() {
   Impl& m = *impl_;
   const Eigen::VectorXd q0 = m.skel->getPositions(), v0 = m.skel->getVelocities();
-  const std::vector<core::TerrainForces>& f = m.exchange->exchange(m.exchange->time(), m.kinematics);
+  const std::vector<core::TerrainForces>& f = exchangeWith(*m.link, m.kinematics);
   for (std::size_t k = 0; k < m.bodies.size(); ++k) {
     m.bodies[k]->addExtForce(f[k].force_n, Eigen::Vector3d::Zero(), /*isForceLocal=*/false,
                              /*isOffsetLocal=*/true);
@@ -225,8 +244,8 @@ void RoverSimulation::setWheelSpeeds(const std::vector<double>& rad_s) {
   m.speeds = rad_s;
 }
 
-double RoverSimulation::time() const { return impl_->exchange->time(); }
-double RoverSimulation::period() const { return impl_->exchange->period(); }
+double RoverSimulation::time() const { return impl_->link->time(); }
+double RoverSimulation::period() const { return impl_->link->period(); }
 double RoverSimulation::stablePeriod() const { return impl_->stable_period; }
 std::size_t RoverSimulation::wheelCount() const { return impl_->wheels.size(); }
 const std::vector<std::string>& RoverSimulation::wheelLinks() const { return impl_->config.wheel_links; }
@@ -244,7 +263,8 @@ Eigen::Vector3d RoverSimulation::chassisLinearVelocity() const {
 Eigen::Vector3d RoverSimulation::chassisAngularVelocity() const {
   return impl_->skel->getRootBodyNode()->getAngularVelocity();
 }
-const core::Terrain& RoverSimulation::terrain() const { return impl_->exchange->terrain(); }
+const core::Terrain* RoverSimulation::localTerrain() const { return impl_->link->localTerrain(); }
+std::string RoverSimulation::terrainDescription() const { return impl_->link->description(); }
 
 }  // namespace vehicle
 }  // namespace fedem_terramechanics

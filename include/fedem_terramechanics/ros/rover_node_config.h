@@ -32,6 +32,13 @@ struct RoverNodeConfig {
   double command_timeout_s = 0.0;
   double end_time_s = 0.0;  ///< 0: run until shut down; else stop (exit 0) at this sim time
   int threads = 0;          ///< threads of the terrain's engine (0: OpenMP's choice)
+  /// Empty: the rover drives on the scene's terrain, in this node. Else the full name of a terrain_node
+  /// (e.g. /terrain/fedem_terrain) whose terrain it drives on, across the co-simulation interface
+  /// (docs/cosim.md): that node carries the rover's wheel links, and this node's terrain section is
+  /// not used (its guards and limits are).
+  std::string terrain_node;
+  /// How long to wait for that node to load its terrain, and for each of its answers [s, wall time].
+  double terrain_timeout_s = 60.0;
 
   /// Checks every value into `report` (paths "rover_node.<key>").
   void validate(core::ValidationReport& report) const;
@@ -52,6 +59,8 @@ void visitRoverNodeConfig(V& v, RoverNodeConfig& c) {
   v.field("command_timeout_s", c.command_timeout_s);
   v.field("end_time_s", c.end_time_s);
   v.field("threads", c.threads);
+  v.field("terrain_node", c.terrain_node);
+  v.field("terrain_timeout_s", c.terrain_timeout_s);
 }
 
 /// What the rover node runs: its own settings, the rover's and the scene's.

@@ -10,7 +10,9 @@
 // Parameters: robot_description (searched upwards), the scene and `cosim` under ~ (docs/cosim.md).
 // Publishes: body_wrenches, terrain_cloud (when subscribed), /diagnostics. Services: ~height
 // (TerrainHeight). Written: ~loaded/exchange_period_s, ~loaded/time_step_s, ~loaded/body_links,
-// ~loaded/body_radii_m, ~loaded/body_widths_m (each wheel's as loaded: a mesh's largest radius).
+// ~loaded/terrain_model, ~loaded/vertical_masses_kg, ~loaded/coupling_period_limit_s (the coupling's
+// stability estimate for these bodies), ~loaded/body_radii_m, ~loaded/body_widths_m (each wheel's as
+// loaded: a mesh's largest radius; written last).
 #pragma once
 
 #include <diagnostic_updater/diagnostic_updater.h>

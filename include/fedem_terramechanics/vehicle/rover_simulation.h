@@ -3,7 +3,8 @@
 // wheels the bodies of one terrain of the scene. The two are coupled at the exchange period: each
 // period the terrain steps through it with the wheels moving on as they were at its start
 // (core/terrain/terrain_exchange.h) and its mean wrench on each wheel is applied over DART's step of
-// that period. No ROS here: the library links the core, the loaders and DART.
+// that period. The terrain is the scene's, in this process, or one reached through a TerrainLink
+// (terrain_link.h). No ROS here: the library links the core, the loaders and DART.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -16,6 +17,7 @@
 #include "fedem_terramechanics/core/terrain/terrain.h"
 #include "fedem_terramechanics/io/urdf_wheel.h"
 #include "fedem_terramechanics/vehicle/rover_config.h"
+#include "fedem_terramechanics/vehicle/terrain_link.h"
 
 namespace fedem_terramechanics {
 namespace vehicle {
@@ -39,6 +41,11 @@ class RoverSimulation {
   /// that is longer than the coupling's stability limit (unless integrator.allow_unstable_time_step).
   RoverSimulation(const core::SceneConfig& scene, const std::string& urdf_xml, const RoverConfig& config,
                   const io::PackageResolver& resolve = nullptr);
+  /// The same rover on the terrain `make_link` gives for its wheels (a terrain in another process, for
+  /// one), the scene supplying the guards and limits; the period past the link's stable one is refused
+  /// as above.
+  RoverSimulation(const core::SceneConfig& scene, const std::string& urdf_xml, const RoverConfig& config,
+                  const TerrainLinkFactory& make_link, const io::PackageResolver& resolve = nullptr);
   ~RoverSimulation();
 
   /// Advances one exchange period. On divergence throws core::SimulationError, the rover and the
@@ -64,7 +71,9 @@ class RoverSimulation {
   Eigen::Isometry3d chassisPose() const;  ///< the root link's frame in the world
   Eigen::Vector3d chassisLinearVelocity() const;
   Eigen::Vector3d chassisAngularVelocity() const;
-  const core::Terrain& terrain() const;
+  /// The terrain where it is in this process (its cloud, its counts); nullptr for a remote one.
+  const core::Terrain* localTerrain() const;
+  std::string terrainDescription() const;  ///< for a log line
 
  private:
   struct Impl;
