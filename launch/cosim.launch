@@ -20,6 +20,7 @@
   <arg name="engine" default="$(optenv FEDEM_ENGINE auto)"/>
   <arg name="client" default="false"/>
   <arg name="slip" default="0.3"/>
+  <arg name="angular_velocity" default="5.0"/>
   <arg name="csv" default=""/>
   <arg name="end_x" default="0.4"/>
   <arg name="max_time" default="30.0"/>
@@ -39,6 +40,7 @@
     <node if="$(arg client)" name="cosim_rig_client" pkg="fedem_terramechanics" type="cosim_rig_client.py"
           output="screen" required="true">
       <param name="slip" value="$(arg slip)"/>
+      <param name="angular_velocity" value="$(arg angular_velocity)"/>
       <param name="csv" value="$(arg csv)"/>
       <param name="end_x_m" value="$(arg end_x)"/>
       <param name="max_time_s" value="$(arg max_time)"/>

@@ -10,3 +10,7 @@ float64[] gross_traction       # G: sum of the contact forces' positive parts al
 float64[] resistance           # R: the same of the negative parts (<= 0) [N]
 uint32[] contact_count
 geometry_msgs/Wrench[] wrenches
+# The same wrenches in each wheel's hub frame at the period's end (core::hubFrame): x its heading, y
+# its axle, z = x cross y (up for a level axle); it steers and cambers with the wheel but does not
+# spin: force x is the wheel's drawbar pull, y its side force, z its load; torque y the driving torque
+geometry_msgs/Wrench[] hub_wrenches

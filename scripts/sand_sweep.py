@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The seed's slip sweep on a sand-bin scene: one independent pass per slip, all from the same bed.
 
-  sand_sweep.py [--config SCENE.yaml] [--slips 0,0.1,...] [--jobs J] [--end-x X] [--out DIR] [--bags]
+  sand_sweep.py [--config SCENE.yaml] [--slips 0,0.1,...] [--jobs J] [--end-x X] [--angular-velocity W]
+                [--out DIR] [--bags]
                 [--resume] [--checkpoint-period S] [--cosim PERIOD]
 
 Each pass is its own roslaunch of launch/sand_bin.launch (its own ROS master on its own port, so passes
@@ -77,6 +78,8 @@ def run_pass(job, args, port, threads, lock, results):
         cmd.append("checkpoint_period:=%r" % args.checkpoint_period)
     if args.urdf:
         cmd.append("urdf:=" + os.path.abspath(args.urdf))
+    if args.angular_velocity is not None:
+        cmd.append("angular_velocity:=%r" % args.angular_velocity)
     if args.bed:
         cmd.append("bed:=" + args.bed)
     if args.bags:
@@ -165,6 +168,8 @@ def main():
                     "(made by make_bed for the same sand and bin; the node refuses one made for other values)")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--threads", type=int, default=0, help="OpenMP threads per pass (default cores / jobs)")
+    ap.add_argument("--angular-velocity", type=float, default=None, metavar="W",
+                    help="the wheel's spin [rad/s] (default: the pass controller's, 5 rad/s)")
     ap.add_argument("--end-x", type=float, default=0.35, help="the pass ends when the wheel centre reaches this x [m]")
     ap.add_argument("--max-time", type=float, default=30.0, help="simulated driving time before a pass counts as stuck [s]")
     ap.add_argument("--out", default=os.path.join(paths.data_dir(), "sand_sweep"))
@@ -200,6 +205,8 @@ def main():
         slips = [float(s) for s in args.slips.split(",") if s.strip()]
     except ValueError:
         raise SystemExit("sand_sweep: --slips %r is not a comma-separated list of numbers" % args.slips)
+    if args.angular_velocity is not None and not 0.0 < args.angular_velocity < float("inf"):
+        raise SystemExit("sand_sweep: --angular-velocity must be a spin in rad/s > 0; got %r" % args.angular_velocity)
     bad = [s for s in slips if not -1.0 < s < 1.0]
     if bad or not slips:
         raise SystemExit("sand_sweep: slips must lie in (-1, 1); got %r" % (bad or slips))

@@ -11,6 +11,7 @@
 
 #include "fedem_terramechanics/RoverState.h"
 #include "fedem_terramechanics/core/dem/dem_system.h"
+#include "fedem_terramechanics/core/rig/wheel.h"
 #include "fedem_terramechanics/io/scene_yaml.h"
 #include "fedem_terramechanics/ros/body_conversions.h"
 #include "fedem_terramechanics/ros/conversions.h"
@@ -142,6 +143,10 @@ void RoverNode::publishState() {
     wrench.force = ros_conv::toVector3Msg(w.forces.force_n);
     wrench.torque = ros_conv::toVector3Msg(w.forces.torque_nm);
     st.wrenches.push_back(wrench);
+    const Eigen::Matrix3d to_hub = core::hubFrame(w.kinematics.pose.linear()).transpose();
+    wrench.force = ros_conv::toVector3Msg(to_hub * w.forces.force_n);
+    wrench.torque = ros_conv::toVector3Msg(to_hub * w.forces.torque_nm);
+    st.hub_wrenches.push_back(wrench);
   }
   joint_pub_.publish(js);
   state_pub_.publish(st);

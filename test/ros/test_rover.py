@@ -100,6 +100,14 @@ class Rover(unittest.TestCase):
         for t in a:
             self.assertEqual(a[t].wrenches, b[t].wrenches)
             self.assertEqual(a[t].sinkage, b[t].sinkage)
+        # Driving straight along x on level ground, each wheel's hub frame is the world's axes: its
+        # hub-frame wrench reads as its world one (load along z, drawbar pull along x).
+        s = a[max(a)]
+        for world, hub in zip(s.wrenches, s.hub_wrenches):
+            for axis in "xyz":
+                self.assertAlmostEqual(getattr(hub.force, axis), getattr(world.force, axis), delta=1e-4 * MASS * G)
+                self.assertAlmostEqual(getattr(hub.torque, axis), getattr(world.torque, axis), delta=1e-3)
+            self.assertGreater(hub.force.z, 0.2 * MASS * G)
         # A command of the wrong length, and a Twist in lock-step, are rejected and counted.
         bad = RoverCommand()
         bad.wheel_speeds = [1.0, 2.0]

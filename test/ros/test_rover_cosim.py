@@ -3,6 +3,7 @@
 reproduces the rover node with its own terrain (the same scene, both in lock-step, fed the same
 commands), at rest and driving; a terrain node that does not fit the rover (vertical masses other
 than its shares) or that is not there is refused by name, exit 1."""
+import math
 import os
 import subprocess
 import sys
@@ -19,7 +20,7 @@ from nav_msgs.msg import Odometry
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from ros_test_util import wait_for  # noqa: E402
-from test_rover import stamp_at, MASS, G  # noqa: E402
+from test_rover import stamp_at, yaw_of, MASS, G  # noqa: E402
 
 SCENE = os.path.join(rospkg.RosPack().get_path("fedem_terramechanics"), "config", "rover_hard_terrain.yaml")
 
@@ -91,6 +92,18 @@ class RoverCosim(unittest.TestCase):
         self.assertLess(worst_x, 1e-12)  # [m] (measured: 3e-16)
         last = max(remote)
         self.assertGreater(r_odom[last].pose.pose.position.x, 0.25)  # it drove
+        # Turned, each wheel's hub frame is the chassis's heading (level ground; the chassis's roll and
+        # pitch tilt it by less than 1e-3): its hub-frame force is its world force turned back by the yaw
+        # (turned the wrong way, by twice the yaw: 10 % of the force and more).
+        yaw = yaw_of(l_odom[last].pose.pose.orientation)
+        self.assertGreater(yaw, 0.05)
+        c, s = math.cos(yaw), math.sin(yaw)
+        for world, hub in zip(local[last].wrenches, local[last].hub_wrenches):
+            f = world.force
+            tol = 1e-2 * math.sqrt(f.x * f.x + f.y * f.y + f.z * f.z)
+            self.assertAlmostEqual(hub.force.x, c * f.x + s * f.y, delta=tol)
+            self.assertAlmostEqual(hub.force.y, -s * f.x + c * f.y, delta=tol)
+            self.assertAlmostEqual(hub.force.z, f.z, delta=tol)
         rest = [remote[t] for t in remote if 0.5 < t.to_sec() <= 1.0 + 1e-9]
         carried = sum(sum(w.force.z for w in s.wrenches) for s in rest) / len(rest)
         self.assertAlmostEqual(carried, MASS * G, delta=0.01 * MASS * G)

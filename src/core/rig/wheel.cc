@@ -88,5 +88,14 @@ WheelHeading wheelHeading(const Eigen::Matrix3d& rotation) {
   return h;
 }
 
+Eigen::Matrix3d hubFrame(const Eigen::Matrix3d& rotation) {
+  const WheelHeading h = wheelHeading(rotation);
+  Eigen::Matrix3d hub;
+  hub.col(0) = h.forward;
+  hub.col(1) = h.axle;
+  hub.col(2) = h.forward.cross(h.axle);
+  return hub;
+}
+
 }  // namespace core
 }  // namespace fedem_terramechanics

@@ -189,3 +189,25 @@ TEST(TerrainBodies, ARutFieldOfTooManyCellsIsRefusedByName) {
   c.validate("terrain.wong_reece", fine);
   EXPECT_TRUE(fine.problems().empty());
 }
+
+TEST(TerrainBodies, AWheelsWrenchInItsHubFrameDoesNotTurnWithIt) {
+  // The hub frame: x the heading, y the axle, z up for a level axle; a wheel turned a quarter about
+  // the vertical (heading +y, axle -x) reads in it what the straight wheel reads in world axes.
+  const Eigen::Matrix3d turned = Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d hub = hubFrame(turned);
+  EXPECT_NEAR((hub.col(0) - Eigen::Vector3d::UnitY()).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((hub.col(1) + Eigen::Vector3d::UnitX()).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((hub.col(2) - Eigen::Vector3d::UnitZ()).norm(), 0.0, 1e-15);
+  EXPECT_TRUE(hubFrame(Eigen::Matrix3d::Identity()).isIdentity(0.0));
+  const SceneConfig s = scene("wong_reece");
+  auto straight = makeTerrain(s, wheels(1)), turning = makeTerrain(s, wheels(1));
+  TerrainForces a, b;
+  for (int k = 0; k < 20; ++k) {
+    a = straight->step(rolling(1.0, 0.0, 0.002 + 1e-4 * k), 1e-4);
+    b = turning->step(rolling(1.0, 0.0, 0.002 + 1e-4 * k, 0.5 * M_PI), 1e-4);
+  }
+  ASSERT_GT(a.force_n.x(), 1.0);
+  const Eigen::Vector3d f = hub.transpose() * b.force_n, t = hub.transpose() * b.torque_nm;
+  EXPECT_NEAR((f - a.force_n).norm(), 0.0, 1e-9 * a.force_n.norm());
+  EXPECT_NEAR((t - a.torque_nm).norm(), 0.0, 1e-9 * a.torque_nm.norm());
+}

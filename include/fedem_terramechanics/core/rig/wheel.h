@@ -37,6 +37,10 @@ struct WheelHeading {
   bool upright = true;
 };
 WheelHeading wheelHeading(const Eigen::Matrix3d& wheel_rotation);
+/// The wheel's hub frame, its axes as the columns (world frame): x its heading, y its axle, z = x cross
+/// y (up for a level axle). It turns with the wheel's steer and camber, not with its spin: a wrench in
+/// it reads as drawbar pull and rolling resistance (x), side force (y) and load (z).
+Eigen::Matrix3d hubFrame(const Eigen::Matrix3d& wheel_rotation);
 
 /// A sphere rigidly attached to the wheel, used for the wheel's contact with rigid surfaces
 /// (the surface is the sphere of infinite radius; the probe is the wheel's local curvature).
