@@ -2,6 +2,7 @@
 // as the statics of its centre of mass say; driven straight it does not yaw; bad set-ups are refused.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -200,4 +201,46 @@ TEST(Rover, TheGrouseredRoverLoadsItsMeshWheelsAndCarriesItsWeight) {
   const double weight = sim.mass() * 9.81, total = fz[0] + fz[1] + fz[2] + fz[3];
   EXPECT_NEAR(total, weight, 0.01 * weight);
   EXPECT_NEAR((fz[0] + fz[1]) / total, (28.0 * 0.04 / 40.0 + 0.25) / 0.5, 0.02 * 0.556);
+}
+
+TEST(Rover, TheRockerBogieRoverCarriesItsWeightAsItsLinkageSays) {
+  // Six wheels on two rockers (pivots over the chassis's centre of mass, the right one the left's
+  // mimic) and two bogies: each side's pivot carries half the chassis, its rocker (centre of mass at
+  // 0.10 m) sets the front wheel (0.35 m ahead) against the bogie's pivot (0.15 m behind), the bogie
+  // (centre of mass at its pivot) shares equally: 0.3125 of the side on the front wheel, 0.34375 on
+  // each other (the URDF's comment). Set down gently: a drop lets the wheels' friction lock loads in.
+  vehicle::RoverConfig c;
+  c.wheel_links = {"wheel_fl", "wheel_ml", "wheel_rl", "wheel_fr", "wheel_mr", "wheel_rr"};
+  c.initial_clearance_m = 0.0005;
+  core::SceneConfig s = hardGround();
+  vehicle::RoverSimulation sim(s, read("urdf/rover_6w_rocker_bogie.urdf"), c);
+  EXPECT_NEAR(sim.mass(), 40.0, 1e-12);
+  sim.advanceTo(1.0);
+  const std::vector<double> fz = meanVerticalForces(sim, 0.5);
+  const double weight = sim.mass() * 9.81;
+  double total = 0.0;
+  for (double f : fz) total += f;
+  EXPECT_NEAR(total, weight, 0.01 * weight);
+  const double share[] = {0.3125, 0.34375, 0.34375};
+  for (std::size_t k = 0; k < 6; ++k)
+    EXPECT_NEAR(fz[k] / (0.5 * total), share[k % 3], 0.02 * share[k % 3]) << k;
+  const vehicle::SkidSteer mixer = vehicle::skidSteerOf(sim);
+  EXPECT_NEAR(mixer.track_m, 0.6, 1e-9);
+  EXPECT_NEAR(mixer.radius_m, 0.1, 1e-12);
+  // Driven straight: it keeps its speed and heading, and its chassis level (its centre of mass is
+  // above the pivots: the differential holds it; without, it tips back as it starts). Its linkage shifts
+  // load between the wheels of a side as they fight on the hard strip (docs/rover.md).
+  sim.setWheelSpeeds(mixer.wheelSpeeds(0.3, 0.0));
+  double pitch = 0.0;
+  while (sim.time() < 4.0) {
+    sim.step();
+    const Eigen::Matrix3d r = sim.chassisPose().linear();
+    pitch = std::max(pitch, std::abs(std::asin(std::clamp(r(2, 0), -1.0, 1.0))));
+  }
+  EXPECT_LT(pitch, 0.01);
+  const Eigen::Isometry3d pose = sim.chassisPose();
+  EXPECT_NEAR((pose.linear().transpose() * sim.chassisLinearVelocity()).x(), 0.3, 0.02 * 0.3);
+  EXPECT_LT(std::abs(std::atan2(pose.linear()(1, 0), pose.linear()(0, 0))), 1e-3);
+  for (const vehicle::RoverWheelState& w : sim.wheelStates())
+    EXPECT_GT(w.forces.force_n.z(), 0.1 * weight / 6);
 }
