@@ -5,8 +5,9 @@
 // the second half of the settling) against the weight and what the run cost.
 //
 //   rover_drive --config SCENE.yaml --urdf ROVER.urdf [--speed V] [--yaw-rate W] [--settle S]
-//               [--seconds S] [--sample-period S] [--threads N] [--csv FILE]
-// The scene's `rover` section names the wheels, the start and the coupling period. Exit codes: 0 done,
+//               [--seconds S] [--sample-period S] [--payload KG] [--threads N] [--csv FILE]
+// The scene's `rover` section names the wheels, the start and the coupling period; --payload replaces
+// its payload_kg (at its payload_xyz_m). Exit codes: 0 done,
 // 1 bad input, 2 the run diverged (the rows up to there are written).
 #include <chrono>
 #include <cmath>
@@ -28,7 +29,7 @@ namespace fedem = fedem_terramechanics;
 namespace {
 struct Options {
   std::string config, urdf, csv;
-  double speed = 0.2, yaw_rate = 0.0, settle = 0.5, seconds = 1.5, sample = 0.01;
+  double speed = 0.2, yaw_rate = 0.0, settle = 0.5, seconds = 1.5, sample = 0.01, payload = -1.0;
   int threads = 0;
 };
 
@@ -58,6 +59,7 @@ int drive(const Options& o) {
   fedem::io::resolveDataPaths(rs.scene, &fedem::io::packagePathFromEnvironment);
   const std::string urdf = fedem::core::readRegularFile(o.urdf, "--urdf file");
   fedem::core::DemSystem::setThreads(o.threads);
+  if (o.payload >= 0.0) rs.rover.payload_kg = o.payload;
   fedem::vehicle::RoverSimulation sim(rs.scene, urdf, rs.rover);
   const fedem::vehicle::SkidSteer mixer = fedem::vehicle::skidSteerOf(sim);
   std::ostringstream out;
@@ -115,6 +117,8 @@ int main(int argc, char** argv) {
   app.add_option("--settle", o.settle, "time at rest before driving [s]")->check(CLI::Range(0.0, 100.0));
   app.add_option("--seconds", o.seconds, "simulated time in all [s]")->check(CLI::Range(0.0, 1000.0));
   app.add_option("--sample-period", o.sample, "between rows [s]")->check(CLI::Range(1e-6, 10.0));
+  app.add_option("--payload", o.payload, "the chassis's payload instead of rover.payload_kg [kg]")
+      ->check(CLI::Range(0.0, 1e5));
   app.add_option("--threads", o.threads, "threads of the terrain's engine (0: OpenMP's choice)")
       ->check(CLI::Range(0, 4096));
   app.add_option("--csv", o.csv, "write the rows to this file instead of standard output");

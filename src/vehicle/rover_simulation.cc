@@ -40,6 +40,22 @@ dart::dynamics::SkeletonPtr loadSkeleton(const std::string& xml, const io::Packa
     skel->getBodyNode(k)->removeAllShapeNodesWith<dart::dynamics::CollisionAspect>();
   return skel;
 }
+// The chassis carrying a point mass at `xyz` (its frame): its mass, centre of mass and inertia about
+// that centre (the parallel axis theorem for both parts).
+void addPayload(dart::dynamics::BodyNode& chassis, double mass, const Eigen::Vector3d& xyz) {
+  if (!(mass > 0.0)) return;
+  dart::dynamics::Inertia in = chassis.getInertia();
+  const double m0 = in.getMass(), m = m0 + mass;
+  const Eigen::Vector3d c0 = in.getLocalCOM(), c = (m0 * c0 + mass * xyz) / m;
+  const auto shifted = [](double k, const Eigen::Vector3d& d) {
+    return Eigen::Matrix3d(k * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
+  };
+  in.setMoment(in.getMoment() + shifted(m0, c0 - c) + shifted(mass, xyz - c));
+  in.setMass(m);
+  in.setLocalCOM(c);
+  chassis.setInertia(in);
+}
+
 // The link's exchange; a refusal of the wheels' motion (they move too fast, or not finitely: the rover
 // is diverging) ends the run as a stop does.
 const std::vector<core::TerrainForces>& exchangeWith(TerrainLink& link,
@@ -76,9 +92,6 @@ struct RoverSimulation::Impl {
 };
 
 void RoverSimulation::Impl::loadWheels(const std::string& xml, const io::PackageResolver& resolve) {
-  core::ValidationReport report;
-  config.validate(report);
-  report.throwIfAny();
   for (const std::string& link : config.wheel_links) {
     io::UrdfWheelOptions opt;
     opt.wheel_link = link;
@@ -188,9 +201,15 @@ RoverSimulation::RoverSimulation(const core::SceneConfig& scene, const std::stri
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   scene.validate();
+  core::ValidationReport report;
+  config.validate(report);
+  report.throwIfAny();
   m.scene = scene;
   m.config = config;
   m.skel = loadSkeleton(urdf_xml, resolve);
+  addPayload(
+      *m.skel->getRootBodyNode(), config.payload_kg,
+      Eigen::Vector3d(config.payload_xyz_m.at(0), config.payload_xyz_m.at(1), config.payload_xyz_m.at(2)));
   m.world = std::make_shared<dart::simulation::World>();
   m.world->setGravity(Eigen::Vector3d(0.0, 0.0, -core::kGravity_m_s2));
   m.world->addSkeleton(m.skel);

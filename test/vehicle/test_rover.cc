@@ -111,6 +111,12 @@ TEST(Rover, BadSetUpsAreRefusedByName) {
   c = rover();
   c.exchange_period_s = 0.05;  // 500 steps: past the coupling's stability estimate
   refused(hardGround(), c, "exceeds the stability limit");
+  c = rover();
+  c.payload_xyz_m = {0.1, 0.0};
+  refused(hardGround(), c, "rover.payload_xyz_m");
+  c = rover();
+  c.payload_kg = -1.0;
+  refused(hardGround(), c, "rover.payload_kg");
   vehicle::RoverSimulation sim(hardGround(), urdf, rover());
   EXPECT_THROW(sim.setWheelSpeeds({1.0, 1.0}), core::Error);
   EXPECT_THROW(sim.setWheelSpeeds({1.0, 1.0, NAN, 1.0}), core::Error);
@@ -243,4 +249,22 @@ TEST(Rover, TheRockerBogieRoverCarriesItsWeightAsItsLinkageSays) {
   EXPECT_LT(std::abs(std::atan2(pose.linear()(1, 0), pose.linear()(0, 0))), 1e-3);
   for (const vehicle::RoverWheelState& w : sim.wheelStates())
     EXPECT_GT(w.forces.force_n.z(), 0.1 * weight / 6);
+}
+
+TEST(Rover, APayloadMovesItsWeightAndWhereItRests) {
+  // 20 kg 0.1 m behind the chassis origin: 60 kg, the centre of mass (28 kg at +0.04, 20 kg at -0.1,
+  // the wheels at 0) at -0.01467 m, the front axle's share (x_com + 0.25) / 0.5.
+  vehicle::RoverConfig c = rover();
+  c.payload_kg = 20.0;
+  c.payload_xyz_m = {-0.1, 0.0, 0.05};
+  vehicle::RoverSimulation sim(hardGround(), read("urdf/rover_4w.urdf"), c);
+  EXPECT_NEAR(sim.mass(), 60.0, 1e-12);
+  const double x_com = (sim.chassisPose().inverse() * sim.centreOfMass()).x();
+  EXPECT_NEAR(x_com, (28.0 * 0.04 - 20.0 * 0.1) / 60.0, 1e-9);
+  sim.advanceTo(1.0);
+  const std::vector<double> fz = meanVerticalForces(sim, 0.5);
+  const double weight = sim.mass() * 9.81, total = fz[0] + fz[1] + fz[2] + fz[3];
+  EXPECT_NEAR(total, weight, 0.01 * weight);
+  const double front = (x_com + 0.25) / 0.5;
+  EXPECT_NEAR((fz[0] + fz[1]) / total, front, 0.02 * front);
 }

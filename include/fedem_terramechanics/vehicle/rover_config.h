@@ -20,6 +20,10 @@ struct RoverConfig {
   double initial_clearance_m = 0.005;  ///< between the lowest rim and the ground under it at start [m]
   /// The coupling period (a whole number of the terrain's steps, integrator.time_step_s); 0: one step.
   double exchange_period_s = 0.0;
+  /// A load the chassis carries: a point mass at payload_xyz_m in the chassis (root link) frame,
+  /// added to the URDF's chassis (its mass, centre of mass and inertia) [kg].
+  double payload_kg = 0.0;
+  std::vector<double> payload_xyz_m = {0.0, 0.0, 0.0};  ///< [m]
 
   /// Checks every value into `report` (paths "rover.<key>").
   void validate(core::ValidationReport& report) const;
@@ -33,6 +37,8 @@ void visitRoverConfig(V& v, RoverConfig& c) {
   v.field("initial_yaw_rad", c.initial_yaw_rad);
   v.field("initial_clearance_m", c.initial_clearance_m);
   v.field("exchange_period_s", c.exchange_period_s);
+  v.field("payload_kg", c.payload_kg);
+  v.field("payload_xyz_m", c.payload_xyz_m);
 }
 
 }  // namespace vehicle
