@@ -31,3 +31,14 @@ terrain:
     sleep: {enabled: true, speed_m_s: 0.002, wake_speed_m_s: 0.02, rest_steps: 2000, wake_distance_m: 0.05}
 integrator:
   time_step_s: 1.6e-5
+# The single-wheel rig in the same bed, for the rover's wheels to be set against (docs/rover.md, "On
+# sand"): the rover's front-left wheel, carrying a quarter of the rover with a 120 kg payload, from the
+# strip into the sand. sim_node reads these two sections, the rover the rover section.
+#   scripts/sand_sweep.py --config config/rover_sand.yaml --urdf urdf/rover_4w.urdf --slips 0,0.03,0.1
+#     --angular-velocity 2.4 --end-x 1.15
+rig:
+  vertical_load_n: 392.4
+  initial_x_m: 0.0
+node:
+  wheel_link: wheel_fl
+  wheel_joint: wheel_fl_joint

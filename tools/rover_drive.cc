@@ -1,13 +1,15 @@
 // rover_drive: a rover on a scene's terrain without ROS: set down, left to settle, then driven at a
 // body twist through its skid-steer mixer. Every --sample-period of simulated time a row of the
-// chassis's pose and speed and each wheel's load, slip, sinkage and contacts, with the terrain's moving
-// particles and the wall time so far; at the end what the wheels carried at rest (their mean over
-// the second half of the settling) against the weight and what the run cost.
+// chassis's pose and speed and each wheel's load, slip, sinkage, contacts and drawbar pull, with the
+// terrain's moving particles and the wall time so far; at the end what the wheels carried at rest
+// (their mean over the second half of the settling) against the weight and what the run cost.
 //
 //   rover_drive --config SCENE.yaml --urdf ROVER.urdf [--speed V] [--yaw-rate W] [--settle S]
-//               [--seconds S] [--sample-period S] [--payload KG] [--threads N] [--csv FILE]
-// The scene's `rover` section names the wheels, the start and the coupling period; --payload replaces
-// its payload_kg (at its payload_xyz_m). Exit codes: 0 done,
+//               [--seconds S] [--sample-period S] [--payload KG] [--initial-x X] [--tow N]
+//               [--threads N] [--csv FILE]
+// The scene's `rover` section names the wheels, the start and the coupling period; --payload and
+// --initial-x replace its payload_kg (at its payload_xyz_m) and initial_x_m. --tow pulls the chassis
+// back (against its heading) with a constant force once it drives: a drawbar load. Exit codes: 0 done,
 // 1 bad input, 2 the run diverged (the rows up to there are written).
 #include <chrono>
 #include <cmath>
@@ -18,6 +20,7 @@
 #include "fedem_terramechanics/core/dem/dem_system.h"
 #include "fedem_terramechanics/core/error.h"
 #include "fedem_terramechanics/core/read_file.h"
+#include "fedem_terramechanics/core/rig/wheel.h"
 #include "fedem_terramechanics/io/scene_yaml.h"
 #include "fedem_terramechanics/vehicle/rover_scene.h"
 #include "fedem_terramechanics/vehicle/rover_simulation.h"
@@ -29,14 +32,15 @@ namespace fedem = fedem_terramechanics;
 namespace {
 struct Options {
   std::string config, urdf, csv;
-  double speed = 0.2, yaw_rate = 0.0, settle = 0.5, seconds = 1.5, sample = 0.01, payload = -1.0;
+  double speed = 0.2, yaw_rate = 0.0, settle = 0.5, seconds = 1.5, sample = 0.01, payload = -1.0,
+         initial_x = NAN, tow = 0.0;
   int threads = 0;
 };
 
 std::string header(const fedem::vehicle::RoverSimulation& sim) {
   std::string h = "time_s,x_m,y_m,z_m,yaw_rad,vx_m_s";
   for (const std::string& w : sim.wheelLinks())
-    h += "," + w + "_fz_n," + w + "_slip," + w + "_sinkage_m," + w + "_contacts";
+    h += "," + w + "_fz_n," + w + "_slip," + w + "_sinkage_m," + w + "_contacts," + w + "_drawbar_pull_n";
   return h + ",moving_particles,wall_s";
 }
 
@@ -47,9 +51,12 @@ std::string row(const fedem::vehicle::RoverSimulation& sim, double wall) {
   s << sim.time() << "," << p.translation().x() << "," << p.translation().y() << "," << p.translation().z()
     << "," << std::atan2(p.linear()(1, 0), p.linear()(0, 0)) << ","
     << (p.linear().transpose() * sim.chassisLinearVelocity()).x();
-  for (const fedem::vehicle::RoverWheelState& w : sim.wheelStates())
-    s << "," << w.forces.force_n.z() << "," << w.slip << "," << w.forces.sinkage_m << ","
-      << w.forces.contacts;
+  for (const fedem::vehicle::RoverWheelState& w : sim.wheelStates()) {
+    // (the drawbar pull: the terrain's force along the wheel's heading, its hub frame's x)
+    const double pull = fedem::core::hubFrame(w.kinematics.pose.linear()).col(0).dot(w.forces.force_n);
+    s << "," << w.forces.force_n.z() << "," << w.slip << "," << w.forces.sinkage_m << "," << w.forces.contacts
+      << "," << pull;
+  }
   s << "," << sim.localTerrain()->movingParticles() << "," << wall;  // (this tool's terrain is local)
   return s.str();
 }
@@ -60,6 +67,7 @@ int drive(const Options& o) {
   const std::string urdf = fedem::core::readRegularFile(o.urdf, "--urdf file");
   fedem::core::DemSystem::setThreads(o.threads);
   if (o.payload >= 0.0) rs.rover.payload_kg = o.payload;
+  if (std::isfinite(o.initial_x)) rs.rover.initial_x_m = o.initial_x;
   fedem::vehicle::RoverSimulation sim(rs.scene, urdf, rs.rover);
   const fedem::vehicle::SkidSteer mixer = fedem::vehicle::skidSteerOf(sim);
   std::ostringstream out;
@@ -72,8 +80,10 @@ int drive(const Options& o) {
   int rest_samples = 0, code = fedem::tools::kExitDone;
   try {
     while (sim.time() + 0.5 * sim.period() < o.seconds) {
-      if (sim.time() + 0.5 * sim.period() >= o.settle)
+      if (sim.time() + 0.5 * sim.period() >= o.settle) {
         sim.setWheelSpeeds(mixer.wheelSpeeds(o.speed, o.yaw_rate));
+        sim.setTowForce(o.tow);
+      }
       sim.step();
       if (sim.time() > 0.5 * o.settle && sim.time() <= o.settle) {
         for (const auto& w : sim.wheelStates()) carried += w.forces.force_n.z();
@@ -119,6 +129,10 @@ int main(int argc, char** argv) {
   app.add_option("--sample-period", o.sample, "between rows [s]")->check(CLI::Range(1e-6, 10.0));
   app.add_option("--payload", o.payload, "the chassis's payload instead of rover.payload_kg [kg]")
       ->check(CLI::Range(0.0, 1e5));
+  app.add_option("--tow", o.tow, "a drawbar load on the chassis once it drives [N]")
+      ->check(CLI::Range(0.0, 1e6));
+  app.add_option("--initial-x", o.initial_x, "the chassis's start instead of rover.initial_x_m [m]")
+      ->check(CLI::Range(-1e4, 1e4));
   app.add_option("--threads", o.threads, "threads of the terrain's engine (0: OpenMP's choice)")
       ->check(CLI::Range(0, 4096));
   app.add_option("--csv", o.csv, "write the rows to this file instead of standard output");

@@ -79,6 +79,7 @@ struct RoverSimulation::Impl {
   std::vector<dart::dynamics::BodyNode*> bodies;
   std::vector<dart::dynamics::Joint*> joints;
   std::vector<double> speeds;
+  double tow_n = 0.0;
   std::unique_ptr<TerrainLink> link;
   std::vector<RoverWheelState> states;
   std::vector<core::WheelKinematics> kinematics;
@@ -231,6 +232,14 @@ void RoverSimulation::step() {
     m.joints[k]->setCommand(0, m.wheels[k].geometry.joint_axis_sign * m.speeds[k]);
     m.states[k].forces = f[k];
   }
+  if (m.tow_n != 0.0) {
+    dart::dynamics::BodyNode* chassis = m.skel->getRootBodyNode();
+    Eigen::Vector3d back = -chassis->getWorldTransform().linear().col(0);
+    back.z() = 0.0;
+    if (back.norm() > 1e-9)
+      chassis->addExtForce(m.tow_n * back.normalized(), chassis->getLocalCOM(), /*isForceLocal=*/false,
+                           /*isOffsetLocal=*/true);
+  }
   m.world->step();  // (and clears the commands and external forces)
   try {
     m.check(m.skel->getPositions(), m.skel->getVelocities());
@@ -261,6 +270,11 @@ void RoverSimulation::setWheelSpeeds(const std::vector<double>& rad_s) {
       throw core::Error(s.str());
     }
   m.speeds = rad_s;
+}
+
+void RoverSimulation::setTowForce(double newtons) {
+  if (!std::isfinite(newtons)) throw core::Error("rover: a tow force that is not finite");
+  impl_->tow_n = newtons;
 }
 
 double RoverSimulation::time() const { return impl_->link->time(); }

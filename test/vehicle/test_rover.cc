@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "fedem_terramechanics/core/error.h"
+#include "fedem_terramechanics/core/rig/wheel.h"
 #include "fedem_terramechanics/core/terrain/wong_reece.h"
 #include "fedem_terramechanics/vehicle/rover_simulation.h"
 #include "fedem_terramechanics/vehicle/skid_steer.h"
@@ -267,4 +268,54 @@ TEST(Rover, APayloadMovesItsWeightAndWhereItRests) {
   EXPECT_NEAR(total, weight, 0.01 * weight);
   const double front = (x_com + 0.25) / 0.5;
   EXPECT_NEAR((fz[0] + fz[1]) / total, front, 0.02 * front);
+}
+
+TEST(Rover, ATowedLoadIsCarriedByItsWheelsDrawbarPull) {
+  // At a steady speed the wheels' summed drawbar pull (the terrain's force along their headings) is
+  // the tow (100 N), on hard ground and on Wong-Reece soil, where it costs slip.
+  for (const std::string model : {"rigid", "wong_reece"}) {
+    core::SceneConfig s = hardGround();
+    vehicle::RoverConfig c = rover();
+    if (model == "wong_reece") {  // (set down on the soil, driving: the driven wheel's model, as above)
+      s.terrain.model = "wong_reece";
+      s.terrain.rigid.length_m = 1.5;
+      s.terrain.wong_reece.soil = "lete_sand";
+      s.terrain.wong_reece.x_start_m = 0.5;
+      s.terrain.wong_reece.length_m = 3.0;
+      s.terrain.wong_reece.width_m = 1.2;
+      c.exchange_period_s = 1e-3;
+      c.initial_x_m = 1.0;
+      c.initial_clearance_m = 0.0;
+    }
+    const auto slipUnder = [&](double tow, double& pull) {
+      vehicle::RoverSimulation sim(s, read("urdf/rover_4w.urdf"), c);
+      sim.setWheelSpeeds({2.0, 2.0, 2.0, 2.0});
+      sim.advanceTo(
+          0.5);  // moving before it is towed (pulled back from rest, the soil model's slip passes 1)
+      sim.setTowForce(tow);
+      sim.advanceTo(2.0);
+      double slip = 0.0;
+      pull = 0.0;
+      int n = 0;
+      for (; sim.time() < 2.5; ++n) {
+        sim.step();
+        for (const vehicle::RoverWheelState& w : sim.wheelStates()) {
+          pull += core::hubFrame(w.kinematics.pose.linear()).col(0).dot(w.forces.force_n);
+          slip += w.slip / 4.0;
+        }
+      }
+      pull /= n;
+      return slip / n;
+    };
+    double free_pull = 0.0, towed_pull = 0.0;
+    const double free_slip = slipUnder(0.0, free_pull), towed_slip = slipUnder(100.0, towed_pull);
+    EXPECT_NEAR(towed_pull - free_pull, 100.0, 2.0) << model;
+    // On the soil the pull costs slip; on the strip the wheels' slip is their probes' creep, which
+    // the friction's pull barely moves.
+    if (model == "wong_reece") {
+      EXPECT_GT(towed_slip, free_slip + 0.05);
+    }
+  }
+  vehicle::RoverSimulation sim(hardGround(), read("urdf/rover_4w.urdf"), rover());
+  EXPECT_THROW(sim.setTowForce(NAN), core::Error);
 }

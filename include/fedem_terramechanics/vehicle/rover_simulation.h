@@ -55,6 +55,10 @@ class RoverSimulation {
   void advanceTo(double time_s);
   /// Wheel spin rates about each wheel frame's +y, in the order of wheel_links [rad/s].
   void setWheelSpeeds(const std::vector<double>& rad_s);
+  /// A drawbar load: a horizontal force of `newtons` against the chassis's heading, applied at its
+  /// centre of mass every period from now on (a towed load, a dynamometer car; 0: none). Throws
+  /// core::Error for a value that is not finite.
+  void setTowForce(double newtons);
 
   double time() const;
   double period() const;
