@@ -25,17 +25,25 @@ from test_rover import stamp_at, yaw_of, MASS, G  # noqa: E402
 SCENE = os.path.join(rospkg.RosPack().get_path("fedem_terramechanics"), "config", "rover_hard_terrain.yaml")
 
 
+def start(binary, name, section, params):
+    """Starts a node (namespace /name, node fedem_<binary's kind>) with the scene and `params` in its
+    `section`; returns the process."""
+    with open(SCENE) as f:
+        scene = yaml.safe_load(f)
+    scene.setdefault(section, {}).update(params)
+    node = "fedem_rover" if binary == "rover_node" else "fedem_terrain"
+    rospy.set_param("/%s/%s" % (name, node), scene)
+    env = dict(os.environ, ROS_NAMESPACE="/" + name)
+    return subprocess.Popen([paths.executable(binary), "__name:=" + node], env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True)
+
+
 def rover_node(name, params, timeout=60):
     """Runs a rover node (namespace /name) with the scene and `params` under rover_node; returns its
     exit code and output."""
-    with open(SCENE) as f:
-        scene = yaml.safe_load(f)
-    scene.setdefault("rover_node", {}).update(params)
-    rospy.set_param("/%s/fedem_rover" % name, scene)
-    env = dict(os.environ, ROS_NAMESPACE="/" + name)
-    p = subprocess.run([paths.executable("rover_node"), "__name:=fedem_rover"], env=env, capture_output=True,
-                       text=True, timeout=timeout)
-    return p.returncode, p.stdout + p.stderr
+    p = start("rover_node", name, "rover_node", params)
+    out, _ = p.communicate(timeout=timeout)
+    return p.returncode, out
 
 
 class RoverCosim(unittest.TestCase):
@@ -116,6 +124,26 @@ class RoverCosim(unittest.TestCase):
         code, out = rover_node("alone", {"terrain_node": "/nowhere/fedem_terrain", "terrain_timeout_s": 1.0})
         self.assertEqual(code, 1, out)
         self.assertIn("no terrain node /nowhere/fedem_terrain", out)
+
+    def test_a_terrain_node_that_falls_silent_ends_the_run(self):
+        terrain = start("terrain_node", "silent", "cosim", {
+            "body_links": ["wheel_fl", "wheel_fr", "wheel_rl", "wheel_rr"], "vertical_masses_kg": [10.0],
+            "exchange_period_s": 1.0e-3})
+        rover = start("rover_node", "silent_rover", "rover_node", {
+            "terrain_node": "/silent/fedem_terrain", "terrain_timeout_s": 2.0, "real_time_factor_cap": 1.0})
+        try:
+            wait_for(lambda: rospy.has_param("/silent_rover/fedem_rover/loaded/wheel_links"), 60, "the rover")
+            rospy.sleep(1.0)
+            self.assertIsNone(rover.poll())  # driving on the terrain node's terrain
+            terrain.kill()
+            out, _ = rover.communicate(timeout=30)
+        finally:
+            for p in (terrain, rover):
+                if p.poll() is None:
+                    p.kill()
+        self.assertEqual(rover.returncode, 2, out)
+        self.assertIn("terrain node /silent/fedem_terrain", out)
+        self.assertIn("no answer on /silent/body_wrenches within 2", out)
 
 
 if __name__ == "__main__":
