@@ -48,9 +48,8 @@ RoverNode::RoverNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
   base_link_ = sim_->rootLink();
   for (const io::UrdfWheel& w : sim_->wheels()) joint_names_.push_back(w.joint_name);
   ROS_INFO(
-      "fedem_rover: rover '%s' of %.2f kg on %zu wheels (track %.3f m, radius %.3f m); %s; coupled every %g "
-      "s "
-      "(stable estimate %g s); engine %s on %d thread(s)",
+      "fedem_rover: rover '%s' of %.2f kg on %zu wheels (track %.3f m, radius %.3f m); %s; "
+      "coupled every %g s (stable estimate %g s); engine %s on %d thread(s)",
       base_link_.c_str(), sim_->mass(), sim_->wheelCount(), drive_.track_m, drive_.radius_m,
       sim_->terrainDescription().c_str(), sim_->period(), sim_->stablePeriod(), core::enginePath(),
       core::DemSystem::threads());

@@ -1,11 +1,13 @@
 // The rover node: a rover from robot_description on the scene's terrain (vehicle/rover_simulation.h),
-// driven like a ROS mobile base. Every name is relative to the node's namespace or private.
+// or on a terrain node's (rover_node.terrain_node: ros/remote_terrain_link.h), driven like a ROS
+// mobile base. Every name is relative to the node's namespace or private.
 // Parameters: robot_description (searched upwards); the scene, `rover` and `rover_node` under ~
 // (docs/rover.md). Written: ~loaded/wheel_links, ~loaded/track_m, ~loaded/wheel_radius_m.
 // Subscribes: cmd_vel (geometry_msgs/Twist, through the skid-steer mixer; free-running only), cmd
 // (RoverCommand: wheel speeds or a twist, stamped; in lock-step each one advances a control period).
 // Publishes: clock, odom (nav_msgs/Odometry), tf odom -> base link (REP 105), joint_states,
-// rover_state (RoverState: each wheel's wrench, sinkage, slip), terrain_cloud, /diagnostics.
+// rover_state (RoverState: each wheel's wrench in world axes and in its hub frame, sinkage, slip),
+// terrain_cloud (its own terrain only), /diagnostics.
 #pragma once
 
 #include <diagnostic_updater/diagnostic_updater.h>
