@@ -32,13 +32,15 @@ terrain:
 integrator:
   time_step_s: 1.6e-5
 # The single-wheel rig in the same bed, for the rover's wheels to be set against (docs/rover.md, "On
-# sand"): the rover's front-left wheel, carrying a quarter of the rover with a 120 kg payload, from the
-# strip into the sand. sim_node reads these two sections, the rover the rover section.
+# sand"): the rover's front-left wheel, carrying a quarter of the rover with a 120 kg payload, in its
+# lane (0.25 m left of the middle, 0.15 m from the wall), from the strip into the sand. sim_node reads
+# these two sections, the rover the rover section.
 #   scripts/sand_sweep.py --config config/rover_sand.yaml --urdf urdf/rover_4w.urdf --slips 0,0.03,0.1
 #     --angular-velocity 2.4 --end-x 1.15
 rig:
   vertical_load_n: 392.4
   initial_x_m: 0.0
+  lane_y_m: 0.25
 node:
   wheel_link: wheel_fl
   wheel_joint: wheel_fl_joint

@@ -18,7 +18,7 @@ from geometry_msgs.msg import Pose, Twist
 
 GRAVITY = 9.81
 # The rig's defaults (core/rig/scene_config.h, RigConfig), read from the terrain node's scene.
-RIG_DEFAULTS = {"vertical_load_n": 1295.0, "vertical_mass_kg": 0.0, "initial_x_m": 0.0,
+RIG_DEFAULTS = {"vertical_load_n": 1295.0, "vertical_mass_kg": 0.0, "initial_x_m": 0.0, "lane_y_m": 0.0,
                 "initial_clearance_m": 0.005, "approach_speed_m_s": 0.05, "load_ramp_time_s": 0.2,
                 "settle_time_s": 0.3, "settle_damping_rate_per_s": 30.0}
 
@@ -110,16 +110,17 @@ class RigClient:
         self.radius = exchanger.radii[0]
         self.t, self.phase, self.phase_start = 0.0, "lowering", 0.0
         self.px, self.vx, self.vz, self.spin, self.omega = self.rig["initial_x_m"], 0.0, 0.0, 0.0, 0.0
-        h = exchanger.height(self.px, 0.0, self.radius, 0.5 * exchanger.widths[0])
+        self.py = self.rig["lane_y_m"]
+        h = exchanger.height(self.px, self.py, self.radius, 0.5 * exchanger.widths[0])
         if not math.isfinite(h.surface_z):
-            raise ExchangeError("rig.initial_x_m = %r is not over the terrain" % self.px)
+            raise ExchangeError("rig.initial_x_m = %r, rig.lane_y_m = %r is not over the terrain" % (self.px, self.py))
         self.pz = max(h.surface_z, h.highest_z) + self.radius + self.rig["initial_clearance_m"]
         self.command = (0.0, 0.0)
         self.last = None  # the last answer
 
     def body(self):
         pose, twist = Pose(), Twist()
-        pose.position.x, pose.position.z = self.px, self.pz
+        pose.position.x, pose.position.y, pose.position.z = self.px, self.py, self.pz
         pose.orientation.w, pose.orientation.y = math.cos(0.5 * self.spin), math.sin(0.5 * self.spin)
         twist.linear.x, twist.linear.z, twist.angular.y = self.vx, self.vz, self.omega
         return pose, twist

@@ -43,6 +43,7 @@ void visitScene(V& v, SceneConfig& s) {
     r.field("carriage_mass_kg", s.rig.carriage_mass_kg);
     r.field("towing_load_n", s.rig.towing_load_n);
     r.field("initial_x_m", s.rig.initial_x_m);
+    r.field("lane_y_m", s.rig.lane_y_m);
     r.field("initial_clearance_m", s.rig.initial_clearance_m);
     r.field("approach_speed_m_s", s.rig.approach_speed_m_s);
     r.field("load_ramp_time_s", s.rig.load_ramp_time_s);

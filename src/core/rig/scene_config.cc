@@ -25,6 +25,7 @@ void SceneConfig::validate(ValidationReport& r) const {
             "[0, 1e6] (0 = vertical mass)");
   r.require(finiteIn(rig.towing_load_n, -1e7, 1e7), "rig.towing_load_n", rig.towing_load_n, "[-1e7, 1e7]");
   r.require(finiteIn(rig.initial_x_m, -1e4, 1e4), "rig.initial_x_m", rig.initial_x_m, "[-1e4, 1e4]");
+  r.require(finiteIn(rig.lane_y_m, -1e4, 1e4), "rig.lane_y_m", rig.lane_y_m, "[-1e4, 1e4]");
   r.require(finiteIn(rig.initial_clearance_m, 0.0, 1.0), "rig.initial_clearance_m", rig.initial_clearance_m,
             "[0, 1]");
   r.require(finitePositive(rig.approach_speed_m_s, 10.0), "rig.approach_speed_m_s", rig.approach_speed_m_s,

@@ -65,14 +65,15 @@ void WheelSimulation::reset() {
   terrain_->reset();
   state_ = RigState{};
   state_.x_m = scene_.rig.initial_x_m;
-  const double h = terrain_->surfaceHeight(state_.x_m, 0.0);
+  const double y = scene_.rig.lane_y_m;
+  const double h = terrain_->surfaceHeight(state_.x_m, y);
   if (!std::isfinite(h)) {
     std::ostringstream s;
-    s << "rig.initial_x_m = " << state_.x_m << " is not over the terrain";
+    s << "rig.initial_x_m = " << state_.x_m << ", rig.lane_y_m = " << y << " is not over the terrain";
     throw ConfigError({s.str()});
   }
   // Lowered from above the highest thing under the wheel (a grain may stand above the datum).
-  const double under = terrain_->highestPointUnder(state_.x_m, 0.0, wheel_.radius_m, 0.5 * wheel_.width_m);
+  const double under = terrain_->highestPointUnder(state_.x_m, y, wheel_.radius_m, 0.5 * wheel_.width_m);
   state_.z_m =
       std::max(h, std::isfinite(under) ? under : h) + wheel_.radius_m + scene_.rig.initial_clearance_m;
   report_ = WheelReport{};
@@ -108,8 +109,8 @@ void WheelSimulation::restore(const RigState& s, const WheelReport& report) {
 
 WheelKinematics WheelSimulation::kinematicsOf(const RigState& s) const {
   WheelKinematics k;
-  k.pose =
-      Eigen::Translation3d(s.x_m, 0.0, s.z_m) * Eigen::AngleAxisd(s.spin_angle_rad, Eigen::Vector3d::UnitY());
+  k.pose = Eigen::Translation3d(s.x_m, scene_.rig.lane_y_m, s.z_m) *
+           Eigen::AngleAxisd(s.spin_angle_rad, Eigen::Vector3d::UnitY());
   k.linear_velocity = Eigen::Vector3d(s.vx_m_s, 0.0, s.vz_m_s);
   k.angular_velocity = Eigen::Vector3d(0.0, s.omega_rad_s, 0.0);
   return k;
@@ -187,7 +188,7 @@ void WheelSimulation::check(const RigState& n, const TerrainForces& f) const {
       << " of the radius exceeds guards.max_overlap_fraction = " << scene_.guards.max_overlap_fraction;
     throw SimulationError(s.str());
   }
-  if (!std::isfinite(terrain_->surfaceHeight(n.x_m, 0.0))) {
+  if (!std::isfinite(terrain_->surfaceHeight(n.x_m, scene_.rig.lane_y_m))) {
     s << "the wheel centre left the terrain at x = " << n.x_m << " m";
     throw SimulationError(s.str());
   }
@@ -206,10 +207,11 @@ void WheelSimulation::updateReport(const TerrainForces& f) {
   r.normal_force_n = f.force_n.z();
   r.driving_torque_nm = -f.torque_nm.y();
   r.contacts = f.contacts;
-  r.position_m = Eigen::Vector3d(state_.x_m, 0.0, state_.z_m);
+  r.position_m = Eigen::Vector3d(state_.x_m, scene_.rig.lane_y_m, state_.z_m);
   r.force_n = f.force_n;
   r.torque_nm = f.torque_nm;
-  r.sinkage_m = wheelSinkage(terrain_->surfaceHeight(state_.x_m, 0.0), wheel_.radius_m, kinematicsOf(state_));
+  r.sinkage_m = wheelSinkage(terrain_->surfaceHeight(state_.x_m, scene_.rig.lane_y_m), wheel_.radius_m,
+                             kinematicsOf(state_));
 }
 
 double WheelSimulation::kineticEnergy() const {

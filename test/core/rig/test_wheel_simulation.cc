@@ -163,3 +163,28 @@ TEST(WheelSimulation, IdenticalRunsAreBitIdentical) {
   EXPECT_EQ(a.normal_force_n, b.normal_force_n);
   EXPECT_EQ(a.position_m, b.position_m);
 }
+
+TEST(WheelSimulation, InALaneOffTheMiddleTheRigAnswersAsInTheMiddle) {
+  // rig.lane_y_m moves the track sideways: on the uniform strip the same pass gives the same forces
+  // (to the strip's triangles, which lie otherwise under it), its report where the wheel is.
+  const auto pass = [](double lane) {
+    SceneConfig scene;
+    scene.rig.lane_y_m = lane;
+    WheelSimulation sim(scene, seedWheel());
+    settle(sim);
+    sim.setCommand({5.0, linearVelocityForSlip(0.16, 5.0, 0.2)});
+    sim.advanceTo(sim.state().time_s + 0.2);
+    EXPECT_EQ(sim.kinematics().pose.translation().y(), lane);  // where the terrain sees it
+    return sim.report();
+  };
+  const WheelReport middle = pass(0.0), lane = pass(0.1);
+  EXPECT_EQ(middle.position_m.y(), 0.0);
+  EXPECT_EQ(lane.position_m.y(), 0.1);
+  EXPECT_NEAR(lane.normal_force_n, middle.normal_force_n, 1e-6 * middle.normal_force_n);
+  EXPECT_NEAR(lane.drawbar_pull_n, middle.drawbar_pull_n, 1e-6 * middle.normal_force_n);
+  EXPECT_NEAR(lane.sinkage_m, middle.sinkage_m, 1e-9);
+  EXPECT_NEAR(lane.force_n.y(), 0.0, 1e-6 * middle.normal_force_n);
+  SceneConfig off;
+  off.rig.lane_y_m = 5.0;  // past the strip's side
+  EXPECT_THROW(WheelSimulation(off, seedWheel()), ConfigError);
+}

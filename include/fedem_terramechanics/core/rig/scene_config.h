@@ -29,6 +29,8 @@ struct RigConfig {
   double carriage_mass_kg = 0.0;       ///< mass moving horizontally in free mode; 0 means vertical mass [kg]
   double towing_load_n = 0.0;          ///< free mode: constant force opposing travel (+x) [N]
   double initial_x_m = 0.0;            ///< start of the wheel centre along the track [m]
+  /// The track's lateral place: the wheel centre's y, held (a lane beside a wall, a rover's track) [m]
+  double lane_y_m = 0.0;
   double initial_clearance_m = 0.005;  ///< gap between rim and terrain at start [m]
   double approach_speed_m_s = 0.05;    ///< lowering speed until first contact [m/s]
   double load_ramp_time_s = 0.2;       ///< load rises linearly from 0 to its value over this [s]
