@@ -1,9 +1,9 @@
 // rover_coupling: where the coupling of a rover's multibody dynamics to the terrain stops being
 // stable. For each exchange period of a list, the rover (e.g. urdf/rover_4w.urdf) is dropped
-// onto the scene's ground where its rover section puts it and left at rest; a period is stable when the rover
-// comes to rest carrying its weight, unstable when the run diverges (a guard trips) or the chassis still
-// bounces. Each row gives the coupling's stability estimate beside it (the period the rover refuses to run
-// past).
+// onto the scene's ground where its rover section puts it and left at rest; a period is stable when
+// the rover comes to rest carrying its weight, unstable when the run diverges (a guard trips) or the
+// chassis still bounces. Each row gives the coupling's stability estimate beside it (the period the
+// rover refuses to run past).
 //
 //   rover_coupling --config SCENE.yaml --urdf ROVER.urdf [--wheels LIST] [--periods LIST]
 //                  [--seconds S] [--csv FILE]
@@ -16,6 +16,7 @@
 
 #include "fedem_terramechanics/core/error.h"
 #include "fedem_terramechanics/core/read_file.h"
+#include "fedem_terramechanics/core/terrain/terrain_body.h"
 #include "fedem_terramechanics/io/scene_yaml.h"
 #include "fedem_terramechanics/vehicle/rover_scene.h"
 #include "fedem_terramechanics/vehicle/rover_simulation.h"
@@ -56,7 +57,7 @@ Row runAtRest(const fedem::core::SceneConfig& scene, const std::string& urdf,
     row.message = e.what();
     return row;
   }
-  row.load_ratio = n ? load / n / (sim.mass() * 9.81) : 0.0;
+  row.load_ratio = n ? load / n / (sim.mass() * fedem::core::kGravity_m_s2) : 0.0;
   const bool rests = row.max_vz < 1e-3 && std::abs(row.load_ratio - 1.0) < 0.01;
   row.outcome = rests ? "settled" : "bouncing";
   return row;

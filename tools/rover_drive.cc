@@ -21,6 +21,7 @@
 #include "fedem_terramechanics/core/error.h"
 #include "fedem_terramechanics/core/read_file.h"
 #include "fedem_terramechanics/core/rig/wheel.h"
+#include "fedem_terramechanics/core/terrain/terrain_body.h"
 #include "fedem_terramechanics/io/scene_yaml.h"
 #include "fedem_terramechanics/vehicle/rover_scene.h"
 #include "fedem_terramechanics/vehicle/rover_simulation.h"
@@ -103,7 +104,7 @@ int drive(const Options& o) {
               sim.mass(), sim.wheelCount(), sim.terrainDescription().c_str(), sim.period());
   if (rest_samples > 0)
     std::printf("rover_drive: at rest (the second half of settling) the wheels carried %.4f of its weight\n",
-                carried / rest_samples / (sim.mass() * 9.81));
+                carried / rest_samples / (sim.mass() * fedem::core::kGravity_m_s2));
   std::printf("rover_drive: %.3f s simulated in %.1f s wall (settling %.1f s); x = %.4f m\n", sim.time(),
               wall(), rest_wall, sim.chassisPose().translation().x());
   if (!o.csv.empty()) {

@@ -52,7 +52,9 @@ TerrainNode::TerrainNode(ros::NodeHandle nh, ros::NodeHandle pnh)
       loadBodies(loadRobotDescription(pnh_), cosim_, scene_, wheel_in_link_);
   names_ = cosim_.body_links;
   std::unique_ptr<core::Terrain> terrain = core::makeTerrain(scene_, bodies);
-  core::checkedStableTimeStep(*terrain, scene_, core::bodyWeights(bodies));
+  const std::vector<double> loads = core::bodyWeights(bodies);
+  core::checkedStableTimeStep(*terrain, scene_, loads);
+  const double coupling_limit = core::couplingPeriodLimit(*terrain, scene_, loads);
   exchange_ = std::make_unique<core::TerrainExchange>(
       std::move(terrain), scene_.integrator.time_step_s, cosim_.exchange_period_s,
       scene_.guards.max_overlap_fraction, scene_.guards.max_speed_m_s);
@@ -75,9 +77,7 @@ TerrainNode::TerrainNode(ros::NodeHandle nh, ros::NodeHandle pnh)
   }
   pnh_.setParam("loaded/vertical_masses_kg", masses);
   // The coupling's stability estimate for these bodies (a partner refuses a longer period of its own).
-  pnh_.setParam(
-      "loaded/coupling_period_limit_s",
-      exchange_->terrain().couplingTimeStep(core::bodyWeights(bodies)) * scene_.integrator.max_step_fraction);
+  pnh_.setParam("loaded/coupling_period_limit_s", coupling_limit);
   pnh_.setParam("loaded/body_radii_m", radii);
   pnh_.setParam("loaded/body_widths_m", widths);  // (the last written: a partner waits for it)
   answer_pub_ = nh_.advertise<fedem_terramechanics::BodyWrenches>("body_wrenches", 100);

@@ -17,7 +17,7 @@ class LocalTerrainLink : public TerrainLink {
     std::unique_ptr<core::Terrain> terrain = core::makeTerrain(scene, bodies);
     const std::vector<double> loads = core::bodyWeights(bodies);
     core::checkedStableTimeStep(*terrain, scene, loads);
-    stable_period_s_ = terrain->couplingTimeStep(loads) * scene.integrator.max_step_fraction;
+    stable_period_s_ = core::couplingPeriodLimit(*terrain, scene, loads);
     const double dt = scene.integrator.time_step_s;
     exchange_ = std::make_unique<core::TerrainExchange>(
         std::move(terrain), dt, period_s > 0.0 ? period_s : dt, scene.guards.max_overlap_fraction,

@@ -67,11 +67,15 @@ double checkedStableTimeStep(const Terrain& terrain, const SceneConfig& scene,
     s << "integrator.time_step_s = " << dt << " exceeds the stability limit of the '" << terrain.modelName()
       << "' terrain: largest allowed step " << stable
       << " s (integrator.max_step_fraction = " << scene.integrator.max_step_fraction
-      << "); set integrator.allow_unstable_time_step: true to run past it "
-      << "anyway";
+      << "); set integrator.allow_unstable_time_step: true to run past it anyway";
     throw ConfigError({s.str()});
   }
   return stable;
+}
+
+double couplingPeriodLimit(const Terrain& terrain, const SceneConfig& scene,
+                           const std::vector<double>& loads_n) {
+  return terrain.couplingTimeStep(loads_n) * scene.integrator.max_step_fraction;
 }
 
 std::unique_ptr<Terrain> makeTerrain(const SceneConfig& scene, const std::vector<TerrainBody>& bodies) {

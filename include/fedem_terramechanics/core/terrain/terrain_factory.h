@@ -21,6 +21,10 @@ double resolvedProbeRadius(const SceneConfig& scene, const WheelGeometry& wheel,
 /// naming both when integrator.time_step_s exceeds it, unless integrator.allow_unstable_time_step.
 double checkedStableTimeStep(const Terrain& terrain, const SceneConfig& scene,
                              const std::vector<double>& loads_n);
+/// The longest coupling period a vehicle may exchange with the terrain at, its bodies carrying
+/// `loads_n`: the terrain's couplingTimeStep times integrator.max_step_fraction [s].
+double couplingPeriodLimit(const Terrain& terrain, const SceneConfig& scene,
+                           const std::vector<double>& loads_n);
 
 /// Builds scene.terrain.model carrying `bodies` (at least one); an unknown name throws Error listing the
 /// valid ones. Each body's mesh_probe_radius_m is taken as given (0: scene.wheel.mesh_probe_radius_m).
